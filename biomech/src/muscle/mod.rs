@@ -1,0 +1,1 @@
+//! Hill-type musculotendon actuator (chapter section 2).

@@ -1,0 +1,1 @@
+//! Tibia stress post-processor (chapter section 4.1).

@@ -1,0 +1,1 @@
+//! Musculotendon FMU glue.
