@@ -1,0 +1,318 @@
+//! The one source of truth of an FMU's interface: its variable table.
+//!
+//! Getters, setters, start values, the call-state rules for setting, the GUID and
+//! `modelDescription.xml` are all derived from a [`Description`], so the XML and the
+//! binary cannot drift apart.
+
+use std::fmt::Write as _;
+
+/// Base type of a scalar variable. Integers and enumerations share one value-reference space
+/// (both are read and written with `fmi2GetInteger`/`fmi2SetInteger`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+    /// An enumeration, naming one of [`Description::enumerations`] by its index.
+    Enumeration(usize),
+    Boolean,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A start value, in the variable's base type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One scalar variable of the table.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: &'static str,
+    /// Value reference; dense from 0 within each value-reference space (Real, Integer+Enumeration,
+    /// Boolean), in table order. [`Description::validate`] checks this.
+    pub vr: u32,
+    pub ty: Type,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Start,
+    /// A unit name from [`UNITS`] (Real only); empty for none.
+    pub unit: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    pub description: &'static str,
+    /// For outputs: the value references (Real) of the inputs this output depends on directly
+    /// within a communication point (feedthrough). Empty means it depends on the FMU's state only.
+    pub depends_on: &'static [u32],
+}
+
+impl Variable {
+    /// The FMI 2.0 default of `initial` for this causality/variability (spec table 4.2.3 of
+    /// section 2.2.7); we never write a non-default `initial`.
+    pub fn initial(&self) -> Option<Initial> {
+        match (self.causality, self.variability) {
+            (Causality::Input, _) => None,
+            (Causality::Parameter, _) => Some(Initial::Exact),
+            (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
+            (Causality::Output, Variability::Constant) | (Causality::Local, Variability::Constant) => {
+                Some(Initial::Exact)
+            }
+            (Causality::Output, _) | (Causality::Local, _) => Some(Initial::Calculated),
+        }
+    }
+
+    /// Value-reference space this variable lives in.
+    pub fn space(&self) -> Space {
+        match self.ty {
+            Type::Real => Space::Real,
+            Type::Integer | Type::Enumeration(_) => Space::Integer,
+            Type::Boolean => Space::Boolean,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Space {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// An enumeration type (`<TypeDefinitions><SimpleType><Enumeration>`); items are numbered from 1.
+#[derive(Clone, Debug)]
+pub struct Enumeration {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (name, description); item k (from 0) has the value k + 1.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+/// A unit with its exponents of the SI base units and a factor/offset to them
+/// (`value_in_base_units = factor * value + offset`).
+#[derive(Clone, Copy, Debug)]
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub base: [i8; 8],
+    pub factor: f64,
+    pub offset: f64,
+    /// An optional display unit (name, factor): display = factor * value.
+    pub display: Option<(&'static str, f64)>,
+}
+
+const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+/// Standard gravity, the gram-force factor: 1 gf = 9.80665e-3 N (CGPM 1901).
+pub const GRAM_FORCE_IN_N: f64 = 9.80665e-3;
+
+/// Every unit an FMU of ours may declare. `[kg, m, s, A, K, mol, cd, rad]`.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "1", base: [0; 8], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "s", base: [0, 0, 1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("ms", 1e3)) },
+    Unit { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("mm", 1e3)) },
+    Unit { name: "m/s", base: [0, 1, -1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "N", base: [1, 1, -2, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "N.s/m", base: [1, 0, -1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "N/m", base: [1, 0, -2, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "N.m", base: [1, 2, -2, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "Pa", base: [1, -1, -2, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "MPa", base: [1, -1, -2, 0, 0, 0, 0, 0], factor: 1e6, offset: 0.0, display: None },
+    Unit { name: "rad", base: [0, 0, 0, 0, 0, 0, 0, 1], factor: 1.0, offset: 0.0, display: Some(("deg", DEG_PER_RAD)) },
+    Unit { name: "rad/s", base: [0, 0, -1, 0, 0, 0, 0, 1], factor: 1.0, offset: 0.0, display: Some(("deg/s", DEG_PER_RAD)) },
+    Unit { name: "deg", base: [0, 0, 0, 0, 0, 0, 0, 1], factor: 1.0 / DEG_PER_RAD, offset: 0.0, display: None },
+    Unit { name: "deg/s", base: [0, 0, -1, 0, 0, 0, 0, 1], factor: 1.0 / DEG_PER_RAD, offset: 0.0, display: None },
+    Unit { name: "deg/s2", base: [0, 0, -2, 0, 0, 0, 0, 1], factor: 1.0 / DEG_PER_RAD, offset: 0.0, display: None },
+    // Gram-force ("grams tension" of the ocular literature).
+    Unit { name: "gf", base: [1, 1, -2, 0, 0, 0, 0, 0], factor: GRAM_FORCE_IN_N, offset: 0.0, display: None },
+    // gf per degree: (9.80665e-3 N) / (pi/180 rad).
+    Unit { name: "gf/deg", base: [1, 1, -2, 0, 0, 0, 0, -1], factor: GRAM_FORCE_IN_N * DEG_PER_RAD, offset: 0.0, display: None },
+    Unit { name: "gf.s/deg", base: [1, 1, -1, 0, 0, 0, 0, -1], factor: GRAM_FORCE_IN_N * DEG_PER_RAD, offset: 0.0, display: None },
+    Unit { name: "gf.s2/deg", base: [1, 1, 0, 0, 0, 0, 0, -1], factor: GRAM_FORCE_IN_N * DEG_PER_RAD, offset: 0.0, display: None },
+    Unit { name: "N.m/rad", base: [1, 2, -2, 0, 0, 0, 0, -1], factor: 1.0, offset: 0.0, display: None },
+    Unit { name: "N.m.s/rad", base: [1, 2, -1, 0, 0, 0, 0, -1], factor: 1.0, offset: 0.0, display: None },
+];
+
+pub fn unit(name: &str) -> Option<&'static Unit> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
+/// Default experiment written to the XML.
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// Everything static about one FMU.
+#[derive(Clone, Debug)]
+pub struct Description {
+    pub model_name: &'static str,
+    /// Name of the shared library (without `.so`) and of the .fmu file's binary.
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub default_experiment: DefaultExperiment,
+    pub enumerations: Vec<Enumeration>,
+    pub variables: Vec<Variable>,
+    /// The GUID, computed once from the rest (leave it `Default::default()`).
+    pub guid_cache: std::sync::OnceLock<String>,
+}
+
+/// Log categories every FMU of ours declares (the names Reference-FMUs use).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Calls of the FMI functions and model events"),
+    ("logStatusWarning", "Messages that come with fmi2Warning"),
+    ("logStatusDiscard", "Messages that come with fmi2Discard"),
+    ("logStatusError", "Messages that come with fmi2Error"),
+    ("logStatusFatal", "Messages that come with fmi2Fatal"),
+];
+
+impl Description {
+    /// Checks the table's own consistency. Call it from each FMU's tests; the export layer also
+    /// refuses to instantiate an FMU whose table is invalid.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut next = [0u32; 3];
+        let mut names = std::collections::HashSet::new();
+        for v in &self.variables {
+            if !names.insert(v.name) {
+                return Err(format!("variable name '{}' appears twice", v.name));
+            }
+            let k = v.space() as usize;
+            if v.vr != next[k] {
+                return Err(format!(
+                    "variable '{}' has value reference {} but {} was expected (dense, in table order)",
+                    v.name, v.vr, next[k]
+                ));
+            }
+            next[k] += 1;
+            if !v.unit.is_empty() && unit(v.unit).is_none() {
+                return Err(format!("variable '{}' has unknown unit '{}'", v.name, v.unit));
+            }
+            if !v.unit.is_empty() && v.ty != Type::Real {
+                return Err(format!("variable '{}': only Real variables carry a unit", v.name));
+            }
+            let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter)
+                || v.variability == Variability::Constant;
+            let has_start = v.start != Start::None;
+            if needs_start != has_start {
+                return Err(format!(
+                    "variable '{}': {} start value",
+                    v.name,
+                    if needs_start { "needs a" } else { "must not have a" }
+                ));
+            }
+            let start_ok = matches!(
+                (v.ty, v.start),
+                (_, Start::None)
+                    | (Type::Real, Start::Real(_))
+                    | (Type::Integer, Start::Integer(_))
+                    | (Type::Enumeration(_), Start::Integer(_))
+                    | (Type::Boolean, Start::Boolean(_))
+            );
+            if !start_ok {
+                return Err(format!("variable '{}': start value of the wrong type", v.name));
+            }
+            if let Type::Enumeration(e) = v.ty {
+                let Some(en) = self.enumerations.get(e) else {
+                    return Err(format!("variable '{}': unknown enumeration {}", v.name, e));
+                };
+                if let Start::Integer(s) = v.start {
+                    if s < 1 || s as usize > en.items.len() {
+                        return Err(format!("variable '{}': start {} is not an item of {}", v.name, s, en.name));
+                    }
+                }
+            }
+            if let (Some(lo), Some(hi)) = (v.min, v.max) {
+                if !(lo <= hi) {
+                    return Err(format!("variable '{}': min > max", v.name));
+                }
+            }
+            if let Start::Real(s) = v.start {
+                if !s.is_finite() || v.min.is_some_and(|lo| s < lo) || v.max.is_some_and(|hi| s > hi) {
+                    return Err(format!("variable '{}': start {} outside [min, max] or not finite", v.name, s));
+                }
+            }
+            if v.causality == Causality::Input && v.variability != Variability::Continuous && v.ty == Type::Real {
+                return Err(format!("variable '{}': Real inputs are continuous", v.name));
+            }
+            for &d in v.depends_on {
+                let ok = self
+                    .variables
+                    .iter()
+                    .any(|w| w.space() == Space::Real && w.vr == d && w.causality == Causality::Input);
+                if !ok || v.causality != Causality::Output {
+                    return Err(format!("variable '{}': depends_on {} is not a Real input of an output", v.name, d));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of variables in each value-reference space.
+    pub fn counts(&self) -> [usize; 3] {
+        let mut n = [0usize; 3];
+        for v in &self.variables {
+            n[v.space() as usize] += 1;
+        }
+        n
+    }
+
+    pub fn find(&self, space: Space, vr: u32) -> Option<&Variable> {
+        // Tables are dense per space, so a linear index map would do; tables are small and this
+        // is only used on slow paths (messages, checks) — the fast path indexes by vr directly.
+        self.variables.iter().find(|v| v.space() == space && v.vr == vr)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The GUID: a name-based UUID (v5) of the model description with the GUID left out,
+    /// so any change of the interface changes it.
+    pub fn guid(&self) -> &str {
+        self.guid_cache.get_or_init(|| {
+            let body = crate::xml::model_description(self, "");
+            let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes());
+            format!("{{{}}}", id)
+        })
+    }
+
+    /// A short plain-text table of the variables, for documentation.
+    pub fn variable_table_text(&self) -> String {
+        let mut s = String::new();
+        for v in &self.variables {
+            let _ = writeln!(s, "{:<28} {:?} {:?} [{}] {}", v.name, v.causality, v.ty, v.unit, v.description);
+        }
+        s
+    }
+}

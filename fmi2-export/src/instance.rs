@@ -1,0 +1,926 @@
+//! The generic implementation of every FMI 2.0 entry point, over a [`Model`].
+//!
+//! The call-state rules follow the FMI 2.0.4 standard (section 4.2.4, the state machine of a
+//! co-simulation slave) in the form Reference-FMUs' `fmi2Functions.c` gives them: one mask per
+//! function of the states in which the call is legal. No panic leaves this module: every entry
+//! point runs its body under `catch_unwind`.
+
+use crate::abi::*;
+use crate::description::{Causality, Description, Space, Type, Variability};
+use crate::logger::Logger;
+use crate::resource::uri_to_path;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+use std::ffi::CStr;
+use std::os::raw::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+
+/// What a model call can end in besides success. On failure a model leaves its own state and the
+/// values as they were before the call ("loses nothing").
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure {
+    /// The step cannot be completed from here (bad physical input, a state out of its range):
+    /// returned as fmi2Discard; the slave then reports `fmi2Terminated = true`.
+    Discard(String),
+    /// The instance cannot go on (bad parameters): fmi2Error.
+    Error(String),
+}
+
+/// Variable values, indexed by value reference within each space.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub integers: Vec<i32>,
+    pub booleans: Vec<bool>,
+}
+
+impl Values {
+    pub fn from_start(d: &Description) -> Values {
+        let [nr, ni, nb] = d.counts();
+        let mut v = Values { reals: vec![0.0; nr], integers: vec![0; ni], booleans: vec![false; nb] };
+        use crate::description::Start;
+        for var in &d.variables {
+            let k = var.vr as usize;
+            match (var.space(), var.start) {
+                (Space::Real, Start::Real(s)) => v.reals[k] = s,
+                (Space::Integer, Start::Integer(s)) => v.integers[k] = s,
+                (Space::Boolean, Start::Boolean(s)) => v.booleans[k] = s,
+                _ => {}
+            }
+        }
+        v
+    }
+}
+
+/// What the model sees of its environment during a call.
+pub struct Context<'a> {
+    pub logger: &'a Logger,
+    pub resource_dir: Option<&'a Path>,
+}
+
+impl Context<'_> {
+    pub fn warn(&self, msg: &str) {
+        self.logger.status(fmi2Warning, msg);
+    }
+    pub fn event(&self, msg: &str) {
+        self.logger.event(msg);
+    }
+}
+
+/// What a model provides. The export layer owns the variable values, the call-state rules, the
+/// logging and the FMU state; the model only computes.
+pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
+    /// The static interface (build it once, e.g. in a `OnceLock`).
+    fn description() -> &'static Description;
+    /// A model in its just-instantiated state.
+    fn new() -> Self;
+    /// Build the model from the parameters and start inputs in `v` and put it in its initial
+    /// state; write every output. Called on `fmi2ExitInitializationMode` and, when outputs are read
+    /// during initialization mode, after any change of a value.
+    fn initialize(&mut self, v: &mut Values, ctx: &Context) -> Result<(), Failure>;
+    /// Advance from `t` to `t + h` with the inputs in `v`; write every output.
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &Context) -> Result<(), Failure>;
+    /// Recompute outputs after inputs or tunable parameters changed at a communication point
+    /// (the direct feedthrough declared in `depends_on`).
+    fn update_outputs(&mut self, v: &mut Values, ctx: &Context) -> Result<(), Failure>;
+}
+
+/// States of the co-simulation slave (bit flags, so a mask lists the legal ones).
+pub mod st {
+    pub const START_AND_END: u32 = 1 << 0;
+    pub const INSTANTIATED: u32 = 1 << 1;
+    pub const INITIALIZATION_MODE: u32 = 1 << 2;
+    pub const STEP_COMPLETE: u32 = 1 << 3;
+    pub const STEP_FAILED: u32 = 1 << 4;
+    pub const TERMINATED: u32 = 1 << 5;
+    pub const ERROR: u32 = 1 << 6;
+
+    pub fn name(s: u32) -> &'static str {
+        match s {
+            START_AND_END => "startAndEnd",
+            INSTANTIATED => "instantiated",
+            INITIALIZATION_MODE => "initializationMode",
+            STEP_COMPLETE => "stepComplete",
+            STEP_FAILED => "stepFailed",
+            TERMINATED => "terminated",
+            ERROR => "error",
+            _ => "unknown",
+        }
+    }
+}
+
+/// Masks of the states in which each function may be called.
+pub mod mask {
+    use super::st::*;
+    pub const ANY_LIVE: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+    pub const SET_DEBUG_LOGGING: u32 = ANY_LIVE;
+    pub const SETUP_EXPERIMENT: u32 = INSTANTIATED;
+    pub const ENTER_INIT: u32 = INSTANTIATED;
+    pub const EXIT_INIT: u32 = INITIALIZATION_MODE;
+    pub const TERMINATE: u32 = STEP_COMPLETE | STEP_FAILED;
+    pub const RESET: u32 = ANY_LIVE;
+    /// Getters: also in `instantiated`, for variables that have a start value (parameters,
+    /// inputs); outputs are refused there with a message.
+    pub const GET: u32 = ANY_LIVE;
+    pub const SET: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE;
+    pub const FMU_STATE: u32 = ANY_LIVE;
+    pub const DIRECTIONAL_DERIVATIVE: u32 = INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+    pub const INPUT_DERIVATIVES: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE;
+    pub const OUTPUT_DERIVATIVES: u32 = STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+    pub const DO_STEP: u32 = STEP_COMPLETE;
+    pub const CANCEL_STEP: u32 = 0; // no asynchronous steps: never legal
+    pub const GET_STATUS: u32 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
+}
+
+/// Everything of an instance that an FMU state captures.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Core<M: Model> {
+    pub state: u32,
+    pub time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub values: Values,
+    /// Values changed since the model last computed its outputs.
+    pub dirty: bool,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    pub model: M,
+}
+
+impl<M: Model> Core<M> {
+    fn new() -> Self {
+        Core {
+            state: st::INSTANTIATED,
+            time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            values: Values::from_start(M::description()),
+            dirty: true,
+            last_successful_time: 0.0,
+            terminated: false,
+            model: M::new(),
+        }
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub core: Core<M>,
+    pub logger: Logger,
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// Magic and version of serialized FMU states.
+const STATE_MAGIC: &[u8; 8] = b"RSFMI2S\x01";
+
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+struct SerializedState<M: Model> {
+    guid: String,
+    core: Core<M>,
+}
+
+fn guid_of<M: Model>() -> &'static str {
+    M::description().guid()
+}
+
+unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".into()
+    }
+}
+
+impl<M: Model> Instance<M> {
+    fn error(&self, msg: &str) -> fmi2Status {
+        self.logger.status(fmi2Error, msg);
+        fmi2Error
+    }
+
+    fn failure(&mut self, f: Failure, what: &str) -> fmi2Status {
+        match f {
+            Failure::Discard(m) => {
+                self.logger.status(fmi2Discard, &format!("{}: {}", what, m));
+                fmi2Discard
+            }
+            Failure::Error(m) => {
+                self.logger.status(fmi2Error, &format!("{}: {}", what, m));
+                fmi2Error
+            }
+        }
+    }
+
+    /// Make the outputs current with the values (lazy: only when an output is read).
+    fn refresh(&mut self) -> Result<(), fmi2Status> {
+        if !self.core.dirty {
+            return Ok(());
+        }
+        let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref() };
+        let core = &mut self.core;
+        let r = match core.state {
+            st::INITIALIZATION_MODE => core.model.initialize(&mut core.values, &ctx),
+            st::STEP_COMPLETE => core.model.update_outputs(&mut core.values, &ctx),
+            _ => Ok(()),
+        };
+        match r {
+            Ok(()) => {
+                core.dirty = false;
+                Ok(())
+            }
+            Err(f) => Err(self.failure(f, "computing outputs")),
+        }
+    }
+
+    /// May this variable be set in the current state? (FMI 2.0 section 2.2.7, "fmi2SetXXX".)
+    fn settable(&self, causality: Causality, variability: Variability) -> bool {
+        match self.core.state {
+            // initial = exact or approx: parameters and inputs (inputs have a start value).
+            st::INSTANTIATED | st::INITIALIZATION_MODE => {
+                variability != Variability::Constant
+                    && matches!(causality, Causality::Parameter | Causality::Input)
+            }
+            st::STEP_COMPLETE => {
+                causality == Causality::Input
+                    || (causality == Causality::Parameter && variability == Variability::Tunable)
+            }
+            _ => false,
+        }
+    }
+}
+
+/// Runs `body` on the instance behind `c` if the call is legal in its state; catches panics.
+pub fn call<M: Model>(c: fmi2Component, fname: &str, legal: u32, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to report through.
+        return fmi2Error;
+    }
+    let p = c as *mut Instance<M>;
+    {
+        let inst = unsafe { &mut *p };
+        if inst.core.state & legal == 0 {
+            return inst.error(&format!("{} must not be called in state {}", fname, st::name(inst.core.state)));
+        }
+        inst.logger.event(fname);
+    }
+    match catch_unwind(AssertUnwindSafe(|| body(unsafe { &mut *p }))) {
+        Ok(s) => s,
+        Err(e) => {
+            let inst = unsafe { &mut *p };
+            inst.core.state = st::ERROR;
+            inst.error(&format!("{}: internal error (panic: {}); the instance is now in the error state", fname, panic_text(&*e)))
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The entry points, generic over the model. The `export_fmi2!` macro wraps each in an
+// `extern "C"` function with the standard's name.
+// ---------------------------------------------------------------------------------------------
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// The arguments are those of `fmi2Instantiate`.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        let f = *functions;
+        let name = cstr(instance_name);
+        let logger = Logger::new(f.logger, f.componentEnvironment, name.unwrap_or(""), logging_on != fmi2False);
+        let Some(_name) = name else {
+            logger.status(fmi2Error, "fmi2Instantiate: instanceName is NULL or not UTF-8");
+            return std::ptr::null_mut();
+        };
+        if f.logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        let d = M::description();
+        if let Err(e) = d.validate() {
+            logger.status(fmi2Fatal, &format!("fmi2Instantiate: the FMU's variable table is invalid: {}", e));
+            return std::ptr::null_mut();
+        }
+        if fmu_type != fmi2CoSimulation {
+            logger.status(fmi2Error, "fmi2Instantiate: this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)");
+            return std::ptr::null_mut();
+        }
+        let guid = guid_of::<M>();
+        match cstr(fmu_guid) {
+            Some(g) if g == guid => {}
+            Some(g) => {
+                logger.status(fmi2Error, &format!("fmi2Instantiate: GUID '{}' does not match this binary's '{}' (modelDescription.xml and binary out of step?)", g, guid));
+                return std::ptr::null_mut();
+            }
+            None => {
+                logger.status(fmi2Error, "fmi2Instantiate: fmuGUID is NULL");
+                return std::ptr::null_mut();
+            }
+        }
+        let resource_dir = match cstr(resource_location) {
+            None => None,
+            Some(u) => match uri_to_path(u) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    logger.status(fmi2Warning, &format!("fmi2Instantiate: ignoring fmuResourceLocation: {}", e));
+                    None
+                }
+            },
+        };
+        logger.event("fmi2Instantiate");
+        let inst = Box::new(Instance::<M> { core: Core::new(), logger, resource_dir });
+        Box::into_raw(inst) as fmi2Component
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` is NULL or a component from `instantiate::<M>` not yet freed.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let b = Box::from_raw(c as *mut Instance<M>);
+        b.logger.event("fmi2FreeInstance");
+        drop(b);
+    }));
+}
+
+/// # Safety
+/// FMI contract of `fmi2SetDebugLogging`.
+pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+    call::<M>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
+        if n > 0 && cats.is_null() {
+            return inst.error("fmi2SetDebugLogging: categories is NULL but nCategories > 0");
+        }
+        let mut names = Vec::with_capacity(n);
+        for k in 0..n {
+            match cstr(*cats.add(k)) {
+                Some(s) => names.push(s),
+                None => return inst.error("fmi2SetDebugLogging: a category is NULL or not UTF-8"),
+            }
+        }
+        match inst.logger.set_debug_logging(on != fmi2False, &names) {
+            Ok(()) => fmi2OK,
+            Err(bad) => inst.error(&format!("fmi2SetDebugLogging: unknown log category '{}'", bad)),
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract of `fmi2SetupExperiment`.
+pub unsafe fn setup_experiment<M: Model>(c: fmi2Component, tol_defined: fmi2Boolean, tol: f64, start: f64, stop_defined: fmi2Boolean, stop: f64) -> fmi2Status {
+    call::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |inst| {
+        if !start.is_finite() {
+            return inst.error(&format!("fmi2SetupExperiment: startTime {} is not finite", start));
+        }
+        if stop_defined != fmi2False && !(stop.is_finite() && stop >= start) {
+            return inst.error(&format!("fmi2SetupExperiment: stopTime {} is not a finite time at or after startTime {}", stop, start));
+        }
+        if tol_defined != fmi2False && !(tol.is_finite() && tol > 0.0) {
+            return inst.error(&format!("fmi2SetupExperiment: tolerance {} must be finite and > 0", tol));
+        }
+        inst.core.time = start;
+        inst.core.last_successful_time = start;
+        inst.core.stop_time = (stop_defined != fmi2False).then_some(stop);
+        inst.core.tolerance = (tol_defined != fmi2False).then_some(tol);
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INIT, |inst| {
+        inst.core.state = st::INITIALIZATION_MODE;
+        inst.core.dirty = true;
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INIT, |inst| {
+        // Always solve afresh here, so the initial state is exactly that of the final values.
+        inst.core.dirty = true;
+        match inst.refresh() {
+            Ok(()) => {
+                inst.core.state = st::STEP_COMPLETE;
+                fmi2OK
+            }
+            Err(s) => {
+                // The model cannot start from these values: they can be corrected in
+                // initialization mode (a discard) or not at all (an error).
+                if s == fmi2Error {
+                    inst.core.state = st::ERROR;
+                }
+                s
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
+        inst.core.state = st::TERMINATED;
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Reset", mask::RESET, |inst| {
+        inst.core = Core::new();
+        fmi2OK
+    })
+}
+
+fn check_arrays(nvr: usize, vr: *const fmi2ValueReference, value_ptr_null: bool) -> Result<(), &'static str> {
+    if nvr > 0 && (vr.is_null() || value_ptr_null) {
+        Err("vr or value array is NULL but nvr > 0")
+    } else {
+        Ok(())
+    }
+}
+
+/// Shared body of the getters.
+unsafe fn get<M: Model, T: Copy>(
+    c: fmi2Component,
+    fname: &str,
+    space: Space,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    out: *mut T,
+    read: impl Fn(&Values, usize) -> T,
+) -> fmi2Status {
+    call::<M>(c, fname, mask::GET, |inst| {
+        if let Err(e) = check_arrays(nvr, vr, out.is_null()) {
+            return inst.error(&format!("{}: {}", fname, e));
+        }
+        let d = M::description();
+        let n = d.counts()[space as usize];
+        let mut needs_outputs = false;
+        for k in 0..nvr {
+            let r = *vr.add(k);
+            if r as usize >= n {
+                return inst.error(&format!("{}: unknown value reference {}", fname, r));
+            }
+            let var = d.find(space, r).expect("dense table");
+            if matches!(var.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local) {
+                if inst.core.state == st::INSTANTIATED {
+                    return inst.error(&format!("{}: '{}' is computed and has no value before initialization mode", fname, var.name));
+                }
+                needs_outputs = true;
+            }
+        }
+        if needs_outputs {
+            if let Err(s) = inst.refresh() {
+                return s;
+            }
+        }
+        for k in 0..nvr {
+            *out.add(k) = read(&inst.core.values, *vr.add(k) as usize);
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *mut f64) -> fmi2Status {
+    get::<M, f64>(c, "fmi2GetReal", Space::Real, vr, nvr, v, |vals, k| vals.reals[k])
+}
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *mut fmi2Integer) -> fmi2Status {
+    get::<M, fmi2Integer>(c, "fmi2GetInteger", Space::Integer, vr, nvr, v, |vals, k| vals.integers[k])
+}
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *mut fmi2Boolean) -> fmi2Status {
+    get::<M, fmi2Boolean>(c, "fmi2GetBoolean", Space::Boolean, vr, nvr, v, |vals, k| vals.booleans[k] as fmi2Boolean)
+}
+/// # Safety
+/// FMI contract. Our FMUs have no String variables: any value reference is unknown.
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *mut fmi2String) -> fmi2Status {
+    call::<M>(c, "fmi2GetString", mask::GET, |inst| {
+        if let Err(e) = check_arrays(nvr, vr, v.is_null()) {
+            return inst.error(&format!("fmi2GetString: {}", e));
+        }
+        if nvr > 0 {
+            return inst.error(&format!("fmi2GetString: unknown value reference {} (this FMU has no String variables)", *vr));
+        }
+        fmi2OK
+    })
+}
+
+/// Shared body of the setters: checks every value before storing any, so a refused call changes
+/// nothing.
+unsafe fn set<M: Model, T: Copy>(
+    c: fmi2Component,
+    fname: &str,
+    space: Space,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    vals: *const T,
+    check: impl Fn(&crate::description::Variable, T) -> Result<T, String>,
+    write: impl Fn(&mut Values, usize, T),
+) -> fmi2Status {
+    call::<M>(c, fname, mask::SET, |inst| {
+        if let Err(e) = check_arrays(nvr, vr, vals.is_null()) {
+            return inst.error(&format!("{}: {}", fname, e));
+        }
+        let d = M::description();
+        let n = d.counts()[space as usize];
+        let mut checked = Vec::with_capacity(nvr);
+        for k in 0..nvr {
+            let r = *vr.add(k);
+            if r as usize >= n {
+                return inst.error(&format!("{}: unknown value reference {}", fname, r));
+            }
+            let var = d.find(space, r).expect("dense table");
+            if !inst.settable(var.causality, var.variability) {
+                return inst.error(&format!(
+                    "{}: '{}' ({:?}, {:?}) cannot be set in state {}",
+                    fname,
+                    var.name,
+                    var.causality,
+                    var.variability,
+                    st::name(inst.core.state)
+                ));
+            }
+            match check(var, *vals.add(k)) {
+                Ok(x) => checked.push((r as usize, x)),
+                Err(e) => return inst.error(&format!("{}: '{}': {}", fname, var.name, e)),
+            }
+        }
+        for (r, x) in checked {
+            write(&mut inst.core.values, r, x);
+        }
+        if nvr > 0 {
+            inst.core.dirty = true;
+        }
+        fmi2OK
+    })
+}
+
+/// Values within this relative distance of a bound are rounding and are clamped to it.
+const BOUND_ROUNDING: f64 = 1e-9;
+
+fn check_real(var: &crate::description::Variable, x: f64) -> Result<f64, String> {
+    if !x.is_finite() {
+        return Err(format!("{} is not a finite number", x));
+    }
+    let slack = |b: f64| BOUND_ROUNDING * b.abs().max(1.0);
+    let mut y = x;
+    if let Some(lo) = var.min {
+        if x < lo - slack(lo) {
+            return Err(format!("{} is below its minimum {} [{}]", x, lo, var.unit));
+        }
+        y = y.max(lo);
+    }
+    if let Some(hi) = var.max {
+        if x > hi + slack(hi) {
+            return Err(format!("{} is above its maximum {} [{}]", x, hi, var.unit));
+        }
+        y = y.min(hi);
+    }
+    Ok(y)
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *const f64) -> fmi2Status {
+    set::<M, f64>(c, "fmi2SetReal", Space::Real, vr, nvr, v, check_real, |vals, k, x| vals.reals[k] = x)
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *const fmi2Integer) -> fmi2Status {
+    let d = M::description();
+    set::<M, fmi2Integer>(
+        c,
+        "fmi2SetInteger",
+        Space::Integer,
+        vr,
+        nvr,
+        v,
+        |var, x| {
+            if let Type::Enumeration(e) = var.ty {
+                let en = &d.enumerations[e];
+                if x < 1 || x as usize > en.items.len() {
+                    let items: Vec<String> = en.items.iter().enumerate().map(|(i, (n, _))| format!("{}={}", i + 1, n)).collect();
+                    return Err(format!("{} is not an item of {} ({})", x, en.name, items.join(", ")));
+                }
+            }
+            if var.min.is_some_and(|lo| (x as f64) < lo) || var.max.is_some_and(|hi| (x as f64) > hi) {
+                return Err(format!("{} is outside [{:?}, {:?}]", x, var.min, var.max));
+            }
+            Ok(x)
+        },
+        |vals, k, x| vals.integers[k] = x,
+    )
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *const fmi2Boolean) -> fmi2Status {
+    set::<M, fmi2Boolean>(c, "fmi2SetBoolean", Space::Boolean, vr, nvr, v, |_, x| Ok(x), |vals, k, x| vals.booleans[k] = x != fmi2False)
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, v: *const fmi2String) -> fmi2Status {
+    call::<M>(c, "fmi2SetString", mask::SET, |inst| {
+        if let Err(e) = check_arrays(nvr, vr, v.is_null()) {
+            return inst.error(&format!("fmi2SetString: {}", e));
+        }
+        if nvr > 0 {
+            return inst.error(&format!("fmi2SetString: unknown value reference {} (this FMU has no String variables)", *vr));
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `*state` is NULL or a state from this function not yet freed.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2GetFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() {
+            return inst.error("fmi2GetFMUstate: FMUstate pointer is NULL");
+        }
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(inst.core.clone())) as fmi2FMUstate;
+        } else {
+            *(*state as *mut Core<M>) = inst.core.clone();
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2SetFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() {
+            return inst.error("fmi2SetFMUstate: FMUstate is NULL");
+        }
+        inst.core = (*(state as *const Core<M>)).clone();
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2FreeFMUstate", mask::FMU_STATE, |_inst| {
+        if !state.is_null() && !(*state).is_null() {
+            drop(Box::from_raw(*state as *mut Core<M>));
+            *state = std::ptr::null_mut();
+        }
+        fmi2OK
+    })
+}
+
+fn serialize_core<M: Model>(core: &Core<M>) -> Result<Vec<u8>, String> {
+    let s = SerializedState { guid: guid_of::<M>().to_string(), core: core.clone() };
+    let body = postcard::to_allocvec(&s).map_err(|e| e.to_string())?;
+    let mut out = STATE_MAGIC.to_vec();
+    out.extend_from_slice(&body);
+    Ok(out)
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    call::<M>(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |inst| {
+        if state.is_null() || size.is_null() {
+            return inst.error("fmi2SerializedFMUstateSize: FMUstate or size pointer is NULL");
+        }
+        match serialize_core(&*(state as *const Core<M>)) {
+            Ok(b) => {
+                *size = b.len();
+                fmi2OK
+            }
+            Err(e) => inst.error(&format!("fmi2SerializedFMUstateSize: {}", e)),
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    call::<M>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() || bytes.is_null() {
+            return inst.error("fmi2SerializeFMUstate: FMUstate or byte array is NULL");
+        }
+        match serialize_core(&*(state as *const Core<M>)) {
+            Ok(b) if b.len() <= size => {
+                std::ptr::copy_nonoverlapping(b.as_ptr(), bytes as *mut u8, b.len());
+                fmi2OK
+            }
+            Ok(b) => inst.error(&format!("fmi2SerializeFMUstate: buffer of {} bytes is smaller than the {} needed", size, b.len())),
+            Err(e) => inst.error(&format!("fmi2SerializeFMUstate: {}", e)),
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
+        if bytes.is_null() || state.is_null() {
+            return inst.error("fmi2DeSerializeFMUstate: byte array or FMUstate pointer is NULL");
+        }
+        let b = std::slice::from_raw_parts(bytes as *const u8, size);
+        let Some(body) = b.strip_prefix(STATE_MAGIC.as_slice()) else {
+            return inst.error("fmi2DeSerializeFMUstate: not a serialized state of this FMU format (bad magic or version)");
+        };
+        let s: SerializedState<M> = match postcard::from_bytes(body) {
+            Ok(s) => s,
+            Err(e) => return inst.error(&format!("fmi2DeSerializeFMUstate: corrupt state: {}", e)),
+        };
+        if s.guid != guid_of::<M>() {
+            return inst.error(&format!("fmi2DeSerializeFMUstate: the state was saved by another FMU (GUID {})", s.guid));
+        }
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(s.core)) as fmi2FMUstate;
+        } else {
+            *(*state as *mut Core<M>) = s.core;
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract. Not provided (`providesDirectionalDerivative="false"`).
+pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE, |inst| {
+        inst.error("fmi2GetDirectionalDerivative: not provided by this FMU (providesDirectionalDerivative=false)")
+    })
+}
+
+/// # Safety
+/// FMI contract. Not provided (`canInterpolateInputs="false"`).
+pub unsafe fn set_real_input_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES, |inst| {
+        inst.error("fmi2SetRealInputDerivatives: not supported by this FMU (canInterpolateInputs=false)")
+    })
+}
+
+/// # Safety
+/// FMI contract. Not provided (`maxOutputDerivativeOrder="0"`).
+pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES, |inst| {
+        inst.error("fmi2GetRealOutputDerivatives: not supported by this FMU (maxOutputDerivativeOrder=0)")
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    call::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return inst.error(&format!("fmi2DoStep: currentCommunicationPoint {} and communicationStepSize {} must be finite, the step > 0", t, h));
+        }
+        let tol = 1e-9 * inst.core.time.abs().max(1.0);
+        if (t - inst.core.time).abs() > tol {
+            return inst.error(&format!("fmi2DoStep: currentCommunicationPoint {} is not the slave's time {}", t, inst.core.time));
+        }
+        if let Some(stop) = inst.core.stop_time {
+            if t + h > stop + tol {
+                return inst.error(&format!("fmi2DoStep: step to {} goes past stopTime {}", t + h, stop));
+            }
+        }
+        let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref() };
+        let core = &mut inst.core;
+        match core.model.do_step(&mut core.values, t, h, &ctx) {
+            Ok(()) => {
+                core.time = t + h;
+                core.last_successful_time = core.time;
+                core.dirty = false;
+                fmi2OK
+            }
+            Err(f) => {
+                let discard = matches!(f, Failure::Discard(_));
+                let s = inst.failure(f, &format!("fmi2DoStep at t = {}", t));
+                if discard {
+                    inst.core.state = st::STEP_FAILED;
+                    inst.core.terminated = true;
+                } else {
+                    inst.core.state = st::ERROR;
+                }
+                s
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract. Steps are never asynchronous, so there is nothing to cancel.
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| fmi2Error)
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    call::<M>(c, "fmi2GetStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetStatus: value pointer is NULL");
+        }
+        let _ = kind;
+        // fmi2DoStepStatus is only defined after an fmi2Pending, which this FMU never returns.
+        inst.logger.status(fmi2Discard, "fmi2GetStatus: no status of this kind (steps are never asynchronous)");
+        fmi2Discard
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut f64) -> fmi2Status {
+    call::<M>(c, "fmi2GetRealStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetRealStatus: value pointer is NULL");
+        }
+        if kind == fmi2LastSuccessfulTime {
+            *value = inst.core.last_successful_time;
+            fmi2OK
+        } else {
+            inst.logger.status(fmi2Discard, "fmi2GetRealStatus: only fmi2LastSuccessfulTime is available");
+            fmi2Discard
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    call::<M>(c, "fmi2GetIntegerStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetIntegerStatus: value pointer is NULL");
+        }
+        inst.logger.status(fmi2Discard, "fmi2GetIntegerStatus: no integer status is defined");
+        fmi2Discard
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    call::<M>(c, "fmi2GetBooleanStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetBooleanStatus: value pointer is NULL");
+        }
+        if kind == fmi2Terminated {
+            *value = inst.core.terminated as fmi2Boolean;
+            fmi2OK
+        } else {
+            inst.logger.status(fmi2Discard, "fmi2GetBooleanStatus: only fmi2Terminated is available");
+            fmi2Discard
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    call::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetStringStatus: value pointer is NULL");
+        }
+        inst.logger.status(fmi2Discard, "fmi2GetStringStatus: no string status (steps are never asynchronous)");
+        fmi2Discard
+    })
+}

@@ -1,0 +1,295 @@
+//! `modelDescription.xml` writer (FMI 2.0, Co-Simulation), from a [`Description`].
+//!
+//! Written by hand rather than with an XML crate: the document is flat, its element order is
+//! fixed by the FMI 2.0 schema, and the only escaping needed is the five XML entities.
+
+use crate::description::{Causality, Description, Initial, Space, Start, Type, Variability, LOG_CATEGORIES, UNITS};
+use std::fmt::Write as _;
+
+fn esc(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            _ => o.push(c),
+        }
+    }
+    o
+}
+
+/// Shortest representation that reads back to the same f64 (valid xs:double).
+fn num(x: f64) -> String {
+    format!("{:?}", x)
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// The whole document. `guid` is written as given (empty while the GUID itself is computed).
+pub fn model_description(d: &Description, guid: &str) -> String {
+    let mut x = String::new();
+    let w = &mut x;
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">"#,
+        esc(d.model_name),
+        esc(guid),
+        esc(d.description),
+        esc(d.author),
+        esc(d.version)
+    );
+    // Capability flags, each true only where the export layer implements it.
+    let _ = writeln!(
+        w,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        esc(d.model_identifier)
+    );
+
+    // Units actually used, in the order of UNITS.
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|u| d.variables.iter().any(|v| v.unit == u.name))
+        .collect();
+    if !used.is_empty() {
+        let _ = writeln!(w, "  <UnitDefinitions>");
+        for u in used {
+            let names = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+            let mut attrs = String::new();
+            for (n, e) in names.iter().zip(u.base.iter()) {
+                if *e != 0 {
+                    let _ = write!(attrs, r#" {}="{}""#, n, e);
+                }
+            }
+            if u.factor != 1.0 {
+                let _ = write!(attrs, r#" factor="{}""#, num(u.factor));
+            }
+            if u.offset != 0.0 {
+                let _ = write!(attrs, r#" offset="{}""#, num(u.offset));
+            }
+            let _ = write!(w, r#"    <Unit name="{}"><BaseUnit{}/>"#, esc(u.name), attrs);
+            if let Some((dn, f)) = u.display {
+                let _ = write!(w, r#"<DisplayUnit name="{}" factor="{}"/>"#, esc(dn), num(f));
+            }
+            let _ = writeln!(w, "</Unit>");
+        }
+        let _ = writeln!(w, "  </UnitDefinitions>");
+    }
+
+    if !d.enumerations.is_empty() {
+        let _ = writeln!(w, "  <TypeDefinitions>");
+        for e in &d.enumerations {
+            let _ = writeln!(w, r#"    <SimpleType name="{}" description="{}">"#, esc(e.name), esc(e.description));
+            let _ = writeln!(w, "      <Enumeration>");
+            for (k, (n, desc)) in e.items.iter().enumerate() {
+                let _ = writeln!(
+                    w,
+                    r#"        <Item name="{}" value="{}" description="{}"/>"#,
+                    esc(n),
+                    k + 1,
+                    esc(desc)
+                );
+            }
+            let _ = writeln!(w, "      </Enumeration>");
+            let _ = writeln!(w, "    </SimpleType>");
+        }
+        let _ = writeln!(w, "  </TypeDefinitions>");
+    }
+
+    let _ = writeln!(w, "  <LogCategories>");
+    for (n, desc) in LOG_CATEGORIES {
+        let _ = writeln!(w, r#"    <Category name="{}" description="{}"/>"#, n, esc(desc));
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+
+    let e = &d.default_experiment;
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
+        num(e.start_time),
+        num(e.stop_time),
+        num(e.tolerance),
+        num(e.step_size)
+    );
+
+    let _ = writeln!(w, "  <ModelVariables>");
+    for (i, v) in d.variables.iter().enumerate() {
+        let _ = writeln!(w, "    <!-- index {} -->", i + 1);
+        let _ = write!(
+            w,
+            r#"    <ScalarVariable name="{}" valueReference="{}" causality="{}" variability="{}""#,
+            esc(v.name),
+            v.vr,
+            causality(v.causality),
+            variability(v.variability)
+        );
+        let _ = writeln!(w, r#" description="{}">"#, esc(v.description));
+        let mut a = String::new();
+        match v.start {
+            Start::Real(s) => {
+                let _ = write!(a, r#" start="{}""#, num(s));
+            }
+            Start::Integer(s) => {
+                let _ = write!(a, r#" start="{}""#, s);
+            }
+            Start::Boolean(s) => {
+                let _ = write!(a, r#" start="{}""#, s);
+            }
+            Start::None => {}
+        }
+        let tag = match v.ty {
+            Type::Real => {
+                if !v.unit.is_empty() {
+                    let _ = write!(a, r#" unit="{}""#, esc(v.unit));
+                }
+                if let Some(m) = v.min {
+                    let _ = write!(a, r#" min="{}""#, num(m));
+                }
+                if let Some(m) = v.max {
+                    let _ = write!(a, r#" max="{}""#, num(m));
+                }
+                if let Some(m) = v.nominal {
+                    let _ = write!(a, r#" nominal="{}""#, num(m));
+                }
+                "Real".to_string()
+            }
+            Type::Integer => {
+                if let Some(m) = v.min {
+                    let _ = write!(a, r#" min="{}""#, m as i64);
+                }
+                if let Some(m) = v.max {
+                    let _ = write!(a, r#" max="{}""#, m as i64);
+                }
+                "Integer".to_string()
+            }
+            Type::Enumeration(k) => {
+                a = format!(r#" declaredType="{}"{}"#, esc(d.enumerations[k].name), a);
+                "Enumeration".to_string()
+            }
+            Type::Boolean => "Boolean".to_string(),
+        };
+        let _ = writeln!(w, "      <{}{}/>", tag, a);
+        let _ = writeln!(w, "    </ScalarVariable>");
+    }
+    let _ = writeln!(w, "  </ModelVariables>");
+
+    // ModelStructure. Indices are 1-based positions in ModelVariables.
+    let index_of_real_vr = |vr: u32| {
+        d.variables
+            .iter()
+            .position(|v| v.space() == Space::Real && v.vr == vr)
+            .map(|p| p + 1)
+    };
+    let _ = writeln!(w, "  <ModelStructure>");
+    let outputs: Vec<_> = d
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .collect();
+    if !outputs.is_empty() {
+        let _ = writeln!(w, "    <Outputs>");
+        for (i, v) in &outputs {
+            let deps: Vec<String> = v
+                .depends_on
+                .iter()
+                .filter_map(|&vr| index_of_real_vr(vr))
+                .map(|p| p.to_string())
+                .collect();
+            let _ = writeln!(w, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "));
+        }
+        let _ = writeln!(w, "    </Outputs>");
+    }
+    // InitialUnknowns: outputs and calculated parameters with initial approx/calculated. In
+    // initialization mode they are computed from every input and every exact parameter (the
+    // equilibrium solve uses them all), so that is what the dependencies say.
+    let knowns: Vec<String> = d
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input || (v.initial() == Some(Initial::Exact) && v.variability != Variability::Constant))
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let initial_unknowns: Vec<_> = d
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+                && matches!(v.initial(), Some(Initial::Approx) | Some(Initial::Calculated))
+        })
+        .collect();
+    if !initial_unknowns.is_empty() {
+        let _ = writeln!(w, "    <InitialUnknowns>");
+        for (i, _) in initial_unknowns {
+            let _ = writeln!(w, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, knowns.join(" "));
+        }
+        let _ = writeln!(w, "    </InitialUnknowns>");
+    }
+    let _ = writeln!(w, "  </ModelStructure>");
+    let _ = writeln!(w, "</fmiModelDescription>");
+    x
+}
+
+/// A small HTML page for the .fmu's `documentation/index.html`: the variable table with units.
+pub fn documentation_html(d: &Description, extra_html: &str) -> String {
+    let mut h = String::new();
+    let _ = writeln!(h, "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{}</title></head><body>", esc(d.model_name));
+    let _ = writeln!(h, "<h1>{}</h1><p>{}</p>{}", esc(d.model_name), esc(d.description), extra_html);
+    let _ = writeln!(h, "<table border=\"1\"><tr><th>name</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>min</th><th>max</th><th>description</th></tr>");
+    for v in &d.variables {
+        let ty = match v.ty {
+            Type::Real => "Real".to_string(),
+            Type::Integer => "Integer".to_string(),
+            Type::Boolean => "Boolean".to_string(),
+            Type::Enumeration(k) => {
+                let e = &d.enumerations[k];
+                let items: Vec<String> = e.items.iter().enumerate().map(|(i, (n, _))| format!("{}={}", i + 1, n)).collect();
+                format!("{} ({})", e.name, items.join(", "))
+            }
+        };
+        let start = match v.start {
+            Start::Real(s) => num(s),
+            Start::Integer(s) => s.to_string(),
+            Start::Boolean(s) => s.to_string(),
+            Start::None => String::new(),
+        };
+        let f = |o: Option<f64>| o.map(num).unwrap_or_default();
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            esc(v.name),
+            causality(v.causality),
+            variability(v.variability),
+            esc(&ty),
+            start,
+            esc(v.unit),
+            f(v.min),
+            f(v.max),
+            esc(v.description)
+        );
+    }
+    let _ = writeln!(h, "</table></body></html>");
+    h
+}
