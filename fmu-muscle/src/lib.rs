@@ -1,1 +1,344 @@
-//! Musculotendon FMU glue.
+//! The Hill-type musculotendon actuator of the chapter's section 2 as an FMI 2.0 Co-Simulation
+//! FMU: the variable table and the glue from FMI variables to [`biomech::muscle`].
+//! No physics here.
+
+use biomech::muscle::{
+    ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs,
+    MuscleParams, MuscleState,
+};
+use fmi2_export::{
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Start, Type, Values,
+    Variability as V, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Real value references, in table order.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy)]
+#[repr(u32)]
+pub enum R {
+    // inputs
+    u,
+    l_mt,
+    v_mt,
+    // parameters
+    F0,
+    l0,
+    alpha0,
+    l_ts,
+    tau_c,
+    tau_act,
+    beta,
+    mass,
+    B_m,
+    a_min,
+    a_start,
+    hill_A,
+    f_v_max,
+    rtol,
+    // outputs
+    F_t,
+    a,
+    l_m,
+    v_m,
+    alpha,
+    eps_t,
+    F_t_norm,
+    F_act,
+    F_pas,
+}
+
+/// Integer (enumeration) value references.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy)]
+#[repr(u32)]
+pub enum I {
+    active_force_length,
+    force_velocity,
+    contraction,
+}
+
+const E_FL: usize = 0;
+const E_FV: usize = 1;
+const E_CONTRACTION: usize = 2;
+
+fn real(
+    vr: R,
+    name: &'static str,
+    causality: C,
+    variability: V,
+    start: Option<f64>,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    depends_on: &'static [u32],
+) -> Variable {
+    Variable {
+        name,
+        vr: vr as u32,
+        ty: Type::Real,
+        causality,
+        variability,
+        start: start.map(Start::Real).unwrap_or(Start::None),
+        unit,
+        min,
+        max,
+        nominal: None,
+        description,
+        depends_on,
+    }
+}
+
+fn enumeration(vr: I, name: &'static str, e: usize, start: i32, description: &'static str) -> Variable {
+    Variable {
+        name,
+        vr: vr as u32,
+        ty: Type::Enumeration(e),
+        causality: C::Parameter,
+        variability: V::Fixed,
+        start: Start::Integer(start),
+        unit: "",
+        min: None,
+        max: None,
+        nominal: None,
+        description,
+        depends_on: &[],
+    }
+}
+
+/// Outputs computed from the fibre geometry depend directly on the path length input.
+const ON_L_MT: &[u32] = &[R::l_mt as u32];
+
+fn build_description() -> Description {
+    let p = MuscleParams::default();
+    let par = |vr, name, start: f64, unit, min: Option<f64>, max: Option<f64>, d| {
+        real(vr, name, C::Parameter, V::Fixed, Some(start), unit, min, max, d, &[])
+    };
+    let out = |vr, name, unit, d, dep| real(vr, name, C::Output, V::Continuous, None, unit, None, None, d, dep);
+    let l_mt0 = p.l0 * p.alpha0.cos() + p.l_ts;
+    let variables = vec![
+        real(R::u, "u", C::Input, V::Continuous, Some(0.0), "1", Some(0.0), Some(1.0), "Neural excitation u (chapter 2.1), in [0, 1]", &[]),
+        real(R::l_mt, "l_mt", C::Input, V::Continuous, Some(l_mt0), "m", Some(0.0), None, "Musculotendon path length l_mt; held over a step, extrapolated with v_mt", &[]),
+        real(R::v_mt, "v_mt", C::Input, V::Continuous, Some(0.0), "m/s", None, None, "Musculotendon path speed dl_mt/dt, lengthening positive", &[]),
+        par(R::F0, "F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"),
+        par(R::l0, "l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"),
+        par(R::alpha0, "alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"),
+        par(R::l_ts, "l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"),
+        par(R::tau_c, "tau_c", p.tau_c, "s", Some(0.0), None, "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s)"),
+        par(R::tau_act, "tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1)"),
+        par(R::beta, "beta", p.beta, "1", Some(0.0), Some(1.0), "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1)"),
+        par(R::mass, "mass", p.mass, "kg", Some(0.0), None, "Muscle mass M_m (contraction = with_mass only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0"),
+        par(R::B_m, "B_m", p.b_m, "N.s/m", Some(0.0), None, "Passive fibre viscosity B_m (contraction = with_mass only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)"),
+        par(R::a_min, "a_min", p.a_min, "1", Some(0.0), Some(0.5), "Activation floor that keeps f_v^-1 of the massless model finite (OpenSim Thelen2003Muscle: 0.01)"),
+        par(R::a_start, "a_start", 0.0, "1", Some(0.0), Some(1.0), "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs"),
+        par(R::hill_A, "hill_A", 0.25, "1", Some(1e-3), Some(10.0), "Hill's a/F0 of the hyperbola (force_velocity = hill; Hill 1938, Zajac 1989: 0.25)"),
+        par(R::f_v_max, "f_v_max", 1.8, "1", Some(1.0), Some(3.0), "Eccentric force limit over F0 (force_velocity = hill; chapter: about 1.8)"),
+        par(R::rtol, "rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"),
+        out(R::F_t, "F_t", "N", "Tendon force F_t", ON_L_MT),
+        out(R::a, "a", "1", "Activation a", &[]),
+        out(R::l_m, "l_m", "m", "Fibre length l_m", ON_L_MT),
+        out(R::v_m, "v_m", "m/s", "Fibre velocity dl_m/dt, lengthening positive", ON_L_MT),
+        out(R::alpha, "alpha", "rad", "Pennation angle alpha", ON_L_MT),
+        out(R::eps_t, "eps_t", "1", "Tendon strain (l_t - l_ts)/l_ts", ON_L_MT),
+        out(R::F_t_norm, "F_t_norm", "1", "Normalised tendon force F_t/F0", ON_L_MT),
+        out(R::F_act, "F_act", "N", "Active fibre force a F0 f_l f_v", ON_L_MT),
+        out(R::F_pas, "F_pas", "N", "Passive fibre force (F_pe, plus B_m v_m with mass)", ON_L_MT),
+        enumeration(I::active_force_length, "active_force_length", E_FL, 1, "Active force-length curve f_l"),
+        enumeration(I::force_velocity, "force_velocity", E_FV, 1, "Force-velocity curve f_v"),
+        enumeration(I::contraction, "contraction", E_CONTRACTION, 1, "Contraction model"),
+    ];
+    Description {
+        model_name: "Musculotendon",
+        model_identifier: "Musculotendon",
+        description: "Hill-type musculotendon actuator (Martin & Schovanec, section 2): activation dynamics, generic tendon, \
+                      passive and active force-length, force-velocity, pennation; massless (2.2.8) or with muscle mass (2.2.7)",
+        author: "biomech FMU project",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
+        enumerations: vec![
+            Enumeration {
+                name: "ActiveForceLength",
+                description: "Active force-length relation",
+                items: &[
+                    ("spline", "Natural cubic spline through the SIMM generic data (Delp 1990)"),
+                    ("parabola", "The chapter's parabola 1 - ((l_m/l0 - 1)/0.5)^2"),
+                ],
+            },
+            Enumeration {
+                name: "ForceVelocity",
+                description: "Force-velocity relation",
+                items: &[
+                    ("spline", "Natural cubic spline through the SIMM generic data (Delp 1990)"),
+                    ("hill", "Hill's hyperbola when shortening, a hyperbola to the eccentric limit when lengthening"),
+                ],
+            },
+            Enumeration {
+                name: "Contraction",
+                description: "Contraction dynamics",
+                items: &[
+                    ("massless", "No fibre mass: tendon force is the state, through f_v^-1 (chapter 2.2.8)"),
+                    ("with_mass", "Fibre mass: fibre length and speed are states, forward f_v (chapter 2.2.7)"),
+                ],
+            },
+        ],
+        variables,
+        guid_cache: Default::default(),
+    }
+}
+
+/// The FMU's model: the physics built at initialization and its state.
+#[derive(Clone, Serialize, Deserialize, Default)]
+pub struct MuscleFmu {
+    muscle: Option<Muscle>,
+    state: Option<MuscleState>,
+}
+
+fn params_from(v: &Values) -> MuscleParams {
+    let r = |k: R| v.reals[k as usize];
+    let i = |k: I| v.integers[k as usize];
+    MuscleParams {
+        f0: r(R::F0),
+        l0: r(R::l0),
+        alpha0: r(R::alpha0),
+        l_ts: r(R::l_ts),
+        tau_c: r(R::tau_c),
+        tau_act: r(R::tau_act),
+        beta: r(R::beta),
+        mass: r(R::mass),
+        b_m: r(R::B_m),
+        a_min: r(R::a_min),
+        rtol: r(R::rtol),
+        active_fl: if i(I::active_force_length) == 2 { ActiveForceLength::Parabola } else { ActiveForceLength::Spline },
+        force_velocity: if i(I::force_velocity) == 2 {
+            ForceVelocity::Hill { a: r(R::hill_A), f_max: r(R::f_v_max) }
+        } else {
+            ForceVelocity::Spline
+        },
+        contraction: if i(I::contraction) == 2 { Contraction::WithMass } else { Contraction::Massless },
+        ..MuscleParams::default()
+    }
+}
+
+fn inputs_from(v: &Values) -> MuscleInputs {
+    MuscleInputs { u: v.reals[R::u as usize], l_mt: v.reals[R::l_mt as usize], v_mt: v.reals[R::v_mt as usize] }
+}
+
+/// Parameter mistakes cannot be mended by the master mid-run: errors. Physical trouble at run
+/// time (path too short, tendon rupture, no equilibrium for these inputs): discards.
+fn failure(e: MuscleError) -> Failure {
+    if e.is_parameter_error() {
+        Failure::Error(e.to_string())
+    } else {
+        Failure::Discard(e.to_string())
+    }
+}
+
+impl MuscleFmu {
+    fn write_outputs(&self, v: &mut Values, inputs: &MuscleInputs) -> Result<(), Failure> {
+        let (Some(m), Some(s)) = (&self.muscle, &self.state) else {
+            return Err(Failure::Error("the muscle is not initialized".into()));
+        };
+        let o = m.outputs(s, inputs).map_err(failure)?;
+        for (k, x) in [
+            (R::F_t, o.f_t),
+            (R::a, o.a),
+            (R::l_m, o.l_m),
+            (R::v_m, o.v_m),
+            (R::alpha, o.alpha),
+            (R::eps_t, o.tendon_strain),
+            (R::F_t_norm, o.f_t_norm),
+            (R::F_act, o.f_active),
+            (R::F_pas, o.f_passive),
+        ] {
+            if !x.is_finite() {
+                return Err(Failure::Discard(format!("output {} is not finite ({})", description().variables[k as usize].name, x)));
+            }
+            v.reals[k as usize] = x;
+        }
+        Ok(())
+    }
+}
+
+fn description() -> &'static Description {
+    static D: OnceLock<Description> = OnceLock::new();
+    D.get_or_init(build_description)
+}
+
+impl Model for MuscleFmu {
+    fn description() -> &'static Description {
+        description()
+    }
+
+    fn new() -> Self {
+        MuscleFmu::default()
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        let m = Muscle::new(params_from(v)).map_err(failure)?;
+        let inputs = inputs_from(v);
+        let s = m.equilibrium(v.reals[R::a_start as usize], &inputs).map_err(failure)?;
+        let fresh = MuscleFmu { muscle: Some(m), state: Some(s) };
+        fresh.write_outputs(v, &inputs)?;
+        *self = fresh;
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+        let (Some(m), Some(s)) = (&self.muscle, &self.state) else {
+            return Err(Failure::Error("the muscle is not initialized".into()));
+        };
+        let inputs = inputs_from(v);
+        let mut s1 = s.clone();
+        m.advance(&mut s1, t, h, &inputs).map_err(failure)?;
+        // Outputs at t + h, with the path length extrapolated as during the step; the master's
+        // next l_mt replaces it (update_outputs).
+        let at_end = MuscleInputs { l_mt: inputs.l_mt + inputs.v_mt * h, ..inputs };
+        let before = std::mem::replace(&mut self.state, Some(s1));
+        let mut v1 = v.clone();
+        if let Err(e) = self.write_outputs(&mut v1, &at_end) {
+            self.state = before;
+            return Err(e);
+        }
+        *v = v1;
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        let inputs = inputs_from(v);
+        let mut v1 = v.clone();
+        self.write_outputs(&mut v1, &inputs)?;
+        *v = v1;
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmi2!(MuscleFmu);
+
+/// Extra HTML for the FMU's documentation page.
+pub const DOCUMENTATION: &str = "<p>Inputs: excitation u, path length l_mt and speed v_mt (SI). \
+The initial state after fmi2ExitInitializationMode is the static equilibrium of fibre and tendon for a_start and the start inputs. \
+Outputs are given at the end of each step with l_mt extrapolated by v_mt; setting new inputs updates them (direct feedthrough of l_mt).</p>";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_valid() {
+        description().validate().unwrap();
+        // The enum order above is the table order.
+        assert_eq!(description().variables[R::F_pas as usize].name, "F_pas");
+        assert_eq!(description().by_name("contraction").unwrap().vr, I::contraction as u32);
+    }
+
+    #[test]
+    fn committed_model_description_is_current() {
+        let d = description();
+        let fresh = fmi2_export::xml::model_description(d, d.guid());
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/Musculotendon.xml");
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(committed == fresh, "modelDescription/Musculotendon.xml is stale: run `cargo xtask fmu` and commit it");
+    }
+}

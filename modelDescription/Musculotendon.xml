@@ -1,0 +1,184 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Musculotendon" guid="{03886e5c-5a99-5405-9721-170685899868}" description="Hill-type musculotendon actuator (Martin &amp; Schovanec, section 2): activation dynamics, generic tendon, passive and active force-length, force-velocity, pennation; massless (2.2.8) or with muscle mass (2.2.7)" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Musculotendon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000.0"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000.0"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ActiveForceLength" description="Active force-length relation">
+      <Enumeration>
+        <Item name="spline" value="1" description="Natural cubic spline through the SIMM generic data (Delp 1990)"/>
+        <Item name="parabola" value="2" description="The chapter&apos;s parabola 1 - ((l_m/l0 - 1)/0.5)^2"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ForceVelocity" description="Force-velocity relation">
+      <Enumeration>
+        <Item name="spline" value="1" description="Natural cubic spline through the SIMM generic data (Delp 1990)"/>
+        <Item name="hill" value="2" description="Hill&apos;s hyperbola when shortening, a hyperbola to the eccentric limit when lengthening"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Contraction" description="Contraction dynamics">
+      <Enumeration>
+        <Item name="massless" value="1" description="No fibre mass: tendon force is the state, through f_v^-1 (chapter 2.2.8)"/>
+        <Item name="with_mass" value="2" description="Fibre mass: fibre length and speed are states, forward f_v (chapter 2.2.7)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Calls of the FMI functions and model events"/>
+    <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages that come with fmi2Discard"/>
+    <Category name="logStatusError" description="Messages that come with fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages that come with fmi2Fatal"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous" description="Neural excitation u (chapter 2.1), in [0, 1]">
+      <Real start="0.0" unit="1" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="l_mt" valueReference="1" causality="input" variability="continuous" description="Musculotendon path length l_mt; held over a step, extrapolated with v_mt">
+      <Real start="0.21732050807568878" unit="m" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="v_mt" valueReference="2" causality="input" variability="continuous" description="Musculotendon path speed dl_mt/dt, lengthening positive">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="F0" valueReference="3" causality="parameter" variability="fixed" description="Maximal isometric active fibre force F0">
+      <Real start="1.0" unit="N" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="l0" valueReference="4" causality="parameter" variability="fixed" description="Optimal fibre length l0">
+      <Real start="0.02" unit="m" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="alpha0" valueReference="5" causality="parameter" variability="fixed" description="Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)">
+      <Real start="0.5235987755982988" unit="rad" min="0.0" max="1.5"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="l_ts" valueReference="6" causality="parameter" variability="fixed" description="Tendon slack length l_ts">
+      <Real start="0.2" unit="m" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="tau_c" valueReference="7" causality="parameter" variability="fixed" description="Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s)">
+      <Real start="0.1" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="tau_act" valueReference="8" causality="parameter" variability="fixed" description="Activation time constant tau_act (chapter 2.1)">
+      <Real start="0.01095650268434316" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="beta" valueReference="9" causality="parameter" variability="fixed" description="Ratio of activation to deactivation rate beta, 0 &lt; beta &lt; 1 (chapter 2.1)">
+      <Real start="0.1599649391914101" unit="1" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="mass" valueReference="10" causality="parameter" variability="fixed" description="Muscle mass M_m (contraction = with_mass only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0">
+      <Real start="7.066666666666667e-5" unit="kg" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="B_m" valueReference="11" causality="parameter" variability="fixed" description="Passive fibre viscosity B_m (contraction = with_mass only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)">
+      <Real start="0.5000000000000001" unit="N.s/m" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="a_min" valueReference="12" causality="parameter" variability="fixed" description="Activation floor that keeps f_v^-1 of the massless model finite (OpenSim Thelen2003Muscle: 0.01)">
+      <Real start="0.01" unit="1" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="a_start" valueReference="13" causality="parameter" variability="fixed" description="Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs">
+      <Real start="0.0" unit="1" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="hill_A" valueReference="14" causality="parameter" variability="fixed" description="Hill&apos;s a/F0 of the hyperbola (force_velocity = hill; Hill 1938, Zajac 1989: 0.25)">
+      <Real start="0.25" unit="1" min="0.001" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="f_v_max" valueReference="15" causality="parameter" variability="fixed" description="Eccentric force limit over F0 (force_velocity = hill; chapter: about 1.8)">
+      <Real start="1.8" unit="1" min="1.0" max="3.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="rtol" valueReference="16" causality="parameter" variability="fixed" description="Relative tolerance of the step integrator">
+      <Real start="1e-6" unit="1" min="1e-12" max="0.01"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="F_t" valueReference="17" causality="output" variability="continuous" description="Tendon force F_t">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="a" valueReference="18" causality="output" variability="continuous" description="Activation a">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="l_m" valueReference="19" causality="output" variability="continuous" description="Fibre length l_m">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="v_m" valueReference="20" causality="output" variability="continuous" description="Fibre velocity dl_m/dt, lengthening positive">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="alpha" valueReference="21" causality="output" variability="continuous" description="Pennation angle alpha">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="eps_t" valueReference="22" causality="output" variability="continuous" description="Tendon strain (l_t - l_ts)/l_ts">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="F_t_norm" valueReference="23" causality="output" variability="continuous" description="Normalised tendon force F_t/F0">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="F_act" valueReference="24" causality="output" variability="continuous" description="Active fibre force a F0 f_l f_v">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="F_pas" valueReference="25" causality="output" variability="continuous" description="Passive fibre force (F_pe, plus B_m v_m with mass)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="active_force_length" valueReference="0" causality="parameter" variability="fixed" description="Active force-length curve f_l">
+      <Enumeration declaredType="ActiveForceLength" start="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="force_velocity" valueReference="1" causality="parameter" variability="fixed" description="Force-velocity curve f_v">
+      <Enumeration declaredType="ForceVelocity" start="1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="contraction" valueReference="2" causality="parameter" variability="fixed" description="Contraction model">
+      <Enumeration declaredType="Contraction" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="18" dependencies="2"/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies="2"/>
+      <Unknown index="21" dependencies="2"/>
+      <Unknown index="22" dependencies="2"/>
+      <Unknown index="23" dependencies="2"/>
+      <Unknown index="24" dependencies="2"/>
+      <Unknown index="25" dependencies="2"/>
+      <Unknown index="26" dependencies="2"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 27 28 29"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

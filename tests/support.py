@@ -1,0 +1,179 @@
+"""Shared helpers for the FMU tests: paths, a logging FMPy slave, the Millard 2013 path."""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from ctypes import byref
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy import calloc, free
+from fmpy.logging import addLoggerProxy
+
+ROOT = Path(__file__).resolve().parents[1]
+FMU_DIR = ROOT / "target" / "fmu"
+SHARED = ROOT.parent / "shared"
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+def fmu_path(name: str) -> Path:
+    p = FMU_DIR / f"{name}.fmu"
+    if not p.exists():
+        raise FileNotFoundError(f"{p} is missing: run `cargo xtask fmu` first")
+    return p
+
+
+class Log(list):
+    """Messages the FMU sent to the master's logger, as (status, category, message)."""
+
+    def messages(self, min_status: int = 0) -> list[str]:
+        return [m for s, _, m in self if s >= min_status]
+
+    def text(self) -> str:
+        return "\n".join(f"[{STATUS[s]}|{c}] {m}" for s, c, m in self)
+
+
+def callbacks(log: Log) -> fmi2CallbackFunctions:
+    """FMI callbacks whose logger appends to `log` (printf arguments formatted by FMPy's proxy)."""
+
+    def logger(env, name, status, category, message):
+        log.append((status, category.decode(), message.decode()))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    cb._keep = logger  # keep the Python function alive as long as the struct
+    return cb
+
+
+class Slave:
+    """An FMPy FMU2Slave with variables by name, a captured log and clean-up."""
+
+    _unzipped: dict[str, str] = {}
+
+    def __init__(self, name: str, instance_name: str = "instance", logging_on: bool = False):
+        path = fmu_path(name)
+        key = str(path)
+        if key not in Slave._unzipped:
+            Slave._unzipped[key] = extract(str(path), unzipdir=tempfile.mkdtemp(prefix=f"{name}-"))
+        self.unzipdir = Slave._unzipped[key]
+        self.md = read_model_description(str(path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.log = Log()
+        self._cb = callbacks(self.log)
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.fmu.instantiate(callbacks=self._cb, loggingOn=logging_on)
+        self.t = 0.0
+
+    # values by name -------------------------------------------------------------------------
+    def vr(self, name: str) -> int:
+        return self.vars[name].valueReference
+
+    def set(self, **values):
+        for k, v in values.items():
+            var = self.vars[k]
+            if var.type == "Real":
+                self.fmu.setReal([var.valueReference], [float(v)])
+            elif var.type in ("Integer", "Enumeration"):
+                if isinstance(v, str):
+                    items = {i.name: int(i.value) for i in var.declaredType.items}
+                    v = items[v]
+                self.fmu.setInteger([var.valueReference], [int(v)])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.valueReference], [bool(v)])
+
+    def get(self, *names) -> list[float]:
+        return self.fmu.getReal([self.vr(n) for n in names])
+
+    def __getitem__(self, name: str) -> float:
+        return self.get(name)[0]
+
+    # life cycle -----------------------------------------------------------------------------
+    def init(self, start: float = 0.0, stop: float | None = None, **values):
+        self.fmu.setupExperiment(startTime=start, stopTime=stop)
+        self.set(**values)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.t = start
+        return self
+
+    def step(self, h: float):
+        status = self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.t += h
+        return status
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+
+
+# The Millard et al. (2013) benchmark ---------------------------------------------------------
+# Generic muscle of REFERENCE-DATA.md section 1: F0 = 1 N, l0 = 0.02 m, alpha0 = 30 deg,
+# l_ts = 0.20 m, vmax = 10 l0/s (tau_c = 0.1 s).
+F0, L0, ALPHA0, LTS = 1.0, 0.02, math.radians(30.0), 0.20
+
+
+def millard_path(t):
+    """Path length and speed l(t) = l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t)."""
+    t = np.asarray(t, dtype=float)
+    l = L0 * math.cos(ALPHA0) + LTS + 0.5 * L0 * np.sin(2 * math.pi * t)
+    v = 0.5 * L0 * 2 * math.pi * np.cos(2 * math.pi * t)
+    return l, v
+
+
+def steady_excitation(a: float, beta: float) -> float:
+    """Excitation u whose steady-state activation is a: a = u / (beta + (1 - beta) u)."""
+    return beta * a / (1.0 - (1.0 - beta) * a) if a < 1.0 else 1.0
+
+
+def run_millard(slave: Slave, a: float, h: float = 1e-3, t_end: float = 1.0, **params):
+    """Drive the muscle FMU along the Millard path with constant activation a; returns arrays."""
+    l, v = millard_path(0.0)
+    beta = params.get("beta")
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.set(**params)
+    if beta is None:
+        beta = slave.fmu.getReal([slave.vr("beta")])[0]
+    u = steady_excitation(a, beta)
+    slave.set(u=u, a_start=a, l_mt=float(l), v_mt=float(v))
+    slave.fmu.enterInitializationMode()
+    slave.fmu.exitInitializationMode()
+    n = int(round(t_end / h))
+    out = {k: np.empty(n + 1) for k in ("time", "F_t", "a", "l_m", "v_m")}
+
+    def record(i, t):
+        vals = slave.get("F_t", "a", "l_m", "v_m")
+        out["time"][i] = t
+        for k, x in zip(("F_t", "a", "l_m", "v_m"), vals):
+            out[k][i] = x
+
+    record(0, 0.0)
+    t = 0.0
+    for i in range(1, n + 1):
+        slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t = i * h
+        l, v = millard_path(t)
+        slave.set(l_mt=float(l), v_mt=float(v))
+        record(i, t)
+    return out
