@@ -3,4 +3,5 @@
 //! so the ocular and gait models reuse the same musculotendon code as the muscle FMU.
 
 pub mod muscle;
+pub mod ode;
 pub mod stress;

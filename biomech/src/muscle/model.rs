@@ -1,0 +1,864 @@
+//! The musculotendon model: parameters, state, right-hand sides of both contraction models,
+//! static equilibrium, one communication step, outputs.
+
+use differential_equations::ode::ODE;
+use serde::{Deserialize, Serialize};
+
+use super::curves::{
+    generic_passive_force_length, generic_tendon, ActiveForceLength, ActiveForceLengthCurve,
+    ExpLinearSpring, ForceVelocity, ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
+};
+use super::MuscleError;
+use crate::ode::{integrate, OdeMethod, OdeOptions};
+
+/// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.
+const U_TOL: f64 = 1e-9;
+/// Tolerance on an activation state outside [0, 1] (solver round-off) that is clamped.
+const A_TOL: f64 = 1e-6;
+
+/// Contraction model (chapter 2.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Contraction {
+    /// Eq. (2.2.8): no fibre mass, states (a, F_t); the fibre velocity follows from the
+    /// inverse force-velocity curve. Fibre damping B_m is neglected, as the chapter does
+    /// ("if it is assumed that the passive muscle viscosity effect is small").
+    Massless,
+    /// Eq. (2.2.7): fibre mass M_m, states (a, l_m, v_m); uses the forward force-velocity
+    /// curve, so it has no singularity at zero activation. Stiff (small mass, stiff tendon).
+    WithMass,
+}
+
+/// Parameters of one musculotendon actuator. SI units.
+///
+/// `Default` is the generic muscle of the Millard et al. (2013) benchmark
+/// (REFERENCE-DATA.md section 1): F0 = 1 N, l0 = 0.02 m, alpha0 = 30 deg, l_ts = 0.20 m,
+/// tau_c = 0.1 s (v0 = 10 l0/s); see the field docs for the sources of the others.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MuscleParams {
+    /// Maximal isometric force F0 [N].
+    pub f0: f64,
+    /// Optimal fibre length l0 [m].
+    pub l0: f64,
+    /// Pennation angle at optimal fibre length alpha0 [rad], in [0, pi/2).
+    pub alpha0: f64,
+    /// Tendon slack length l_ts [m].
+    pub l_ts: f64,
+    /// Contraction time scale tau_c [s]: v0 = l0/tau_c is the maximal shortening speed.
+    /// Default 0.1 s (chapter; OpenSim Schutte1993 `time_scale`).
+    pub tau_c: f64,
+    /// Activation time constant tau_act [s] of (2.1). Default 0.010957 s = tau_c/(7.667 +
+    /// 1.46): Schutte (1993)'s da/dt = (u - a)(7.667 u + 1.46)/tau_c has at u = 1 the rate
+    /// 9.127/tau_c, which the chapter's form gives as 1/tau_act (~11 ms activation).
+    pub tau_act: f64,
+    /// Deactivation ratio beta of (2.1), 0 < beta < 1: deactivation time constant is
+    /// tau_act/beta. Default 1.46/9.127 = 0.15997, so tau_act/beta = tau_c/1.46 = 68.5 ms,
+    /// Schutte's rate at u = 0.
+    pub beta: f64,
+    /// Fibre mass M_m [kg] (with-mass model only). Default 7.07e-5 kg = density 1060 kg/m^3
+    /// (Mendez & Keys 1960) x PCSA (F0/sigma0 with specific tension sigma0 = 0.3 MPa, middle
+    /// of the 0.25-0.35 MPa range) x l0. See [`MuscleParams::default_mass`].
+    pub mass: f64,
+    /// Fibre damping B_m [N s/m] (with-mass model only). Default 0.5 N s/m = 0.1 F0/v0, the
+    /// normalised fibre damping 0.1 of Millard et al. (2013)'s damped equilibrium model.
+    pub b_m: f64,
+    /// Activation floor a_min: the contractile element sees max(a, a_min). Default 0.01 as
+    /// OpenSim's Thelen2003Muscle `minimum_activation` (REFERENCE-DATA.md). Must be > 0 for
+    /// the massless model (the argument of f_v^-1 is divided by a).
+    pub a_min: f64,
+    /// Floor of the active force-length value: the contractile element sees
+    /// max(f_l, fl_min). Default 0.1, the default `minimum_value` of OpenSim's
+    /// ActiveForceLengthCurve (Millard 2012), there chosen for the same singularity of
+    /// equilibrium models. Must be > 0 for the massless model; applied to both models so
+    /// they describe the same muscle (set 0 for the with-mass model to drop it).
+    pub fl_min: f64,
+    /// Minimum cos(alpha) (maximum pennation), in (0, 1). Default 0.1 (alpha_max = 84.3
+    /// deg) as OpenSim's fixed-width pennation model. Gives the minimum fibre length
+    /// l_w/sin(alpha_max) (at least 0.01 l0 for parallel fibres).
+    pub cos_alpha_min: f64,
+    /// Active force-length curve.
+    pub active_fl: ActiveForceLength,
+    /// Force-velocity curve.
+    pub force_velocity: ForceVelocity,
+    /// Contraction model.
+    pub contraction: Contraction,
+    /// Integration method; `None` chooses Radau5 (see [`Muscle::ode_method`]).
+    pub method: Option<OdeMethod>,
+    /// Relative tolerance of the integrator. Default 1e-6.
+    pub rtol: f64,
+    /// Absolute tolerance on the normalised states (a, F_t/F0, l_m/l0, v_m/v0). Default 1e-8.
+    pub atol: f64,
+    /// Maximum integrator steps per `advance`. Default 100 000.
+    pub max_steps: usize,
+}
+
+impl MuscleParams {
+    /// Fibre mass from density 1060 kg/m^3 x PCSA (F0/0.3 MPa) x l0 [kg].
+    pub fn default_mass(f0: f64, l0: f64) -> f64 {
+        1060.0 * (f0 / 0.3e6) * l0
+    }
+
+    /// Fibre damping 0.1 F0/v0 (Millard et al. 2013) [N s/m].
+    pub fn default_damping(f0: f64, l0: f64, tau_c: f64) -> f64 {
+        0.1 * f0 / (l0 / tau_c)
+    }
+}
+
+impl Default for MuscleParams {
+    fn default() -> Self {
+        let (f0, l0, tau_c) = (1.0, 0.02, 0.1);
+        let schutte_rate = 7.667 + 1.46;
+        Self {
+            f0,
+            l0,
+            alpha0: 30f64.to_radians(),
+            l_ts: 0.20,
+            tau_c,
+            tau_act: tau_c / schutte_rate,
+            beta: 1.46 / schutte_rate,
+            mass: Self::default_mass(f0, l0),
+            b_m: Self::default_damping(f0, l0, tau_c),
+            a_min: 0.01,
+            fl_min: 0.1,
+            cos_alpha_min: 0.1,
+            active_fl: ActiveForceLength::Spline,
+            force_velocity: ForceVelocity::Spline,
+            contraction: Contraction::Massless,
+            method: None,
+            rtol: 1e-6,
+            atol: 1e-8,
+            max_steps: 100_000,
+        }
+    }
+}
+
+/// Inputs, held over a communication step: excitation u in [0, 1], path length l_mt [m] and
+/// path lengthening speed v_mt [m/s] at the step's start; l_mt is extrapolated with v_mt.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MuscleInputs {
+    pub u: f64,
+    pub l_mt: f64,
+    pub v_mt: f64,
+}
+
+/// State of one actuator. All four fields are always kept consistent by this module:
+/// - massless: the states are `a` and `f_t`; `l_m`, `v_m` are derived (refreshed by
+///   `equilibrium` and `advance`, ignored on input);
+/// - with mass: the states are `a`, `l_m`, `v_m`; `f_t` is derived (ignored on input).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MuscleState {
+    /// Activation a [-], in [0, 1].
+    pub a: f64,
+    /// Tendon force F_t [N].
+    pub f_t: f64,
+    /// Fibre length l_m [m].
+    pub l_m: f64,
+    /// Fibre velocity v_m [m/s], lengthening positive.
+    pub v_m: f64,
+}
+
+/// Time derivatives of a [`MuscleState`]: `da` [1/s], `df_t` [N/s], `dl_m` [m/s],
+/// `dv_m` [m/s^2]. For the massless model `dl_m = v_m` (derived) and `dv_m = 0` (not
+/// defined by the model); for the with-mass model `df_t = K_t (v_mt - v_m/cos alpha)`
+/// (derived).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MuscleDerivatives {
+    pub da: f64,
+    pub df_t: f64,
+    pub dl_m: f64,
+    pub dv_m: f64,
+}
+
+/// Outputs computed from a state and the inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MuscleOutputs {
+    /// Tendon force F_t [N] (>= 0).
+    pub f_t: f64,
+    /// Activation a [-] (the state; the contractile element uses max(a, a_min)).
+    pub a: f64,
+    /// Fibre length l_m [m].
+    pub l_m: f64,
+    /// Fibre velocity v_m [m/s], lengthening positive.
+    pub v_m: f64,
+    /// Pennation angle alpha [rad].
+    pub alpha: f64,
+    /// Tendon length l_t [m].
+    pub l_t: f64,
+    /// Tendon strain eps = (l_t - l_ts)/l_ts [-] (0 when slack).
+    pub tendon_strain: f64,
+    /// F_t/F0 [-].
+    pub f_t_norm: f64,
+    /// Active fibre force F0 max(a, a_min) max(f_l, fl_min) f_v [N].
+    pub f_active: f64,
+    /// Passive fibre force F_pe (+ B_m v_m for the with-mass model) [N].
+    pub f_passive: f64,
+}
+
+/// The chapter's activation dynamics (2.1): da/dt = [u - (beta + (1 - beta) u) a]/tau_act.
+#[inline]
+pub fn activation_rate(u: f64, a: f64, tau_act: f64, beta: f64) -> f64 {
+    (u - (beta + (1.0 - beta) * u) * a) / tau_act
+}
+
+/// The constant excitation whose steady-state activation is `a` under (2.1):
+/// a_ss = u/(beta + (1 - beta) u)  <=>  u = a beta/(1 - a (1 - beta)).
+pub fn excitation_for_activation(a: f64, beta: f64) -> f64 {
+    a * beta / (1.0 - a * (1.0 - beta))
+}
+
+/// A musculotendon actuator: validated parameters and the curves fitted once from them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Muscle {
+    params: MuscleParams,
+    /// Generic tendon F~_t(eps) (2.1.4).
+    tendon: ExpLinearSpring,
+    /// Passive fibre force-length F~_pe(l~) (2.1.1 form).
+    passive: ExpLinearSpring,
+    fl: ActiveForceLengthCurve,
+    fv: ForceVelocityCurve,
+    /// v0 = l0/tau_c [m/s].
+    v0: f64,
+    /// Fibre width l_w = l0 sin(alpha0) [m] (constant: constant-volume fibre).
+    l_w: f64,
+    /// Minimum fibre length [m] and its projection on the tendon line [m].
+    l_m_min: f64,
+    x_min: f64,
+    /// Shortest admissible path: l_ts + x_min [m].
+    l_mt_min: f64,
+    /// Normalised tendon force at the rupture strain.
+    f_rupture: f64,
+}
+
+/// Everything the massless right-hand side computes (normalised where marked).
+#[derive(Debug, Clone, Copy)]
+struct MasslessEval {
+    da: f64,
+    /// dF~_t/dt [1/s].
+    dft: f64,
+    eps: f64,
+    l_t: f64,
+    l_m: f64,
+    cos_a: f64,
+    v_m: f64,
+    /// Normalised passive fibre force.
+    f_pe: f64,
+}
+
+/// Everything the with-mass right-hand side computes.
+#[derive(Debug, Clone, Copy)]
+struct MassEval {
+    da: f64,
+    /// d(l_m/l0)/dt and d(v_m/v0)/dt [1/s].
+    dl: f64,
+    dv: f64,
+    eps: f64,
+    l_t: f64,
+    l_m: f64,
+    cos_a: f64,
+    /// Normalised tendon, active, passive (+ damping) forces.
+    ft: f64,
+    f_act: f64,
+    f_pe: f64,
+    /// dF~_t/dt (derived) [1/s].
+    dft: f64,
+}
+
+fn param(name: &'static str, value: f64, ok: bool, why: &str) -> Result<(), MuscleError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(MuscleError::InvalidParameter { name, value, why: why.to_string() })
+    }
+}
+
+impl Muscle {
+    /// Validates the parameters and fits the curves.
+    pub fn new(params: MuscleParams) -> Result<Self, MuscleError> {
+        let p = &params;
+        param("f0", p.f0, p.f0 > 0.0, "maximal isometric force must be positive [N]")?;
+        param("l0", p.l0, p.l0 > 0.0, "optimal fibre length must be positive [m]")?;
+        param("l_ts", p.l_ts, p.l_ts > 0.0, "tendon slack length must be positive [m]")?;
+        param(
+            "alpha0",
+            p.alpha0,
+            p.alpha0 >= 0.0 && p.alpha0 < std::f64::consts::FRAC_PI_2,
+            "pennation angle at optimal length must be in [0, pi/2) rad",
+        )?;
+        param("tau_c", p.tau_c, p.tau_c > 0.0, "contraction time scale must be positive [s]")?;
+        param("tau_act", p.tau_act, p.tau_act > 0.0, "activation time constant must be positive [s]")?;
+        param("beta", p.beta, p.beta > 0.0 && p.beta < 1.0, "deactivation ratio must be in (0, 1) (chapter 2.1)")?;
+        param(
+            "cos_alpha_min",
+            p.cos_alpha_min,
+            p.cos_alpha_min > 0.0 && p.cos_alpha_min < 1.0,
+            "minimum cos(pennation) must be in (0, 1)",
+        )?;
+        param(
+            "cos_alpha_min",
+            p.cos_alpha_min,
+            p.cos_alpha_min < p.alpha0.cos(),
+            "maximum pennation must exceed the pennation at optimal length",
+        )?;
+        let massless = p.contraction == Contraction::Massless;
+        if massless {
+            param("a_min", p.a_min, p.a_min > 0.0 && p.a_min < 1.0,
+                "the massless model divides by activation: the activation floor must be in (0, 1)")?;
+            param("fl_min", p.fl_min, p.fl_min > 0.0 && p.fl_min <= 1.0,
+                "the massless model divides by f_l: the force-length floor must be in (0, 1]")?;
+        } else {
+            param("a_min", p.a_min, (0.0..1.0).contains(&p.a_min), "activation floor must be in [0, 1)")?;
+            param("fl_min", p.fl_min, (0.0..=1.0).contains(&p.fl_min), "force-length floor must be in [0, 1]")?;
+            param("mass", p.mass, p.mass > 0.0, "the with-mass model needs a positive fibre mass [kg]")?;
+            param("b_m", p.b_m, p.b_m >= 0.0, "fibre damping must be non-negative [N s/m]")?;
+        }
+        param("rtol", p.rtol, p.rtol > 0.0 && p.rtol < 1.0, "relative tolerance must be in (0, 1)")?;
+        param("atol", p.atol, p.atol > 0.0, "absolute tolerance must be positive")?;
+        if p.max_steps == 0 {
+            return Err(MuscleError::InvalidParameter { name: "max_steps", value: 0.0, why: "need at least one step".into() });
+        }
+
+        let fv = ForceVelocityCurve::new(p.force_velocity)?;
+        let fl = ActiveForceLengthCurve::new(p.active_fl)?;
+        let tendon = generic_tendon();
+        let passive = generic_passive_force_length();
+        let v0 = p.l0 / p.tau_c;
+        let l_w = p.l0 * p.alpha0.sin();
+        let sin_max = (1.0 - p.cos_alpha_min * p.cos_alpha_min).sqrt();
+        let l_m_min = (l_w / sin_max).max(0.01 * p.l0);
+        let x_min = (l_m_min * l_m_min - l_w * l_w).max(0.0).sqrt();
+        let l_mt_min = p.l_ts + x_min;
+        let f_rupture = tendon.force(TENDON_RUPTURE_STRAIN);
+        Ok(Self { params, tendon, passive, fl, fv, v0, l_w, l_m_min, x_min, l_mt_min, f_rupture })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &MuscleParams {
+        &self.params
+    }
+
+    /// Maximal shortening speed v0 = l0/tau_c [m/s].
+    pub fn v0(&self) -> f64 {
+        self.v0
+    }
+
+    /// Constant fibre width l_w = l0 sin(alpha0) [m].
+    pub fn fibre_width(&self) -> f64 {
+        self.l_w
+    }
+
+    /// Minimum fibre length (maximum pennation) [m].
+    pub fn min_fibre_length(&self) -> f64 {
+        self.l_m_min
+    }
+
+    /// Shortest admissible path length: slack tendon plus shortest fibre at maximum
+    /// pennation [m].
+    pub fn min_path_length(&self) -> f64 {
+        self.l_mt_min
+    }
+
+    /// The generic tendon curve F~_t(eps).
+    pub fn tendon_curve(&self) -> &ExpLinearSpring {
+        &self.tendon
+    }
+
+    /// The passive fibre curve F~_pe(l~).
+    pub fn passive_curve(&self) -> &ExpLinearSpring {
+        &self.passive
+    }
+
+    /// The active force-length curve f_l(l~).
+    pub fn active_force_length_curve(&self) -> &ActiveForceLengthCurve {
+        &self.fl
+    }
+
+    /// The force-velocity curve f_v(v~).
+    pub fn force_velocity_curve(&self) -> &ForceVelocityCurve {
+        &self.fv
+    }
+
+    /// Integration method actually used. Radau5 by default for both models: the with-mass
+    /// model has a fast eigenvalue ~ -(B_m + F0 a f_v'/v0)/M_m ~ -1e5..-1e6 1/s next to
+    /// the slow tendon one; the massless model becomes stiff too where a f_l f_v' is small
+    /// (dF/dt eigenvalue ~ -37.5 v0/(l_ts cos^2 a f_l f_v'), -1e5 1/s at a = a_min on the
+    /// eccentric plateau of the SIMM curve). Radau5 is L-stable, order 5, and for 2-3
+    /// states its dense linear algebra is negligible.
+    pub fn ode_method(&self) -> OdeMethod {
+        self.params.method.unwrap_or(OdeMethod::Radau5)
+    }
+
+    // ----------------------------------------------------------------------------------
+    // Geometry
+    // ----------------------------------------------------------------------------------
+
+    /// Fibre from its projection x = l_m cos(alpha) on the line of the tendon:
+    /// (l_m, cos alpha, at_min). Below the minimum projection the fibre is held at its
+    /// minimum length and maximum pennation.
+    #[inline]
+    fn fibre_from_projection(&self, x: f64) -> (f64, f64, bool) {
+        if x <= self.x_min {
+            (self.l_m_min, self.x_min / self.l_m_min, true)
+        } else {
+            let l_m = x.hypot(self.l_w);
+            (l_m, x / l_m, false)
+        }
+    }
+
+    /// Fibre from its length: (l_m held >= minimum, cos alpha, projection x).
+    #[inline]
+    fn fibre_from_length(&self, l_m: f64) -> (f64, f64, f64) {
+        let l = l_m.max(self.l_m_min);
+        let x = (l * l - self.l_w * self.l_w).max(0.0).sqrt();
+        (l, x / l, x)
+    }
+
+    #[inline]
+    fn a_eff(&self, a: f64) -> f64 {
+        a.clamp(self.params.a_min, 1.0)
+    }
+
+    #[inline]
+    fn fl_eff(&self, l_norm: f64) -> f64 {
+        self.fl.eval(l_norm).max(self.params.fl_min)
+    }
+
+    // ----------------------------------------------------------------------------------
+    // Right-hand sides (total functions: finite for every finite state; validity is
+    // checked on accepted states)
+    // ----------------------------------------------------------------------------------
+
+    /// Massless model (2.2.8) with normalised tendon force `ft = F_t/F0`.
+    ///
+    /// Slack tendon: forces use max(F_t, 0), the tendon is then at slack length and the
+    /// fibre takes up the rest of the path; F_t is kept >= 0 by projecting its rate:
+    /// dF_t/dt = max(0, .) while F_t <= 0. At the minimum fibre length the fibre cannot
+    /// shorten further (v_m >= 0 there).
+    #[inline]
+    fn massless_eval(&self, u: f64, l_mt: f64, v_mt: f64, a: f64, ft: f64) -> MasslessEval {
+        let p = &self.params;
+        let ftp = ft.max(0.0);
+        let eps = self.tendon.length(ftp);
+        let l_t = p.l_ts * (1.0 + eps);
+        let (l_m, cos_a, at_min) = self.fibre_from_projection(l_mt - l_t);
+        let ln = l_m / p.l0;
+        let act = self.a_eff(a) * self.fl_eff(ln);
+        let f_pe = self.passive.force(ln);
+        let mut v_m = self.v0 * self.fv.inverse((ftp / cos_a - f_pe) / act);
+        if at_min && v_m < 0.0 {
+            v_m = 0.0;
+        }
+        let mut dft = self.tendon.stiffness_at_force(ftp) / p.l_ts * (v_mt - v_m / cos_a);
+        if ft <= 0.0 && dft < 0.0 {
+            dft = 0.0;
+        }
+        MasslessEval { da: activation_rate(u, a, p.tau_act, p.beta), dft, eps, l_t, l_m, cos_a, v_m, f_pe }
+    }
+
+    /// With-mass model (2.2.7) in normalised states `ln = l_m/l0`, `vn = v_m/v0`; the
+    /// tendon force is algebraic, F_t = F0 F~_t((l_mt - l_m cos alpha)/l_ts - 1), which is
+    /// exact where integrating (2.2.6) alongside would drift from the geometry.
+    #[inline]
+    fn mass_eval(&self, u: f64, l_mt: f64, v_mt: f64, a: f64, ln: f64, vn: f64) -> MassEval {
+        let p = &self.params;
+        let (l_m, cos_a, x) = self.fibre_from_length(ln * p.l0);
+        let l_t = l_mt - x;
+        let eps = l_t / p.l_ts - 1.0;
+        let ft = self.tendon.force(eps);
+        let lnn = l_m / p.l0;
+        let f_act = self.a_eff(a) * self.fl_eff(lnn) * self.fv.eval(vn);
+        let v_m = vn * self.v0;
+        let f_pe = self.passive.force(lnn) + p.b_m * v_m / p.f0;
+        let tan2 = (1.0 - cos_a * cos_a) / (cos_a * cos_a);
+        let acc = p.f0 * (ft * cos_a - cos_a * cos_a * (f_act + f_pe)) / p.mass + v_m * v_m * tan2 / l_m;
+        let dft = self.tendon.stiffness(eps) / p.l_ts * (v_mt - v_m / cos_a);
+        MassEval {
+            da: activation_rate(u, a, p.tau_act, p.beta),
+            dl: vn / p.tau_c,
+            dv: acc / self.v0,
+            eps,
+            l_t,
+            l_m,
+            cos_a,
+            ft,
+            f_act,
+            f_pe,
+            dft,
+        }
+    }
+
+    // ----------------------------------------------------------------------------------
+    // Validation
+    // ----------------------------------------------------------------------------------
+
+    /// Checks inputs; returns the excitation clamped to [0, 1] (within 1e-9).
+    fn check_inputs(&self, inputs: &MuscleInputs) -> Result<f64, MuscleError> {
+        let MuscleInputs { u, l_mt, v_mt } = *inputs;
+        if !u.is_finite() || !(-U_TOL..=1.0 + U_TOL).contains(&u) {
+            return Err(MuscleError::InvalidInput {
+                name: "u",
+                value: u,
+                why: "excitation must be a finite number in [0, 1]".into(),
+            });
+        }
+        if !l_mt.is_finite() {
+            return Err(MuscleError::InvalidInput { name: "l_mt", value: l_mt, why: "path length must be finite [m]".into() });
+        }
+        if !v_mt.is_finite() {
+            return Err(MuscleError::InvalidInput { name: "v_mt", value: v_mt, why: "path speed must be finite [m/s]".into() });
+        }
+        self.check_path(l_mt)?;
+        Ok(u.clamp(0.0, 1.0))
+    }
+
+    fn check_path(&self, l_mt: f64) -> Result<(), MuscleError> {
+        if l_mt < self.l_mt_min {
+            Err(MuscleError::PathTooShort { l_mt, min_l_mt: self.l_mt_min })
+        } else {
+            Ok(())
+        }
+    }
+
+    fn check_activation(a: f64) -> Result<f64, MuscleError> {
+        if !a.is_finite() || !(-A_TOL..=1.0 + A_TOL).contains(&a) {
+            return Err(MuscleError::InvalidInput { name: "a", value: a, why: "activation must be a finite number in [0, 1]".into() });
+        }
+        Ok(a.clamp(0.0, 1.0))
+    }
+
+    /// Checks a state for the current model; returns the normalised state vector
+    /// (massless: [a, F_t/F0, -]; with mass: [a, l_m/l0, v_m/v0]).
+    fn check_state(&self, s: &MuscleState) -> Result<[f64; 3], MuscleError> {
+        let a = Self::check_activation(s.a)?;
+        let p = &self.params;
+        match p.contraction {
+            Contraction::Massless => {
+                if !s.f_t.is_finite() {
+                    return Err(MuscleError::InvalidInput { name: "f_t", value: s.f_t, why: "tendon force must be finite [N]".into() });
+                }
+                let ft = s.f_t / p.f0;
+                let eps = self.tendon.length(ft.max(0.0));
+                if eps >= TENDON_RUPTURE_STRAIN {
+                    return Err(MuscleError::TendonRupture { strain: eps });
+                }
+                Ok([a, ft, 0.0])
+            }
+            Contraction::WithMass => {
+                if !(s.l_m.is_finite() && s.l_m > 0.0) {
+                    return Err(MuscleError::InvalidInput { name: "l_m", value: s.l_m, why: "fibre length must be finite and positive [m]".into() });
+                }
+                if !s.v_m.is_finite() {
+                    return Err(MuscleError::InvalidInput { name: "v_m", value: s.v_m, why: "fibre velocity must be finite [m/s]".into() });
+                }
+                Ok([a, s.l_m / p.l0, s.v_m / self.v0])
+            }
+        }
+    }
+
+    /// The consistent full state from a normalised state vector (fills derived fields) and
+    /// checks its physical validity (tendon rupture, minimum fibre length).
+    fn complete_state(&self, y: [f64; 3], u: f64, l_mt: f64, v_mt: f64) -> Result<MuscleState, MuscleError> {
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(MuscleError::NonFiniteState { why: format!("state became non-finite: {y:?}") });
+        }
+        let p = &self.params;
+        let a = y[0].clamp(0.0, 1.0);
+        match p.contraction {
+            Contraction::Massless => {
+                let ft = y[1].max(0.0);
+                let e = self.massless_eval(u, l_mt, v_mt, a, ft);
+                if e.eps >= TENDON_RUPTURE_STRAIN {
+                    return Err(MuscleError::TendonRupture { strain: e.eps });
+                }
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m })
+            }
+            Contraction::WithMass => {
+                let e = self.mass_eval(u, l_mt, v_mt, a, y[1], y[2]);
+                if e.eps >= TENDON_RUPTURE_STRAIN {
+                    return Err(MuscleError::TendonRupture { strain: e.eps });
+                }
+                let l_m = y[1] * p.l0;
+                if l_m < self.l_m_min * (1.0 - 1e-9) {
+                    return Err(MuscleError::NonFiniteState {
+                        why: format!(
+                            "fibre length {l_m} m fell below its minimum {} m (maximum pennation)",
+                            self.l_m_min
+                        ),
+                    });
+                }
+                Ok(MuscleState { a, f_t: e.ft * p.f0, l_m, v_m: y[2] * self.v0 })
+            }
+        }
+    }
+
+    // ----------------------------------------------------------------------------------
+    // Public physics
+    // ----------------------------------------------------------------------------------
+
+    /// Time derivatives of the state at the given inputs (validated). For models that
+    /// integrate muscles inside their own ODE (ocular, gait).
+    pub fn derivatives(&self, state: &MuscleState, inputs: &MuscleInputs) -> Result<MuscleDerivatives, MuscleError> {
+        let u = self.check_inputs(inputs)?;
+        let y = self.check_state(state)?;
+        Ok(self.derivatives_unchecked(state, u, inputs.l_mt, inputs.v_mt, y))
+    }
+
+    fn derivatives_unchecked(&self, _s: &MuscleState, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3]) -> MuscleDerivatives {
+        let p = &self.params;
+        match p.contraction {
+            Contraction::Massless => {
+                let e = self.massless_eval(u, l_mt, v_mt, y[0], y[1]);
+                MuscleDerivatives { da: e.da, df_t: e.dft * p.f0, dl_m: e.v_m, dv_m: 0.0 }
+            }
+            Contraction::WithMass => {
+                let e = self.mass_eval(u, l_mt, v_mt, y[0], y[1], y[2]);
+                MuscleDerivatives { da: e.da, df_t: e.dft * p.f0, dl_m: e.dl * p.l0, dv_m: e.dv * self.v0 }
+            }
+        }
+    }
+
+    /// Outputs of a state at the given inputs.
+    pub fn outputs(&self, state: &MuscleState, inputs: &MuscleInputs) -> Result<MuscleOutputs, MuscleError> {
+        let u = self.check_inputs(inputs)?;
+        let y = self.check_state(state)?;
+        let p = &self.params;
+        let (l_mt, v_mt) = (inputs.l_mt, inputs.v_mt);
+        Ok(match p.contraction {
+            Contraction::Massless => {
+                let e = self.massless_eval(u, l_mt, v_mt, y[0], y[1]);
+                let ft = y[1].max(0.0);
+                // Active force from the same curves the dynamics used:
+                // a_eff f_l,eff f_v(v~) = F~_t/cos(alpha) - F~_pe except at the limits.
+                let act = self.a_eff(y[0]) * self.fl_eff(e.l_m / p.l0) * self.fv.eval(e.v_m / self.v0);
+                MuscleOutputs {
+                    f_t: ft * p.f0,
+                    a: y[0],
+                    l_m: e.l_m,
+                    v_m: e.v_m,
+                    alpha: e.cos_a.clamp(-1.0, 1.0).acos(),
+                    l_t: e.l_t,
+                    tendon_strain: e.eps,
+                    f_t_norm: ft,
+                    f_active: act * p.f0,
+                    f_passive: e.f_pe * p.f0,
+                }
+            }
+            Contraction::WithMass => {
+                let e = self.mass_eval(u, l_mt, v_mt, y[0], y[1], y[2]);
+                MuscleOutputs {
+                    f_t: e.ft * p.f0,
+                    a: y[0],
+                    l_m: e.l_m,
+                    v_m: y[2] * self.v0,
+                    alpha: e.cos_a.clamp(-1.0, 1.0).acos(),
+                    l_t: e.l_t,
+                    tendon_strain: e.eps.max(0.0),
+                    f_t_norm: e.ft,
+                    f_active: e.f_act * p.f0,
+                    f_passive: e.f_pe * p.f0,
+                }
+            }
+        })
+    }
+
+    /// Static equilibrium at activation `a`, path length and speed: the state in which fibre
+    /// and tendon forces balance.
+    ///
+    /// The path speed is split by the rigid-tendon partition v_m = v_mt cos(alpha) (the
+    /// fibre takes all of the path's motion; from l_m^2 = x^2 + l_w^2, dl_m/dt = cos(alpha)
+    /// dx/dt). Then the tendon length rate v_mt - v_m/cos(alpha) is zero, so for the
+    /// massless model dF_t/dt = 0 exactly, and for the with-mass model l''_m = 0 exactly;
+    /// at v_mt = 0 this is exact static equilibrium.
+    ///
+    /// Unknown F~_t in [0, F~_t(rupture)]: the residual F~_t - cos(alpha) F~_fibre (with
+    /// mass: plus the inertial term) is scanned on a grid for the first sign change from
+    /// below, then refined by a safeguarded Illinois/bisection root finder (hand-written: a
+    /// one-dimensional bracketed root needs 20 lines, not a crate). A non-positive residual at
+    /// zero force means the fibre pushes (shortening faster than v0): the tendon is slack,
+    /// F_t = 0. No sign change up to rupture is an error.
+    pub fn equilibrium(&self, a: f64, inputs: &MuscleInputs) -> Result<MuscleState, MuscleError> {
+        let u = self.check_inputs(inputs)?;
+        let a = Self::check_activation(a)?;
+        let p = &self.params;
+        let (l_mt, v_mt) = (inputs.l_mt, inputs.v_mt);
+        let with_mass = p.contraction == Contraction::WithMass;
+        let a_eff = self.a_eff(a);
+        // Residual in F~_t and the fibre it implies.
+        let resid = |ft: f64| -> (f64, f64, f64) {
+            let eps = self.tendon.length(ft);
+            let x = l_mt - p.l_ts * (1.0 + eps);
+            let (l_m, cos_a, _) = self.fibre_from_projection(x);
+            let v_m = v_mt * cos_a;
+            let ln = l_m / p.l0;
+            let mut fm = a_eff * self.fl_eff(ln) * self.fv.eval(v_m / self.v0) + self.passive.force(ln);
+            let mut r = ft - cos_a * fm;
+            if with_mass {
+                fm += p.b_m * v_m / p.f0;
+                let tan2 = (1.0 - cos_a * cos_a) / (cos_a * cos_a);
+                r = ft - cos_a * fm + p.mass * v_m * v_m * tan2 / (l_m * cos_a * p.f0);
+            }
+            (r, l_m, v_m)
+        };
+        let ft_max = self.f_rupture * (1.0 - 1e-12);
+        let (r0, _, _) = resid(0.0);
+        let ft = if r0 >= 0.0 {
+            0.0
+        } else {
+            const N: usize = 200;
+            let mut lo = (0.0, r0);
+            let mut bracket = None;
+            for i in 1..=N {
+                let f = ft_max * i as f64 / N as f64;
+                let (r, _, _) = resid(f);
+                if !r.is_finite() {
+                    return Err(MuscleError::NoEquilibrium { why: format!("non-finite force balance at F_t/F0 = {f}") });
+                }
+                if r >= 0.0 {
+                    bracket = Some((lo, (f, r)));
+                    break;
+                }
+                lo = (f, r);
+            }
+            let Some(((a0, ra), (b0, rb))) = bracket else {
+                return Err(MuscleError::NoEquilibrium {
+                    why: format!(
+                        "the fibre force exceeds the tendon force up to the rupture strain 0.1 \
+                         (F_t = {} N) at l_mt = {l_mt} m, v_mt = {v_mt} m/s, a = {a}",
+                        self.f_rupture * p.f0
+                    ),
+                });
+            };
+            solve_bracketed(|f| resid(f).0, a0, b0, ra, rb)
+        };
+        let (_, l_m, v_m) = resid(ft);
+        match p.contraction {
+            Contraction::Massless => {
+                let e = self.massless_eval(u, l_mt, v_mt, a, ft);
+                if e.eps >= TENDON_RUPTURE_STRAIN {
+                    return Err(MuscleError::TendonRupture { strain: e.eps });
+                }
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m })
+            }
+            Contraction::WithMass => {
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m, v_m })
+            }
+        }
+    }
+
+    /// Integrates one communication step from `t` to `t + h` with the excitation held and
+    /// the path length extrapolated linearly, l_mt(tau) = l_mt + v_mt (tau - t). On error the
+    /// state is left unchanged.
+    pub fn advance(&self, state: &mut MuscleState, t: f64, h: f64, inputs: &MuscleInputs) -> Result<(), MuscleError> {
+        if !t.is_finite() {
+            return Err(MuscleError::InvalidInput { name: "t", value: t, why: "time must be finite [s]".into() });
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(MuscleError::InvalidInput { name: "h", value: h, why: "step size must be positive and finite [s]".into() });
+        }
+        let u = self.check_inputs(inputs)?;
+        let l_end = inputs.l_mt + inputs.v_mt * h;
+        self.check_path(l_end)?;
+        let y = self.check_state(state)?;
+        let p = &self.params;
+        let opts = OdeOptions { method: self.ode_method(), rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
+        // On a solver failure, retry once with 100x tighter tolerances: the one failure seen
+        // (Radau5 step-size collapse where v_m crosses 0 on the Hill curve, whose curvature
+        // jumps there, in an undamped light fibre) is cured by that.
+        let tighter = OdeOptions { rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
+        let fail = |why: String| MuscleError::Integration { why };
+        let y_end = match p.contraction {
+            Contraction::Massless => {
+                let ode = MasslessOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
+                let mut z = [y[0], y[1]];
+                integrate(&ode, t, t + h, &mut z, &opts)
+                    .or_else(|_| integrate(&ode, t, t + h, &mut z, &tighter))
+                    .map_err(fail)?;
+                [z[0], z[1], 0.0]
+            }
+            Contraction::WithMass => {
+                let ode = MassOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
+                let mut z = y;
+                integrate(&ode, t, t + h, &mut z, &opts)
+                    .or_else(|_| integrate(&ode, t, t + h, &mut z, &tighter))
+                    .map_err(fail)?;
+                z
+            }
+        };
+        *state = self.complete_state(y_end, u, l_end, inputs.v_mt)?;
+        Ok(())
+    }
+}
+
+/// Safeguarded Illinois (modified regula falsi) with bisection fallback on a bracket
+/// `f(a) < 0 <= f(b)`.
+fn solve_bracketed(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> f64 {
+    let mut side = 0i32;
+    for _ in 0..200 {
+        let width = b - a;
+        if width.abs() <= 1e-15 * (1.0 + b.abs()) {
+            break;
+        }
+        let mut c = (a * fb - b * fa) / (fb - fa);
+        if !(c > a && c < b) || !c.is_finite() {
+            c = 0.5 * (a + b);
+        }
+        let fc = f(c);
+        if fc == 0.0 {
+            return c;
+        }
+        if (fc < 0.0) == (fa < 0.0) {
+            a = c;
+            fa = fc;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = c;
+            fb = fc;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    if fa.abs() < fb.abs() { a } else { b }
+}
+
+struct MasslessOde<'a> {
+    m: &'a Muscle,
+    u: f64,
+    l_mt0: f64,
+    v_mt: f64,
+    t0: f64,
+}
+
+impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
+    #[inline]
+    fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        let l_mt = self.l_mt0 + self.v_mt * (t - self.t0);
+        let e = self.m.massless_eval(self.u, l_mt, self.v_mt, y[0], y[1]);
+        dy[0] = e.da;
+        dy[1] = e.dft;
+    }
+}
+
+struct MassOde<'a> {
+    m: &'a Muscle,
+    u: f64,
+    l_mt0: f64,
+    v_mt: f64,
+    t0: f64,
+}
+
+impl ODE<f64, [f64; 3]> for MassOde<'_> {
+    #[inline]
+    fn diff(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        let l_mt = self.l_mt0 + self.v_mt * (t - self.t0);
+        let e = self.m.mass_eval(self.u, l_mt, self.v_mt, y[0], y[1], y[2]);
+        dy[0] = e.da;
+        dy[1] = e.dl;
+        dy[2] = e.dv;
+    }
+}
+
+#[cfg(test)]
+mod tests;

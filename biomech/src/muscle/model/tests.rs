@@ -1,0 +1,331 @@
+use super::*;
+use crate::muscle::curves::ForceVelocity;
+
+fn params(contraction: Contraction) -> MuscleParams {
+    MuscleParams { contraction, ..MuscleParams::default() }
+}
+
+fn muscle(contraction: Contraction) -> Muscle {
+    Muscle::new(params(contraction)).unwrap()
+}
+
+/// Millard 2013 benchmark path: l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t).
+fn path(p: &MuscleParams, t: f64) -> (f64, f64) {
+    let w = 2.0 * std::f64::consts::PI;
+    (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * (w * t).sin(), 0.5 * p.l0 * w * (w * t).cos())
+}
+
+fn iso_inputs(p: &MuscleParams, u: f64) -> MuscleInputs {
+    MuscleInputs { u, l_mt: p.l0 * p.alpha0.cos() + p.l_ts, v_mt: 0.0 }
+}
+
+#[test]
+fn defaults_follow_their_sources() {
+    let p = MuscleParams::default();
+    assert!((p.tau_act - 0.010957).abs() < 1e-6);
+    assert!((p.tau_act / p.beta - 0.1 / 1.46).abs() < 1e-12); // 68.5 ms deactivation
+    assert!((p.mass - 7.0667e-5).abs() < 1e-8);
+    assert!((p.b_m - 0.5).abs() < 1e-12);
+    let m = Muscle::new(p.clone()).unwrap();
+    assert!((m.v0() - 0.2).abs() < 1e-15);
+    assert!((m.fibre_width() - 0.01).abs() < 1e-15);
+    // minimum fibre at cos(alpha) = 0.1
+    let cos_min = (m.min_fibre_length().powi(2) - 0.01f64.powi(2)).sqrt() / m.min_fibre_length();
+    assert!((cos_min - 0.1).abs() < 1e-12);
+    assert!((m.min_path_length() - (p.l_ts + 0.1 * m.min_fibre_length())).abs() < 1e-15);
+}
+
+#[test]
+fn activation_matches_closed_form_for_constant_excitation() {
+    for contraction in [Contraction::Massless, Contraction::WithMass] {
+        let m = muscle(contraction);
+        let p = m.params().clone();
+        for (u, a0) in [(1.0, 0.05), (0.0, 0.9), (0.3, 0.1)] {
+            let inputs = iso_inputs(&p, u);
+            let mut s = m.equilibrium(a0, &inputs).unwrap();
+            let (h, n) = (0.005, 20);
+            for k in 0..n {
+                m.advance(&mut s, k as f64 * h, h, &inputs).unwrap();
+            }
+            let t = h * n as f64;
+            let rate = (p.beta + (1.0 - p.beta) * u) / p.tau_act;
+            let a_ss = u / (p.beta + (1.0 - p.beta) * u);
+            let exact = a_ss + (a0 - a_ss) * (-rate * t).exp();
+            assert!((s.a - exact).abs() < 1e-5, "{contraction:?} u={u}: {} vs {exact}", s.a);
+        }
+    }
+    // steady state of excitation_for_activation
+    let beta = 0.16;
+    for a in [0.1, 0.5, 1.0] {
+        let u = excitation_for_activation(a, beta);
+        assert!(activation_rate(u, a, 0.01, beta).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn massless_equilibrium_balances_forces() {
+    for (fl, fv) in [
+        (ActiveForceLength::Spline, ForceVelocity::Spline),
+        (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT),
+    ] {
+        let p = MuscleParams { active_fl: fl, force_velocity: fv, ..params(Contraction::Massless) };
+        let m = Muscle::new(p.clone()).unwrap();
+        for a in [0.0, 0.05, 0.5, 1.0] {
+            for (dl, v_mt) in [(0.0, 0.0), (0.3 * p.l0, 0.0), (-0.2 * p.l0, 0.0), (0.1 * p.l0, 0.05), (0.0, -0.05)] {
+                let inputs = MuscleInputs { u: 0.0, l_mt: iso_inputs(&p, 0.0).l_mt + dl, v_mt };
+                let s = m.equilibrium(a, &inputs).unwrap();
+                let d = m.derivatives(&s, &inputs).unwrap();
+                // dF_t/dt = 0 relative to the tendon's scale F0/l_ts * v0
+                let scale = p.f0 / p.l_ts * m.v0();
+                assert!(d.df_t.abs() < 1e-9 * scale, "a={a} dl={dl} v={v_mt}: dF/dt = {}", d.df_t);
+                let o = m.outputs(&s, &inputs).unwrap();
+                // Force balance F_t = (F_act + F_pe) cos(alpha)
+                let bal = o.f_t - (o.f_active + o.f_passive) * o.alpha.cos();
+                assert!(bal.abs() < 1e-9 * p.f0, "balance {bal}");
+                // rigid-tendon partition
+                assert!((o.v_m - v_mt * o.alpha.cos()).abs() < 1e-9);
+                assert!(o.f_t.is_finite() && o.f_t >= 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn with_mass_equilibrium_has_zero_fibre_acceleration() {
+    let p = params(Contraction::WithMass);
+    let m = Muscle::new(p.clone()).unwrap();
+    for a in [0.0, 0.5, 1.0] {
+        for (dl, v_mt) in [(0.0, 0.0), (0.3 * p.l0, 0.0), (0.1 * p.l0, 0.05)] {
+            let inputs = MuscleInputs { u: 0.0, l_mt: iso_inputs(&p, 0.0).l_mt + dl, v_mt };
+            let s = m.equilibrium(a, &inputs).unwrap();
+            let d = m.derivatives(&s, &inputs).unwrap();
+            // l''_m relative to F0/M (the acceleration scale of the force balance)
+            assert!(d.dv_m.abs() < 1e-9 * p.f0 / p.mass, "a={a}: l'' = {}", d.dv_m);
+            assert!(d.df_t.abs() < 1e-9, "tendon rate {}", d.df_t);
+            let o = m.outputs(&s, &inputs).unwrap();
+            if v_mt == 0.0 {
+                let bal = o.f_t - (o.f_active + o.f_passive) * o.alpha.cos();
+                assert!(bal.abs() < 1e-9, "balance {bal}");
+            }
+        }
+    }
+}
+
+#[test]
+fn zero_activation_is_passive_only_and_finite() {
+    // With mass and no floors: exactly passive.
+    let p = MuscleParams { a_min: 0.0, fl_min: 0.0, ..params(Contraction::WithMass) };
+    let m = Muscle::new(p.clone()).unwrap();
+    let inputs = MuscleInputs { u: 0.0, l_mt: iso_inputs(&p, 0.0).l_mt + 0.4 * p.l0, v_mt: 0.0 };
+    let s = m.equilibrium(0.0, &inputs).unwrap();
+    let o = m.outputs(&s, &inputs).unwrap();
+    assert_eq!(o.f_active, 0.0);
+    assert!(o.f_passive > 0.0);
+    assert!((o.f_t - o.f_passive * o.alpha.cos()).abs() < 1e-12);
+    // Massless: a = 0 and u = 0 is finite, force is passive plus the floor's a_min f_l.
+    let mm = muscle(Contraction::Massless);
+    let mut s = mm.equilibrium(0.0, &inputs).unwrap();
+    for k in 0..50 {
+        mm.advance(&mut s, k as f64 * 0.01, 0.01, &inputs).unwrap();
+    }
+    let o = mm.outputs(&s, &inputs).unwrap();
+    assert!(o.f_t.is_finite() && o.v_m.is_finite() && s.a.is_finite());
+    assert!(o.f_active <= 0.01 * mm.params().f0 * 1.0001 + 1e-12);
+    // slack path at zero activation: F_t = 0 (tendon slack), no NaN
+    let slack = MuscleInputs { l_mt: iso_inputs(&p, 0.0).l_mt - 0.3 * p.l0, ..inputs };
+    let mut s = mm.equilibrium(0.0, &slack).unwrap();
+    mm.advance(&mut s, 0.0, 0.01, &slack).unwrap();
+    // (passive force is zero at this length; only the floors' a_min fl F0 remains)
+    assert!(s.f_t.is_finite() && s.f_t >= 0.0 && s.f_t <= 0.01 * mm.params().f0 * 1.0001);
+}
+
+fn run_benchmark(m: &Muscle, a: f64, h: f64) -> Vec<f64> {
+    let p = m.params();
+    let u = excitation_for_activation(a, p.beta);
+    let (l, v) = path(p, 0.0);
+    let mut s = m.equilibrium(a, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+    let n = (1.0 / h).round() as usize;
+    let mut forces = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (l, v) = path(p, t);
+        let inputs = MuscleInputs { u, l_mt: l, v_mt: v };
+        m.advance(&mut s, t, h, &inputs).unwrap();
+        let (l1, v1) = path(p, t + h);
+        let o = m.outputs(&s, &MuscleInputs { u, l_mt: l1, v_mt: v1 }).unwrap();
+        assert!(o.f_t.is_finite() && o.l_m.is_finite() && o.v_m.is_finite());
+        assert!((s.a - a).abs() < 1e-6, "activation drifted: {}", s.a);
+        forces.push(o.f_t);
+    }
+    forces
+}
+
+#[test]
+fn benchmark_path_massless_and_with_mass_agree() {
+    for (fl, fv) in [
+        (ActiveForceLength::Spline, ForceVelocity::Spline),
+        (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT),
+    ] {
+        let base = MuscleParams { active_fl: fl, force_velocity: fv, ..MuscleParams::default() };
+        let ml = Muscle::new(MuscleParams { contraction: Contraction::Massless, ..base.clone() }).unwrap();
+        // The massless model neglects B_m; compare with an undamped with-mass muscle whose
+        // mass is 1/10 of the default, so inertia is negligible.
+        let wm = Muscle::new(MuscleParams {
+            contraction: Contraction::WithMass,
+            b_m: 0.0,
+            mass: base.mass * 0.1,
+            ..base.clone()
+        })
+        .unwrap();
+        // Communication step 1 ms: within a step l_mt is extrapolated linearly, and the jump
+        // back onto the true path at the next step (O(h^2)) goes into the fibre in the
+        // massless model but into the tendon in the with-mass one; this input error, not
+        // the physics, dominates the difference (2e-2 F0 at h = 10 ms, 2-4e-3 F0 at 1 ms).
+        for a in [0.5, 1.0] {
+            let f1 = run_benchmark(&ml, a, 0.001);
+            let f2 = run_benchmark(&wm, a, 0.001);
+            let max_diff = f1.iter().zip(&f2).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+            let max_f = f1.iter().cloned().fold(0.0, f64::max);
+            assert!(max_f > 0.2 * a && max_f < 2.0, "{fl:?} a={a}: max F_t {max_f}");
+            assert!(max_diff < 5e-3 * base.f0, "{fl:?}/{fv:?} a={a}: max |dF_t| = {max_diff}");
+        }
+    }
+}
+
+#[test]
+fn bad_parameters_are_reported() {
+    let bad = |p: MuscleParams, name: &str| {
+        let e = Muscle::new(p).unwrap_err();
+        assert!(e.is_parameter_error(), "{e}");
+        assert!(e.to_string().contains(name), "{e}");
+    };
+    let d = MuscleParams::default;
+    bad(MuscleParams { f0: 0.0, ..d() }, "f0");
+    bad(MuscleParams { f0: f64::NAN, ..d() }, "f0");
+    bad(MuscleParams { l0: -1.0, ..d() }, "l0");
+    bad(MuscleParams { l_ts: 0.0, ..d() }, "l_ts");
+    bad(MuscleParams { tau_c: 0.0, ..d() }, "tau_c");
+    bad(MuscleParams { tau_act: -0.01, ..d() }, "tau_act");
+    bad(MuscleParams { alpha0: std::f64::consts::FRAC_PI_2, ..d() }, "alpha0");
+    bad(MuscleParams { alpha0: -0.1, ..d() }, "alpha0");
+    bad(MuscleParams { beta: 1.0, ..d() }, "beta");
+    bad(MuscleParams { beta: 0.0, ..d() }, "beta");
+    bad(MuscleParams { a_min: 0.0, ..d() }, "a_min");
+    bad(MuscleParams { fl_min: 0.0, ..d() }, "fl_min");
+    bad(MuscleParams { mass: 0.0, contraction: Contraction::WithMass, ..d() }, "mass");
+    bad(MuscleParams { b_m: -1.0, contraction: Contraction::WithMass, ..d() }, "b_m");
+    bad(MuscleParams { rtol: 0.0, ..d() }, "rtol");
+    bad(MuscleParams { force_velocity: ForceVelocity::Hill { a: -1.0, f_max: 1.8 }, ..d() }, "force_velocity.a");
+    bad(MuscleParams { force_velocity: ForceVelocity::Hill { a: 0.25, f_max: 0.9 }, ..d() }, "f_max");
+}
+
+#[test]
+fn bad_inputs_are_reported_not_panicked() {
+    for contraction in [Contraction::Massless, Contraction::WithMass] {
+        let m = muscle(contraction);
+        let p = m.params().clone();
+        let ok = iso_inputs(&p, 0.5);
+        let s = m.equilibrium(0.5, &ok).unwrap();
+        let is_input = |e: MuscleError, name: &str| {
+            assert!(matches!(&e, MuscleError::InvalidInput { name: n, .. } if *n == name), "{e}");
+            assert!(!e.is_parameter_error());
+        };
+        // excitation
+        for u in [-0.1, 1.1, f64::NAN, f64::INFINITY] {
+            is_input(m.equilibrium(0.5, &MuscleInputs { u, ..ok }).unwrap_err(), "u");
+            let mut s2 = s;
+            is_input(m.advance(&mut s2, 0.0, 0.01, &MuscleInputs { u, ..ok }).unwrap_err(), "u");
+            assert_eq!(s2, s, "state must be unchanged on error");
+        }
+        // within rounding: clamped
+        let mut s2 = s;
+        m.advance(&mut s2, 0.0, 0.01, &MuscleInputs { u: 1.0 + 1e-10, ..ok }).unwrap();
+        m.advance(&mut s2, 0.01, 0.01, &MuscleInputs { u: -1e-10, ..ok }).unwrap();
+        // non-finite path
+        is_input(m.outputs(&s, &MuscleInputs { l_mt: f64::NAN, ..ok }).unwrap_err(), "l_mt");
+        is_input(m.derivatives(&s, &MuscleInputs { v_mt: f64::INFINITY, ..ok }).unwrap_err(), "v_mt");
+        // path too short, also when reached at the end of the step
+        let e = m.equilibrium(0.5, &MuscleInputs { l_mt: p.l_ts, ..ok }).unwrap_err();
+        assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
+        assert!(e.to_string().contains("shorter"));
+        let mut s2 = s;
+        let e = m
+            .advance(&mut s2, 0.0, 1.0, &MuscleInputs { v_mt: -(ok.l_mt - p.l_ts), ..ok })
+            .unwrap_err();
+        assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
+        // bad step and time
+        let mut s2 = s;
+        is_input(m.advance(&mut s2, 0.0, 0.0, &ok).unwrap_err(), "h");
+        is_input(m.advance(&mut s2, 0.0, f64::NAN, &ok).unwrap_err(), "h");
+        is_input(m.advance(&mut s2, f64::INFINITY, 0.01, &ok).unwrap_err(), "t");
+        // bad state
+        is_input(m.outputs(&MuscleState { a: 2.0, ..s }, &ok).unwrap_err(), "a");
+        is_input(m.outputs(&MuscleState { a: f64::NAN, ..s }, &ok).unwrap_err(), "a");
+        is_input(m.equilibrium(-0.5, &ok).unwrap_err(), "a");
+        match contraction {
+            Contraction::Massless => {
+                is_input(m.outputs(&MuscleState { f_t: f64::NAN, ..s }, &ok).unwrap_err(), "f_t");
+                let e = m.outputs(&MuscleState { f_t: 10.0 * p.f0, ..s }, &ok).unwrap_err();
+                assert!(matches!(e, MuscleError::TendonRupture { .. }), "{e}");
+            }
+            Contraction::WithMass => {
+                is_input(m.outputs(&MuscleState { l_m: -1.0, ..s }, &ok).unwrap_err(), "l_m");
+                is_input(m.outputs(&MuscleState { v_m: f64::NAN, ..s }, &ok).unwrap_err(), "v_m");
+            }
+        }
+        // a path so long that the passive fibre would rupture the tendon: no equilibrium
+        let e = m.equilibrium(1.0, &MuscleInputs { l_mt: ok.l_mt + 3.0 * p.l0, ..ok }).unwrap_err();
+        assert!(matches!(e, MuscleError::NoEquilibrium { .. } | MuscleError::TendonRupture { .. }), "{e}");
+    }
+}
+
+#[test]
+fn huge_and_odd_inputs_never_panic() {
+    for contraction in [Contraction::Massless, Contraction::WithMass] {
+        let m = muscle(contraction);
+        let p = m.params().clone();
+        for l_mt in [p.l_ts + 0.5 * p.l0, 1.0, 1e6, 1e300, -1.0, 0.0] {
+            for v_mt in [-1e3, -1.0, 0.0, 1.0, 1e3] {
+                for u in [0.0, 0.5, 1.0] {
+                    let inputs = MuscleInputs { u, l_mt, v_mt };
+                    if let Ok(mut s) = m.equilibrium(u, &inputs) {
+                        let _ = m.advance(&mut s, 0.0, 0.01, &inputs);
+                        let _ = m.outputs(&s, &inputs);
+                        let _ = m.derivatives(&s, &inputs);
+                        assert!(s.a.is_finite() && s.f_t.is_finite());
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn serde_round_trip_of_model_and_state() {
+    let m = muscle(Contraction::WithMass);
+    let inputs = iso_inputs(m.params(), 0.3);
+    let s = m.equilibrium(0.3, &inputs).unwrap();
+    let bytes = postcard::to_allocvec(&(m.clone(), s)).unwrap();
+    let (m2, s2): (Muscle, MuscleState) = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(m2, m);
+    assert_eq!(s2, s);
+}
+
+#[test]
+fn every_solver_choice_integrates_both_models() {
+    for method in [OdeMethod::Radau5, OdeMethod::Dopri5, OdeMethod::Dop853] {
+        for contraction in [Contraction::Massless, Contraction::WithMass] {
+            if method != OdeMethod::Radau5 && contraction == Contraction::WithMass {
+                continue; // explicit methods on the stiff with-mass model: slow
+            }
+            let m = Muscle::new(MuscleParams { method: Some(method), contraction, ..MuscleParams::default() }).unwrap();
+            let p = m.params().clone();
+            let (l, v) = path(&p, 0.0);
+            let inputs = MuscleInputs { u: 1.0, l_mt: l, v_mt: v };
+            let mut s = m.equilibrium(1.0, &inputs).unwrap();
+            let r = m.advance(&mut s, 0.0, 0.01, &inputs);
+            assert!(r.is_ok(), "{method:?} {contraction:?}: {r:?}");
+            assert!(s.f_t.is_finite() && s.f_t > 0.0, "{method:?} {contraction:?}");
+        }
+    }
+}

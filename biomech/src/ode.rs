@@ -1,0 +1,187 @@
+//! A thin wrapper over the `differential-equations` crate: integrate a small fixed-size ODE
+//! `y' = f(t, y)`, `y: [f64; N]`, from `t0` to `t1` in place, with a chosen method and
+//! tolerances, returning only the final state and a few statistics.
+//!
+//! Why a wrapper and not `IVP::ode(..).solve()`: the builder stores every accepted step in a
+//! `Solution` (heap vectors); a co-simulation step needs only the end state, so this drives
+//! the crate's `OrdinaryNumericalMethod::{init, step}` directly, the same loop as the crate's
+//! own `solve_ode` (clip the last step to `t1`) without the output vectors.
+//! The crate's solvers allocate a few small buffers at construction (Jacobian, LU) but the
+//! state `[f64; N]` lives on the stack.
+
+use differential_equations::error::Error;
+use differential_equations::methods::{ExplicitRungeKutta, ImplicitRungeKutta};
+use differential_equations::ode::{OrdinaryNumericalMethod, ODE};
+use differential_equations::status::Status;
+use serde::{Deserialize, Serialize};
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum OdeMethod {
+    /// Dormand-Prince 5(4), explicit: cheapest for non-stiff problems.
+    Dopri5,
+    /// Dormand-Prince 8(5,3), explicit, high order.
+    Dop853,
+    /// Radau IIA order 5 (Hairer & Wanner), implicit, L-stable: stiff problems.
+    Radau5,
+}
+// Not offered, after trying them on the muscle models (differential-equations 0.7.0): the
+// crate's ESDIRK/Kvaerno methods (absolute Newton tolerance, finite-difference Jacobian)
+// report "stiffness" and give up at the C0 kinks of the passive and tendon curves at slack
+// length, and its BDF reports "step size too small" on the first steps of the with-mass
+// model. Radau5 (a port of Hairer's code) handles both models.
+
+/// Options of one integration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OdeOptions {
+    pub method: OdeMethod,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance (in the units of the state components).
+    pub atol: f64,
+    /// Maximum number of steps per call.
+    pub max_steps: usize,
+}
+
+impl Default for OdeOptions {
+    fn default() -> Self {
+        Self { method: OdeMethod::Dopri5, rtol: 1e-6, atol: 1e-9, max_steps: 100_000 }
+    }
+}
+
+/// Statistics of one integration.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct OdeStats {
+    pub accepted: usize,
+    pub rejected: usize,
+    pub f_evals: usize,
+}
+
+fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
+    match e {
+        Error::BadInput { msg } => format!("bad input: {msg}"),
+        Error::MaxSteps { t, y } => format!("maximum step count reached at t = {t}, y = {y:?}"),
+        Error::StepSize { t, y } => format!("step size became too small at t = {t}, y = {y:?}"),
+        Error::Stiffness { t, y } => {
+            format!("stiffness detected at t = {t}, y = {y:?}: use an implicit method")
+        }
+        Error::LinearAlgebra { t, y, msg } => {
+            format!("linear algebra failure at t = {t}, y = {y:?}: {msg}")
+        }
+        other => format!("{other:?}"),
+    }
+}
+
+fn drive<const N: usize, S, F>(
+    solver: &mut S,
+    ode: &F,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    max_steps: usize,
+) -> Result<OdeStats, String>
+where
+    S: OrdinaryNumericalMethod<f64, [f64; N]>,
+    F: ODE<f64, [f64; N]>,
+{
+    let mut stats = OdeStats::default();
+    let ev = solver.init(ode, t0, t1, y).map_err(|e| describe(&e))?;
+    stats.f_evals += ev.function;
+    solver.set_status(Status::Solving);
+    let tiny = 10.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(1.0);
+    loop {
+        if solver.t() + solver.h() > t1 {
+            let h_new = t1 - solver.t();
+            if h_new.abs() <= tiny {
+                break;
+            }
+            solver.set_h(h_new);
+        }
+        let ev = solver.step(ode).map_err(|e| describe(&e))?;
+        stats.f_evals += ev.function;
+        if let Status::RejectedStep = solver.status() {
+            stats.rejected += 1;
+        } else {
+            stats.accepted += 1;
+            if (t1 - solver.t()).abs() <= tiny {
+                break;
+            }
+        }
+        if stats.accepted + stats.rejected > max_steps {
+            return Err(format!(
+                "more than {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})",
+                solver.t()
+            ));
+        }
+        if !solver.h().is_finite() || solver.h() <= 0.0 {
+            return Err(format!("step size became {} at t = {}", solver.h(), solver.t()));
+        }
+    }
+    *y = *solver.y();
+    Ok(stats)
+}
+
+/// Integrates `ode` from `t0` to `t1 > t0`, overwriting `y` with the state at `t1`.
+/// On error `y` is left unchanged and the message says why.
+pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
+    ode: &F,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+) -> Result<OdeStats, String> {
+    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+        return Err(format!("need finite t0 < t1, got t0 = {t0}, t1 = {t1}"));
+    }
+    if !(opts.rtol.is_finite() && opts.rtol > 0.0 && opts.atol.is_finite() && opts.atol > 0.0) {
+        return Err(format!("tolerances must be positive, got rtol = {}, atol = {}", opts.rtol, opts.atol));
+    }
+    let (r, a, n) = (opts.rtol, opts.atol, opts.max_steps);
+    let h_max = t1 - t0;
+    match opts.method {
+        OdeMethod::Dopri5 => {
+            let mut s = ExplicitRungeKutta::dopri5().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            drive(&mut s, ode, t0, t1, y, n)
+        }
+        OdeMethod::Dop853 => {
+            let mut s = ExplicitRungeKutta::dop853().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            drive(&mut s, ode, t0, t1, y, n)
+        }
+        OdeMethod::Radau5 => {
+            let mut s = ImplicitRungeKutta::radau5().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            drive(&mut s, ode, t0, t1, y, n)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Decay(f64);
+    impl ODE<f64, [f64; 2]> for Decay {
+        fn diff(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+            dy[0] = -self.0 * y[0];
+            dy[1] = -y[1] + (y[0] - 1.0);
+        }
+    }
+
+    #[test]
+    fn every_method_solves_a_stiff_linear_system() {
+        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5] {
+            let k = 50.0;
+            let mut y = [1.0, 0.0];
+            let opts = OdeOptions { method, rtol: 1e-8, atol: 1e-10, ..Default::default() };
+            integrate(&Decay(k), 0.0, 0.7, &mut y, &opts).unwrap();
+            assert!((y[0] - (-k * 0.7f64).exp()).abs() < 1e-6, "{method:?}: {y:?}");
+        }
+    }
+
+    #[test]
+    fn bad_interval_is_an_error() {
+        let mut y = [1.0, 0.0];
+        assert!(integrate(&Decay(1.0), 1.0, 1.0, &mut y, &OdeOptions::default()).is_err());
+        assert!(integrate(&Decay(1.0), 0.0, f64::NAN, &mut y, &OdeOptions::default()).is_err());
+        assert_eq!(y, [1.0, 0.0]);
+    }
+}
