@@ -120,6 +120,17 @@ class Slave:
         self.t += h
         return status
 
+    def raw_do_step(self, h: float) -> int:
+        """fmi2DoStep through ctypes, returning the status instead of raising (for discards)."""
+        import ctypes, os
+
+        lib = ctypes.CDLL(os.path.join(self.unzipdir, "binaries", "linux64", f"{self.md.coSimulation.modelIdentifier}.so"))
+        lib.fmi2DoStep.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+        status = lib.fmi2DoStep(self.fmu.component, self.t, h, 1)
+        if status <= 1:
+            self.t += h
+        return status
+
     def close(self):
         try:
             self.fmu.terminate()

@@ -228,6 +228,11 @@ fn inputs_from(v: &Values) -> MuscleInputs {
 /// Parameter mistakes cannot be mended by the master mid-run: errors. Physical trouble at run
 /// time (path too short, tendon rupture, no equilibrium for these inputs): discards.
 fn failure(e: MuscleError) -> Failure {
+    if let MuscleError::InvalidParameter { name, value, why } = &e {
+        // Name the parameter as the FMU's variable table does (the physics spells it in snake case).
+        let fmu_name = description().variables.iter().map(|v| v.name).find(|n| n.eq_ignore_ascii_case(name)).unwrap_or(name);
+        return Failure::Error(format!("invalid parameter {} = {}: {}", fmu_name, value, why));
+    }
     if e.is_parameter_error() {
         Failure::Error(e.to_string())
     } else {
