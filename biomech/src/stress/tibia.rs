@@ -1,0 +1,297 @@
+//! Parametric tibia: a hollow rounded-triangle cross-section whose size, shape and cortical
+//! thickness vary along the bone.
+//!
+//! # Outer contour
+//!
+//! In section coordinates (η anterior, ξ = ζ × η), with t the polar angle measured from anterior,
+//!
+//! ```text
+//! ρ(t) = 1 + e cos 3t,     η = α ρ(t) cos t,     ξ = β ρ(t) sin t
+//! ```
+//!
+//! a three-lobed "rounded triangle": lobes at t = 0 (the anterior crest) and t = ±120° (the medial
+//! border and the interosseous border), flat faces at ±60° (the anteromedial and anterolateral
+//! surfaces) and 180° (the posterior surface), which is the textbook triangular shape of the tibial
+//! shaft. `e` (the triangularity) goes to 0 at the ends, where the metaphyses are oval. The AP
+//! extent is exactly 2α (ρ(0) + ρ(π) = 2), so α = D_ap/2; β is set numerically so that the ML
+//! extent is D_ml. The contour is symmetric about the η axis: the real medial/lateral asymmetry of
+//! the shaft is not modelled.
+//!
+//! # Medullary canal
+//!
+//! An ellipse centred at the middle of the AP extent (η = α e) on the η axis, with the aspect ratio
+//! of (D_ap − 2t_c) : (D_ml − 2t_c), as large as possible (at most those semi-axes) while leaving a
+//! wall of at least t_c everywhere: t_c is the MINIMUM cortical thickness, reached at one or more
+//! points; the wall is thicker in the lobes (anterior crest and borders), as in real tibiae.
+//! (Section construction fails with [`StressError::DegenerateSection`] if no canal fits.)
+//! Trabecular bone in the metaphyses is ignored (hollow shell), as in a plain cortical beam model.
+//!
+//! # Dimensions (stations along s = ζ/L, linear interpolation between them)
+//!
+//! | s | D_ap mm | D_ml mm | t_c mm | e |
+//! |---|---|---|---|---|
+//! | 0.00 | 48 | 76 | 1.5 | 0.00 |
+//! | 0.08 | 42 | 60 | 2.0 | 0.03 |
+//! | 0.20 | 33 | 30 | 3.5 | 0.08 |
+//! | 0.35 | 30 | 23 | 4.5 | 0.10 |
+//! | 0.50 | 29 | 22 | 5.0 | 0.10 |
+//! | 0.65 | 27 | 22 | 4.5 | 0.08 |
+//! | 0.80 | 26 | 25 | 3.5 | 0.04 |
+//! | 0.92 | 32 | 36 | 2.0 | 0.02 |
+//! | 1.00 | 36 | 44 | 1.5 | 0.00 |
+//!
+//! Sources and choices:
+//! * Proximal end (s = 0): tibial-plateau ML about 76–80 mm and AP about 48–54 mm in adult men, from
+//!   CT and cadaver morphometry for knee arthroplasty (Cheng et al. 2009, Kwak et al. 2007, Mensch &
+//!   Amstutz 1975, as tabulated in PMC9703208, Table 5). We use 76 × 48 mm.
+//! * Midshaft: AP about 30 mm and ML about 22 mm outer diameter with a 4–6 mm cortex (the brief's
+//!   typical adult values; consistent with the pQCT trends of Capozza et al. 2010, J Anat 216:470,
+//!   in which cortical area and thickness peak in the middle third of the shaft and fall towards the
+//!   thin-shelled metaphyses, while the total area grows towards both ends).
+//! * Distal end (s = 1): the plafond articulates with a talar dome about 28–30 mm wide
+//!   (Hayes et al. 2006, 3D-CT, PMC1888582); with the medial malleolus the distal tibia is wider.
+//!   The 44 × 36 mm is OUR CHOICE of that order, as are the intermediate stations, the 1.5 mm
+//!   metaphyseal cortex and the triangularity values (chosen so that the shaft looks like a tibia
+//!   and the canal stays inside the cortex).
+//!
+//! Length: the default is the shank segment length 0.4428 m of REFERENCE-DATA.md section 3 (Winter's
+//! data via gait2d, knee joint centre to ankle joint centre). The bone is modelled as spanning joint
+//! centre to joint centre, so that the joint loads act at its ends C_1 and C_n; the anatomical tibia
+//! (plateau to plafond) is about the same length (typical adult 0.36–0.43 m).
+
+use super::geometry::{self, P2};
+use super::section::CrossSection;
+use super::StressError;
+use serde::{Deserialize, Serialize};
+
+/// Which leg: decides whether +ξ is lateral (right) or medial (left). See the module docs of
+/// [`crate::stress`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Side {
+    #[default]
+    Right,
+    Left,
+}
+
+/// One station of the parametric shape at `s = ζ/L`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Station {
+    /// Fraction of the length from the proximal end (0) to the distal end (1).
+    pub s: f64,
+    /// Outer anteroposterior extent D_ap, m.
+    pub ap: f64,
+    /// Outer mediolateral extent D_ml, m.
+    pub ml: f64,
+    /// Cortical thickness t_c, m.
+    pub cortex: f64,
+    /// Triangularity e of the outer contour (0 = ellipse); e ≤ 0.1 keeps it convex
+    /// (the curvature of ρ = 1 + e cos 3t changes sign at the flat faces when e > 1/10).
+    pub triangularity: f64,
+}
+
+const fn st(s: f64, ap_mm: f64, ml_mm: f64, t_mm: f64, e: f64) -> Station {
+    Station { s, ap: ap_mm * 1e-3, ml: ml_mm * 1e-3, cortex: t_mm * 1e-3, triangularity: e }
+}
+
+/// The default stations (see the table in the module docs).
+pub const DEFAULT_STATIONS: [Station; 9] = [
+    st(0.00, 48.0, 76.0, 1.5, 0.00),
+    st(0.08, 42.0, 60.0, 2.0, 0.03),
+    st(0.20, 33.0, 30.0, 3.5, 0.08),
+    st(0.35, 30.0, 23.0, 4.5, 0.10),
+    st(0.50, 29.0, 22.0, 5.0, 0.10),
+    st(0.65, 27.0, 22.0, 4.5, 0.08),
+    st(0.80, 26.0, 25.0, 3.5, 0.04),
+    st(0.92, 32.0, 36.0, 2.0, 0.02),
+    st(1.00, 36.0, 44.0, 1.5, 0.00),
+];
+
+/// Default bone length: the shank segment length, knee to ankle joint centre (REFERENCE-DATA.md §3), m.
+pub const DEFAULT_LENGTH: f64 = 0.4428;
+
+/// The parametric tibia.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TibiaGeometry {
+    /// Length L from C_1 (knee joint centre) to C_n (ankle joint centre), m.
+    pub length: f64,
+    pub side: Side,
+    /// Stations in increasing `s`, the first at s = 0 and the last at s = 1.
+    pub stations: Vec<Station>,
+    /// Vertices of the outer contour and of the canal polygon.
+    pub n_outer: usize,
+    pub n_inner: usize,
+}
+
+impl Default for TibiaGeometry {
+    fn default() -> Self {
+        TibiaGeometry { length: DEFAULT_LENGTH, side: Side::Right, stations: DEFAULT_STATIONS.to_vec(), n_outer: 360, n_inner: 180 }
+    }
+}
+
+impl TibiaGeometry {
+    /// The default tibia with another length (the cross-section dimensions are not scaled).
+    pub fn with_length(length: f64) -> Self {
+        TibiaGeometry { length, ..Default::default() }
+    }
+
+    /// Checks the length, the stations and the polygon resolution.
+    pub fn validate(&self) -> Result<(), StressError> {
+        if !self.length.is_finite() {
+            return Err(StressError::NonFinite("bone length".into()));
+        }
+        if !(self.length > 0.0) {
+            return Err(StressError::BadLength(self.length));
+        }
+        if self.n_outer < 8 || self.n_inner < 8 {
+            return Err(StressError::BadGeometry(format!(
+                "polygon resolution {} / {} vertices is too coarse (need at least 8)",
+                self.n_outer, self.n_inner
+            )));
+        }
+        let n = self.stations.len();
+        if n < 2 {
+            return Err(StressError::BadGeometry(format!("{n} shape stations (need at least 2)")));
+        }
+        for (i, s) in self.stations.iter().enumerate() {
+            if ![s.s, s.ap, s.ml, s.cortex, s.triangularity].iter().all(|v| v.is_finite()) {
+                return Err(StressError::NonFinite(format!("shape station {i}")));
+            }
+            if !(s.ap > 0.0 && s.ml > 0.0 && s.cortex > 0.0) || !(0.0..0.5).contains(&s.triangularity) {
+                return Err(StressError::BadGeometry(format!(
+                    "shape station {i}: need D_ap, D_ml, t_c > 0 and 0 <= e < 0.5, got {s:?}"
+                )));
+            }
+            if 2.0 * s.cortex >= s.ap.min(s.ml) {
+                return Err(StressError::DegenerateSection(format!(
+                    "shape station {i}: cortex {} m leaves no canal in a {} x {} m section",
+                    s.cortex, s.ap, s.ml
+                )));
+            }
+        }
+        if self.stations[0].s != 0.0 || self.stations[n - 1].s != 1.0 || self.stations.windows(2).any(|w| !(w[1].s > w[0].s)) {
+            return Err(StressError::BadGeometry("shape stations must run in increasing s from 0 to 1".into()));
+        }
+        Ok(())
+    }
+
+    /// Shape parameters at `zeta` (m from the proximal end), interpolated linearly.
+    pub fn station_at(&self, zeta: f64) -> Station {
+        let s = (zeta / self.length).clamp(0.0, 1.0);
+        let st = &self.stations;
+        let k = st.windows(2).position(|w| s <= w[1].s).unwrap_or(st.len() - 2);
+        let (a, b) = (st[k], st[k + 1]);
+        let f = (s - a.s) / (b.s - a.s);
+        let lerp = |x: f64, y: f64| x + f * (y - x);
+        Station {
+            s,
+            ap: lerp(a.ap, b.ap),
+            ml: lerp(a.ml, b.ml),
+            cortex: lerp(a.cortex, b.cortex),
+            triangularity: lerp(a.triangularity, b.triangularity),
+        }
+    }
+
+    /// Outer and inner contour at a station, before re-centring on the centroid.
+    pub fn contours(&self, p: &Station) -> (Vec<P2>, Vec<P2>) {
+        let e = p.triangularity;
+        let n = self.n_outer;
+        let unit: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let t = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+                let rho = 1.0 + e * (3.0 * t).cos();
+                (rho * t.cos(), rho * t.sin())
+            })
+            .collect();
+        let half_width = unit.iter().fold(0.0_f64, |m, u| m.max(u.1.abs()));
+        let (alpha, beta) = (p.ap / 2.0, p.ml / (2.0 * half_width));
+        let outer: Vec<P2> = unit.iter().map(|u| [alpha * u.0, beta * u.1]).collect();
+        // Canal: the largest ellipse of aspect (D_ap − 2t_c) : (D_ml − 2t_c), centred at the middle of
+        // the AP extent, that leaves at least t_c of wall (bisection on its scale; the wall shrinks
+        // monotonically as the canal grows). Concentric offsets of an ellipse are not ellipses, so
+        // the plain semi-axes (D/2 − t_c) would thin the wall below t_c between the axes.
+        let centre = [alpha * e, 0.0];
+        let (ai, bi) = (p.ap / 2.0 - p.cortex, p.ml / 2.0 - p.cortex);
+        let ring = |k: f64, n: usize| geometry::ellipse_ring(k * ai, k * bi, centre, 0.0, n);
+        // The search uses a coarser canal polygon (cost: vertices × outer edges per step); the wall
+        // of the final polygon matches t_c to well under 1 %.
+        let n_search = self.n_inner.min(72);
+        let wall = |r: &[P2]| {
+            r.iter()
+                .map(|q| if geometry::point_in_ring(&outer, *q) { geometry::distance_to_ring(&outer, *q) } else { -1.0 })
+                .fold(f64::INFINITY, f64::min)
+        };
+        if wall(&ring(1.0, n_search)) >= p.cortex {
+            return (outer, ring(1.0, self.n_inner));
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..14 {
+            let mid = 0.5 * (lo + hi);
+            if wall(&ring(mid, n_search)) >= p.cortex {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (outer, ring(lo, self.n_inner))
+    }
+
+    /// The cross-section at `zeta` (m from the proximal end), centred on its centroid.
+    pub fn section_at(&self, zeta: f64) -> Result<CrossSection, StressError> {
+        let p = self.station_at(zeta);
+        let (outer, inner) = self.contours(&p);
+        CrossSection::new(outer, vec![inner]).map_err(|e| match e {
+            StressError::DegenerateSection(m) => StressError::DegenerateSection(format!("tibia section at ζ = {zeta:.4} m: {m}")),
+            other => other,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stress_tibia_default_shape_is_valid_and_plausible() {
+        let g = TibiaGeometry::default();
+        g.validate().unwrap();
+        let mut min_wall = f64::INFINITY;
+        for i in 0..=40 {
+            let z = g.length * i as f64 / 40.0;
+            let s = g.section_at(z).unwrap();
+            let p = s.properties();
+            let wall = s.holes()[0].iter().map(|q| geometry::distance_to_ring(s.outer(), *q)).fold(f64::INFINITY, f64::min);
+            let t_c = g.station_at(z).cortex;
+            assert!(wall >= 0.995 * t_c && wall < 1.2 * t_c, "wall {wall} m vs t_c {t_c} m at ζ = {z}");
+            min_wall = min_wall.min(wall);
+            assert!(p.area > 1.5e-4 && p.area < 6e-4, "area {} m² at {}", p.area, z);
+            assert!(p.i_eta_xi.abs() < 1e-6 * p.i_eta.max(p.i_xi), "shape is symmetric about η");
+        }
+        assert!(min_wall > 1.5e-3 * 0.995, "thinnest wall {min_wall} m");
+        // Midshaft: the AP bending stiffness (I_ξ = ∫η²) exceeds the ML one, as in real tibiae.
+        let mid = g.section_at(0.5 * g.length).unwrap().properties();
+        assert!(mid.i_xi > 1.3 * mid.i_eta);
+        // Midshaft cortical area of the order of 300-450 mm² (adult male tibia, pQCT).
+        assert!(mid.area > 3.0e-4 && mid.area < 4.5e-4, "midshaft area {}", mid.area);
+        // Station interpolation reproduces the table at its nodes.
+        let s = g.station_at(0.35 * g.length);
+        assert!((s.ap - 0.030).abs() < 1e-12 && (s.cortex - 0.0045).abs() < 1e-12);
+        let (outer, _) = g.contours(&g.station_at(0.5 * g.length));
+        let ml = outer.iter().map(|p| p[1]).fold(f64::MIN, f64::max) - outer.iter().map(|p| p[1]).fold(f64::MAX, f64::min);
+        let ap = outer.iter().map(|p| p[0]).fold(f64::MIN, f64::max) - outer.iter().map(|p| p[0]).fold(f64::MAX, f64::min);
+        assert!((ml - 0.022).abs() < 2e-5 && (ap - 0.029).abs() < 1e-9, "extents {ap} x {ml}");
+    }
+
+    #[test]
+    fn stress_tibia_bad_geometry_is_error() {
+        assert!(matches!(TibiaGeometry::with_length(0.0).validate(), Err(StressError::BadLength(_))));
+        assert!(matches!(TibiaGeometry::with_length(-0.4).validate(), Err(StressError::BadLength(_))));
+        assert!(matches!(TibiaGeometry::with_length(f64::NAN).validate(), Err(StressError::NonFinite(_))));
+        assert!(matches!(TibiaGeometry::with_length(f64::INFINITY).validate(), Err(StressError::NonFinite(_))));
+        let mut g = TibiaGeometry::default();
+        g.stations[4].cortex = 0.012;
+        assert!(matches!(g.validate(), Err(StressError::DegenerateSection(_))));
+        let mut g = TibiaGeometry::default();
+        g.stations.swap(2, 3);
+        assert!(matches!(g.validate(), Err(StressError::BadGeometry(_))));
+    }
+}
