@@ -3,7 +3,7 @@
 //! show in review), and zips `target/fmu/<Name>.fmu` with
 //! `binaries/linux64/<modelIdentifier>.so`, `modelDescription.xml` and `documentation/`.
 //!
-//! `cargo xtask check-md` only compares the committed XMLs with freshly generated ones.
+//! That a committed XML is stale is caught by each FMU crate's `committed_model_description_is_current` test.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -89,21 +89,6 @@ fn main() {
                 println!("{}", p.strip_prefix(root()).unwrap_or(&p).display());
             }
         }
-        Some("check-md") => {
-            build();
-            let mut stale = false;
-            for (pkg, _, name) in FMUS {
-                let fresh = describe(pkg, "model-description");
-                let path = root().join("modelDescription").join(format!("{}.xml", name));
-                if std::fs::read_to_string(&path).ok().as_deref() != Some(fresh.as_str()) {
-                    eprintln!("xtask: {} is stale; run `cargo xtask fmu` and commit it", path.display());
-                    stale = true;
-                }
-            }
-            if stale {
-                exit(1);
-            }
-        }
-        _ => fail("usage: cargo xtask fmu | check-md"),
+        _ => fail("usage: cargo xtask fmu"),
     }
 }

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job, from a fresh machine with only Rust and python3 on it:
+#   bash scripts/run_all.sh
+# Builds and packages every FMU into target/fmu/, runs the co-simulations and writes the figures
+# and CSVs into out/.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+bash scripts/setup_venv.sh
+cargo xtask fmu
+mkdir -p out
+PY=.venv/bin/python
+$PY scripts/muscle_vs_opensim.py --out out
+echo "run_all: figures and CSVs are in out/"
+ls out
