@@ -127,6 +127,29 @@ impl StressResult {
     pub fn peak_abs_sigma_mpa(&self) -> f64 {
         self.peak_tension.sigma_mpa.abs().max(self.peak_compression.sigma_mpa.abs())
     }
+
+    /// The section table as CSV (one row per section; SI for geometry and loads, MPa for
+    /// stresses), the data of the chapter's Figures 15-16.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("index,zeta_m,area_m2,I_eta_m4,I_xi_m4,I_eta_xi_m4,P_zeta_N,P_eta_N,P_xi_N,M_zeta_Nm,M_eta_Nm,M_xi_Nm");
+        for c in Cortex::ALL {
+            let n = format!("{c:?}").to_lowercase();
+            out.push_str(&format!(",sigma_{n}_MPa,tau_zeta_eta_{n}_MPa,tau_zeta_xi_{n}_MPa"));
+        }
+        out.push('\n');
+        for s in &self.sections {
+            let (f, m) = (s.resultants.force, s.resultants.moment);
+            out.push_str(&format!(
+                "{},{},{:e},{:e},{:e},{:e},{},{},{},{},{},{}",
+                s.index, s.zeta, s.area, s.i_eta, s.i_xi, s.i_eta_xi, f.zeta, f.eta, f.xi, m.zeta, m.eta, m.xi
+            ));
+            for c in &s.cortex {
+                out.push_str(&format!(",{},{},{}", c.sigma_mpa, c.tau_zeta_eta_mpa, c.tau_zeta_xi_mpa));
+            }
+            out.push('\n');
+        }
+        out
+    }
 }
 
 /// Runs the stress analysis of the chapter's section 4.1 on `geometry` under `loads`.

@@ -22,6 +22,8 @@
 //!   ζ = −y, η = x, ξ = z. For a sagittal-plane gait model (x forward, y up), a shank load
 //!   (F_x, F_y) in the shank's own frame becomes (F_ζ, F_η, F_ξ) = (−F_y, F_x, 0), and a sagittal moment
 //!   M_z (counter-clockwise seen from the right, i.e. about +z) becomes M_ξ = M_z (right leg).
+//! * [`TibiaFrame`] builds this frame from knee and ankle joint centres in a gait model's frame and
+//!   converts loads into it.
 //! * Vectors are [`Vec3`] with components `(zeta, eta, xi)`; SI units: m, N, N m.
 //! * Loads are those exerted ON the tibia. Internal resultants `P`, `M` are those on the face with
 //!   outward normal +ζ (what the distal piece exerts on the proximal one), moments about the section
@@ -37,7 +39,11 @@
 //! forces) and [`section`] (stresses; two sign/typo fixes: B = I_η I_ξ − I_ηξ², and the sign of the
 //! torsional shear components).
 
+// `!(x > 0.0)` is used on purpose throughout: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod analysis;
+pub mod frame;
 pub mod geometry;
 pub mod loads;
 pub mod section;
@@ -48,6 +54,7 @@ pub mod vec3;
 mod tests;
 
 pub use analysis::{analyse, analyse_with_and_without_muscles, Cortex, CortexStress, Extreme, SectionResult, StressOptions, StressResult, PA_PER_MPA};
+pub use frame::TibiaFrame;
 pub use loads::{AppliedLoads, MuscleLoad, MuscleReactions, ResidualPolicy, TibiaLoads};
 pub use section::{CrossSection, PointStress, SectionProperties, SectionResultants};
 pub use tibia::{Side, Station, TibiaGeometry};

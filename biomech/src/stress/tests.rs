@@ -424,6 +424,9 @@ fn stress_analysis_nm_versus_muscles_stance_case() {
     assert!((nm.sections[0].resultants.force.zeta + 750.0).abs() < 1e-9);
     // Peaks are attained somewhere in the table.
     assert!(with.sections.iter().any(|s| s.cortex.iter().any(|c| c.sigma_mpa == with.peak_tension.sigma_mpa)));
+    let csv = with.to_csv();
+    assert_eq!(csv.lines().count(), 52);
+    assert!(csv.lines().all(|l| l.split(',').count() == 24));
     // Results are serde types and clone.
     fn serde_type<T: serde::Serialize + serde::de::DeserializeOwned>(_: &T) {}
     serde_type(&with);

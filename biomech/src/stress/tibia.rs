@@ -156,7 +156,7 @@ impl TibiaGeometry {
             if ![s.s, s.ap, s.ml, s.cortex, s.triangularity].iter().all(|v| v.is_finite()) {
                 return Err(StressError::NonFinite(format!("shape station {i}")));
             }
-            if !(s.ap > 0.0 && s.ml > 0.0 && s.cortex > 0.0) || !(0.0..0.5).contains(&s.triangularity) {
+            if !(s.ap > 0.0 && s.ml > 0.0 && s.cortex > 0.0 && (0.0..0.5).contains(&s.triangularity)) {
                 return Err(StressError::BadGeometry(format!(
                     "shape station {i}: need D_ap, D_ml, t_c > 0 and 0 <= e < 0.5, got {s:?}"
                 )));
@@ -178,6 +178,12 @@ impl TibiaGeometry {
     pub fn station_at(&self, zeta: f64) -> Station {
         let s = (zeta / self.length).clamp(0.0, 1.0);
         let st = &self.stations;
+        // Unvalidated geometry: no panic, and a zero station makes section_at fail cleanly.
+        match st.len() {
+            0 => return Station { s, ap: 0.0, ml: 0.0, cortex: 0.0, triangularity: 0.0 },
+            1 => return Station { s, ..st[0] },
+            _ => {}
+        }
         let k = st.windows(2).position(|w| s <= w[1].s).unwrap_or(st.len() - 2);
         let (a, b) = (st[k], st[k + 1]);
         let f = (s - a.s) / (b.s - a.s);
@@ -237,6 +243,10 @@ impl TibiaGeometry {
 
     /// The cross-section at `zeta` (m from the proximal end), centred on its centroid.
     pub fn section_at(&self, zeta: f64) -> Result<CrossSection, StressError> {
+        self.validate()?;
+        if !zeta.is_finite() {
+            return Err(StressError::NonFinite("section position ζ".into()));
+        }
         let p = self.station_at(zeta);
         let (outer, inner) = self.contours(&p);
         CrossSection::new(outer, vec![inner]).map_err(|e| match e {
