@@ -564,3 +564,32 @@ fn stress_bad_inputs_are_errors_with_messages() {
     assert!(matches!(analyse(&g, &ok, &lam), Err(StressError::BadOption(_))));
     assert!(matches!(analyse(&g, &ok, &StressOptions { attachment_tolerance: f64::NAN, ..opts }), Err(StressError::BadOption(_))));
 }
+
+/// Transverse shear on the tibia shape: zero where the chord is tangent (the anterior apex and the
+/// posterior face, by the η symmetry of the shape), equal on the medial and lateral neutral-axis
+/// points, and the chord average across the centroidal axis of the order of V/A (between V/A and
+/// 3 V/A, the range of common solid and hollow sections).
+#[test]
+fn stress_shear_on_the_tibia_shape_is_plausible() {
+    let g = TibiaGeometry::default();
+    for k in 0..=10 {
+        let z = g.length * k as f64 / 10.0;
+        let s = g.section_at(z).unwrap();
+        let p = s.properties();
+        let va = 1000.0 / p.area;
+        let pt = |c: Cortex| s.outer_point(c.direction(Side::Right)).unwrap();
+        // V along η.
+        let r = res(Vec3::new(0.0, 1000.0, 0.0), Vec3::ZERO);
+        for c in [Cortex::Anterior, Cortex::Posterior] {
+            assert!(s.stress_at(&p, &r, pt(c)).tau_eta.abs() < 1e-6 * va, "ζ = {z}");
+        }
+        let m = s.stress_at(&p, &r, pt(Cortex::Medial)).tau_eta;
+        let l = s.stress_at(&p, &r, pt(Cortex::Lateral)).tau_eta;
+        assert!((m - l).abs() < 1e-6 * va && m > va && m < 3.0 * va, "ζ = {z}: τ {m} vs V/A {va}");
+        // V along ξ: the η axis is the chord.
+        let r = res(Vec3::new(0.0, 0.0, 1000.0), Vec3::ZERO);
+        let a = s.stress_at(&p, &r, pt(Cortex::Anterior)).tau_xi;
+        let b = s.stress_at(&p, &r, pt(Cortex::Posterior)).tau_xi;
+        assert!((a - b).abs() < 1e-6 * va && a > va && a < 3.0 * va, "ζ = {z}: τ {a} vs V/A {va}");
+    }
+}
