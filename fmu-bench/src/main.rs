@@ -442,6 +442,9 @@ fn steady_excitation(a: f64, beta: f64) -> f64 {
 struct Run {
     wall_s: f64,
     steps: usize,
+    /// The slowest doStep [s] and the communication point it started at.
+    max_step_s: f64,
+    t_max_step: f64,
     trace: Vec<(f64, f64)>,
 }
 
@@ -507,10 +510,18 @@ fn run_one(api: &Api, md: &ModelDescription, vrs: &Vrs, cb: &Fmi2CallbackFunctio
         let inputs = [vrs.l_mt, vrs.v_mt];
         let h = args.step;
         // ---- timed: the stepping loop only ----
+        let (mut max_step_s, mut t_max_step) = (0.0, 0.0);
         let t0 = Instant::now();
         for i in 1..=n {
             let t = (i - 1) as f64 * h;
+            // The per-step clock reads (~2 x 20 ns) are a fraction of a percent of a step.
+            let s0 = Instant::now();
             let st = (api.do_step)(c, t, h, FMI2_TRUE);
+            let ds = s0.elapsed().as_secs_f64();
+            if ds > max_step_s {
+                max_step_s = ds;
+                t_max_step = t;
+            }
             if st != FMI2_OK {
                 check(st, &format!("fmi2DoStep at t = {}", t));
             }
@@ -525,7 +536,7 @@ fn run_one(api: &Api, md: &ModelDescription, vrs: &Vrs, cb: &Fmi2CallbackFunctio
         // ---- end of timed region ----
         check((api.terminate)(c), "fmi2Terminate");
         (api.free_instance)(c);
-        Run { wall_s, steps: n, trace }
+        Run { wall_s, steps: n, max_step_s, t_max_step, trace }
     }
 }
 
@@ -600,9 +611,9 @@ fn main() {
                     .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, f)| (lo.min(f), hi.max(f)));
                 println!(
                     "{{\"activation\": {}, \"contraction\": \"{}\", \"repeat\": {}, \"wall_s\": {:e}, \"steps\": {}, \
-                     \"step\": {:e}, \"rtol\": {:e}, \"F_t_final\": {:e}, \"F_t_min\": {:e}, \"F_t_max\": {:e}, \"warnings\": {}}}",
+                     \"step\": {:e}, \"rtol\": {:e}, \"F_t_final\": {:e}, \"F_t_min\": {:e}, \"F_t_max\": {:e}, \"max_step_s\": {:e}, \"t_max_step\": {}, \"warnings\": {}}}",
                     a, contraction, rep, run.wall_s, run.steps, args.step, rtol,
-                    run.trace.last().map(|p| p.1).unwrap_or(f64::NAN), f_min, f_max, warnings
+                    run.trace.last().map(|p| p.1).unwrap_or(f64::NAN), f_min, f_max, run.max_step_s, run.t_max_step, warnings
                 );
                 last = Some(run);
             }

@@ -1,0 +1,290 @@
+#!/usr/bin/env python3
+"""Wall-time benchmark of the Musculotendon FMU against OpenSim 4.6, at comparable accuracy.
+
+One process, three runners on the Millard et al. (2013) benchmark (1 s sinusoidal path
+l_mt(t) = l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t), constant activation, 1 ms steps):
+
+  in-process  the packaged FMU loaded by the Rust runner `fmu-bench` (libloading, no Python);
+              its own Instant timing of the stepping loop (doStep + setReal l_mt/v_mt + getReal F_t)
+  FMPy        the same unpacked FMU through FMPy's FMU2Slave, the same loop in Python,
+              timed with time.perf_counter around the loop only
+  OpenSim     Thelen2003Muscle via scripts/opensim_millard.py run_millard (its wall is the
+              summed time of the 1 ms manager.integrate calls), RungeKuttaMerson at --opensim-accuracy
+
+"Comparable accuracy": each runner's max |F_t - F_t_ref| over the 1 ms samples is printed next
+to its time.  The reference of the FMU runners is the FMU itself at rtol = 1e-10 and 0.1 ms
+steps (run by fmu-bench); OpenSim's reference is OpenSim at accuracy 1e-10.  The two muscles are
+different models (SIMM splines vs Thelen's curves), so their forces are not compared here
+(see scripts/muscle_vs_opensim.py).
+
+Every measurement is repeated --repeats times and the median is reported.  Nothing here asserts
+on timings.
+
+Usage:
+    .venv/bin/python scripts/bench_muscle.py [--repeats 5] [--activations 0,0.5,1]
+                                             [--contraction massless|with_mass|both]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "scripts"))
+
+PROG = "bench_muscle.py"
+SLOWEST: dict[str, tuple] = {}  # contraction -> (slowest timed doStep [s], activation, t)
+
+
+class Fail(Exception):
+    """A one-line error for the user."""
+
+
+# --- the Rust in-process runner ------------------------------------------------------------
+def runner_binary(build: bool) -> Path:
+    exe = ROOT / "target" / "release" / "fmu-bench"
+    if build:
+        r = subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "fmu-bench"],
+                           cwd=ROOT, capture_output=True, text=True)
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["(no output)"])[-1]
+            raise Fail(f"cargo build -p fmu-bench failed: {last}")
+    if not exe.exists():
+        raise Fail(f"{exe} is missing (run without --no-build)")
+    return exe
+
+
+def run_inprocess(exe: Path, unzipdir: str, contraction: str, activations, repeats: int,
+                  step: float, rtol: float | None = None):
+    """Runs fmu-bench once for all activations; returns {a: (list of wall_s, F_t array)}."""
+    with tempfile.TemporaryDirectory(prefix="fmu-bench-csv-") as d:
+        cmd = [str(exe), unzipdir, "--contraction", contraction,
+               "--activations", ",".join(f"{a:g}" for a in activations),
+               "--repeats", str(repeats), "--step", f"{step:g}", "--csv", d]
+        if rtol is not None:
+            cmd += ["--rtol", f"{rtol:g}"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["(no output)"])[-1]
+            raise Fail(f"fmu-bench failed: {last}")
+        if r.stderr.strip():  # FMU log messages with status >= Warning
+            for line in r.stderr.strip().splitlines()[:5]:
+                print(f"  note (fmu-bench stderr): {line}")
+        walls: dict[float, list[float]] = {}
+        slowest = (0.0, None, None)
+        for line in r.stdout.splitlines():
+            rec = json.loads(line)
+            walls.setdefault(round(rec["activation"], 6), []).append(rec["wall_s"])
+            if rec.get("max_step_s", 0.0) > slowest[0]:
+                slowest = (rec["max_step_s"], rec["activation"], rec["t_max_step"])
+        SLOWEST[contraction] = max(SLOWEST.get(contraction, (0.0,)), slowest, key=lambda x: x[0])
+        out = {}
+        for a in activations:
+            trace = np.loadtxt(os.path.join(d, f"{contraction}_a{a:.2f}.csv"), delimiter=",", skiprows=1)
+            out[a] = (walls[round(a, 6)], trace[:, 1])
+        return out
+
+
+# --- FMPy -----------------------------------------------------------------------------------
+def run_fmpy(contraction: str, a: float, step: float, t_end: float = 1.0):
+    """One run of the FMU through FMPy; returns (wall of the stepping loop, F_t array)."""
+    from support import Slave, millard_path, steady_excitation
+
+    s = Slave("Musculotendon", instance_name="bench")
+    try:
+        n = int(round(t_end / step))
+        t = np.arange(n + 1) * step
+        l, v = millard_path(t)
+        l, v = l.tolist(), v.tolist()
+        s.fmu.setupExperiment(startTime=0.0)
+        s.set(contraction=contraction)
+        beta = s.fmu.getReal([s.vr("beta")])[0]
+        s.set(u=steady_excitation(a, beta), a_start=a, l_mt=l[0], v_mt=v[0])
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        fmu = s.fmu
+        inputs = [s.vr("l_mt"), s.vr("v_mt")]
+        out = [s.vr("F_t")]
+        force = [0.0] * (n + 1)
+        force[0] = fmu.getReal(out)[0]
+        t0 = time.perf_counter()
+        for i in range(1, n + 1):
+            fmu.doStep(currentCommunicationPoint=(i - 1) * step, communicationStepSize=step)
+            fmu.setReal(inputs, [l[i], v[i]])
+            force[i] = fmu.getReal(out)[0]
+        wall = time.perf_counter() - t0
+        return wall, np.asarray(force)
+    finally:
+        s.close()
+
+
+# --- OpenSim --------------------------------------------------------------------------------
+def run_opensim(a: float, step: float, accuracy: float):
+    from opensim_millard import run_millard
+
+    series, wall = run_millard(a, step=step, accuracy=accuracy)
+    return wall, series["tendon_force"]
+
+
+# --- CLI ------------------------------------------------------------------------------------
+def activation_list(text):
+    try:
+        vals = [float(x) for x in text.replace(" ", "").split(",") if x]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {text!r}")
+    if not vals or any(not 0.0 <= x <= 1.0 for x in vals):
+        raise argparse.ArgumentTypeError(f"activations must be in [0, 1]: {text!r}")
+    return vals
+
+
+def positive_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1: {text!r}")
+    return v
+
+
+def positive(text):
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}")
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be > 0: {text!r}")
+    return v
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        sys.exit(2)
+
+
+def fmt_ratio(r: float, who: str) -> str:
+    if r >= 1.0:
+        return f"{who} is {r:.1f}x faster than OpenSim"
+    return f"{who} is {1.0 / r:.1f}x slower than OpenSim"
+
+
+def main(argv=None) -> int:
+    ap = Parser(prog=PROG, description=__doc__.split("\n")[0])
+    ap.add_argument("--repeats", type=positive_int, default=3, help="runs per measurement; median reported (default 3)")
+    ap.add_argument("--activations", type=activation_list, default=[round(0.1 * i, 1) for i in range(11)],
+                    help="comma-separated activations (default 0,0.1,...,1)")
+    ap.add_argument("--contraction", choices=["massless", "with_mass", "both"], default="massless",
+                    help="contraction model of the FMU (default massless)")
+    ap.add_argument("--step", type=positive, default=1e-3, help="communication step [s] (default 0.001)")
+    ap.add_argument("--ref-step", type=positive, default=1e-4, help="FMU reference step [s] (default 1e-4)")
+    ap.add_argument("--ref-rtol", type=positive, default=1e-10, help="FMU reference rtol (default 1e-10)")
+    ap.add_argument("--opensim-accuracy", type=positive, default=1e-7,
+                    help="OpenSim integrator accuracy of the timed runs (default 1e-7, as opensim_millard.py)")
+    ap.add_argument("--opensim-ref-accuracy", type=positive, default=1e-10, help="OpenSim reference accuracy")
+    ap.add_argument("--no-build", action="store_true", help="do not run cargo build -p fmu-bench")
+    args = ap.parse_args(argv)
+    ratio = args.step / args.ref_step
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        ap.error("--step must be a whole multiple of --ref-step")
+    ratio = int(round(ratio))
+    t_end = 1.0
+    contractions = ["massless", "with_mass"] if args.contraction == "both" else [args.contraction]
+    acts = args.activations
+
+    try:
+        try:
+            import opensim
+            from support import Slave, fmu_path
+        except ImportError as e:
+            raise Fail(f"{e} (use the project venv: .venv/bin/python)")
+        opensim.Logger.setLevelString("warn")
+        fmu_path("Musculotendon")  # clear message if the FMU is not built
+        exe = runner_binary(build=not args.no_build)
+        # One unpacked copy shared by FMPy and fmu-bench: both time the very same binary,
+        # even if someone rebuilds target/fmu meanwhile.
+        probe = Slave("Musculotendon", instance_name="probe")
+        unzipdir = probe.unzipdir
+        probe.close()
+        print(f"FMU unpacked at {unzipdir}; {len(acts)} activations x {args.repeats} repeats, "
+              f"{args.step * 1e3:g} ms steps over {t_end:g} s", flush=True)
+
+        # OpenSim: timed runs and reference (independent of the contraction model).
+        osim = {}
+        for a in acts:
+            walls, force = [], None
+            for _ in range(args.repeats):
+                w, force = run_opensim(a, args.step, args.opensim_accuracy)
+                walls.append(w)
+            _, ref = run_opensim(a, args.step, args.opensim_ref_accuracy)
+            osim[a] = (statistics.median(walls), float(np.max(np.abs(force - ref))))
+        print("OpenSim done", flush=True)
+
+        results = {}
+        for c in contractions:
+            refs = run_inprocess(exe, unzipdir, c, acts, 1, args.ref_step, rtol=args.ref_rtol)
+            inproc = run_inprocess(exe, unzipdir, c, acts, args.repeats, args.step)
+            for a in acts:
+                ref = refs[a][1][::ratio]
+                w_in, f_in = inproc[a]
+                e_in = float(np.max(np.abs(f_in - ref)))
+                walls, f_py = [], None
+                for _ in range(args.repeats):
+                    w, f_py = run_fmpy(c, a, args.step, t_end)
+                    walls.append(w)
+                e_py = float(np.max(np.abs(f_py - ref)))
+                results[(c, a)] = dict(inproc=statistics.median(w_in), e_inproc=e_in,
+                                       fmpy=statistics.median(walls), e_fmpy=e_py,
+                                       opensim=osim[a][0], e_opensim=osim[a][1],
+                                       fmax=float(np.max(np.abs(ref))))
+            print(f"{c} done", flush=True)
+    except Fail as e:
+        sys.stderr.write(f"{PROG}: error: {e}\n")
+        return 1
+    except Exception as e:  # FMPy / OpenSim errors, possibly multi-line
+        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
+        return 1
+
+    per_s = 1e3 / t_end  # ms of wall per simulated second
+    print()
+    print(f"wall time per simulated second [ms] (median of {args.repeats}); max |F_t error| [N] vs reference "
+          f"(FMU: rtol={args.ref_rtol:g}, {args.ref_step * 1e3:g} ms; OpenSim: accuracy={args.opensim_ref_accuracy:g})")
+    hdr = (f"{'contraction':<10} {'a':>4} | {'in-proc':>8} {'err':>8} | {'FMPy':>8} {'err':>8} | "
+           f"{'OpenSim':>8} {'err':>8} | {'OS/in-proc':>10} {'OS/FMPy':>8}")
+    print(hdr)
+    print("-" * len(hdr))
+    for (c, a), r in results.items():
+        print(f"{c:<10} {a:>4.1f} | {r['inproc'] * per_s:>8.2f} {r['e_inproc']:>8.1e} | "
+              f"{r['fmpy'] * per_s:>8.2f} {r['e_fmpy']:>8.1e} | {r['opensim'] * per_s:>8.2f} {r['e_opensim']:>8.1e} | "
+              f"{r['opensim'] / r['inproc']:>10.1f} {r['opensim'] / r['fmpy']:>8.2f}")
+    print()
+    for c in contractions:
+        rows = [r for (cc, _), r in results.items() if cc == c]
+        tot = {k: sum(r[k] for r in rows) for k in ("inproc", "fmpy", "opensim")}
+        emax = {k: max(r[k] for r in rows) for k in ("e_inproc", "e_fmpy", "e_opensim")}
+        r_in, r_py = tot["opensim"] / tot["inproc"], tot["opensim"] / tot["fmpy"]
+        print(f"[{c}] summed over {len(rows)} activations: in-process {tot['inproc']:.3f} s, FMPy {tot['fmpy']:.3f} s, "
+              f"OpenSim {tot['opensim']:.3f} s; max error in-process {emax['e_inproc']:.1e} N, "
+              f"FMPy {emax['e_fmpy']:.1e} N, OpenSim {emax['e_opensim']:.1e} N")
+        sl = SLOWEST.get(c)
+        if sl and sl[1] is not None:
+            print(f"[{c}] slowest timed in-process doStep: {sl[0] * 1e6:.0f} us (a = {sl[1]:g}, t = {sl[2]:.3f} s; "
+                  f"mean {tot['inproc'] / len(rows) / (t_end / args.step) * 1e6:.1f} us; scheduler noise shows up here)")
+        print(f"[{c}] {fmt_ratio(r_in, 'in-process')}; {fmt_ratio(r_py, 'FMPy')} "
+              f"(OpenSim/in-process = {r_in:.1f}, OpenSim/FMPy = {r_py:.2f})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
