@@ -138,17 +138,22 @@ pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     }
     let (r, a, n) = (opts.rtol, opts.atol, opts.max_steps);
     let h_max = t1 - t0;
+    // First trial step = the whole interval (a communication step is usually short enough;
+    // the controllers reject and shrink it otherwise), which saves the initial step-size
+    // heuristic's extra right-hand-side evaluations on every call.
     match opts.method {
         OdeMethod::Dopri5 => {
-            let mut s = ExplicitRungeKutta::dopri5().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            let mut s =
+                ExplicitRungeKutta::dopri5().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
             drive(&mut s, ode, t0, t1, y, n)
         }
         OdeMethod::Dop853 => {
-            let mut s = ExplicitRungeKutta::dop853().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            let mut s =
+                ExplicitRungeKutta::dop853().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
             drive(&mut s, ode, t0, t1, y, n)
         }
         OdeMethod::Radau5 => {
-            let mut s = ImplicitRungeKutta::radau5().rtol(r).atol(a).h_max(h_max).max_steps(n);
+            let mut s = ImplicitRungeKutta::radau5().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
             drive(&mut s, ode, t0, t1, y, n)
         }
     }

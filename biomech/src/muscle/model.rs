@@ -9,7 +9,7 @@ use super::curves::{
     ExpLinearSpring, ForceVelocity, ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
 use super::MuscleError;
-use crate::ode::{integrate, OdeMethod, OdeOptions};
+use crate::ode::{integrate, OdeMethod, OdeOptions, OdeStats};
 
 /// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.
 const U_TOL: f64 = 1e-9;
@@ -81,7 +81,8 @@ pub struct MuscleParams {
     pub force_velocity: ForceVelocity,
     /// Contraction model.
     pub contraction: Contraction,
-    /// Integration method; `None` chooses Radau5 (see [`Muscle::ode_method`]).
+    /// Integration method; `None` chooses per step (Radau5 for the with-mass model, Dopri5
+    /// or Radau5 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
     pub method: Option<OdeMethod>,
     /// Relative tolerance of the integrator. Default 1e-6.
     pub rtol: f64,
@@ -376,14 +377,47 @@ impl Muscle {
         &self.fv
     }
 
-    /// Integration method actually used. Radau5 by default for both models: the with-mass
-    /// model has a fast eigenvalue ~ -(B_m + F0 a f_v'/v0)/M_m ~ -1e5..-1e6 1/s next to
-    /// the slow tendon one; the massless model becomes stiff too where a f_l f_v' is small
-    /// (dF/dt eigenvalue ~ -37.5 v0/(l_ts cos^2 a f_l f_v'), -1e5 1/s at a = a_min on the
-    /// eccentric plateau of the SIMM curve). Radau5 is L-stable, order 5, and for 2-3
-    /// states its dense linear algebra is negligible.
-    pub fn ode_method(&self) -> OdeMethod {
-        self.params.method.unwrap_or(OdeMethod::Radau5)
+    /// Integration method for a step of length `h` from normalised state `y`.
+    ///
+    /// `params.method = Some(m)` forces `m`. Otherwise (automatic):
+    /// - with mass: Radau5 always. The fibre has a fast eigenvalue
+    ///   ~ -(B_m + F0 a f_l f_v'/v0) cos^2(alpha)/M_m, ~ -1e5..-1e6 1/s for the default muscle,
+    ///   next to the slow tendon one: stiff; Radau5 is L-stable, order 5, and for 3 states
+    ///   its dense linear algebra costs little.
+    /// - massless: the eigenvalue of dF_t/dt, ~ -K_t v0/(l_ts cos^2 a f_l f_v'), is modest at
+    ///   high activation but reaches ~ -1e5 1/s at a = a_min on the eccentric plateau of
+    ///   the SIMM curve. It is estimated from that formula at the step's start, together
+    ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
+    ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
+    fn choose_method(&self, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3], h: f64) -> OdeMethod {
+        if let Some(m) = self.params.method {
+            return m;
+        }
+        match self.params.contraction {
+            Contraction::WithMass => OdeMethod::Radau5,
+            Contraction::Massless => {
+                let p = &self.params;
+                let lam_f = self.massless_stiffness(u, l_mt, v_mt, y[0], y[1]);
+                let lam_a = (p.beta + (1.0 - p.beta) * u) / p.tau_act;
+                if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
+                    OdeMethod::Dopri5
+                } else {
+                    OdeMethod::Radau5
+                }
+            }
+        }
+    }
+
+    /// |d(dF~_t/dt)/dF~_t| of the massless model, from the dominant term
+    /// K~_t v0/(l_ts cos^2(alpha) a f_l f_v'(v~)) (geometry terms neglected), at the cost of
+    /// one right-hand side.
+    fn massless_stiffness(&self, u: f64, l_mt: f64, v_mt: f64, a: f64, ft: f64) -> f64 {
+        let p = &self.params;
+        let e = self.massless_eval(u, l_mt, v_mt, a, ft);
+        let (_, dfv) = self.fv.eval_with_derivative(e.v_m / self.v0);
+        let act = self.a_eff(a) * self.fl_eff(e.l_m / p.l0);
+        self.tendon.stiffness_at_force(ft.max(0.0)) * self.v0 / (p.l_ts * e.cos_a * e.cos_a * act * dfv)
     }
 
     // ----------------------------------------------------------------------------------
@@ -747,6 +781,17 @@ impl Muscle {
     /// the path length extrapolated linearly, l_mt(tau) = l_mt + v_mt (tau - t). On error the
     /// state is left unchanged.
     pub fn advance(&self, state: &mut MuscleState, t: f64, h: f64, inputs: &MuscleInputs) -> Result<(), MuscleError> {
+        self.advance_with_stats(state, t, h, inputs).map(|_| ())
+    }
+
+    /// [`Self::advance`], returning the integrator's method and statistics (for benchmarks).
+    pub fn advance_with_stats(
+        &self,
+        state: &mut MuscleState,
+        t: f64,
+        h: f64,
+        inputs: &MuscleInputs,
+    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
         if !t.is_finite() {
             return Err(MuscleError::InvalidInput { name: "t", value: t, why: "time must be finite [s]".into() });
         }
@@ -758,32 +803,36 @@ impl Muscle {
         self.check_path(l_end)?;
         let y = self.check_state(state)?;
         let p = &self.params;
-        let opts = OdeOptions { method: self.ode_method(), rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
-        // On a solver failure, retry once with 100x tighter tolerances: the one failure seen
-        // (Radau5 step-size collapse where v_m crosses 0 on the Hill curve, whose curvature
-        // jumps there, in an undamped light fibre) is cured by that.
-        let tighter = OdeOptions { rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
+        let method = self.choose_method(u, inputs.l_mt, inputs.v_mt, y, h);
+        let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
+        // On a solver failure, retry once with Radau5 at 100x tighter tolerances: the one
+        // failure seen (Radau5 step-size collapse where v_m crosses 0 on the Hill curve,
+        // whose curvature jumps there, in an undamped light fibre) is cured by that, and an
+        // explicit method that met unexpected stiffness is replaced by the implicit one.
+        let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
         let fail = |why: String| MuscleError::Integration { why };
-        let y_end = match p.contraction {
+        let (y_end, used, stats) = match p.contraction {
             Contraction::Massless => {
                 let ode = MasslessOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
                 let mut z = [y[0], y[1]];
-                integrate(&ode, t, t + h, &mut z, &opts)
-                    .or_else(|_| integrate(&ode, t, t + h, &mut z, &tighter))
-                    .map_err(fail)?;
-                [z[0], z[1], 0.0]
+                let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
+                    Ok(st) => (method, st),
+                    Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
+                };
+                ([z[0], z[1], 0.0], used, stats)
             }
             Contraction::WithMass => {
                 let ode = MassOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
                 let mut z = y;
-                integrate(&ode, t, t + h, &mut z, &opts)
-                    .or_else(|_| integrate(&ode, t, t + h, &mut z, &tighter))
-                    .map_err(fail)?;
-                z
+                let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
+                    Ok(st) => (method, st),
+                    Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
+                };
+                (z, used, stats)
             }
         };
         *state = self.complete_state(y_end, u, l_end, inputs.v_mt)?;
-        Ok(())
+        Ok((used, stats))
     }
 }
 

@@ -209,14 +209,34 @@ impl NaturalCubicSpline {
         }
         let p = self.y.partition_point(|&yi| yi <= value);
         let i = p.saturating_sub(1).min(n - 2);
-        let (mut lo, mut hi) = (self.x[i], self.x[i + 1]);
-        let h = hi - lo;
-        // Start from linear interpolation.
-        let mut t = lo + h * (value - self.y[i]) / (self.y[i + 1] - self.y[i]);
+        let (x0, x1) = (self.x[i], self.x[i + 1]);
+        let (y0, y1) = (self.y[i], self.y[i + 1]);
+        let h = x1 - x0;
+        let dy = y1 - y0;
+        // Initial guess: the cubic Hermite interpolant of the *inverse* over this interval
+        // (end values and end slopes 1/f'), accurate to O(h^4), so that one or two Newton
+        // steps on the spline's own cubic finish the job.
+        let sl = self.derivative_in(i, x0);
+        let sr = self.derivative_in(i, x1);
+        let s = (value - y0) / dy;
+        let (m0, m1) = (dy / (h * sl), dy / (h * sr));
+        let (s2, s3) = (s * s, s * s * s);
+        let mut tau = (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) + (s3 - s2) * m1;
+        if !(tau > 0.0 && tau < 1.0) {
+            tau = s;
+        }
+        let (mut lo, mut hi) = (x0, x1);
+        let mut t = x0 + tau * h;
+        let r_tol = 4.0 * f64::EPSILON * (value.abs() + 1.0);
         for _ in 0..60 {
-            let (v, d) = self.eval_with_derivative(t);
+            // Local evaluation in interval i (no search).
+            let a = (x1 - t) / h;
+            let b = (t - x0) / h;
+            let (c0, c1) = (self.m[i], self.m[i + 1]);
+            let v = a * y0 + b * y1 + ((a * a * a - a) * c0 + (b * b * b - b) * c1) * h * h / 6.0;
+            let d = dy / h + ((1.0 - 3.0 * a * a) * c0 + (3.0 * b * b - 1.0) * c1) * h / 6.0;
             let r = v - value;
-            if r == 0.0 {
+            if r.abs() <= r_tol {
                 return t;
             }
             if r > 0.0 {
