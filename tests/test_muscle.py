@@ -235,3 +235,20 @@ def test_invalid_parameter_is_an_error(slave):
     with pytest.raises(FMICallException):
         slave.fmu.exitInitializationMode()
     assert any("F0" in m for m in slave.log.messages(3)), slave.log.text()
+
+
+@pytest.mark.parametrize("contraction", ["massless", "with_mass"])
+def test_second_order_in_the_communication_step(contraction):
+    """Inputs held over a step (l_mt extrapolated with v_mt) cost an error of order h^2 per step; it must not
+    accumulate into a first-order error (the massless model puts the path's jump at a communication point into
+    the tendon, where a massless fibre of finite speed has to put it)."""
+    res = {}
+    for h in (1e-4, 1e-3, 2e-3):
+        s = Slave(NAME, f"h{h}")
+        out = run_millard(s, 1.0, h=h, contraction=contraction)
+        s.close()
+        res[h] = (out["time"], out["F_t"])
+    t_ref, f_ref = res[1e-4]
+    err = {h: np.abs(res[h][1] - np.interp(res[h][0], t_ref, f_ref)).max() for h in (1e-3, 2e-3)}
+    assert err[2e-3] / err[1e-3] > 3.0  # halving the step quarters the error
+    assert err[1e-3] < 1e-4 * F0

@@ -155,6 +155,8 @@ pub struct MuscleState {
     pub l_m: f64,
     /// Fibre velocity v_m [m/s], lengthening positive.
     pub v_m: f64,
+    /// The path length l_mt [m] this state was computed for (see [`Muscle::conform`]).
+    pub l_mt: f64,
 }
 
 /// Time derivatives of a [`MuscleState`]: `da` [1/s], `df_t` [N/s], `dl_m` [m/s],
@@ -602,7 +604,7 @@ impl Muscle {
                 if e.eps >= TENDON_RUPTURE_STRAIN {
                     return Err(MuscleError::TendonRupture { strain: e.eps });
                 }
-                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m })
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m, l_mt })
             }
             Contraction::WithMass => {
                 let e = self.mass_eval(u, l_mt, v_mt, a, y[1], y[2]);
@@ -618,7 +620,7 @@ impl Muscle {
                         ),
                     });
                 }
-                Ok(MuscleState { a, f_t: e.ft * p.f0, l_m, v_m: y[2] * self.v0 })
+                Ok(MuscleState { a, f_t: e.ft * p.f0, l_m, v_m: y[2] * self.v0, l_mt })
             }
         }
     }
@@ -649,9 +651,40 @@ impl Muscle {
         }
     }
 
-    /// Outputs of a state at the given inputs.
+    /// The state moved to the path length `l_mt` with the fibre held: the path's change goes
+    /// into the tendon. A massless fibre shortens and lengthens at a finite speed (f_v⁻¹ is
+    /// finite), so its length is continuous in time and a path length that differs from the one
+    /// the state was computed for (a master's input at a communication point, against the
+    /// extrapolation of the last step) must be taken up by the tendon. Without this the error of
+    /// the linear extrapolation over each step would go into the fibre and accumulate in F_t
+    /// (first order in the step size); with it F_t is second order. With fibre mass the tendon
+    /// force is algebraic in l_mt and nothing needs doing.
+    pub fn conform(&self, state: &MuscleState, l_mt: f64) -> Result<MuscleState, MuscleError> {
+        let p = &self.params;
+        if p.contraction == Contraction::WithMass || state.l_mt == l_mt {
+            return Ok(*state);
+        }
+        if !(state.f_t.is_finite() && state.l_mt.is_finite() && l_mt.is_finite()) {
+            return Err(MuscleError::InvalidInput {
+                name: "f_t",
+                value: state.f_t,
+                why: format!("tendon force and path lengths ({} m, {l_mt} m) must be finite", state.l_mt),
+            });
+        }
+        // The fibre's projection on the tendon line at the state's own path length, held.
+        let x = state.l_mt - p.l_ts * (1.0 + self.tendon.length((state.f_t / p.f0).max(0.0)));
+        let eps = (l_mt - x) / p.l_ts - 1.0;
+        if eps >= TENDON_RUPTURE_STRAIN {
+            return Err(MuscleError::TendonRupture { strain: eps });
+        }
+        Ok(MuscleState { f_t: self.tendon.force(eps) * p.f0, l_mt, ..*state })
+    }
+
+    /// Outputs of a state at the given inputs (the state first conformed to `inputs.l_mt`,
+    /// see [`Self::conform`]).
     pub fn outputs(&self, state: &MuscleState, inputs: &MuscleInputs) -> Result<MuscleOutputs, MuscleError> {
         let u = self.check_inputs(inputs)?;
+        let state = &self.conform(state, inputs.l_mt)?;
         let y = self.check_state(state)?;
         let p = &self.params;
         let (l_mt, v_mt) = (inputs.l_mt, inputs.v_mt);
@@ -769,10 +802,10 @@ impl Muscle {
                 if e.eps >= TENDON_RUPTURE_STRAIN {
                     return Err(MuscleError::TendonRupture { strain: e.eps });
                 }
-                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m })
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m, l_mt })
             }
             Contraction::WithMass => {
-                Ok(MuscleState { a, f_t: ft * p.f0, l_m, v_m })
+                Ok(MuscleState { a, f_t: ft * p.f0, l_m, v_m, l_mt })
             }
         }
     }
@@ -801,7 +834,7 @@ impl Muscle {
         let u = self.check_inputs(inputs)?;
         let l_end = inputs.l_mt + inputs.v_mt * h;
         self.check_path(l_end)?;
-        let y = self.check_state(state)?;
+        let y = self.check_state(&self.conform(state, inputs.l_mt)?)?;
         let p = &self.params;
         let method = self.choose_method(u, inputs.l_mt, inputs.v_mt, y, h);
         let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };

@@ -1,7 +1,7 @@
 //! The post-processor: sections along the tibia, internal loads, stresses at the four cortex points.
 
 use super::loads::{AppliedLoads, MuscleReactions, ResidualPolicy, TibiaLoads};
-use super::section::{PointStress, SectionResultants};
+use super::section::{ChordProperties, PointStress, SectionProperties, SectionResultants};
 use super::tibia::{Side, TibiaGeometry};
 use super::geometry;
 use super::StressError;
@@ -152,80 +152,140 @@ impl StressResult {
     }
 }
 
-/// Runs the stress analysis of the chapter's section 4.1 on `geometry` under `loads`.
-pub fn analyse(geometry: &TibiaGeometry, loads: &TibiaLoads, opts: &StressOptions) -> Result<StressResult, StressError> {
-    geometry.validate()?;
-    if opts.n_sections < 2 {
-        return Err(StressError::TooFewSections(opts.n_sections));
-    }
-    if !(opts.attachment_tolerance >= 0.0 && opts.attachment_tolerance.is_finite()) {
-        return Err(StressError::BadOption(format!("attachment_tolerance {} must be finite and >= 0", opts.attachment_tolerance)));
-    }
-    let l = geometry.length;
-    let applied = AppliedLoads::assemble(l, loads, opts.include_muscles, opts.muscle_reactions, opts.residual)?;
-    // Transverse position of each attachment against the outer contour at its level. Checked even
-    // in the NM case, so that a bad input is reported whichever case is run.
-    for m in &loads.muscles {
-        let sec = geometry.section_at(m.attachment.zeta)?;
-        let p = [m.attachment.eta, m.attachment.xi];
-        if !geometry::point_in_ring(sec.outer(), p) {
-            let d = geometry::distance_to_ring(sec.outer(), p);
-            if d > opts.attachment_tolerance {
-                return Err(StressError::AttachmentOutsideBone {
-                    muscle: m.name.clone(),
-                    reason: format!(
-                        "(η, ξ) = ({:.4}, {:.4}) m is {:.4} m outside the outer contour at ζ = {:.4} m (tolerance {} m)",
-                        p[0], p[1], d, m.attachment.zeta, opts.attachment_tolerance
-                    ),
-                });
-            }
+/// What of an analysis depends on the geometry alone, computed once: for each of the N sections its
+/// properties, cortex points and chord quantities. A co-simulation step then only resolves loads.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PreparedTibia {
+    geometry: TibiaGeometry,
+    sections: Vec<PreparedSection>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct PreparedSection {
+    zeta: f64,
+    props: SectionProperties,
+    points: [[f64; 2]; 4],
+    chords: [ChordProperties; 4],
+    len_eps: f64,
+}
+
+impl PreparedTibia {
+    /// Sections evenly spaced from C_1 (ζ = 0) to C_n (ζ = L), `n_sections` ≥ 2 of them.
+    pub fn new(geometry: &TibiaGeometry, n_sections: usize) -> Result<Self, StressError> {
+        geometry.validate()?;
+        if n_sections < 2 {
+            return Err(StressError::TooFewSections(n_sections));
         }
+        let l = geometry.length;
+        let mut sections = Vec::with_capacity(n_sections);
+        for i in 0..n_sections {
+            let zeta = l * i as f64 / (n_sections - 1) as f64;
+            let sec = geometry.section_at(zeta)?;
+            let props = sec.properties();
+            let mut points = [[0.0; 2]; 4];
+            for (k, site) in Cortex::ALL.into_iter().enumerate() {
+                points[k] = sec.outer_point(site.direction(geometry.side)).ok_or_else(|| {
+                    StressError::DegenerateSection(format!("no {site:?} cortex point at ζ = {zeta:.4} m (centroid outside the contour?)"))
+                })?;
+            }
+            let chords = points.map(|p| sec.chord(p));
+            sections.push(PreparedSection { zeta, props, points, chords, len_eps: 1e-9 * sec.radius() });
+        }
+        Ok(PreparedTibia { geometry: geometry.clone(), sections })
     }
 
-    let n = opts.n_sections;
-    let mut sections = Vec::with_capacity(n);
-    for i in 0..n {
-        let zeta = l * i as f64 / (n - 1) as f64;
-        let sec = geometry.section_at(zeta)?;
-        let props = sec.properties();
-        let res = applied.internal(zeta);
-        let mut cortex = Vec::with_capacity(4);
-        for site in Cortex::ALL {
-            let p = sec.outer_point(site.direction(geometry.side)).ok_or_else(|| {
-                StressError::DegenerateSection(format!("no {site:?} cortex point at ζ = {zeta:.4} m (centroid outside the contour?)"))
-            })?;
-            let s = sec.stress_at(&props, &res, p);
-            cortex.push(CortexStress {
-                site,
-                point: p,
-                sigma_mpa: s.sigma / PA_PER_MPA,
-                tau_zeta_eta_mpa: s.tau_eta / PA_PER_MPA,
-                tau_zeta_xi_mpa: s.tau_xi / PA_PER_MPA,
-                detail_pa: s,
+    pub fn geometry(&self) -> &TibiaGeometry {
+        &self.geometry
+    }
+
+    pub fn n_sections(&self) -> usize {
+        self.sections.len()
+    }
+
+    /// Runs the stress analysis of the chapter's section 4.1 under `loads` (`opts.n_sections` is
+    /// ignored: the sections are the prepared ones).
+    pub fn analyse(&self, loads: &TibiaLoads, opts: &StressOptions) -> Result<StressResult, StressError> {
+        if !(opts.attachment_tolerance >= 0.0 && opts.attachment_tolerance.is_finite()) {
+            return Err(StressError::BadOption(format!("attachment_tolerance {} must be finite and >= 0", opts.attachment_tolerance)));
+        }
+        let geometry = &self.geometry;
+        let l = geometry.length;
+        let applied = AppliedLoads::assemble(l, loads, opts.include_muscles, opts.muscle_reactions, opts.residual)?;
+        // Transverse position of each attachment against the outer contour at its level. Checked even
+        // in the NM case, so that a bad input is reported whichever case is run.
+        for m in &loads.muscles {
+            let sec = geometry.section_at(m.attachment.zeta)?;
+            let p = [m.attachment.eta, m.attachment.xi];
+            if !geometry::point_in_ring(sec.outer(), p) {
+                let d = geometry::distance_to_ring(sec.outer(), p);
+                if d > opts.attachment_tolerance {
+                    return Err(StressError::AttachmentOutsideBone {
+                        muscle: m.name.clone(),
+                        reason: format!(
+                            "(η, ξ) = ({:.4}, {:.4}) m is {:.4} m outside the outer contour at ζ = {:.4} m (tolerance {} m)",
+                            p[0], p[1], d, m.attachment.zeta, opts.attachment_tolerance
+                        ),
+                    });
+                }
+            }
+        }
+
+        let mut sections = Vec::with_capacity(self.sections.len());
+        for (i, ps) in self.sections.iter().enumerate() {
+            let (zeta, props) = (ps.zeta, &ps.props);
+            let res = applied.internal(zeta);
+            let cortex: [CortexStress; 4] = std::array::from_fn(|k| {
+                let p = ps.points[k];
+                let (sigma_axial, sigma_bending) = props.normal_stress(&res, p);
+                let (tau_torsion_eta, tau_torsion_xi) = props.torsion_stress(&res, p);
+                let (tau_shear_eta, tau_shear_xi) = props.shear_stress(&res, &ps.chords[k], ps.len_eps);
+                let s = PointStress {
+                    sigma_axial,
+                    sigma_bending,
+                    sigma: sigma_axial + sigma_bending,
+                    tau_torsion_eta,
+                    tau_torsion_xi,
+                    tau_shear_eta,
+                    tau_shear_xi,
+                    tau_eta: tau_shear_eta + tau_torsion_eta,
+                    tau_xi: tau_shear_xi + tau_torsion_xi,
+                };
+                CortexStress {
+                    site: Cortex::ALL[k],
+                    point: p,
+                    sigma_mpa: s.sigma / PA_PER_MPA,
+                    tau_zeta_eta_mpa: s.tau_eta / PA_PER_MPA,
+                    tau_zeta_xi_mpa: s.tau_xi / PA_PER_MPA,
+                    detail_pa: s,
+                }
+            });
+            if cortex.iter().any(|c| !c.sigma_mpa.is_finite() || !c.tau_zeta_eta_mpa.is_finite() || !c.tau_zeta_xi_mpa.is_finite()) {
+                return Err(StressError::DegenerateSection(format!("non-finite stress at ζ = {zeta:.4} m")));
+            }
+            sections.push(SectionResult {
+                index: i,
+                zeta,
+                area: props.area,
+                i_eta: props.i_eta,
+                i_xi: props.i_xi,
+                i_eta_xi: props.i_eta_xi,
+                resultants: res,
+                cortex,
             });
         }
-        let cortex: [CortexStress; 4] = [cortex[0], cortex[1], cortex[2], cortex[3]];
-        if cortex.iter().any(|c| !c.sigma_mpa.is_finite() || !c.tau_zeta_eta_mpa.is_finite() || !c.tau_zeta_xi_mpa.is_finite()) {
-            return Err(StressError::DegenerateSection(format!("non-finite stress at ζ = {zeta:.4} m")));
-        }
-        sections.push(SectionResult {
-            index: i,
-            zeta,
-            area: props.area,
-            i_eta: props.i_eta,
-            i_xi: props.i_xi,
-            i_eta_xi: props.i_eta_xi,
-            resultants: res,
-            cortex,
-        });
+        let all = sections.iter().flat_map(|s| s.cortex.iter().map(move |c| (s, c)));
+        let mk = |(s, c): (&SectionResult, &CortexStress)| Extreme { sigma_mpa: c.sigma_mpa, section_index: s.index, zeta: s.zeta, site: c.site };
+        // n >= 2 sections of 4 points each, so the iterators are not empty; fall back to zeros anyway.
+        let zero = Extreme { sigma_mpa: 0.0, section_index: 0, zeta: 0.0, site: Cortex::Anterior };
+        let peak_tension = all.clone().max_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
+        let peak_compression = all.min_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
+        Ok(StressResult { length: l, side: geometry.side, include_muscles: opts.include_muscles, sections, peak_tension, peak_compression, applied })
     }
-    let all = sections.iter().flat_map(|s| s.cortex.iter().map(move |c| (s, c)));
-    let mk = |(s, c): (&SectionResult, &CortexStress)| Extreme { sigma_mpa: c.sigma_mpa, section_index: s.index, zeta: s.zeta, site: c.site };
-    // n >= 2 sections of 4 points each, so the iterators are not empty; fall back to zeros anyway.
-    let zero = Extreme { sigma_mpa: 0.0, section_index: 0, zeta: 0.0, site: Cortex::Anterior };
-    let peak_tension = all.clone().max_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
-    let peak_compression = all.min_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
-    Ok(StressResult { length: l, side: geometry.side, include_muscles: opts.include_muscles, sections, peak_tension, peak_compression, applied })
+}
+
+/// Runs the stress analysis of the chapter's section 4.1 on `geometry` under `loads`.
+pub fn analyse(geometry: &TibiaGeometry, loads: &TibiaLoads, opts: &StressOptions) -> Result<StressResult, StressError> {
+    PreparedTibia::new(geometry, opts.n_sections)?.analyse(loads, opts)
 }
 
 /// The chapter's comparison: the same instant with muscles and without (NM). Returns (with, NM).

@@ -53,7 +53,7 @@ pub mod vec3;
 #[cfg(test)]
 mod tests;
 
-pub use analysis::{analyse, analyse_with_and_without_muscles, Cortex, CortexStress, Extreme, SectionResult, StressOptions, StressResult, PA_PER_MPA};
+pub use analysis::{analyse, analyse_with_and_without_muscles, PreparedTibia, Cortex, CortexStress, Extreme, SectionResult, StressOptions, StressResult, PA_PER_MPA};
 pub use frame::TibiaFrame;
 pub use loads::{AppliedLoads, MuscleLoad, MuscleReactions, ResidualPolicy, TibiaLoads};
 pub use section::{CrossSection, PointStress, SectionProperties, SectionResultants};
