@@ -1,60 +1,172 @@
-//! Timing of the Millard et al. (2013) benchmark (1 s, sinusoidal path, constant activation
-//! 0, 0.1, ..., 1) for both contraction models, in-process. A benchmark, not a test:
-//! `cargo run --release -p biomech --example muscle_bench [h]` (h: communication step, s).
-//! Compare with `scripts/opensim_millard.py` (OpenSim 4.6 Thelen2003Muscle, same case).
+//! Timing of the Millard et al. (2013) benchmark (1 s, sinusoidal path, constant activation)
+//! for both contraction models, in-process. A benchmark, not a test:
+//!
+//! ```text
+//! cargo run --release -p biomech --example muscle_bench -- [options]
+//!   --step H          communication step [s] (default 0.001)
+//!   --contraction C   massless | with_mass | both (default both)
+//!   --method M        auto | radau5 | dopri5 | dop853 (default auto)
+//!   --activations L   comma-separated activations (default 0,0.5,1)
+//!   --repeats N       timed runs per case, median reported (default 5)
+//!   --rtol R          integrator relative tolerance (default: the model's default)
+//!   --accuracy        also report max |F_t error| against a 0.1 ms, rtol 1e-10 reference
+//! ```
+//!
+//! For instruction counts, run one repeat under callgrind and collect only `simulate`:
+//! `valgrind --tool=callgrind --toggle-collect='*simulate*' target/release/examples/muscle_bench
+//! --repeats 1 --contraction massless --activations 1` (the total "Collected" is then the
+//! instructions of one simulated second). Compare with `scripts/opensim_millard.py` (OpenSim
+//! 4.6 Thelen2003Muscle, same case).
 
 use std::time::Instant;
 
 use biomech::muscle::{excitation_for_activation, Contraction, Muscle, MuscleInputs, MuscleParams};
 use biomech::ode::OdeMethod;
 
-fn main() {
-    let h: f64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(0.001);
-    println!("communication step h = {h} s; 1 s of the benchmark per run");
-    let runs = [
-        (Contraction::Massless, None),
-        (Contraction::Massless, Some(OdeMethod::Radau5)),
-        (Contraction::Massless, Some(OdeMethod::Dopri5)),
-        (Contraction::WithMass, None),
-    ];
-    for (contraction, method) in runs {
-        let m = Muscle::new(MuscleParams { contraction, method, ..MuscleParams::default() })
-            .expect("default muscle");
-        let p = m.params().clone();
-        let w = 2.0 * std::f64::consts::PI;
-        let path = |t: f64| {
-            (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * (w * t).sin(), 0.5 * p.l0 * w * (w * t).cos())
-        };
-        let n = (1.0 / h).round() as usize;
-        let reps = 5;
-        for k in [0, 5, 10] {
-            let a = (k as f64 / 10.0).max(p.a_min);
-            let u = excitation_for_activation(a, p.beta);
-            let mut evals = 0;
-            let mut radau = 0;
-            let start = Instant::now();
-            let mut f_end = 0.0;
-            for _ in 0..reps {
-                let (l, v) = path(0.0);
-                let mut s = m.equilibrium(a, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("equilibrium");
-                for i in 0..n {
-                    let t = i as f64 * h;
-                    let (l, v) = path(t);
-                    let (used, st) =
-                        m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("advance");
-                    evals += st.f_evals;
-                    radau += (used == OdeMethod::Radau5) as usize;
+struct Args {
+    h: f64,
+    contractions: Vec<Contraction>,
+    method: Option<OdeMethod>,
+    activations: Vec<f64>,
+    repeats: usize,
+    rtol: Option<f64>,
+    accuracy: bool,
+}
+
+fn parse_args() -> Args {
+    let mut a = Args {
+        h: 0.001,
+        contractions: vec![Contraction::Massless, Contraction::WithMass],
+        method: None,
+        activations: vec![0.0, 0.5, 1.0],
+        repeats: 5,
+        rtol: None,
+        accuracy: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(k) = it.next() {
+        let mut val = || it.next().unwrap_or_else(|| panic!("{k} needs a value"));
+        match k.as_str() {
+            "--step" => a.h = val().parse().expect("--step"),
+            "--contraction" => {
+                a.contractions = match val().as_str() {
+                    "massless" => vec![Contraction::Massless],
+                    "with_mass" => vec![Contraction::WithMass],
+                    "both" => vec![Contraction::Massless, Contraction::WithMass],
+                    o => panic!("unknown contraction {o}"),
                 }
-                f_end = s.f_t;
             }
-            let per_run = start.elapsed().as_secs_f64() / reps as f64;
-            println!(
-                "{contraction:?} {:>8}: a = {a:.2}: {:7.3} ms per simulated second, {:6.1} RHS evals per step, Radau5 on {:5.1}% of steps, F_t(1 s) = {f_end:.5} N",
-                method.map(|m| format!("{m:?}")).unwrap_or("auto".into()),
-                per_run * 1e3,
-                evals as f64 / (reps * n) as f64,
-                100.0 * radau as f64 / (reps * n) as f64,
+            "--method" => {
+                a.method = match val().as_str() {
+                    "auto" => None,
+                    "radau5" => Some(OdeMethod::Radau5),
+                    "dopri5" => Some(OdeMethod::Dopri5),
+                    "dop853" => Some(OdeMethod::Dop853),
+                    o => panic!("unknown method {o}"),
+                }
+            }
+            "--activations" => {
+                a.activations = val().split(',').map(|s| s.trim().parse().expect("--activations")).collect()
+            }
+            "--repeats" => a.repeats = val().parse().expect("--repeats"),
+            "--rtol" => a.rtol = Some(val().parse().expect("--rtol")),
+            "--accuracy" => a.accuracy = true,
+            o => panic!("unknown option {o}"),
+        }
+    }
+    a
+}
+
+/// Millard 2013 path: l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t), and its speed.
+fn path(p: &MuscleParams, t: f64) -> (f64, f64) {
+    let w = 2.0 * std::f64::consts::PI;
+    (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * (w * t).sin(), 0.5 * p.l0 * w * (w * t).cos())
+}
+
+struct Run {
+    /// RHS evaluations, accepted + rejected integrator steps, steps on Radau5.
+    evals: usize,
+    steps: usize,
+    radau: usize,
+    /// F_t at the end of each communication step, with the master's new path length (as a
+    /// master reads it after setting l_mt).
+    forces: Vec<f64>,
+}
+
+/// One simulated second (1/h communication steps), as a master drives the model: advance,
+/// then outputs at the true path of the step's end. Not inlined, so callgrind can collect it
+/// alone (`--toggle-collect='*simulate*'`).
+#[inline(never)]
+fn simulate(m: &Muscle, a: f64, h: f64) -> Run {
+    let p = m.params();
+    let u = excitation_for_activation(a, p.beta);
+    let (l, v) = path(p, 0.0);
+    let mut s = m.equilibrium(a, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("equilibrium");
+    let n = (1.0 / h).round() as usize;
+    let mut run = Run { evals: 0, steps: 0, radau: 0, forces: Vec::with_capacity(n) };
+    for i in 0..n {
+        let t = i as f64 * h;
+        let (l, v) = path(p, t);
+        let (used, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("advance");
+        run.evals += st.f_evals;
+        run.steps += st.accepted + st.rejected;
+        run.radau += (used == OdeMethod::Radau5) as usize;
+        let (l1, v1) = path(p, t + h);
+        run.forces.push(m.outputs(&s, &MuscleInputs { u, l_mt: l1, v_mt: v1 }).expect("outputs").f_t);
+    }
+    run
+}
+
+fn main() {
+    let args = parse_args();
+    println!(
+        "communication step h = {} s; 1 s of the benchmark per run; median of {} runs",
+        args.h, args.repeats
+    );
+    for &contraction in &args.contractions {
+        let mut params = MuscleParams { contraction, method: args.method, ..MuscleParams::default() };
+        if let Some(r) = args.rtol {
+            params.rtol = r;
+        }
+        let m = Muscle::new(params.clone()).expect("default muscle");
+        let n = (1.0 / args.h).round() as usize;
+        for &a_req in &args.activations {
+            let a = a_req.max(params.a_min);
+            let mut times = Vec::with_capacity(args.repeats);
+            let mut run = None;
+            for _ in 0..args.repeats.max(1) {
+                let start = Instant::now();
+                let r = simulate(&m, a, args.h);
+                times.push(start.elapsed().as_secs_f64());
+                run = Some(r);
+            }
+            times.sort_by(f64::total_cmp);
+            let run = run.unwrap();
+            let median = times[times.len() / 2];
+            let mut line = format!(
+                "{contraction:?} {:>6}: a = {a:.2}: {:7.3} ms per simulated second, {:5.2} RHS evals and {:4.2} integrator steps per communication step, Radau5 on {:5.1}% of steps, F_t(1 s) = {:.6} N",
+                args.method.map(|m| format!("{m:?}")).unwrap_or("auto".into()),
+                median * 1e3,
+                run.evals as f64 / n as f64,
+                run.steps as f64 / n as f64,
+                100.0 * run.radau as f64 / n as f64,
+                run.forces.last().unwrap(),
             );
+            if args.accuracy {
+                // Reference as scripts/bench_muscle.py's: the same model at 0.1 ms steps and
+                // rtol 1e-10, read at the coarse run's communication points.
+                let reference = Muscle::new(MuscleParams { rtol: 1e-10, ..params.clone() }).unwrap();
+                let k = 10;
+                let fine = simulate(&reference, a, args.h / k as f64);
+                let err = run
+                    .forces
+                    .iter()
+                    .enumerate()
+                    .map(|(i, f)| (f - fine.forces[(i + 1) * k - 1]).abs())
+                    .fold(0.0, f64::max);
+                line += &format!(", max |F_t error| = {err:.2e} N");
+            }
+            println!("{line}");
         }
     }
 }

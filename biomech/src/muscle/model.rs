@@ -434,7 +434,9 @@ impl Muscle {
         if x <= self.x_min {
             (self.l_m_min, self.x_min / self.l_m_min, true)
         } else {
-            let l_m = x.hypot(self.l_w);
+            // sqrt(x^2 + l_w^2) rather than hypot (libm's hypot guards against overflow at a
+            // cost of ~4x; it is only needed for |x| beyond ~1e150 m, never a muscle's).
+            let l_m = if x < 1e150 { (x * x + self.l_w * self.l_w).sqrt() } else { x.hypot(self.l_w) };
             (l_m, x / l_m, false)
         }
     }

@@ -13,12 +13,48 @@ use super::MuscleError;
 ///
 /// Outside `[x_0, x_{n-1}]` it is extended linearly with the slope of the spline at that
 /// end, so value and first derivative stay continuous everywhere.
+///
+/// Serialised as its knots and second derivatives only; the evaluation tables (polynomial
+/// coefficients, knot slopes, uniform-grid lookup) are derived from them on construction and
+/// on deserialisation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "SplineData", into = "SplineData")]
 pub struct NaturalCubicSpline {
     x: Vec<f64>,
     y: Vec<f64>,
     /// Second derivatives at the knots (`m_0 = m_{n-1} = 0`: natural boundary).
     m: Vec<f64>,
+    /// Per interval i, the same cubic in power form of `s = t - x_i`:
+    /// `y_i + s (b_i + s (c_i + s d_i))`, `[b_i, c_i, d_i]`. Why: evaluating it costs 3
+    /// multiply-adds and no division, against ~20 operations and 2 divisions for the
+    /// textbook form in `(x_{i+1} - t)/h`, `(t - x_i)/h`; the right-hand sides of the muscle
+    /// models evaluate these splines several times each (a hot spot in callgrind).
+    poly: Vec<[f64; 3]>,
+    /// Slope of the spline at each knot (for the inverse's initial guess).
+    slope: Vec<f64>,
+    /// `1/h` when the knots are equally spaced (the SIMM force-velocity data, spacing 0.05),
+    /// else 0: then the interval is found by one multiplication instead of a binary search.
+    inv_h_uniform: f64,
+}
+
+/// The serialised form of a [`NaturalCubicSpline`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct SplineData {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    m: Vec<f64>,
+}
+
+impl From<SplineData> for NaturalCubicSpline {
+    fn from(d: SplineData) -> Self {
+        Self::with_tables(d.x, d.y, d.m)
+    }
+}
+
+impl From<NaturalCubicSpline> for SplineData {
+    fn from(s: NaturalCubicSpline) -> Self {
+        SplineData { x: s.x, y: s.y, m: s.m }
+    }
 }
 
 impl NaturalCubicSpline {
@@ -77,7 +113,34 @@ impl NaturalCubicSpline {
                 m[j + 1] = (rhs[j] - off * m[j + 2]) / diag[j];
             }
         }
-        Ok(Self { x: x.to_vec(), y: y.to_vec(), m })
+        Ok(Self::with_tables(x.to_vec(), y.to_vec(), m))
+    }
+
+    /// The spline with its evaluation tables derived from knots and second derivatives.
+    fn with_tables(x: Vec<f64>, y: Vec<f64>, m: Vec<f64>) -> Self {
+        let n = x.len();
+        let mut poly = Vec::with_capacity(n.saturating_sub(1));
+        let mut slope = vec![0.0; n];
+        for i in 0..n.saturating_sub(1) {
+            let h = x[i + 1] - x[i];
+            let b = (y[i + 1] - y[i]) / h - h * (2.0 * m[i] + m[i + 1]) / 6.0;
+            poly.push([b, 0.5 * m[i], (m[i + 1] - m[i]) / (6.0 * h)]);
+            slope[i] = b;
+        }
+        if n >= 2 {
+            let i = n - 2;
+            let h = x[i + 1] - x[i];
+            slope[n - 1] = (y[i + 1] - y[i]) / h + h * (2.0 * m[i + 1] + m[i]) / 6.0;
+        }
+        let mut inv_h_uniform = 0.0;
+        if n >= 3 {
+            let h = (x[n - 1] - x[0]) / (n - 1) as f64;
+            let uniform = (0..n).all(|i| (x[i] - (x[0] + i as f64 * h)).abs() <= 1e-9 * h);
+            if uniform {
+                inv_h_uniform = 1.0 / h;
+            }
+        }
+        Self { x, y, m, poly, slope, inv_h_uniform }
     }
 
     /// Knot abscissae.
@@ -90,28 +153,48 @@ impl NaturalCubicSpline {
         &self.y
     }
 
-    /// Index `i` of the interval `[x_i, x_{i+1}]` holding `t` (clamped to the end intervals).
+    /// Index `i` of the interval `[x_i, x_{i+1}]` holding `t` (clamped to the end intervals):
+    /// the last knot `<= t`, as a binary search would give it.
+    #[inline]
     fn interval(&self, t: f64) -> usize {
         let n = self.x.len();
+        if self.inv_h_uniform > 0.0 {
+            // Equally spaced knots: the index from the spacing, then corrected by one where
+            // rounding put it next to the right one (so the result is the binary search's).
+            let g = ((t - self.x[0]) * self.inv_h_uniform).floor();
+            let mut i = if g > 0.0 { (g as usize).min(n - 2) } else { 0 };
+            if i > 0 && t < self.x[i] {
+                i -= 1;
+            } else if i + 2 < n && t >= self.x[i + 1] {
+                i += 1;
+            }
+            return i;
+        }
         // partition_point: first index whose knot is > t; binary search, no allocation.
         let p = self.x.partition_point(|&xi| xi <= t);
         p.saturating_sub(1).min(n - 2)
     }
 
     /// Slope at the first (`end = false`) or last knot.
+    #[inline]
     fn end_slope(&self, last: bool) -> f64 {
-        let n = self.x.len();
-        let i = if last { n - 2 } else { 0 };
-        let h = self.x[i + 1] - self.x[i];
-        let s = (self.y[i + 1] - self.y[i]) / h;
         if last {
-            s + h * (2.0 * self.m[i + 1] + self.m[i]) / 6.0
+            self.slope[self.x.len() - 1]
         } else {
-            s - h * (2.0 * self.m[i] + self.m[i + 1]) / 6.0
+            self.slope[0]
         }
     }
 
+    /// Value and first derivative of the cubic of interval `i` at `t`.
+    #[inline]
+    fn eval_in(&self, i: usize, t: f64) -> (f64, f64) {
+        let [b, c, d] = self.poly[i];
+        let s = t - self.x[i];
+        (self.y[i] + s * (b + s * (c + s * d)), b + s * (2.0 * c + 3.0 * d * s))
+    }
+
     /// Value and first derivative at `t`.
+    #[inline]
     pub fn eval_with_derivative(&self, t: f64) -> (f64, f64) {
         let n = self.x.len();
         if t < self.x[0] {
@@ -122,20 +205,11 @@ impl NaturalCubicSpline {
             let s = self.end_slope(true);
             return (self.y[n - 1] + s * (t - self.x[n - 1]), s);
         }
-        let i = self.interval(t);
-        let h = self.x[i + 1] - self.x[i];
-        let a = (self.x[i + 1] - t) / h;
-        let b = (t - self.x[i]) / h;
-        let (m0, m1) = (self.m[i], self.m[i + 1]);
-        let v = a * self.y[i]
-            + b * self.y[i + 1]
-            + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-        let d = (self.y[i + 1] - self.y[i]) / h
-            + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-        (v, d)
+        self.eval_in(self.interval(t), t)
     }
 
     /// Value at `t`.
+    #[inline]
     pub fn eval(&self, t: f64) -> f64 {
         self.eval_with_derivative(t).0
     }
@@ -184,11 +258,7 @@ impl NaturalCubicSpline {
     }
 
     fn derivative_in(&self, i: usize, t: f64) -> f64 {
-        let h = self.x[i + 1] - self.x[i];
-        let a = (self.x[i + 1] - t) / h;
-        let b = (t - self.x[i]) / h;
-        (self.y[i + 1] - self.y[i]) / h
-            + ((1.0 - 3.0 * a * a) * self.m[i] + (3.0 * b * b - 1.0) * self.m[i + 1]) * h / 6.0
+        self.eval_in(i, t).1
     }
 
     /// Inverse on a strictly increasing spline: the `t` with `eval(t) = value`, for any real
@@ -216,8 +286,7 @@ impl NaturalCubicSpline {
         // Initial guess: the cubic Hermite interpolant of the *inverse* over this interval
         // (end values and end slopes 1/f'), accurate to O(h^4), so that one or two Newton
         // steps on the spline's own cubic finish the job.
-        let sl = self.derivative_in(i, x0);
-        let sr = self.derivative_in(i, x1);
+        let (sl, sr) = (self.slope[i], self.slope[i + 1]);
         let s = (value - y0) / dy;
         let (m0, m1) = (dy / (h * sl), dy / (h * sr));
         let (s2, s3) = (s * s, s * s * s);
@@ -228,13 +297,14 @@ impl NaturalCubicSpline {
         let (mut lo, mut hi) = (x0, x1);
         let mut t = x0 + tau * h;
         let r_tol = 4.0 * f64::EPSILON * (value.abs() + 1.0);
+        // Newton converges quadratically here (f' > 0 and bounded on the interval): once a
+        // step is below 1e-8 of the interval, the error left after it is ~|f''/f'| step^2,
+        // at round-off, so that step is taken and returned without checking the residual
+        // again (saves one cubic evaluation of the usual three).
+        let done = 1e-8 * h;
         for _ in 0..60 {
             // Local evaluation in interval i (no search).
-            let a = (x1 - t) / h;
-            let b = (t - x0) / h;
-            let (c0, c1) = (self.m[i], self.m[i + 1]);
-            let v = a * y0 + b * y1 + ((a * a * a - a) * c0 + (b * b * b - b) * c1) * h * h / 6.0;
-            let d = dy / h + ((1.0 - 3.0 * a * a) * c0 + (3.0 * b * b - 1.0) * c1) * h / 6.0;
+            let (v, d) = self.eval_in(i, t);
             let r = v - value;
             if r.abs() <= r_tol {
                 return t;
@@ -247,6 +317,8 @@ impl NaturalCubicSpline {
             let mut next = t - r / d;
             if !(next > lo && next < hi) || !next.is_finite() {
                 next = 0.5 * (lo + hi);
+            } else if (next - t).abs() <= done {
+                return next;
             }
             if (next - t).abs() <= 1e-15 * (1.0 + t.abs()) {
                 return next;
