@@ -137,6 +137,8 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "s", base: [0, 0, 1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("ms", 1e3)) },
     Unit { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
     Unit { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("mm", 1e3)) },
+    Unit { name: "m2", base: [0, 2, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("mm2", 1e6)) },
+    Unit { name: "m4", base: [0, 4, 0, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: Some(("mm4", 1e12)) },
     Unit { name: "m/s", base: [0, 1, -1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
     Unit { name: "N", base: [1, 1, -2, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
     Unit { name: "N.s/m", base: [1, 0, -1, 0, 0, 0, 0, 0], factor: 1.0, offset: 0.0, display: None },
@@ -315,4 +317,76 @@ impl Description {
         }
         s
     }
+}
+
+impl Variable {
+    /// A Real variable; `start` is required for inputs and parameters, absent otherwise.
+    pub fn real(name: &'static str, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: &'static str) -> Variable {
+        Variable {
+            name,
+            vr: 0,
+            ty: Type::Real,
+            causality,
+            variability,
+            start: start.map(Start::Real).unwrap_or(Start::None),
+            unit,
+            min: None,
+            max: None,
+            nominal: None,
+            description,
+            depends_on: &[],
+        }
+    }
+
+    pub fn integer(name: &'static str, causality: Causality, variability: Variability, start: Option<i32>, description: &'static str) -> Variable {
+        Variable { ty: Type::Integer, start: start.map(Start::Integer).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
+    }
+
+    /// An enumeration of [`Description::enumerations`]`[e]`; items count from 1.
+    pub fn enumeration(name: &'static str, e: usize, causality: Causality, variability: Variability, start: Option<i32>, description: &'static str) -> Variable {
+        Variable { ty: Type::Enumeration(e), ..Variable::integer(name, causality, variability, start, description) }
+    }
+
+    pub fn boolean(name: &'static str, causality: Causality, variability: Variability, start: Option<bool>, description: &'static str) -> Variable {
+        Variable { ty: Type::Boolean, start: start.map(Start::Boolean).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
+    }
+
+    pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Variable {
+        self.min = min;
+        self.max = max;
+        self
+    }
+
+    pub fn depends(mut self, on: &'static [u32]) -> Variable {
+        self.depends_on = on;
+        self
+    }
+}
+
+/// Builds a variable table with value references assigned densely, in order, per space.
+#[derive(Default)]
+pub struct TableBuilder {
+    pub variables: Vec<Variable>,
+    next: [u32; 3],
+}
+
+impl TableBuilder {
+    /// Adds `v` and returns its value reference.
+    pub fn add(&mut self, mut v: Variable) -> u32 {
+        let k = v.space() as usize;
+        v.vr = self.next[k];
+        self.next[k] += 1;
+        self.variables.push(v);
+        self.next[k] - 1
+    }
+}
+
+/// A generated name or description, kept for the life of the process (tables are built once).
+pub fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// Likewise for a generated dependency list.
+pub fn leak_vrs(v: Vec<u32>) -> &'static [u32] {
+    Box::leak(v.into_boxed_slice())
 }

@@ -10,7 +10,10 @@ use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
 
 /// (cargo package, library file stem, FMU name = modelIdentifier).
-const FMUS: &[(&str, &str, &str)] = &[("fmu-muscle", "fmu_muscle", "Musculotendon")];
+const FMUS: &[(&str, &str, &str)] = &[
+    ("fmu-muscle", "fmu_muscle", "Musculotendon"),
+    ("fmu-stress", "fmu_stress", "TibiaStress"),
+];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()

@@ -167,6 +167,8 @@ struct PreparedSection {
     points: [[f64; 2]; 4],
     chords: [ChordProperties; 4],
     len_eps: f64,
+    /// Outer contour about the centroid, for the attachment check.
+    outer: Vec<[f64; 2]>,
 }
 
 impl PreparedTibia {
@@ -189,7 +191,7 @@ impl PreparedTibia {
                 })?;
             }
             let chords = points.map(|p| sec.chord(p));
-            sections.push(PreparedSection { zeta, props, points, chords, len_eps: 1e-9 * sec.radius() });
+            sections.push(PreparedSection { zeta, props, points, chords, len_eps: 1e-9 * sec.radius(), outer: sec.outer().to_vec() });
         }
         Ok(PreparedTibia { geometry: geometry.clone(), sections })
     }
@@ -211,13 +213,17 @@ impl PreparedTibia {
         let geometry = &self.geometry;
         let l = geometry.length;
         let applied = AppliedLoads::assemble(l, loads, opts.include_muscles, opts.muscle_reactions, opts.residual)?;
-        // Transverse position of each attachment against the outer contour at its level. Checked even
-        // in the NM case, so that a bad input is reported whichever case is run.
+        // Transverse position of each attachment against the outer contour at its level: that of the
+        // nearest prepared section (at most L/(2(N-1)) away, a few mm, next to a tolerance of cm;
+        // building the exact section would cost milliseconds a step). Checked even in the NM case,
+        // so that a bad input is reported whichever case is run.
+        let n = self.sections.len();
         for m in &loads.muscles {
-            let sec = geometry.section_at(m.attachment.zeta)?;
+            let k = ((m.attachment.zeta / l * (n - 1) as f64).round().max(0.0) as usize).min(n - 1);
+            let outer = &self.sections[k].outer;
             let p = [m.attachment.eta, m.attachment.xi];
-            if !geometry::point_in_ring(sec.outer(), p) {
-                let d = geometry::distance_to_ring(sec.outer(), p);
+            if !geometry::point_in_ring(outer, p) {
+                let d = geometry::distance_to_ring(outer, p);
                 if d > opts.attachment_tolerance {
                     return Err(StressError::AttachmentOutsideBone {
                         muscle: m.name.clone(),

@@ -1,0 +1,378 @@
+//! The tibia stress post-processor of the chapter's section 4.1 as an FMI 2.0 Co-Simulation FMU:
+//! the variable table and the glue to [`biomech::stress`]. No physics here.
+//!
+//! A stateless FMU: at every communication point its outputs are the stresses of the loads on its
+//! inputs at that instant (direct feedthrough), the chapter's "frozen" gait model.
+
+use biomech::stress::{
+    Cortex, MuscleLoad, MuscleReactions, PreparedTibia, ResidualPolicy, Side, StressError, StressOptions, StressResult,
+    TibiaGeometry, TibiaLoads, Vec3,
+};
+use fmi2_export::{
+    leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
+    Values, Variability as V, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Output slots for sections; `n_sections` may be at most this (FMI 2.0 has no arrays whose size
+/// is a parameter, so the table holds the most and slots past `n_sections` repeat the last section).
+pub const N_MAX: usize = 101;
+/// Muscle force inputs (force and attachment point each); a muscle with zero force is left out.
+pub const N_MUSCLES: usize = 4;
+const CORTEX: [(&str, Cortex); 4] =
+    [("anterior", Cortex::Anterior), ("posterior", Cortex::Posterior), ("medial", Cortex::Medial), ("lateral", Cortex::Lateral)];
+const AXES: [&str; 3] = ["zeta", "eta", "xi"];
+
+const E_SIDE: usize = 0;
+const E_REACTIONS: usize = 1;
+const E_RESIDUAL: usize = 2;
+const E_CORTEX: usize = 3;
+
+/// Value references of the table, by meaning.
+pub struct Vrs {
+    pub knee_force: [u32; 3],
+    pub knee_moment: [u32; 3],
+    pub ankle_force: [u32; 3],
+    pub ankle_moment: [u32; 3],
+    /// Per muscle: force (ζ, η, ξ), attachment (ζ, η, ξ).
+    pub muscle_force: [[u32; 3]; N_MUSCLES],
+    pub muscle_point: [[u32; 3]; N_MUSCLES],
+    pub length: u32,
+    pub knee_couple_fraction: u32,
+    pub attachment_tolerance: u32,
+    pub residual_force_tol: u32,
+    pub residual_moment_tol: u32,
+    pub n_sections: u32,
+    pub side: u32,
+    pub reactions: u32,
+    pub residual: u32,
+    pub zeta: Vec<u32>,
+    pub area: Vec<u32>,
+    pub i_eta: Vec<u32>,
+    pub i_xi: Vec<u32>,
+    pub i_eta_xi: Vec<u32>,
+    /// [section][cortex]
+    pub sigma: Vec<[u32; 4]>,
+    pub tau_zeta_eta: Vec<[u32; 4]>,
+    pub tau_zeta_xi: Vec<[u32; 4]>,
+    pub sigma_nm: Vec<[u32; 4]>,
+    /// (σ, ζ, cortex) of the largest tensile and compressive stress, with and without muscles.
+    pub peaks: [(u32, u32, u32); 4],
+}
+
+fn build() -> (Description, Vrs) {
+    let mut t = TableBuilder::default();
+    let input = |name: String, unit, d: String| Variable::real(leak(name), C::Input, V::Continuous, Some(0.0), unit, leak(d));
+    let vec_inputs = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
+        AXES.map(|ax| t.add(input(format!("{what}_{ax}"), unit, format!("{d}, {ax} component (tibia frame)"))))
+    };
+    let knee_force = vec_inputs(&mut t, "F_knee", "N", "Knee joint reaction force on the tibia at the knee centre C_1 (the chapter's F_b)");
+    let knee_moment = vec_inputs(&mut t, "M_knee", "N.m", "Knee joint reaction moment on the tibia");
+    let ankle_force = vec_inputs(&mut t, "F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)");
+    let ankle_moment = vec_inputs(&mut t, "M_ankle", "N.m", "Ankle joint reaction moment on the tibia");
+    let mut muscle_force = [[0; 3]; N_MUSCLES];
+    let mut muscle_point = [[0; 3]; N_MUSCLES];
+    for k in 0..N_MUSCLES {
+        muscle_force[k] = vec_inputs(&mut t, &format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)");
+        // A default attachment on the axis, inside the bone, so an unused slot is valid.
+        let z0 = 0.1 * (k + 1) as f64;
+        for (a, ax) in AXES.iter().enumerate() {
+            let start = if a == 0 { z0 } else { 0.0 };
+            muscle_point[k][a] = t.add(Variable::real(
+                leak(format!("muscle[{}].r_{ax}", k + 1)),
+                C::Input,
+                V::Continuous,
+                Some(start),
+                "m",
+                leak(format!("Attachment point A_k of muscle {}, {ax} coordinate (tibia frame, from the knee centre)", k + 1)),
+            ));
+        }
+    }
+    let par = |name, start, unit, min, max, d| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max);
+    let length = t.add(par("length", biomech::stress::tibia::DEFAULT_LENGTH, "m", Some(0.0), None, "Tibia length L, knee centre C_1 to ankle centre C_n (default: the shank of the 76 kg model, REFERENCE-DATA.md section 3)"));
+    let knee_couple_fraction = t.add(par("knee_couple_fraction", 1.0, "1", Some(0.0), Some(1.0), "Share of each muscle's balancing couple R_k2 taken at the knee (the rest at the ankle); reactions = chapter only"));
+    let attachment_tolerance = t.add(par("attachment_tolerance", 0.03, "m", Some(0.0), Some(0.1), "How far an attachment may lie outside the bone's outer contour (2-D gait models put origins on the line of action)"));
+    let residual_force_tol = t.add(par("residual_force_tol", 1.0, "N", Some(0.0), None, "Net force on the bone accepted by residual = reject"));
+    let residual_moment_tol = t.add(par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"));
+    let n_sections = t.add(Variable::integer("n_sections", C::Parameter, V::Fixed, Some(51), "Number N of cross sections, evenly spaced from the knee to the ankle centre").range(Some(2.0), Some(N_MAX as f64)));
+    let side = t.add(Variable::enumeration("side", E_SIDE, C::Parameter, V::Fixed, Some(1), "Which tibia (names the medial and lateral cortex)"));
+    let reactions = t.add(Variable::enumeration("reactions", E_REACTIONS, C::Parameter, V::Fixed, Some(1), "How the joint loads relate to the muscle forces"));
+    let residual = t.add(Variable::enumeration("residual", E_RESIDUAL, C::Parameter, V::Fixed, Some(1), "What to do with a net force/moment left on the bone (its weight and inertia)"));
+
+    let calc = |name: String, unit, d: String| Variable::real(leak(name), C::CalculatedParameter, V::Fixed, None, unit, leak(d));
+    let (mut zeta, mut area, mut i_eta, mut i_xi, mut i_eta_xi) = (vec![], vec![], vec![], vec![], vec![]);
+    for k in 1..=N_MAX {
+        zeta.push(t.add(calc(format!("zeta[{k}]"), "m", format!("Position of section {k} from the knee centre (slots past n_sections repeat the last)"))));
+        area.push(t.add(calc(format!("A[{k}]"), "m2", format!("Cortical area A of section {k}"))));
+        i_eta.push(t.add(calc(format!("I_eta[{k}]"), "m4", format!("Second moment I_eta of section {k} about its centroidal eta axis"))));
+        i_xi.push(t.add(calc(format!("I_xi[{k}]"), "m4", format!("Second moment I_xi of section {k} about its centroidal xi axis"))));
+        i_eta_xi.push(t.add(calc(format!("I_eta_xi[{k}]"), "m4", format!("Product of inertia I_eta_xi of section {k}"))));
+    }
+    let all_inputs: Vec<u32> = t.variables.iter().filter(|v| v.causality == C::Input).map(|v| v.vr).collect();
+    let deps = leak_vrs(all_inputs);
+    let out = |name: String, unit, d: String| Variable::real(leak(name), C::Output, V::Continuous, None, unit, leak(d)).depends(deps);
+    let per_cortex = |t: &mut TableBuilder, what: &str, d: &str| -> Vec<[u32; 4]> {
+        (1..=N_MAX)
+            .map(|k| CORTEX.map(|(c, _)| t.add(out(format!("{what}_{c}[{k}]"), "MPa", format!("{d} at the {c} cortex of section {k}")))))
+            .collect()
+    };
+    let sigma = per_cortex(&mut t, "sigma", "Axial normal stress sigma_zeta (tension positive)");
+    let tau_zeta_eta = per_cortex(&mut t, "tau_zeta_eta", "Shear stress tau_zeta_eta (transverse shear plus torsion)");
+    let tau_zeta_xi = per_cortex(&mut t, "tau_zeta_xi", "Shear stress tau_zeta_xi (transverse shear plus torsion)");
+    let sigma_nm = per_cortex(&mut t, "sigma_nm", "Axial normal stress without muscle forces (the chapter's NM case)");
+    let peak = |t: &mut TableBuilder, name: &str, d: &str| {
+        let s = t.add(out(name.to_string(), "MPa", d.to_string()));
+        let z = t.add(out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}")));
+        let c = t.add(Variable::enumeration(leak(format!("site_{name}")), E_CORTEX, C::Output, V::Discrete, None, leak(format!("Where: cortex of {name}"))).depends(deps));
+        (s, z, c)
+    };
+    let peaks = [
+        peak(&mut t, "sigma_max", "Largest tensile axial stress on the bone (most positive sigma_zeta)"),
+        peak(&mut t, "sigma_min", "Largest compressive axial stress on the bone (most negative sigma_zeta)"),
+        peak(&mut t, "sigma_nm_max", "Largest tensile axial stress without muscle forces (NM)"),
+        peak(&mut t, "sigma_nm_min", "Largest compressive axial stress without muscle forces (NM)"),
+    ];
+    let d = Description {
+        model_name: "TibiaStress",
+        model_identifier: "TibiaStress",
+        description: "Tibia stress post-processor (Martin & Schovanec, section 4.1): internal forces and moments at N sections from joint \
+                      reactions and muscle forces, normal stress of biaxial bending and shear at the four cortices, with and without muscles",
+        author: "biomech FMU project",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
+        enumerations: vec![
+            Enumeration { name: "Side", description: "Which tibia", items: &[("right", "Right tibia: +xi is lateral"), ("left", "Left tibia: +xi is medial")] },
+            Enumeration {
+                name: "MuscleReactions",
+                description: "How the joint loads relate to the muscle forces",
+                items: &[
+                    ("chapter", "The chapter: joint loads are the skeleton's joint reactions; each muscle force is balanced by R_k1 = -F_k/2 at both joints and a couple R_k2"),
+                    ("included", "The joint loads already balance the muscle forces; nothing is added"),
+                ],
+            },
+            Enumeration {
+                name: "Residual",
+                description: "A net force/moment left on the bone",
+                items: &[
+                    ("distribute", "Spread uniformly along the bone (its distributed weight and inertia)"),
+                    ("ankle", "Taken up at the ankle centre (sections computed from the knee side, as the chapter's formulas)"),
+                    ("reject", "A discard if it exceeds residual_force_tol / residual_moment_tol"),
+                ],
+            },
+            Enumeration {
+                name: "Cortex",
+                description: "A cortex point of a section",
+                items: &[("anterior", ""), ("posterior", ""), ("medial", ""), ("lateral", "")],
+            },
+        ],
+        variables: t.variables,
+        guid_cache: Default::default(),
+    };
+    let vrs = Vrs {
+        knee_force,
+        knee_moment,
+        ankle_force,
+        ankle_moment,
+        muscle_force,
+        muscle_point,
+        length,
+        knee_couple_fraction,
+        attachment_tolerance,
+        residual_force_tol,
+        residual_moment_tol,
+        n_sections,
+        side,
+        reactions,
+        residual,
+        zeta,
+        area,
+        i_eta,
+        i_xi,
+        i_eta_xi,
+        sigma,
+        tau_zeta_eta,
+        tau_zeta_xi,
+        sigma_nm,
+        peaks,
+    };
+    (d, vrs)
+}
+
+fn table() -> &'static (Description, Vrs) {
+    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+pub fn vrs() -> &'static Vrs {
+    &table().1
+}
+
+/// The FMU's model: the tibia's prepared sections and the analysis options.
+#[derive(Clone, Serialize, Deserialize, Default)]
+pub struct StressFmu {
+    prepared: Option<PreparedTibia>,
+    options: Option<StressOptions>,
+}
+
+fn vec3(v: &Values, vr: &[u32; 3]) -> Vec3 {
+    Vec3 { zeta: v.reals[vr[0] as usize], eta: v.reals[vr[1] as usize], xi: v.reals[vr[2] as usize] }
+}
+
+fn loads_from(v: &Values) -> TibiaLoads {
+    let r = vrs();
+    let muscles = (0..N_MUSCLES)
+        .map(|k| MuscleLoad { name: format!("muscle[{}]", k + 1), attachment: vec3(v, &r.muscle_point[k]), force: vec3(v, &r.muscle_force[k]) })
+        .filter(|m| m.force != Vec3::default())
+        .collect();
+    TibiaLoads {
+        knee_force: vec3(v, &r.knee_force),
+        knee_moment: vec3(v, &r.knee_moment),
+        ankle_force: vec3(v, &r.ankle_force),
+        ankle_moment: vec3(v, &r.ankle_moment),
+        muscles,
+    }
+}
+
+/// Bad geometry or options are errors; loads the bone cannot carry as given (an attachment off the
+/// bone, unbalanced loads under `reject`) are discards of that step.
+fn failure(e: StressError) -> Failure {
+    match e {
+        StressError::AttachmentOutsideBone { .. } | StressError::Unbalanced { .. } | StressError::NonFinite(_) => Failure::Discard(e.to_string()),
+        _ => Failure::Error(e.to_string()),
+    }
+}
+
+fn cortex_item(c: Cortex) -> i32 {
+    CORTEX.iter().position(|(_, k)| *k == c).map(|p| p as i32 + 1).unwrap_or(1)
+}
+
+impl StressFmu {
+    fn compute(&self, v: &mut Values) -> Result<(), Failure> {
+        let (Some(prep), Some(opts)) = (&self.prepared, &self.options) else {
+            return Err(Failure::Error("the stress model is not initialized".into()));
+        };
+        let loads = loads_from(v);
+        let with = prep.analyse(&loads, opts).map_err(failure)?;
+        let nm = prep.analyse(&loads, &StressOptions { include_muscles: false, ..*opts }).map_err(failure)?;
+        let r = vrs();
+        let mut out = v.clone();
+        let last = with.sections.len() - 1;
+        for k in 0..N_MAX {
+            let (s, snm) = (&with.sections[k.min(last)], &nm.sections[k.min(last)]);
+            for c in 0..4 {
+                out.reals[r.sigma[k][c] as usize] = s.cortex[c].sigma_mpa;
+                out.reals[r.tau_zeta_eta[k][c] as usize] = s.cortex[c].tau_zeta_eta_mpa;
+                out.reals[r.tau_zeta_xi[k][c] as usize] = s.cortex[c].tau_zeta_xi_mpa;
+                out.reals[r.sigma_nm[k][c] as usize] = snm.cortex[c].sigma_mpa;
+            }
+        }
+        let put = |out: &mut Values, (s, z, c): (u32, u32, u32), e: biomech::stress::Extreme| {
+            out.reals[s as usize] = e.sigma_mpa;
+            out.reals[z as usize] = e.zeta;
+            out.integers[c as usize] = cortex_item(e.site);
+        };
+        put(&mut out, r.peaks[0], with.peak_tension);
+        put(&mut out, r.peaks[1], with.peak_compression);
+        put(&mut out, r.peaks[2], nm.peak_tension);
+        put(&mut out, r.peaks[3], nm.peak_compression);
+        *v = out;
+        Ok(())
+    }
+}
+
+fn geometry_outputs(v: &mut Values, result: &StressResult) {
+    let r = vrs();
+    let last = result.sections.len() - 1;
+    for k in 0..N_MAX {
+        let s = &result.sections[k.min(last)];
+        v.reals[r.zeta[k] as usize] = s.zeta;
+        v.reals[r.area[k] as usize] = s.area;
+        v.reals[r.i_eta[k] as usize] = s.i_eta;
+        v.reals[r.i_xi[k] as usize] = s.i_xi;
+        v.reals[r.i_eta_xi[k] as usize] = s.i_eta_xi;
+    }
+}
+
+impl Model for StressFmu {
+    fn description() -> &'static Description {
+        &table().0
+    }
+
+    fn new() -> Self {
+        StressFmu::default()
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        let r = vrs();
+        let real = |k: u32| v.reals[k as usize];
+        let int = |k: u32| v.integers[k as usize];
+        let geometry = TibiaGeometry {
+            length: real(r.length),
+            side: if int(r.side) == 2 { Side::Left } else { Side::Right },
+            ..TibiaGeometry::default()
+        };
+        let n = int(r.n_sections) as usize;
+        let options = StressOptions {
+            n_sections: n,
+            include_muscles: true,
+            muscle_reactions: if int(r.reactions) == 2 {
+                MuscleReactions::Included
+            } else {
+                MuscleReactions::Chapter { knee_couple_fraction: real(r.knee_couple_fraction) }
+            },
+            residual: match int(r.residual) {
+                2 => ResidualPolicy::AnkleTakesUp,
+                3 => ResidualPolicy::Reject { force_tol: real(r.residual_force_tol), moment_tol: real(r.residual_moment_tol) },
+                _ => ResidualPolicy::Distribute,
+            },
+            attachment_tolerance: real(r.attachment_tolerance),
+        };
+        let prepared = PreparedTibia::new(&geometry, n).map_err(failure)?;
+        // The geometry outputs (calculated parameters) from an unloaded analysis.
+        let unloaded = prepared.analyse(&TibiaLoads::default(), &options).map_err(failure)?;
+        let fresh = StressFmu { prepared: Some(prepared), options: Some(options) };
+        let mut v1 = v.clone();
+        geometry_outputs(&mut v1, &unloaded);
+        fresh.compute(&mut v1)?;
+        *v = v1;
+        *self = fresh;
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, _t: f64, _h: f64, _ctx: &Context) -> Result<(), Failure> {
+        self.compute(v)
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        self.compute(v)
+    }
+}
+
+fmi2_export::export_fmi2!(StressFmu);
+
+/// Extra HTML for the FMU's documentation page.
+pub const DOCUMENTATION: &str = "<p>The tibia frame (all inputs): origin at the knee joint centre C_1; zeta along the bone towards the ankle \
+centre C_n (at zeta = length); eta anterior; xi = zeta x eta (lateral on a right tibia). Loads are those acting ON the tibia, in N and N.m; \
+attachment points in m. Stresses in MPa, tension positive. The outputs are the stresses of the loads on the inputs at each communication \
+point (no state). Sections past n_sections repeat the last (ankle) section. See biomech/src/stress for the equations and the tibia shape and \
+its sources.</p>";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_valid() {
+        table().0.validate().unwrap();
+    }
+
+    #[test]
+    fn committed_model_description_is_current() {
+        let d = &table().0;
+        let fresh = fmi2_export::xml::model_description(d, d.guid());
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/TibiaStress.xml");
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(committed == fresh, "modelDescription/TibiaStress.xml is stale: run `cargo xtask fmu` and commit it");
+    }
+}
