@@ -3,5 +3,6 @@
 //! so the ocular and gait models reuse the same musculotendon code as the muscle FMU.
 
 pub mod muscle;
+pub mod ocular;
 pub mod ode;
 pub mod stress;

@@ -1,0 +1,479 @@
+use super::*;
+use super::plant::bisect;
+
+fn plant() -> OcularPlant {
+    OcularPlant::new(OcularParams::default()).unwrap()
+}
+
+fn inchingolo_velocity(a: f64) -> f64 {
+    1000.0 * a / (18.0 + 1.2 * a)
+}
+
+fn inchingolo_duration_ms(a: f64) -> f64 {
+    1.38 * a + 35.5
+}
+
+/// Largest |dx_k| scaled by a typical magnitude of state k.
+fn scaled_residual(dx: &[f64; N_STATES]) -> f64 {
+    // deg/s, deg/s², mm/s, mm/s², mm/s, mm/s², gf/s, gf/s, 1/s, 1/s
+    let scale = [1.0, 1e3, 1.0, 1e3, 1.0, 1e3, 10.0, 10.0, 1.0, 1.0];
+    dx.iter().zip(scale).map(|(d, s)| d.abs() / s).fold(0.0, f64::max)
+}
+
+// ----------------------------------------------------------------------------------------
+// Units and building blocks
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn unit_conversions_match_the_reference_table_and_the_chapter() {
+    use super::params::{globe_from_cgs, si_to_gf_per_deg};
+    // REFERENCE-DATA.md: 1 N/m = 0.019577 g/deg for r = 11 mm; J 4.3e-5, Kse 2.45, Klt 1.19.
+    assert!((si_to_gf_per_deg(1.0, 11.0) - 0.019577).abs() < 1e-6);
+    assert!((si_to_gf_per_deg(2.2e-3, 11.0) - 4.3e-5).abs() < 0.01e-5);
+    assert!((si_to_gf_per_deg(125.0, 11.0) - 2.45).abs() < 0.005);
+    assert!((si_to_gf_per_deg(60.7, 11.0) - 1.19).abs() < 0.005);
+    // The chapter's J_g = J_G/(980 r (180/pi)) from cgs: J = m r² with m = 2.2 g (the SI
+    // "N s²/m" is the equivalent mass at the globe surface), r = 1.1 cm.
+    let j_cgs = 2.2 * 1.1 * 1.1;
+    let (j, b, k) = globe_from_cgs(j_cgs, 3.1e3 * 1.1 * 1.1, 25e3 * 1.1 * 1.1, 11.0);
+    let p = OcularParams::default();
+    assert!((j / p.j_g - 1.0).abs() < 1e-9, "{j} vs {}", p.j_g);
+    assert!((b / p.b_g - 1.0).abs() < 1e-9);
+    assert!((k / p.k_g - 1.0).abs() < 1e-9);
+    // rho = 180/(pi r): 5.209 deg per mm of muscle length.
+    assert!((plant().deg_per_mm() - 5.2087).abs() < 1e-4);
+}
+
+#[test]
+fn curves_are_the_muscle_building_blocks_in_chapter_units() {
+    let pl = plant();
+    let m = &pl.params().muscles[0];
+    let rho = pl.deg_per_mm();
+    // Tendon K_t(F) = k_te F + k_tl below F_tc, k_s above, continuous at F_tc.
+    for f in [0.0, 1.0, 4.9] {
+        assert!((pl.tendon_stiffness(0, f) - (m.k_te() * f + m.k_tl)).abs() < 1e-12);
+    }
+    assert!((pl.tendon_stiffness(0, 30.0) - m.k_s).abs() < 1e-12);
+    assert!((pl.tendon_stiffness(0, m.f_tc * (1.0 - 1e-12)) - m.k_s).abs() < 1e-9);
+    // Tendon force and stretch are inverse; the stiffness is dF/d(rho l_t).
+    for f in [0.5, 3.0, 20.0, 60.0] {
+        let x = pl.tendon_stretch(0, f);
+        assert!((pl.tendon_force_at_stretch(0, x) - f).abs() < 1e-9);
+        let h = 1e-7;
+        let k = (pl.tendon_force_at_stretch(0, x + h) - pl.tendon_force_at_stretch(0, x - h)) / (2.0 * h * rho);
+        assert!((k - pl.tendon_stiffness(0, f)).abs() < 1e-5 * k, "K_t({f}) = {k}");
+    }
+    // F_pe: the chapter's exponential (k_ml/k_me)[exp(k_me rho (l - l_ms)) - 1] below l_mc.
+    for dl in [0.1, 0.5, 1.0] {
+        let l = m.l_ms + dl;
+        let want = m.k_ml / m.k_me * ((m.k_me * rho * dl).exp() - 1.0);
+        assert!((pl.passive_force(0, l) - want).abs() < 1e-12, "F_pe({l})");
+    }
+    assert_eq!(pl.passive_force(0, m.l_ms - 0.1), 0.0);
+    // Linear part with slope k_pm per degree.
+    let l_far = m.l_ms + 20.0;
+    let slope = (pl.passive_force(0, l_far + 0.01) - pl.passive_force(0, l_far)) / (0.01 * rho);
+    assert!((slope - m.k_pm).abs() < 1e-9);
+    // F_act = a F0 f_l f_v: parabola and Hill's hyperbola (c = 1/A, shortening slower).
+    let l0 = m.l0;
+    assert!((pl.active_force(0, l0, 0.0, 0.5) - 0.5 * m.f0).abs() < 1e-12);
+    assert!((pl.active_force(0, 1.25 * l0, 0.0, 1.0) - 0.75 * m.f0).abs() < 1e-9);
+    let s = 0.2; // shortening at 0.2 v0: (v0 - v)/(v0 + c v) = 0.8/(1 + 0.8) with c = 4
+    let want = m.f0 * (1.0 - s) / (1.0 + s / m.hill_a);
+    assert!((pl.active_force(0, l0, -s * m.v0, 1.0) - want).abs() < 1e-9);
+    assert!(pl.active_force(0, l0, 0.2 * m.v0, 1.0) > m.f0);
+}
+
+// ----------------------------------------------------------------------------------------
+// Equilibrium
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn primary_position_is_an_exact_equilibrium_close_to_the_chapter_state() {
+    let pl = plant();
+    let n0 = pl.params().primary_innervation;
+    let x0 = pl.primary_state().unwrap();
+    let dx = pl.derivatives(&x0, [n0, n0]).unwrap();
+    assert!(scaled_residual(&dx) < 1e-6, "residual {dx:?}");
+    assert_eq!(x0.theta(), 0.0);
+    for i in 0..2 {
+        assert!(pl.path_residual(&x0, i).abs() < 1e-9);
+        // The chapter's [0, 0, 40, 0, 40, 0, 20, 20, .17, .17]: a = 0.17 is our input;
+        // the solved length is within 1 % of 40 mm, the tension within 20 % of 20 gf and
+        // inside the fixation range of Collins (1975) (8-12 g at primary, up to 40 g).
+        assert_eq!(x0.activation(i), 0.17);
+        assert!((x0.muscle_length(i) - 40.0).abs() < 0.4, "l_m = {}", x0.muscle_length(i));
+        assert!((x0.tendon_force(i) - 20.0).abs() < 4.0, "F_t = {}", x0.tendon_force(i));
+        // force balance of each muscle
+        let f = pl.muscle_forces(&x0, i);
+        assert!((f.tendon - f.active - f.passive_elastic).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn no_drift_before_the_pulse() {
+    let pl = plant();
+    let ps = pl.pulse_step_for(10.0).unwrap();
+    assert!((ps.onset - 0.1).abs() < 1e-15);
+    let tr = pl.simulate(&ps, 0.12, 1e-4).unwrap();
+    let x0 = tr.x[0];
+    for (t, x) in tr.t.iter().zip(&tr.x) {
+        if *t <= 0.1 {
+            assert!(x.theta().abs() < 1e-9 && x.velocity().abs() < 1e-6, "drift at {t}: {:?}", x.x);
+            for k in 2..N_STATES {
+                assert!((x.x[k] - x0.x[k]).abs() < 1e-8 * (1.0 + x0.x[k].abs()), "state {k} drifts at {t}");
+            }
+        }
+    }
+    // and the pulse does move the eye afterwards
+    assert!(tr.x.last().unwrap().theta() > 1.0);
+}
+
+#[test]
+fn tonic_innervation_holds_the_eye_exactly() {
+    let pl = plant();
+    for a in [-20.0, -5.0, 5.0, 10.0, 20.0] {
+        let n = pl.tonic_innervation(a).unwrap();
+        let eq = pl.equilibrium(n).unwrap();
+        assert!((eq.theta() - a).abs() < 1e-8, "{a}: {}", eq.theta());
+        let dx = pl.derivatives(&eq, n).unwrap();
+        assert!(scaled_residual(&dx) < 1e-6);
+        // reciprocal: the muscle pulling towards the target is more innervated
+        let ag = if a > 0.0 { 0 } else { 1 };
+        assert!(n[ag] > pl.params().primary_innervation && n[1 - ag] < pl.params().primary_innervation);
+    }
+}
+
+// ----------------------------------------------------------------------------------------
+// Dynamics
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn tendon_equations_conserve_the_path_geometry() {
+    // The chapter's F_t1' = K_t [-θ' - ρ l_m1'], F_t2' = K_t [θ' - ρ l_m2'] are the time
+    // derivative of l_m + l_t(F_t) ∓ θ/ρ = const (lateral rectus shortens as θ grows):
+    // the residual stays at its initial 0 through a saccade.
+    let pl = plant();
+    let ps = pl.pulse_step_for(15.0).unwrap();
+    let tr = pl.simulate(&ps, 0.3, 1e-3).unwrap();
+    for x in &tr.x {
+        for i in 0..2 {
+            assert!(x.tendon_force(i) > 0.0);
+            assert!(pl.path_residual(x, i).abs() < 1e-6, "path residual {}", pl.path_residual(x, i));
+        }
+    }
+}
+
+#[test]
+fn ten_degree_saccade_matches_the_reference_band() {
+    let pl = plant();
+    let ps = pl.pulse_step_for(10.0).unwrap();
+    let tr = pl.simulate(&ps, 0.4, 1e-4).unwrap();
+    let m = tr.saccade_metrics(30.0).unwrap();
+    eprintln!("10 deg: {ps:?}\n{m:?}");
+    assert!((m.position_at_end - 10.0).abs() < 0.5, "at saccade end {}", m.position_at_end);
+    assert!((m.final_position - 10.0).abs() < 0.5, "final {}", m.final_position);
+    assert!((0.040..=0.060).contains(&m.duration), "duration {}", m.duration);
+    assert!((330.0..=500.0).contains(&m.peak_velocity), "peak velocity {}", m.peak_velocity);
+    // no glissade: it does not overshoot, and it has arrived when it stops
+    assert!(m.max_excursion - 10.0 < 0.05);
+    assert!((tr.theta_at(m.end + 0.05) - 10.0).abs() < 0.2);
+    // the saccade starts after the onset (activation lag), peaks during the pulse
+    assert!(m.start > ps.onset && m.start < ps.onset + 0.01);
+    // the agonist tension rises above fixation, the antagonist's falls
+    let f_fix = tr.x[0].tendon_force(0);
+    let f1_max = tr.x.iter().map(|x| x.tendon_force(0)).fold(0.0, f64::max);
+    let f2_min = tr.x.iter().map(|x| x.tendon_force(1)).fold(f64::INFINITY, f64::min);
+    eprintln!("agonist tension {f_fix} -> max {f1_max}; antagonist min {f2_min}");
+    assert!(f1_max > f_fix + 5.0 && f2_min < f_fix);
+}
+
+#[test]
+fn main_sequence_within_25_percent_of_inchingolo() {
+    let pl = plant();
+    for a in [5.0, 10.0, 15.0, 20.0] {
+        let ps = pl.pulse_step_for(a).unwrap();
+        let tr = pl.simulate(&ps, 0.4, 1e-4).unwrap();
+        let m = tr.saccade_metrics(30.0).unwrap();
+        let (v, d) = (inchingolo_velocity(a), inchingolo_duration_ms(a));
+        eprintln!(
+            "A = {a:4}: width {:5.1} ms, V = {:5.0} deg/s (Inchingolo {v:3.0}, {:+.0} %), D = {:4.1} ms ({d:.1}, {:+.0} %), end {:.3}, final {:.3}",
+            ps.width * 1e3,
+            m.peak_velocity,
+            100.0 * (m.peak_velocity / v - 1.0),
+            m.duration * 1e3,
+            100.0 * (m.duration * 1e3 / d - 1.0),
+            m.position_at_end,
+            m.final_position
+        );
+        assert!((m.peak_velocity / v - 1.0).abs() <= 0.25, "A = {a}: V = {}", m.peak_velocity);
+        assert!((m.duration * 1e3 / d - 1.0).abs() <= 0.25, "A = {a}: D = {}", m.duration);
+        assert!((m.position_at_end - a).abs() < 0.5 && (m.final_position - a).abs() < 0.5);
+    }
+}
+
+#[test]
+fn saccades_are_mirror_symmetric() {
+    let pl = plant();
+    let (pp, pn) = (pl.pulse_step_for(10.0).unwrap(), pl.pulse_step_for(-10.0).unwrap());
+    assert!((pp.width - pn.width).abs() < 1e-6);
+    assert_eq!(pp.pulse[0], pn.pulse[1]);
+    let (tp, tn) = (pl.simulate(&pp, 0.2, 1e-3).unwrap(), pl.simulate(&pn, 0.2, 1e-3).unwrap());
+    for (a, b) in tp.x.iter().zip(&tn.x) {
+        assert!((a.theta() + b.theta()).abs() < 1e-3);
+    }
+}
+
+/// Peak overshoot beyond the final position (deg) and peak velocity of a pulse-step.
+fn overshoot_and_peak(pl: &OcularPlant, ps: &PulseStep, target: f64) -> (f64, f64, Trajectory) {
+    let tr = pl.simulate(ps, 0.5, 1e-4).unwrap();
+    let m = tr.saccade_metrics(30.0).unwrap();
+    (m.max_excursion - target, m.peak_velocity, tr)
+}
+
+#[test]
+fn pulse_height_and_width_errors_give_glissades_figure_7() {
+    // Definition (Bahill et al. 1975; chapter Fig. 7): the step is correct (so the final
+    // position is the target), the pulse is mismatched: too long / too short (width
+    // error, height correct) or too high / too low (height error, width correct). We
+    // compare the two errors at the SAME peak overshoot (0.5 deg): each error is solved by
+    // bisection so that max θ − 10° = 0.5° (a full-height burst, 1.0 instead of 0.8,
+    // overshoots by about 0.65°, so 0.5° is reachable by both errors).
+    let pl = plant();
+    let a = 10.0;
+    let nominal = pl.pulse_step_for(a).unwrap();
+    let (o0, v0, _) = overshoot_and_peak(&pl, &nominal, a);
+    assert!(o0.abs() < 0.05, "nominal overshoot {o0}");
+    let target_overshoot = 0.5;
+    let with_height = |h: f64| PulseStep { pulse: [h, nominal.pulse[1]], ..nominal };
+    let w_err = bisect(
+        |w| overshoot_and_peak(&pl, &nominal.with_width(w).unwrap(), a).0 - target_overshoot,
+        nominal.width,
+        2.0 * nominal.width,
+        1e-6,
+    )
+    .unwrap();
+    let h_err = bisect(|h| overshoot_and_peak(&pl, &with_height(h), a).0 - target_overshoot, nominal.pulse[0], 1.0, 1e-6).unwrap();
+    let (ow, vw, tw) = overshoot_and_peak(&pl, &nominal.with_width(w_err).unwrap(), a);
+    let (oh, vh, th) = overshoot_and_peak(&pl, &with_height(h_err), a);
+    eprintln!(
+        "nominal: width {:.2} ms height {:.3} V {v0:.0}; width error {:.2} ms (+{:.0} %): overshoot {ow:.3}, V {vw:.0}; \
+         height error {h_err:.3} (+{:.0} %): overshoot {oh:.3}, V {vh:.0}",
+        nominal.width * 1e3,
+        nominal.pulse[0],
+        w_err * 1e3,
+        100.0 * (w_err / nominal.width - 1.0),
+        100.0 * (h_err / nominal.pulse[0] - 1.0)
+    );
+    assert!((ow - 0.5).abs() < 0.01 && (oh - 0.5).abs() < 0.01);
+    // Height errors give unusually large peak velocities, width errors ordinary ones.
+    assert!(vh > vw * 1.05, "height error V {vh} vs width error V {vw}");
+    assert!((vw / v0 - 1.0).abs() < 0.05, "width error changes V by {} %", 100.0 * (vw / v0 - 1.0));
+    // Both are glissades: after the overshoot the eye drifts back to the target slowly.
+    for tr in [&tw, &th] {
+        let m = tr.saccade_metrics(30.0).unwrap();
+        let back = tr.theta_at(m.end + 0.1);
+        assert!(back < a + 0.6 && back > a - 0.2, "drift back: {back}");
+        assert!((tr.x.last().unwrap().theta() - a).abs() < 0.3);
+    }
+    // Undershoot: too short / too low pulses stop short and drift on to the target.
+    for ps in [nominal.with_width(0.7 * nominal.width).unwrap(), with_height(0.85 * nominal.pulse[0])] {
+        let tr = pl.simulate(&ps, 0.5, 1e-4).unwrap();
+        let m = tr.saccade_metrics(30.0).unwrap();
+        assert!(m.position_at_end < a - 0.5, "undershoot {}", m.position_at_end);
+        assert!(m.max_excursion <= a + 1e-3);
+        assert!(tr.x.last().unwrap().theta() > m.position_at_end + 0.3, "glissade on towards the target");
+    }
+}
+
+#[test]
+fn passive_plant_returns_to_primary_position() {
+    // Unchanged innervation n0: a velocity kick, and a displacement consistent with the
+    // path geometry (muscle lengths kept, tendon forces from the new tendon lengths), both
+    // relax back to the primary position.
+    let pl = plant();
+    let n0 = pl.params().primary_innervation;
+    let x0 = pl.primary_state().unwrap();
+    let hold = PulseStep::hold([n0, n0]);
+    let mut kick = x0;
+    kick.x[1] = 300.0;
+    let mut disp = x0;
+    disp.x[0] = 8.0;
+    for i in 0..2 {
+        let stretch = pl.path(i, 8.0) - disp.muscle_length(i);
+        disp.x[6 + i] = pl.tendon_force_at_stretch(i, stretch);
+    }
+    for start in [kick, disp] {
+        let tr = pl.simulate_from(start, &hold, 3.0, 1e-3).unwrap();
+        let peak = tr.x.iter().map(|x| x.theta().abs()).fold(0.0, f64::max);
+        let end = tr.x.last().unwrap();
+        eprintln!("start θ {} θ' {}: peak {peak:.3}, θ(3 s) = {:.2e}", start.theta(), start.velocity(), end.theta());
+        assert!(peak > 0.1);
+        assert!(end.theta().abs() < 0.02 * peak, "did not return: {}", end.theta());
+        assert!(end.velocity().abs() < 0.1);
+        for k in 2..N_STATES {
+            assert!((end.x[k] - x0.x[k]).abs() < 0.02 * (1.0 + x0.x[k].abs()), "state {k}: {} vs {}", end.x[k], x0.x[k]);
+        }
+    }
+}
+
+// ----------------------------------------------------------------------------------------
+// Co-simulation step and validation
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn advance_with_held_inputs_reproduces_the_internal_generator() {
+    let pl = plant();
+    let ps = pl.pulse_step_for(10.0).unwrap().with_onset(0.01).unwrap();
+    let mut a = pl.equilibrium(ps.initial).unwrap();
+    let mut b = a;
+    let h = 1e-4;
+    let mut t = 0.0;
+    for _ in 0..1500 {
+        pl.advance(&mut a, t, h, NeuralDrive::PulseStep(&ps)).unwrap();
+        // a master sampling the generator at the step start (zero-order hold)
+        pl.advance(&mut b, t, h, NeuralDrive::Held(ps.eval(t + 0.5 * h))).unwrap();
+        t += h;
+    }
+    // The held input switches up to one step late: θ agrees within the motion of 1 step.
+    assert!((a.theta() - b.theta()).abs() < 0.2, "{} vs {}", a.theta(), b.theta());
+    let tr = pl.simulate_from(pl.equilibrium(ps.initial).unwrap(), &ps, 0.15, 1e-3).unwrap();
+    assert!((tr.x.last().unwrap().theta() - a.theta()).abs() < 1e-6);
+}
+
+#[test]
+fn bad_inputs_are_descriptive_errors() {
+    let pl = plant();
+    let ok = pl.pulse_step_for(10.0).unwrap();
+    let cases = [
+        PulseStep { width: f64::NAN, ..ok },
+        PulseStep { width: -0.01, ..ok },
+        PulseStep { width: 2.0, ..ok },
+        PulseStep { onset: -1.0, ..ok },
+        PulseStep { pulse: [1.5, 0.0], ..ok },
+        PulseStep { pulse: [f64::NAN, 0.0], ..ok },
+        PulseStep { step: [0.2, -0.1], ..ok },
+    ];
+    for c in cases {
+        let e = c.validate().unwrap_err();
+        assert!(matches!(e, OcularError::InvalidPulseStep { .. }), "{e}");
+        assert!(pl.simulate(&c, 0.1, 1e-3).is_err());
+        assert!(!e.to_string().is_empty());
+    }
+    let mut s = pl.primary_state().unwrap();
+    assert!(pl.advance(&mut s, 0.0, 0.0, NeuralDrive::Held([0.17, 0.17])).is_err());
+    assert!(pl.advance(&mut s, 0.0, f64::NAN, NeuralDrive::Held([0.17, 0.17])).is_err());
+    assert!(pl.advance(&mut s, 0.0, 1e-3, NeuralDrive::Held([f64::NAN, 0.17])).is_err());
+    assert!(pl.advance(&mut s, 0.0, 1e-3, NeuralDrive::Held([1.2, 0.17])).is_err());
+    let mut bad = s;
+    bad.x[0] = f64::NAN;
+    assert!(matches!(pl.advance(&mut bad, 0.0, 1e-3, NeuralDrive::Held([0.17, 0.17])), Err(OcularError::NonFiniteState { .. })));
+    assert!(pl.pulse_step_for(f64::NAN).is_err());
+    assert!(pl.pulse_step_for(0.1).is_err());
+    assert!(pl.pulse_step_for(80.0).is_err());
+    let mut p = OcularParams::default();
+    p.j_g = -1.0;
+    let e = OcularPlant::new(p).unwrap_err();
+    assert!(e.to_string().contains("j_g"), "{e}");
+    let mut p = OcularParams::default();
+    p.muscles[1].k_s = 0.1;
+    assert!(OcularPlant::new(p).is_err());
+    let mut p = OcularParams::default();
+    p.tau_deact = f64::NAN;
+    assert!(OcularPlant::new(p).is_err());
+    assert!(simulate(&OcularParams::default(), &ok, -1.0, 1e-3).is_err());
+}
+
+fn envf(k: &str, d: f64) -> f64 {
+    std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
+}
+
+#[test]
+#[ignore]
+fn explore() {
+    let mut p = OcularParams::default();
+    let v0f = envf("V0", 0.0);
+    for m in p.muscles.iter_mut() {
+        if v0f > 0.0 {
+            m.v0 = v0f * m.l0;
+        }
+        m.b_pm *= envf("BPM", 1.0);
+        m.f0 *= envf("F0", 1.0);
+    }
+    p.b_g *= envf("BG", 1.0);
+    p.k_g *= envf("KG", 1.0);
+    p.tau_act *= envf("TA", 1.0);
+    p.tau_deact *= envf("TD", 1.0);
+    p.rule.pulse_height = envf("H", p.rule.pulse_height);
+    let plant = OcularPlant::new(p).unwrap();
+    let x0 = plant.primary_state().unwrap();
+    eprintln!("primary {:?}", x0.x);
+    for a in [5.0, 10.0, 15.0, 20.0] {
+        match plant.pulse_step_for(a) {
+            Ok(ps) => {
+                let tr = plant.simulate(&ps, 0.4, 1e-4).unwrap();
+                let m = tr.saccade_metrics(30.0).unwrap();
+                let ins_v = 1000.0 * a / (18.0 + 1.2 * a);
+                let ins_d = 1.38 * a + 35.5;
+                eprintln!(
+                    "A {a}: W {:.1} ms  V {:.0} ({:+.0}%)  D {:.1} ({:+.0}%)  over {:.2}",
+                    ps.width * 1e3,
+                    m.peak_velocity,
+                    100.0 * (m.peak_velocity / ins_v - 1.0),
+                    m.duration * 1e3,
+                    100.0 * (m.duration * 1e3 / ins_d - 1.0),
+                    m.max_excursion - a
+                );
+            }
+            Err(e) => eprintln!("A {a}: {e}"),
+        }
+    }
+}
+
+#[test]
+#[ignore]
+fn measure_methods() {
+    use crate::ode::OdeMethod;
+    let base = OcularPlant::new(OcularParams::default()).unwrap();
+    let ps = base.pulse_step_for(10.0).unwrap();
+    let mut reference = None;
+    for (method, rtol, atol) in [
+        (OdeMethod::Dop853, 1e-12, 1e-12),
+        (OdeMethod::Dopri5, 1e-8, 1e-8),
+        (OdeMethod::Dopri5, 1e-6, 1e-6),
+        (OdeMethod::Radau5, 1e-8, 1e-8),
+        (OdeMethod::Radau5, 1e-6, 1e-6),
+    ] {
+        let mut p = OcularParams::default();
+        p.ode.method = method;
+        p.ode.rtol = rtol;
+        p.ode.atol = atol;
+        let plant = OcularPlant::new(p).unwrap();
+        for dt in [1e-4, 1e-3] {
+            let t0 = std::time::Instant::now();
+            let tr = plant.simulate(&ps, 0.3, dt);
+            let el = t0.elapsed();
+            match tr {
+                Ok(tr) => {
+                    // one long step for the step statistics
+                    let mut s = plant.equilibrium(ps.initial).unwrap();
+                    let st = plant.advance(&mut s, 0.0, 0.3, NeuralDrive::PulseStep(&ps)).unwrap();
+                    let th = tr.theta();
+                    let v = tr.velocity();
+                    let vmax = v.iter().cloned().fold(0.0, f64::max);
+                    if reference.is_none() && dt == 1e-4 {
+                        reference = Some((th.clone(), vmax));
+                    }
+                    let (rt, rv) = reference.clone().unwrap();
+                    let step = (dt / 1e-4).round() as usize;
+                    let err = th.iter().enumerate().map(|(k, x)| (x - rt[k * step]).abs()).fold(0.0, f64::max);
+                    eprintln!(
+                        "{method:?} rtol {rtol:e} dt_out {dt:e}: {el:?}, max |dθ| {err:.2e} deg, dVpk {:.2e}; one 0.3 s call: {st:?}",
+                        vmax - rv
+                    );
+                }
+                Err(e) => eprintln!("{method:?} {rtol:e}: {e}"),
+            }
+        }
+    }
+}
