@@ -1,14 +1,87 @@
 //! Horizontal saccadic eye plant of chapter section 3 ("Ocular Dynamics"): globe with
-//! lateral (agonist of abduction, muscle 1) and medial (muscle 2) recti, each a Hill-type
-//! muscle with mass in series with a nonlinear tendon, driven by pulse-step innervation.
+//! lateral rectus (muscle 1, agonist of abduction θ > 0) and medial rectus (muscle 2),
+//! each a Hill-type muscle **with mass** in series with a nonlinear tendon, driven by
+//! pulse-step innervation.
 //!
-//! The curves are the `crate::muscle` building blocks: [`crate::muscle::ExpLinearSpring`]
-//! for the passive elasticity (2.1.1) and the tendon's K_t(F_t) = k_te F_t + k_tl (2.1.2),
-//! the chapter's parabola f_l (`ActiveForceLength::Parabola`), Hill's hyperbola
-//! [`crate::muscle::HillForceVelocity`] (used forward: the with-mass model has no f_v⁻¹),
-//! the fibre-mass rule `MuscleParams::default_mass`; integration by [`crate::ode`].
+//! # Building blocks reused from `crate::muscle`
 //!
-//! Units and conventions: see [`params`]. State: [`OcularState`].
+//! * [`crate::muscle::ExpLinearSpring`]: the passive elasticity F_pe (2.1.1) in the
+//!   degree-equivalent length `ρ l_m`, and the tendon, whose `stiffness_at_force` is the
+//!   chapter's `K_t(F_t) = k_te F_t + k_tl` (below F_tc) / `k_s` (2.1.2);
+//! * `ActiveForceLength::Parabola`: the chapter's `f_l = 1 − ((l/l0 − 1)/0.5)²`;
+//! * [`crate::muscle::HillForceVelocity`]: Hill's `(v0 − v)/(v0 + c v)` with `c = 1/A`
+//!   (lengthening-positive form `(1 + v~)/(1 − v~/A)`), eccentric branch to 1.8 F0,
+//!   used **forward** (with muscle mass there is no f_v⁻¹ and no singularity at a = 0);
+//! * `MuscleParams::default_mass`: muscle mass from density × PCSA × l0;
+//! * [`crate::ode::integrate`].
+//!
+//! Kept here as an adapter (missing in `muscle`): [`activation_rate_two_tau`], the
+//! two-time-constant activation `a' = (n − a)/τ` of the ocular model.
+//!
+//! # Units (details in [`params`])
+//!
+//! deg, deg/s, gf ("gt"), s; **l_m in mm** of physical muscle length (the chapter's "40" is
+//! a rectus length in mm); stiffness and viscosity per degree (gf/deg, gf·s/deg) through
+//! `ρ = 180/(π r)` = 5.209 deg/mm for r = 11 mm. The chapter's `(M/980) l_m''` is in cgs
+//! (cm/s²); with mm it is `(M/9806.65) l_m''`. Checked: every term of each equation is gf.
+//!
+//! # Equations (chapter, as read)
+//!
+//! ```text
+//! θ''    = (F_t1 − F_t2 − B_g θ' − K_g θ)/J_g
+//! l_mi'' = (9806.65/M)(F_ti − a_i F0 f_l(l_mi/l0) f_v(l_mi'/v0) − F_pe(l_mi) − B_pm ρ l_mi')
+//! F_t1'  = K_t(F_t1)[−θ' − ρ l_m1'],   F_t2' = K_t(F_t2)[θ' − ρ l_m2']
+//! a_i'   = (n_i − a_i)/τ_i,   τ_i = τ_act if n_i > a_i, τ_deact otherwise
+//! ```
+//!
+//! How the garbled text was read: the second "for the agonist" before the F_t2 equation is
+//! the antagonist (medial rectus); `i_m1` in the mass equation is `l_mi'` and `F_pe1(l_mi)`
+//! is `F_pe(l_mi)` of muscle i; "(2.2.70" is (2.2.7) without pennation. The tendon signs
+//! were checked against the geometry: the lateral rectus wraps the globe on the side it
+//! turns it to, so its path shortens by θ/ρ mm as θ grows: `l_t1' = −θ'/ρ − l_m1'`, times
+//! `ρ K_t` gives the chapter's equation; the medial rectus' path lengthens. Consequently
+//! `l_m + l_t(F_t) ± θ/ρ` is a constant of motion (`OcularPlant::path_residual`; tested).
+//! The initial state "[0040402020.17.17]" is read as θ = 0, θ' = 0, l_m1 = 40 mm, (0),
+//! l_m2 = 40 mm, (0), F_t1 = F_t2 = 20 gf, a1 = a2 = 0.17. We do not impose it: the
+//! geometry is placed at the chapter's (40 mm, 20 gf), the innervation is 0.17, and the
+//! equilibrium is *solved*; it gives l_m = 39.76 mm, F_t = 23.0 gf (tested).
+//!
+//! # Parameters (both recti identical, as the chapter's symmetric initial state)
+//!
+//! | parameter | value | source / choice |
+//! |---|---|---|
+//! | J_g | 4.31e-5 gf·s²/deg | Enderle & Zhou 2010 = Bahill 1980: 2.2e-3 N·s²/m |
+//! | B_g | 0.0607 gf·s/deg | Bahill 1980: 3.1 N·s/m (chosen over Enderle's 0.327: with it saccades are 2-3× too fast) |
+//! | K_g | 0.489 gf/deg | Bahill 1980: 25 N/m (kept with its B_g) |
+//! | r | 11 mm | Enderle, Bahill |
+//! | F0 | 150 gf | UPAT eye model, lateral rectus 1.471 N |
+//! | l0 | 48.98 mm | UPAT lateral rectus (primary length 40 mm is then at 0.81 l0) |
+//! | M | 0.255 g | `MuscleParams::default_mass(1.471 N, 48.98 mm)` (1060 kg/m³, 0.3 MPa) |
+//! | B_pm | 0.0098 gf·s/deg | Enderle: antagonist (passive) 0.5 N·s/m, both muscles: the activation-dependent part of Enderle's agonist 5.6 N·s/m is Hill's f_v here |
+//! | v0 | 1442 mm/s (29.4 l0/s) | derived: F0 (1 + 1/A)/v0 = Enderle's B_ag − B_ant at a = 1 |
+//! | A (c = 1/A), f_ecc | 0.25, 1.8 | Hill 1938; chapter |
+//! | k_s | 2.447 gf/deg | Enderle/Bahill series elasticity 125 N/m |
+//! | k_tl, F_tc, k_te | 0.616 gf/deg, 5 gf, 0.366 /deg | chosen: generic tendon's k_tl/k_s = 0.2516 (2.1.5); F_tc below fixation tension |
+//! | k_pm | 1.188 gf/deg | Enderle length-tension 60.7 N/m |
+//! | k_ml, k_me, l_ms | 0.2 gf/deg, 0.2 /deg, 39.04 mm | chosen: slack 5° short of primary; then l_mc = 40.75 mm, F_mc = 4.94 gf |
+//! | τ_act, τ_deact | 18 ms, 5.4 ms | τ_deact Enderle; τ_act calibrated (2 × Enderle's 9 ms), the one parameter fitted to the main sequence |
+//! | n0 | 0.17 | chapter's initial activation |
+//! | burst | 0.8 | chosen fixed pulse height (saturated burst, headroom for Fig. 7) |
+//!
+//! # Pulse-step rule ([`OcularPlant::pulse_step_for`])
+//!
+//! Step levels: exact static equilibrium at the target with symmetric reciprocal
+//! innervation `n0 ± s` (floor 0), s by bisection. Pulse: agonist at the burst level,
+//! antagonist fully inhibited (Enderle). Width: bisection so that the largest excursion
+//! equals the target (longer overshoots, shorter stops short: both glissades).
+//!
+//! # Integrator
+//!
+//! Dopri5 (rtol = atol = 1e-8), by measurement on a 10° saccade over 0.3 s: 2.8 ms wall
+//! at 0.1 ms output steps, θ error 1e-8° against Dop853 at 1e-12; Radau5 took 24 ms at the
+//! same output steps (44 steps for one 0.3 s call, so it is preferable only for long
+//! communication steps; set `OcularParams::ode.method`). The fast eigenvalue (muscle mass
+//! on the Hill damping, ~ −2e4 1/s) limits the explicit step to ~0.1-0.3 ms.
 
 mod error;
 pub mod neural;

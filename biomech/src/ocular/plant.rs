@@ -327,7 +327,7 @@ impl OcularPlant {
         let m = &self.m[i & 1];
         let path = self.path(i, theta);
         let lo = 0.5 * m.l0;
-        if !(path > lo) {
+        if path.is_nan() || path <= lo {
             return Err(OcularError::NoEquilibrium {
                 why: format!(
                     "at θ = {theta} deg the path of muscle {} ({path} mm beyond tendon slack) is shorter \

@@ -78,18 +78,33 @@ impl Trajectory {
         self.x.iter().map(|s| s.velocity()).collect()
     }
 
-    /// θ at time `t` by linear interpolation between samples (clamped to the ends).
+    /// Number of complete samples (time and state; the fields are public, so a hand-made
+    /// trajectory may have vectors of different lengths).
+    fn len(&self) -> usize {
+        self.t.len().min(self.x.len())
+    }
+
+    /// θ at time `t` by linear interpolation between samples (clamped to the ends; NaN
+    /// for an empty trajectory).
     pub fn theta_at(&self, t: f64) -> f64 {
-        let k = self.t.partition_point(|&s| s <= t);
+        let n = self.len();
+        if n == 0 {
+            return f64::NAN;
+        }
+        let k = self.t[..n].partition_point(|&s| s <= t);
         if k == 0 {
             return self.x[0].theta();
         }
-        if k >= self.t.len() {
-            return self.x[self.t.len() - 1].theta();
+        if k >= n {
+            return self.x[n - 1].theta();
         }
         let (t0, t1) = (self.t[k - 1], self.t[k]);
         let (y0, y1) = (self.x[k - 1].theta(), self.x[k].theta());
-        y0 + (y1 - y0) * (t - t0) / (t1 - t0)
+        if t1 > t0 {
+            y0 + (y1 - y0) * (t - t0) / (t1 - t0)
+        } else {
+            y1
+        }
     }
 
     /// Metrics of the first saccade (velocity-threshold detection, Inchingolo 1985:
@@ -99,11 +114,11 @@ impl Trajectory {
         if !(threshold.is_finite() && threshold > 0.0) {
             return Err(OcularError::InvalidInput { name: "threshold", value: threshold, why: "velocity threshold must be positive".into() });
         }
-        let nsamp = self.t.len();
+        let nsamp = self.len();
         if nsamp < 2 {
             return Err(OcularError::InvalidInput { name: "samples", value: nsamp as f64, why: "need at least two samples".into() });
         }
-        let v = self.velocity();
+        let v: Vec<f64> = self.x[..nsamp].iter().map(|s| s.velocity()).collect();
         let (kmax, vmax) = v.iter().enumerate().fold((0, 0.0f64), |(k, m), (j, &x)| if x.abs() > m.abs() { (j, x) } else { (k, m) });
         let dir = if vmax >= 0.0 { 1.0 } else { -1.0 };
         if vmax.abs() < threshold {
@@ -132,7 +147,7 @@ impl Trajectory {
             });
         }
         let end = lerp(self.t[ke], self.t[ke + 1], s(ke), s(ke + 1), threshold);
-        let max_excursion = self.x.iter().map(|x| dir * x.theta()).fold(f64::NEG_INFINITY, f64::max);
+        let max_excursion = self.x[..nsamp].iter().map(|x| dir * x.theta()).fold(f64::NEG_INFINITY, f64::max);
         Ok(SaccadeMetrics {
             direction: dir,
             threshold,

@@ -209,6 +209,10 @@ fn main_sequence_within_25_percent_of_inchingolo() {
         assert!((m.peak_velocity / v - 1.0).abs() <= 0.25, "A = {a}: V = {}", m.peak_velocity);
         assert!((m.duration * 1e3 / d - 1.0).abs() <= 0.25, "A = {a}: D = {}", m.duration);
         assert!((m.position_at_end - a).abs() < 0.5 && (m.final_position - a).abs() < 0.5);
+        // The muscles stay far inside Hill's curve (|l_m'| < 0.2 v0): its linear
+        // extension beyond v0 (a muscle-module convention) is never used.
+        let v0 = pl.params().muscles[0].v0;
+        assert!(tr.x.iter().all(|x| x.muscle_velocity(0).abs() < 0.2 * v0 && x.muscle_velocity(1).abs() < 0.2 * v0));
     }
 }
 
@@ -371,15 +375,13 @@ fn bad_inputs_are_descriptive_errors() {
     assert!(pl.pulse_step_for(f64::NAN).is_err());
     assert!(pl.pulse_step_for(0.1).is_err());
     assert!(pl.pulse_step_for(80.0).is_err());
-    let mut p = OcularParams::default();
-    p.j_g = -1.0;
+    let p = OcularParams { j_g: -1.0, ..Default::default() };
     let e = OcularPlant::new(p).unwrap_err();
     assert!(e.to_string().contains("j_g"), "{e}");
     let mut p = OcularParams::default();
     p.muscles[1].k_s = 0.1;
     assert!(OcularPlant::new(p).is_err());
-    let mut p = OcularParams::default();
-    p.tau_deact = f64::NAN;
+    let p = OcularParams { tau_deact: f64::NAN, ..Default::default() };
     assert!(OcularPlant::new(p).is_err());
     assert!(simulate(&OcularParams::default(), &ok, -1.0, 1e-3).is_err());
 }
@@ -388,6 +390,8 @@ fn envf(k: &str, d: f64) -> f64 {
     std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
 }
 
+/// Calibration sweep (ignored): `V0=.. BPM=.. BG=.. KG=.. TA=.. TD=.. H=.. cargo test
+/// --release -p biomech ocular::tests::explore -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn explore() {
@@ -416,13 +420,13 @@ fn explore() {
                 let ins_v = 1000.0 * a / (18.0 + 1.2 * a);
                 let ins_d = 1.38 * a + 35.5;
                 eprintln!(
-                    "A {a}: W {:.1} ms  V {:.0} ({:+.0}%)  D {:.1} ({:+.0}%)  over {:.2}",
+                    "A {a}: W {:.1} ms  V {:.0} ({:+.0}%)  D {:.1} ({:+.0}%)  over {:.2} end {:.3}",
                     ps.width * 1e3,
                     m.peak_velocity,
                     100.0 * (m.peak_velocity / ins_v - 1.0),
                     m.duration * 1e3,
                     100.0 * (m.duration * 1e3 / ins_d - 1.0),
-                    m.max_excursion - a
+                    m.max_excursion - a, m.position_at_end
                 );
             }
             Err(e) => eprintln!("A {a}: {e}"),
@@ -475,5 +479,28 @@ fn measure_methods() {
                 Err(e) => eprintln!("{method:?} {rtol:e}: {e}"),
             }
         }
+    }
+}
+
+#[test]
+#[ignore]
+fn print_tail() {
+    let pl = plant();
+    for a in [5.0, 10.0, 20.0] {
+        let ps = pl.pulse_step_for(a).unwrap();
+        let tr = pl.simulate(&ps, 0.4, 1e-4).unwrap();
+        let m = tr.saccade_metrics(30.0).unwrap();
+        let vmax_mus = tr.x.iter().map(|x| x.muscle_velocity(0).abs().max(x.muscle_velocity(1).abs())).fold(0.0, f64::max);
+        eprintln!(
+            "A {a}: end {:.3} (+10 ms {:.3}, +20 ms {:.3}, +50 ms {:.3}); max |l_m'| {vmax_mus:.1} mm/s (v0 {:.0}); pulse ends {:.1} ms after onset, peak at {:.1} ms, end at {:.1}",
+            m.position_at_end,
+            tr.theta_at(m.end + 0.01),
+            tr.theta_at(m.end + 0.02),
+            tr.theta_at(m.end + 0.05),
+            pl.params().muscles[0].v0,
+            ps.width * 1e3,
+            (m.peak_time - ps.onset) * 1e3,
+            (m.end - ps.onset) * 1e3
+        );
     }
 }
