@@ -86,6 +86,7 @@ fn path(p: &MuscleParams, t: f64) -> (f64, f64) {
 struct Run {
     /// RHS evaluations, accepted + rejected integrator steps, steps on Radau5.
     evals: usize,
+    jacobians: usize,
     steps: usize,
     radau: usize,
     /// F_t at the end of each communication step, with the master's new path length (as a
@@ -103,12 +104,13 @@ fn simulate(m: &Muscle, a: f64, h: f64) -> Run {
     let (l, v) = path(p, 0.0);
     let mut s = m.equilibrium(a, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("equilibrium");
     let n = (1.0 / h).round() as usize;
-    let mut run = Run { evals: 0, steps: 0, radau: 0, forces: Vec::with_capacity(n) };
+    let mut run = Run { evals: 0, jacobians: 0, steps: 0, radau: 0, forces: Vec::with_capacity(n) };
     for i in 0..n {
         let t = i as f64 * h;
         let (l, v) = path(p, t);
         let (used, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).expect("advance");
         run.evals += st.f_evals;
+        run.jacobians += st.jacobians;
         run.steps += st.accepted + st.rejected;
         run.radau += (used == OdeMethod::Radau5) as usize;
         let (l1, v1) = path(p, t + h);
@@ -144,10 +146,11 @@ fn main() {
             let run = run.unwrap();
             let median = times[times.len() / 2];
             let mut line = format!(
-                "{contraction:?} {:>6}: a = {a:.2}: {:7.3} ms per simulated second, {:5.2} RHS evals and {:4.2} integrator steps per communication step, Radau5 on {:5.1}% of steps, F_t(1 s) = {:.6} N",
+                "{contraction:?} {:>6}: a = {a:.2}: {:7.3} ms per simulated second, {:5.2} RHS evals, {:4.2} Jacobians and {:4.2} integrator steps per communication step, Radau5 on {:5.1}% of steps, F_t(1 s) = {:.6} N",
                 args.method.map(|m| format!("{m:?}")).unwrap_or("auto".into()),
                 median * 1e3,
                 run.evals as f64 / n as f64,
+                run.jacobians as f64 / n as f64,
                 run.steps as f64 / n as f64,
                 100.0 * run.radau as f64 / n as f64,
                 run.forces.last().unwrap(),

@@ -9,6 +9,9 @@
 //! The crate's solvers allocate a few small buffers at construction (Jacobian, LU) but the
 //! state `[f64; N]` lives on the stack.
 
+use std::any::Any;
+use std::cell::RefCell;
+
 use differential_equations::error::Error;
 use differential_equations::methods::{ExplicitRungeKutta, ImplicitRungeKutta};
 use differential_equations::ode::{OrdinaryNumericalMethod, ODE};
@@ -54,7 +57,10 @@ impl Default for OdeOptions {
 pub struct OdeStats {
     pub accepted: usize,
     pub rejected: usize,
+    /// Right-hand-side evaluations counted by the method (not those of Jacobians).
     pub f_evals: usize,
+    /// Jacobian evaluations (each N + 1 right-hand sides with the default finite differences).
+    pub jacobians: usize,
 }
 
 fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
@@ -99,6 +105,7 @@ where
         }
         let ev = solver.step(ode).map_err(|e| describe(&e))?;
         stats.f_evals += ev.function;
+        stats.jacobians += ev.jacobian;
         if let Status::RejectedStep = solver.status() {
             stats.rejected += 1;
         } else {
@@ -141,22 +148,58 @@ pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     // First trial step = the whole interval (a communication step is usually short enough;
     // the controllers reject and shrink it otherwise), which saves the initial step-size
     // heuristic's extra right-hand-side evaluations on every call.
+    // The solvers are configured through their public fields rather than the by-value
+    // builder chain: each builder call moves the whole solver (the Dormand-Prince one holds
+    // its tableau, ~1.5 kB), and at one solver per communication step those copies showed
+    // up in callgrind as ~7% of the massless model's instructions.
     match opts.method {
-        OdeMethod::Dopri5 => {
-            let mut s =
-                ExplicitRungeKutta::dopri5().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
-            drive(&mut s, ode, t0, t1, y, n)
-        }
-        OdeMethod::Dop853 => {
-            let mut s =
-                ExplicitRungeKutta::dop853().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
-            drive(&mut s, ode, t0, t1, y, n)
-        }
+        OdeMethod::Dopri5 => with_cached(ExplicitRungeKutta::dopri5, |s| {
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, usize::MAX);
+            drive(s, ode, t0, t1, y, n)
+        }),
+        OdeMethod::Dop853 => with_cached(ExplicitRungeKutta::dop853, |s| {
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, usize::MAX);
+            drive(s, ode, t0, t1, y, n)
+        }),
         OdeMethod::Radau5 => {
-            let mut s = ImplicitRungeKutta::radau5().rtol(r).atol(a).h_max(h_max).h0(h_max).max_steps(n);
+            // A fresh Radau5 each call: its `init` reallocates the Jacobian and iteration
+            // matrices as zeros but keeps its private "Jacobian/LU still valid" flags from the
+            // previous integration, so a reused one could step with a zero Jacobian.
+            let mut s = ImplicitRungeKutta::radau5();
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, n);
             drive(&mut s, ode, t0, t1, y, n)
         }
     }
+}
+
+// Explicit solvers kept per thread and per type between calls. Why: building a
+// Dormand-Prince solver (tableau, dense-output coefficients) cost ~1.4k instructions, ~15% of
+// a whole massless communication step, against a step of ~7k. Reuse is sound because the
+// crate's explicit `init` resets everything a step reads (t, y, h, stages, dense output,
+// stiffness counter) except its running step count; that count only feeds the crate's own
+// `max_steps` check, which is therefore disabled (usize::MAX) and enforced by `drive`
+// per call instead. While the cache is borrowed (a right-hand side that itself integrates something), a
+// nested call gets a fresh solver instead.
+thread_local! {
+    static CACHE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` on this thread's cached solver of type `S` (made by `make` the first time), or
+/// on a fresh one if the cache is in use further up the stack.
+fn with_cached<S: Any, R>(make: fn() -> S, f: impl FnOnce(&mut S) -> R) -> R {
+    CACHE.with(|c| match c.try_borrow_mut() {
+        Ok(mut c) => {
+            let i = match c.iter().position(|b| b.is::<S>()) {
+                Some(i) => i,
+                None => {
+                    c.push(Box::new(make()));
+                    c.len() - 1
+                }
+            };
+            f(c[i].downcast_mut::<S>().expect("type checked above"))
+        }
+        Err(_) => f(&mut make()),
+    })
 }
 
 #[cfg(test)]

@@ -1,6 +1,8 @@
 //! The musculotendon model: parameters, state, right-hand sides of both contraction models,
 //! static equilibrium, one communication step, outputs.
 
+use std::cell::Cell;
+
 use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
@@ -392,31 +394,34 @@ impl Muscle {
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
     ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
-    fn choose_method(&self, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3], h: f64) -> OdeMethod {
-        if let Some(m) = self.params.method {
-            return m;
-        }
-        match self.params.contraction {
-            Contraction::WithMass => OdeMethod::Radau5,
+    ///
+    /// For the massless model it also returns the right-hand side at the step's start that
+    /// the estimate needed, so that the integrator's first evaluation reuses it.
+    fn choose_method(&self, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3], h: f64) -> (OdeMethod, Option<MasslessEval>) {
+        let p = &self.params;
+        match p.contraction {
+            Contraction::WithMass => (p.method.unwrap_or(OdeMethod::Radau5), None),
             Contraction::Massless => {
-                let p = &self.params;
-                let lam_f = self.massless_stiffness(u, l_mt, v_mt, y[0], y[1]);
+                let e = self.massless_eval(u, l_mt, v_mt, y[0], y[1]);
+                if let Some(m) = p.method {
+                    return (m, Some(e));
+                }
+                let lam_f = self.massless_stiffness(&e, y[0], y[1]);
                 let lam_a = (p.beta + (1.0 - p.beta) * u) / p.tau_act;
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
-                    OdeMethod::Dopri5
+                    (OdeMethod::Dopri5, Some(e))
                 } else {
-                    OdeMethod::Radau5
+                    (OdeMethod::Radau5, Some(e))
                 }
             }
         }
     }
 
     /// |d(dF~_t/dt)/dF~_t| of the massless model, from the dominant term
-    /// K~_t v0/(l_ts cos^2(alpha) a f_l f_v'(v~)) (geometry terms neglected), at the cost of
-    /// one right-hand side.
-    fn massless_stiffness(&self, u: f64, l_mt: f64, v_mt: f64, a: f64, ft: f64) -> f64 {
+    /// K~_t v0/(l_ts cos^2(alpha) a f_l f_v'(v~)) (geometry terms neglected), from the
+    /// right-hand side `e` at (a, ft).
+    fn massless_stiffness(&self, e: &MasslessEval, a: f64, ft: f64) -> f64 {
         let p = &self.params;
-        let e = self.massless_eval(u, l_mt, v_mt, a, ft);
         let (_, dfv) = self.fv.eval_with_derivative(e.v_m / self.v0);
         let act = self.a_eff(a) * self.fl_eff(e.l_m / p.l0);
         self.tendon.stiffness_at_force(ft.max(0.0)) * self.v0 / (p.l_ts * e.cos_a * e.cos_a * act * dfv)
@@ -593,23 +598,36 @@ impl Muscle {
 
     /// The consistent full state from a normalised state vector (fills derived fields) and
     /// checks its physical validity (tendon rupture, minimum fibre length).
-    fn complete_state(&self, y: [f64; 3], u: f64, l_mt: f64, v_mt: f64) -> Result<MuscleState, MuscleError> {
+    ///
+    /// `last` is the right-hand side the integrator evaluated last, at (path length, state):
+    /// it is reused when it was at this state and path length (the explicit and Radau
+    /// methods both evaluate the derivative at the accepted end point), saving an evaluation.
+    fn complete_state(&self, y: [f64; 3], u: f64, l_mt: f64, v_mt: f64, last: Option<LastEval>) -> Result<MuscleState, MuscleError> {
         if !y.iter().all(|v| v.is_finite()) {
             return Err(MuscleError::NonFiniteState { why: format!("state became non-finite: {y:?}") });
         }
         let p = &self.params;
         let a = y[0].clamp(0.0, 1.0);
+        // The integrator's path length at t + h is l_mt0 + v_mt ((t + h) - t), which may
+        // differ from l_mt = l_mt0 + v_mt h in the last bits.
+        let same_path = |l: f64| (l - l_mt).abs() <= 4.0 * f64::EPSILON * l_mt.abs();
         match p.contraction {
             Contraction::Massless => {
                 let ft = y[1].max(0.0);
-                let e = self.massless_eval(u, l_mt, v_mt, a, ft);
+                let e = match last {
+                    Some(LastEval::Massless(l, z, e)) if same_path(l) && z == [a, ft] => e,
+                    _ => self.massless_eval(u, l_mt, v_mt, a, ft),
+                };
                 if e.eps >= TENDON_RUPTURE_STRAIN {
                     return Err(MuscleError::TendonRupture { strain: e.eps });
                 }
                 Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m, l_mt })
             }
             Contraction::WithMass => {
-                let e = self.mass_eval(u, l_mt, v_mt, a, y[1], y[2]);
+                let e = match last {
+                    Some(LastEval::Mass(l, z, e)) if same_path(l) && z == [a, y[1], y[2]] => e,
+                    _ => self.mass_eval(u, l_mt, v_mt, a, y[1], y[2]),
+                };
                 if e.eps >= TENDON_RUPTURE_STRAIN {
                     return Err(MuscleError::TendonRupture { strain: e.eps });
                 }
@@ -838,7 +856,7 @@ impl Muscle {
         self.check_path(l_end)?;
         let y = self.check_state(&self.conform(state, inputs.l_mt)?)?;
         let p = &self.params;
-        let method = self.choose_method(u, inputs.l_mt, inputs.v_mt, y, h);
+        let (method, start) = self.choose_method(u, inputs.l_mt, inputs.v_mt, y, h);
         let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
         // On a solver failure, retry once with Radau5 at 100x tighter tolerances: the one
         // failure seen (Radau5 step-size collapse where v_m crosses 0 on the Hill curve,
@@ -846,27 +864,38 @@ impl Muscle {
         // explicit method that met unexpected stiffness is replaced by the implicit one.
         let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
         let fail = |why: String| MuscleError::Integration { why };
-        let (y_end, used, stats) = match p.contraction {
+        let (y_end, used, stats, last) = match p.contraction {
             Contraction::Massless => {
-                let ode = MasslessOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
-                let mut z = [y[0], y[1]];
+                let y0 = [y[0], y[1]];
+                let ode = MasslessOde {
+                    m: self,
+                    u,
+                    l_mt0: inputs.l_mt,
+                    v_mt: inputs.v_mt,
+                    t0: t,
+                    start: start.map(|e| (y0, e)),
+                    last: Cell::new(None),
+                };
+                let mut z = y0;
                 let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
                     Ok(st) => (method, st),
                     Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
                 };
-                ([z[0], z[1], 0.0], used, stats)
+                let last = ode.last.get().map(|(l, z, e)| LastEval::Massless(l, z, e));
+                ([z[0], z[1], 0.0], used, stats, last)
             }
             Contraction::WithMass => {
-                let ode = MassOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t };
+                let ode = MassOde { m: self, u, l_mt0: inputs.l_mt, v_mt: inputs.v_mt, t0: t, last: Cell::new(None) };
                 let mut z = y;
                 let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
                     Ok(st) => (method, st),
                     Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
                 };
-                (z, used, stats)
+                let last = ode.last.get().map(|(l, z, e)| LastEval::Mass(l, z, e));
+                (z, used, stats, last)
             }
         };
-        *state = self.complete_state(y_end, u, l_end, inputs.v_mt)?;
+        *state = self.complete_state(y_end, u, l_end, inputs.v_mt, last)?;
         Ok((used, stats))
     }
 }
@@ -907,30 +936,58 @@ fn solve_bracketed(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, 
     if fa.abs() < fb.abs() { a } else { b }
 }
 
+/// The right-hand side an integrator evaluated last: (path length, state, evaluation).
+#[derive(Debug, Clone, Copy)]
+enum LastEval {
+    Massless(f64, [f64; 2], MasslessEval),
+    Mass(f64, [f64; 3], MassEval),
+}
+
+/// The massless model's right-hand side over one communication step.
+///
+/// Both memos exist because each communication step is a fresh integration (the crate's
+/// `init` evaluates at the start, and both methods evaluate at the accepted end point): the
+/// evaluation at the start was already made by `choose_method`, and the one at the end is
+/// what `complete_state` needs. The right-hand side is a pure function, so a memo hit
+/// returns exactly what evaluating again would.
 struct MasslessOde<'a> {
     m: &'a Muscle,
     u: f64,
     l_mt0: f64,
     v_mt: f64,
     t0: f64,
+    /// The evaluation at (t0, y0), if already made.
+    start: Option<([f64; 2], MasslessEval)>,
+    /// The last evaluation made.
+    last: Cell<Option<(f64, [f64; 2], MasslessEval)>>,
 }
 
 impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
     #[inline]
     fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
-        let l_mt = self.l_mt0 + self.v_mt * (t - self.t0);
-        let e = self.m.massless_eval(self.u, l_mt, self.v_mt, y[0], y[1]);
+        let e = match self.start {
+            Some((y0, e)) if t == self.t0 && *y == y0 => e,
+            _ => {
+                let l_mt = self.l_mt0 + self.v_mt * (t - self.t0);
+                let e = self.m.massless_eval(self.u, l_mt, self.v_mt, y[0], y[1]);
+                self.last.set(Some((l_mt, *y, e)));
+                e
+            }
+        };
         dy[0] = e.da;
         dy[1] = e.dft;
     }
 }
 
+/// The with-mass model's right-hand side over one communication step (the last evaluation
+/// memoised for `complete_state`, as for [`MasslessOde`]).
 struct MassOde<'a> {
     m: &'a Muscle,
     u: f64,
     l_mt0: f64,
     v_mt: f64,
     t0: f64,
+    last: Cell<Option<(f64, [f64; 3], MassEval)>>,
 }
 
 impl ODE<f64, [f64; 3]> for MassOde<'_> {
@@ -938,6 +995,7 @@ impl ODE<f64, [f64; 3]> for MassOde<'_> {
     fn diff(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
         let l_mt = self.l_mt0 + self.v_mt * (t - self.t0);
         let e = self.m.mass_eval(self.u, l_mt, self.v_mt, y[0], y[1], y[2]);
+        self.last.set(Some((l_mt, *y, e)));
         dy[0] = e.da;
         dy[1] = e.dl;
         dy[2] = e.dv;
