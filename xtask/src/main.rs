@@ -13,6 +13,7 @@ use std::process::{exit, Command};
 const FMUS: &[(&str, &str, &str)] = &[
     ("fmu-muscle", "fmu_muscle", "Musculotendon"),
     ("fmu-stress", "fmu_stress", "TibiaStress"),
+    ("fmu-ocular", "fmu_ocular", "OcularPlant"),
 ];
 
 fn root() -> PathBuf {

@@ -44,7 +44,7 @@ impl OcularState {
 
 /// The curves of one rectus, built once from its parameters by the `crate::muscle`
 /// building blocks.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Rectus {
     f0: f64,
     l0: f64,
@@ -144,7 +144,7 @@ pub(crate) fn bisect(mut f: impl FnMut(f64) -> f64, mut lo: f64, mut hi: f64, xt
 }
 
 /// The horizontal eye plant: validated parameters and the curves fitted once from them.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OcularPlant {
     pub(crate) params: OcularParams,
     /// ρ = 180/(π r) [deg/mm].

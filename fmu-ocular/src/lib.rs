@@ -1,0 +1,360 @@
+//! The horizontal saccadic eye plant of the chapter's section 3 as an FMI 2.0 Co-Simulation FMU:
+//! the variable table and the glue to [`biomech::ocular`]. No physics here.
+//!
+//! Units are the chapter's (degrees, gram-force, mm, g), declared with their SI factors.
+
+use biomech::ocular::{NeuralDrive, OcularError, OcularParams, OcularPlant, OcularState, PulseStep};
+use fmi2_export::{
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values,
+    Variability as V, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+const E_NEURAL: usize = 0;
+const E_SOURCE: usize = 1;
+
+/// Value references by meaning.
+pub struct Vrs {
+    pub n: [u32; 2],
+    pub neural_input: u32,
+    pub pulse_step: u32,
+    pub amplitude: u32,
+    pub onset: u32,
+    pub pulse_width_factor: u32,
+    pub pulse_height_factor: u32,
+    pub pulse_width: u32,
+    pub pulse_height: u32,
+    pub step: [u32; 2],
+    pub antagonist_pulse: u32,
+    pub j_g: u32,
+    pub b_g: u32,
+    pub k_g: u32,
+    pub f0: u32,
+    pub mass: u32,
+    pub b_pm: u32,
+    pub k_s: u32,
+    pub tau_act: u32,
+    pub tau_deact: u32,
+    pub primary_innervation: u32,
+    // calculated parameters: the pulse-step in use
+    pub used_width: u32,
+    pub used_height: u32,
+    pub used_step: [u32; 2],
+    // outputs
+    pub theta: u32,
+    pub theta_dot: u32,
+    pub f_t: [u32; 2],
+    pub a: [u32; 2],
+    pub l_m: [u32; 2],
+    pub v_m: [u32; 2],
+    pub n_applied: [u32; 2],
+}
+
+fn build() -> (Description, Vrs) {
+    let d = OcularParams::default();
+    let m = &d.muscles[0];
+    let mut t = TableBuilder::default();
+    let par = |name, start: f64, unit, min, max, desc| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
+    let n = [
+        t.add(Variable::real("n1", C::Input, V::Continuous, Some(d.primary_innervation), "1", "Innervation of the lateral rectus (agonist of an abducting saccade), used when neural_input = inputs").range(Some(0.0), Some(1.0))),
+        t.add(Variable::real("n2", C::Input, V::Continuous, Some(d.primary_innervation), "1", "Innervation of the medial rectus (antagonist), used when neural_input = inputs").range(Some(0.0), Some(1.0))),
+    ];
+    let neural_input = t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
+    let pulse_step = t.add(Variable::enumeration("pulse_step", E_SOURCE, C::Parameter, V::Fixed, Some(1), "How the internal pulse-step is set (neural_input = pulse_step)"));
+    let amplitude = t.add(par("amplitude", 10.0, "deg", Some(-40.0), Some(40.0), "Saccade amplitude A from the primary position (pulse_step = rule); positive abducts"));
+    let onset = t.add(par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"));
+    let pulse_width_factor = t.add(par("pulse_width_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)"));
+    let pulse_height_factor = t.add(par("pulse_height_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)"));
+    let pulse_width = t.add(par("pulse_width", 0.018, "s", Some(0.0), Some(0.5), "Pulse width (pulse_step = explicit)"));
+    let pulse_height = t.add(par("pulse_height", d.rule.pulse_height, "1", Some(0.0), Some(1.0), "Agonist innervation during the pulse (pulse_step = explicit)"));
+    let step = [
+        t.add(par("step1", d.primary_innervation, "1", Some(0.0), Some(1.0), "Lateral rectus innervation after the pulse (pulse_step = explicit)")),
+        t.add(par("step2", d.primary_innervation, "1", Some(0.0), Some(1.0), "Medial rectus innervation after the pulse (pulse_step = explicit)")),
+    ];
+    let antagonist_pulse = t.add(par("antagonist_pulse", d.rule.antagonist_pulse, "1", Some(0.0), Some(1.0), "Antagonist innervation during the pulse (0: inhibited, Enderle & Zhou 2010)"));
+    let j_g = t.add(par("J_g", d.j_g, "gf.s2/deg", Some(0.0), None, "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm)"));
+    let b_g = t.add(par("B_g", d.b_g, "gf.s/deg", Some(0.0), None, "Globe viscosity B_g (Bahill 1980: 3.1 N s/m)"));
+    let k_g = t.add(par("K_g", d.k_g, "gf/deg", Some(0.0), None, "Globe elasticity K_g (Bahill 1980: 25 N/m)"));
+    let f0 = t.add(par("F0", m.f0, "gf", Some(0.0), None, "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N)"));
+    let mass = t.add(par("M", m.mass, "g", Some(0.0), None, "Mass of each rectus M"));
+    let b_pm = t.add(par("B_pm", m.b_pm, "gf.s/deg", Some(0.0), None, "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m)"));
+    let k_s = t.add(par("k_s", m.k_s, "gf/deg", Some(0.0), None, "Linear tendon (series elastic) stiffness k_s (Enderle & Zhou 2010: 125 N/m)"));
+    let tau_act = t.add(par("tau_act", d.tau_act, "s", Some(0.0), Some(1.0), "Activation time constant tau_1 (rising innervation)"));
+    let tau_deact = t.add(par("tau_deact", d.tau_deact, "s", Some(0.0), Some(1.0), "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms)"));
+    let primary_innervation = t.add(par("primary_innervation", d.primary_innervation, "1", Some(0.0), Some(1.0), "Innervation of both recti at the primary position (chapter: 0.17)"));
+    let calc = |name, unit, desc| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc);
+    let used_width = t.add(calc("pulse_width_used", "s", "Pulse width in use (from the rule, with its mismatch factor, or explicit)"));
+    let used_height = t.add(calc("pulse_height_used", "1", "Agonist pulse height in use"));
+    let used_step = [
+        t.add(calc("step1_used", "1", "Lateral rectus step innervation in use")),
+        t.add(calc("step2_used", "1", "Medial rectus step innervation in use")),
+    ];
+    let out = |name, unit, desc| Variable::real(name, C::Output, V::Continuous, None, unit, desc);
+    let theta = t.add(out("theta", "deg", "Horizontal eye position theta (abduction positive)"));
+    let theta_dot = t.add(out("theta_dot", "deg/s", "Eye velocity"));
+    let f_t = [t.add(out("F_t1", "gf", "Lateral rectus tendon force")), t.add(out("F_t2", "gf", "Medial rectus tendon force"))];
+    let a = [t.add(out("a1", "1", "Lateral rectus activation")), t.add(out("a2", "1", "Medial rectus activation"))];
+    let l_m = [t.add(out("l_m1", "mm", "Lateral rectus muscle length")), t.add(out("l_m2", "mm", "Medial rectus muscle length"))];
+    let v_m = [t.add(out("v_m1", "mm/s", "Lateral rectus lengthening speed")), t.add(out("v_m2", "mm/s", "Medial rectus lengthening speed"))];
+    let n_applied = [
+        t.add(out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[0])),
+        t.add(out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[1])),
+    ];
+    let desc = Description {
+        model_name: "OcularPlant",
+        model_identifier: "OcularPlant",
+        description: "Horizontal saccadic eye plant (Martin & Schovanec, section 3): globe with lateral and medial rectus Hill-type \
+                      musculotendons with muscle mass, driven by pulse-step innervation; the chapter's 10 states",
+        author: "biomech FMU project",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.3, tolerance: 1e-8, step_size: 1e-4 },
+        enumerations: vec![
+            Enumeration {
+                name: "NeuralInput",
+                description: "Source of the innervations",
+                items: &[("pulse_step", "The internal pulse-step generator"), ("inputs", "The inputs n1, n2 (held over each step)")],
+            },
+            Enumeration {
+                name: "PulseStepSource",
+                description: "How the pulse-step is set",
+                items: &[
+                    ("rule", "From the amplitude: steps from the static equilibrium at the target, fixed burst height, width solved to land on the target"),
+                    ("explicit", "From pulse_width, pulse_height, step1, step2, antagonist_pulse"),
+                ],
+            },
+        ],
+        variables: t.variables,
+        guid_cache: Default::default(),
+    };
+    let vrs = Vrs {
+        n,
+        neural_input,
+        pulse_step,
+        amplitude,
+        onset,
+        pulse_width_factor,
+        pulse_height_factor,
+        pulse_width,
+        pulse_height,
+        step,
+        antagonist_pulse,
+        j_g,
+        b_g,
+        k_g,
+        f0,
+        mass,
+        b_pm,
+        k_s,
+        tau_act,
+        tau_deact,
+        primary_innervation,
+        used_width,
+        used_height,
+        used_step,
+        theta,
+        theta_dot,
+        f_t,
+        a,
+        l_m,
+        v_m,
+        n_applied,
+    };
+    assert_eq!(vrs.n, [0, 1], "n1, n2 are the first Real variables (their dependencies are written as 0, 1)");
+    (desc, vrs)
+}
+
+fn table() -> &'static (Description, Vrs) {
+    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+/// The FMU's model: the plant, its state and the pulse-step (None: innervation from the inputs).
+#[derive(Clone, Serialize, Deserialize, Default)]
+pub struct OcularFmu {
+    plant: Option<OcularPlant>,
+    state: Option<OcularState>,
+    pulse: Option<PulseStep>,
+}
+
+fn failure(e: OcularError) -> Failure {
+    match e {
+        OcularError::InvalidParameter { .. } | OcularError::InvalidPulseStep { .. } | OcularError::Muscle(_) | OcularError::NoPulseWidth { .. } | OcularError::NoEquilibrium { .. } => {
+            Failure::Error(e.to_string())
+        }
+        _ => Failure::Discard(e.to_string()),
+    }
+}
+
+fn params_from(v: &Values) -> OcularParams {
+    let r = &table().1;
+    let x = |k: u32| v.reals[k as usize];
+    let mut p = OcularParams::default();
+    p.j_g = x(r.j_g);
+    p.b_g = x(r.b_g);
+    p.k_g = x(r.k_g);
+    p.tau_act = x(r.tau_act);
+    p.tau_deact = x(r.tau_deact);
+    p.primary_innervation = x(r.primary_innervation);
+    p.rule.onset = x(r.onset);
+    p.rule.antagonist_pulse = x(r.antagonist_pulse);
+    for m in &mut p.muscles {
+        m.f0 = x(r.f0);
+        m.mass = x(r.mass);
+        m.b_pm = x(r.b_pm);
+        m.k_s = x(r.k_s);
+    }
+    p
+}
+
+/// The pulse-step in use, from the rule (with its mismatch factors) or explicit.
+fn pulse_from(plant: &OcularPlant, v: &Values) -> Result<PulseStep, Failure> {
+    let r = &table().1;
+    let x = |k: u32| v.reals[k as usize];
+    let primary = plant.tonic_innervation(0.0).map_err(failure)?;
+    let ps = if v.integers[r.pulse_step as usize] == 2 {
+        let agonist = if x(r.step[0]) >= x(r.step[1]) { 0 } else { 1 };
+        PulseStep::reciprocal(agonist, x(r.onset), x(r.pulse_width), primary, x(r.pulse_height), x(r.antagonist_pulse), [x(r.step[0]), x(r.step[1])])
+            .map_err(failure)?
+    } else {
+        let matched = plant.pulse_step_for(x(r.amplitude)).map_err(failure)?;
+        let agonist = if x(r.amplitude) > 0.0 { 0 } else { 1 };
+        let mut ps = matched.with_onset(x(r.onset)).map_err(failure)?;
+        ps = ps.with_width(matched.width * x(r.pulse_width_factor)).map_err(failure)?;
+        ps.pulse[agonist] *= x(r.pulse_height_factor);
+        ps.validate().map_err(|e| Failure::Error(format!("{} (pulse_height_factor {} makes the pulse {})", e, x(r.pulse_height_factor), ps.pulse[agonist])))?;
+        ps
+    };
+    Ok(ps)
+}
+
+impl OcularFmu {
+    fn drive(&self, v: &Values) -> [f64; 2] {
+        let r = &table().1;
+        match &self.pulse {
+            Some(_) => [0.0; 2], // set by the caller from the pulse at the right time
+            None => [v.reals[r.n[0] as usize], v.reals[r.n[1] as usize]],
+        }
+    }
+
+    fn write_outputs(&self, v: &mut Values, n_now: [f64; 2]) -> Result<(), Failure> {
+        let (Some(plant), Some(s)) = (&self.plant, &self.state) else {
+            return Err(Failure::Error("the plant is not initialized".into()));
+        };
+        let _ = plant;
+        let r = &table().1;
+        let put = |v: &mut Values, k: u32, x: f64| v.reals[k as usize] = x;
+        put(v, r.theta, s.theta());
+        put(v, r.theta_dot, s.velocity());
+        for i in 0..2 {
+            put(v, r.f_t[i], s.tendon_force(i));
+            put(v, r.a[i], s.activation(i));
+            put(v, r.l_m[i], s.muscle_length(i));
+            put(v, r.v_m[i], s.muscle_velocity(i));
+            put(v, r.n_applied[i], n_now[i]);
+        }
+        Ok(())
+    }
+}
+
+impl Model for OcularFmu {
+    fn description() -> &'static Description {
+        &table().0
+    }
+
+    fn new() -> Self {
+        OcularFmu::default()
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        let r = &table().1;
+        let plant = OcularPlant::new(params_from(v)).map_err(failure)?;
+        let internal = v.integers[r.neural_input as usize] == 1;
+        let mut v1 = v.clone();
+        let (pulse, n0) = if internal {
+            let ps = pulse_from(&plant, v)?;
+            let agonist = if ps.step[0] >= ps.step[1] { 0 } else { 1 };
+            v1.reals[r.used_width as usize] = ps.width;
+            v1.reals[r.used_height as usize] = ps.pulse[agonist];
+            v1.reals[r.used_step[0] as usize] = ps.step[0];
+            v1.reals[r.used_step[1] as usize] = ps.step[1];
+            (Some(ps), ps.initial)
+        } else {
+            let n = [v.reals[r.n[0] as usize], v.reals[r.n[1] as usize]];
+            v1.reals[r.used_width as usize] = 0.0;
+            v1.reals[r.used_height as usize] = 0.0;
+            v1.reals[r.used_step[0] as usize] = n[0];
+            v1.reals[r.used_step[1] as usize] = n[1];
+            (None, n)
+        };
+        // The start: the static equilibrium of the innervation before the pulse (or of the start
+        // inputs), so the eye does not drift.
+        let state = plant.equilibrium(n0).map_err(failure)?;
+        let fresh = OcularFmu { plant: Some(plant), state: Some(state), pulse };
+        let t0 = 0.0;
+        let n_now = fresh.pulse.as_ref().map(|p| p.eval(t0)).unwrap_or(n0);
+        fresh.write_outputs(&mut v1, n_now)?;
+        *v = v1;
+        *self = fresh;
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+        let (Some(plant), Some(s)) = (&self.plant, &self.state) else {
+            return Err(Failure::Error("the plant is not initialized".into()));
+        };
+        let mut s1 = *s;
+        let held = self.drive(v);
+        let drive = match &self.pulse {
+            Some(p) => NeuralDrive::PulseStep(p),
+            None => NeuralDrive::Held(held),
+        };
+        plant.advance(&mut s1, t, h, drive).map_err(failure)?;
+        let n_now = self.pulse.as_ref().map(|p| p.eval(t + h)).unwrap_or(held);
+        let next = OcularFmu { state: Some(s1), ..self.clone() };
+        let mut v1 = v.clone();
+        next.write_outputs(&mut v1, n_now)?;
+        self.state = Some(s1);
+        *v = v1;
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        if self.pulse.is_none() {
+            let n = self.drive(v);
+            let r = &table().1;
+            v.reals[r.n_applied[0] as usize] = n[0];
+            v.reals[r.n_applied[1] as usize] = n[1];
+        }
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmi2!(OcularFmu);
+
+/// Extra HTML for the FMU's documentation page.
+pub const DOCUMENTATION: &str = "<p>The chapter's 10-state plant x = [theta, theta', l_m1, l_m1', l_m2, l_m2', F_t1, F_t2, a1, a2] in degrees, \
+gram-force and mm. Muscle 1 is the lateral rectus (agonist of an abducting saccade, theta increasing), muscle 2 the medial rectus. \
+After fmi2ExitInitializationMode the plant is in static equilibrium with the innervation before the pulse (or the start inputs). \
+With pulse_step = rule the pulse-step for the amplitude is derived, not tuned: the step levels hold the eye at the target \
+(a static-equilibrium solve), the burst height is fixed, and the width is solved so that the eye lands on the target; \
+pulse_width_factor and pulse_height_factor mismatch it (Figure 7). Parameter sources: biomech/src/ocular.</p>";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_valid() {
+        table().0.validate().unwrap();
+    }
+
+    #[test]
+    fn committed_model_description_is_current() {
+        let d = &table().0;
+        let fresh = fmi2_export::xml::model_description(d, d.guid());
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/OcularPlant.xml");
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(committed == fresh, "modelDescription/OcularPlant.xml is stale: run `cargo xtask fmu` and commit it");
+    }
+}
