@@ -240,30 +240,34 @@ fn failure(e: MuscleError) -> Failure {
     }
 }
 
-impl MuscleFmu {
-    fn write_outputs(&self, v: &mut Values, inputs: &MuscleInputs) -> Result<(), Failure> {
-        let (Some(m), Some(s)) = (&self.muscle, &self.state) else {
-            return Err(Failure::Error("the muscle is not initialized".into()));
-        };
-        let o = m.outputs(s, inputs).map_err(failure)?;
-        for (k, x) in [
-            (R::F_t, o.f_t),
-            (R::a, o.a),
-            (R::l_m, o.l_m),
-            (R::v_m, o.v_m),
-            (R::alpha, o.alpha),
-            (R::eps_t, o.tendon_strain),
-            (R::F_t_norm, o.f_t_norm),
-            (R::F_act, o.f_active),
-            (R::F_pas, o.f_passive),
-        ] {
-            if !x.is_finite() {
-                return Err(Failure::Discard(format!("output {} is not finite ({})", description().variables[k as usize].name, x)));
-            }
-            v.reals[k as usize] = x;
-        }
-        Ok(())
+/// The outputs of a state, checked finite, ready to be written (so a failure writes nothing).
+fn outputs_of(m: &Muscle, s: &MuscleState, inputs: &MuscleInputs) -> Result<[(R, f64); 9], Failure> {
+    let o = m.outputs(s, inputs).map_err(failure)?;
+    let out = [
+        (R::F_t, o.f_t),
+        (R::a, o.a),
+        (R::l_m, o.l_m),
+        (R::v_m, o.v_m),
+        (R::alpha, o.alpha),
+        (R::eps_t, o.tendon_strain),
+        (R::F_t_norm, o.f_t_norm),
+        (R::F_act, o.f_active),
+        (R::F_pas, o.f_passive),
+    ];
+    if let Some((k, x)) = out.iter().find(|(_, x)| !x.is_finite()) {
+        return Err(Failure::Discard(format!("output {} is not finite ({})", description().variables[*k as usize].name, x)));
     }
+    Ok(out)
+}
+
+fn write(v: &mut Values, out: &[(R, f64); 9]) {
+    for &(k, x) in out {
+        v.reals[k as usize] = x;
+    }
+}
+
+fn not_initialized() -> Failure {
+    Failure::Error("the muscle is not initialized".into())
 }
 
 fn description() -> &'static Description {
@@ -284,37 +288,34 @@ impl Model for MuscleFmu {
         let m = Muscle::new(params_from(v)).map_err(failure)?;
         let inputs = inputs_from(v);
         let s = m.equilibrium(v.reals[R::a_start as usize], &inputs).map_err(failure)?;
-        let fresh = MuscleFmu { muscle: Some(m), state: Some(s) };
-        fresh.write_outputs(v, &inputs)?;
-        *self = fresh;
+        let out = outputs_of(&m, &s, &inputs)?;
+        write(v, &out);
+        *self = MuscleFmu { muscle: Some(m), state: Some(s) };
         Ok(())
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
-        let (Some(m), Some(s)) = (&self.muscle, &self.state) else {
-            return Err(Failure::Error("the muscle is not initialized".into()));
+        let (Some(m), Some(s)) = (&self.muscle, &mut self.state) else {
+            return Err(not_initialized());
         };
         let inputs = inputs_from(v);
-        let mut s1 = s.clone();
+        let mut s1 = *s;
         m.advance(&mut s1, t, h, &inputs).map_err(failure)?;
         // Outputs at t + h, with the path length extrapolated as during the step; the master's
         // next l_mt replaces it (update_outputs).
         let at_end = MuscleInputs { l_mt: inputs.l_mt + inputs.v_mt * h, ..inputs };
-        let before = std::mem::replace(&mut self.state, Some(s1));
-        let mut v1 = v.clone();
-        if let Err(e) = self.write_outputs(&mut v1, &at_end) {
-            self.state = before;
-            return Err(e);
-        }
-        *v = v1;
+        let out = outputs_of(m, &s1, &at_end)?;
+        *s = s1;
+        write(v, &out);
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
-        let inputs = inputs_from(v);
-        let mut v1 = v.clone();
-        self.write_outputs(&mut v1, &inputs)?;
-        *v = v1;
+        let (Some(m), Some(s)) = (&self.muscle, &self.state) else {
+            return Err(not_initialized());
+        };
+        let out = outputs_of(m, s, &inputs_from(v))?;
+        write(v, &out);
         Ok(())
     }
 }
