@@ -13,14 +13,15 @@
 //!   plane about `d2` of HAT, swing thigh, swing shank, swing foot (rotation `R1(q4) R2(q)`).
 //! - Segment frames (origin, axes; local coordinates of every attachment point are in these):
 //!   * thigh, shank: origin at the proximal joint (hip, knee); **x from the proximal to the
-//!     distal joint** (down the leg), y = n2 (or d2: left), z = x × y... i.e. z anterior when
-//!     upright. So the upright segment has `q = π/2`; its distal joint is at `origin + L x`.
+//!     distal joint** (down the leg), y = n2 (or d2: left), z = x × y (anterior when upright).
+//!     The upright segment has `q = π/2`; its distal joint is at `origin + L x`.
 //!   * HAT/pelvis: origin at the hip, same axes as the thigh (x down, i.e. from the HAT's mass
 //!     centre toward the hip, z anterior), upright at `q5 = π/2`. Two frames with the HAT
 //!     rotation: one at the stance hip, one at the swing hip = stance hip + w d2.
 //!   * foot: origin at the ankle; x forward along the sole, y left, z up; `q = 0` is a level
 //!     foot; the toe is at local `(toe_x, 0, toe_z)` (Winter: 0.15, −0.07).
-//!   So standing upright is `q = [0, π/2, π/2, 0, π/2, π/2, π/2, 0]`.
+//!
+//!   Standing upright is `q = [0, π/2, π/2, 0, π/2, π/2, π/2, 0]`.
 //! - Joint angles (differences of absolute angles; see [`Joint`]): ankle dorsiflexion
 //!   `q2 − q1 − π/2` (swing `q7 − q8 − π/2`), knee flexion `θ_f = q2 − q3` (swing `q7 − q6`),
 //!   hip flexion `q5 − q3` (swing `q5 − q6`), stance hip abduction `q4`.
@@ -64,8 +65,7 @@ mod table;
 mod tests;
 
 pub use kinematics::{
-    q_from_joint_angles, rot1, rot2, Frame, Joint, SegmentLengths, SegmentPoses, M3, N1, N2, N3,
-    V3,
+    q_from_joint_angles, rot1, rot2, Frame, Joint, SegmentLengths, SegmentPoses, M3, N1, N2, N3, V3,
 };
 pub use table::gait_muscles;
 
@@ -104,9 +104,19 @@ impl KneeMomentArm {
 
     /// `K(θ_f) = ∫_0^θ_f m_e`, m: exact for the piecewise cubic (linear outside the knots).
     pub fn integral(&self, theta_f: f64) -> f64 {
-        let (a, b, sign) = if theta_f >= 0.0 { (0.0, theta_f, 1.0) } else { (theta_f, 0.0, -1.0) };
+        let (a, b, sign) = if theta_f >= 0.0 {
+            (0.0, theta_f, 1.0)
+        } else {
+            (theta_f, 0.0, -1.0)
+        };
         let mut cuts: Vec<f64> = vec![a];
-        cuts.extend(self.curve.knots().iter().copied().filter(|&k| k > a && k < b));
+        cuts.extend(
+            self.curve
+                .knots()
+                .iter()
+                .copied()
+                .filter(|&k| k > a && k < b),
+        );
         cuts.push(b);
         let mut s = 0.0;
         for w in cuts.windows(2) {
@@ -189,7 +199,10 @@ impl GaitMuscle {
 
     /// Path points in N.
     pub fn points(&self, poses: &SegmentPoses) -> Vec<V3> {
-        self.path.iter().map(|p| poses.point(p.frame, p.local)).collect()
+        self.path
+            .iter()
+            .map(|p| poses.point(p.frame, p.local))
+            .collect()
     }
 
     /// The straight pieces `(k, k+1)` of the path, without the knee break.
@@ -210,7 +223,10 @@ impl GaitMuscle {
 
     /// Musculotendon length `l_mt`, m (knee part in closed form).
     pub fn length(&self, poses: &SegmentPoses) -> f64 {
-        let knee = self.knee.as_ref().map_or(0.0, |k| k.integral(k.joint.angle(&poses.q)));
+        let knee = self
+            .knee
+            .as_ref()
+            .map_or(0.0, |k| k.integral(k.joint.angle(&poses.q)));
         self.vector_length(poses) + knee
     }
 
@@ -270,17 +286,27 @@ impl GaitMuscle {
             }
             let joint = Joint::between(fa, fb)
                 .unwrap_or_else(|| panic!("{}: piece {k} spans no single joint", self.name));
-            let (a, b) = if joint.frames().0.same_body(fa) { (x[k], x[k + 1]) } else { (x[k + 1], x[k]) };
+            let (a, b) = if joint.frames().0.same_body(fa) {
+                (x[k], x[k + 1])
+            } else {
+                (x[k + 1], x[k])
+            };
             let d = sub(b, a);
             let u = scale(1.0 / norm(d), d);
             let p = sub(a, joint.centre(poses));
             let m_prox = scale(f_t, cross(p, u));
-            out.push(JointMoment { joint, moment_on_distal: scale(-1.0, m_prox) });
+            out.push(JointMoment {
+                joint,
+                moment_on_distal: scale(-1.0, m_prox),
+            });
         }
         if let Some(k) = &self.knee {
             let axis = k.joint.sagittal_axis(poses);
             let m = -f_t * k.arm(k.joint.angle(&poses.q));
-            out.push(JointMoment { joint: k.joint, moment_on_distal: scale(m, axis) });
+            out.push(JointMoment {
+                joint: k.joint,
+                moment_on_distal: scale(m, axis),
+            });
         }
         out
     }
@@ -292,7 +318,10 @@ impl GaitMuscle {
         for jm in self.joint_moments(poses, f_t) {
             let (p, d) = jm.joint.frames();
             for (i, qi) in q.iter_mut().enumerate() {
-                let rel = sub(poses.omega_partial[d as usize][i], poses.omega_partial[p as usize][i]);
+                let rel = sub(
+                    poses.omega_partial[d as usize][i],
+                    poses.omega_partial[p as usize][i],
+                );
                 *qi += dot(jm.moment_on_distal, rel);
             }
         }
@@ -305,4 +334,33 @@ impl GaitMuscle {
         let w = self.l0 * self.pennation.sin();
         ((l_mt - self.l_ts).powi(2) + w * w).sqrt()
     }
+}
+
+/// Sum of the generalized forces of all actuators, `f_t[k]` being the tendon force (N) of
+/// `muscles[k]`: what the skeleton adds to the right-hand side of its Kane equations.
+pub fn total_generalized_forces(
+    muscles: &[GaitMuscle],
+    poses: &SegmentPoses,
+    f_t: &[f64],
+) -> [f64; 8] {
+    assert_eq!(muscles.len(), f_t.len(), "one tendon force per actuator");
+    let mut q = [0.0; 8];
+    for (m, &f) in muscles.iter().zip(f_t) {
+        for (qi, gi) in q.iter_mut().zip(m.generalized_forces(poses, f)) {
+            *qi += gi;
+        }
+    }
+    q
+}
+
+/// `(l_mt, v_mt)` of every actuator, the inputs of the musculotendon dynamics (2.2.8).
+pub fn lengths_and_speeds(
+    muscles: &[GaitMuscle],
+    poses: &SegmentPoses,
+    qdot: &[f64; 8],
+) -> Vec<(f64, f64)> {
+    muscles
+        .iter()
+        .map(|m| m.length_and_speed(poses, qdot))
+        .collect()
 }

@@ -11,7 +11,7 @@
 
 use std::f64::consts::PI;
 
-use super::kinematics::{add, sub, Frame, Joint, SegmentLengths, V3, GAIT10_SHANK, GAIT10_THIGH};
+use super::kinematics::{add, sub, Frame, Joint, SegmentLengths, GAIT10_SHANK, GAIT10_THIGH, V3};
 use super::{GaitMuscle, KneeMomentArm, Leg, PathPoint};
 use crate::muscle::spline::NaturalCubicSpline;
 
@@ -76,23 +76,70 @@ fn knee_curve(name: &str, leg: Leg, mm: &[f64; 8]) -> KneeMomentArm {
 /// pennation deg (Delp 1990 values as carried in gait2392 — from the model's parameter list,
 /// not re-checked against the file here: see the module report), origin (pelvis) and insertion
 /// (femur_r) in OpenSim body coordinates.
-#[allow(clippy::type_complexity)]
-const GLUTEI: [(&str, f64, f64, f64, f64, V3, V3); 6] = [
-    ("glut_med1", 819.0, 0.0535, 0.078, 8.0, [-0.0408, 0.0304, 0.1209], [-0.0218, -0.0117, 0.0555]),
-    ("glut_med2", 573.0, 0.0845, 0.053, 0.0, [-0.0855, 0.0445, 0.0766], [-0.0258, -0.0058, 0.0527]),
-    ("glut_med3", 653.0, 0.0646, 0.053, 19.0, [-0.1223, 0.0105, 0.0648], [-0.0309, -0.0047, 0.0518]),
-    ("glut_min1", 270.0, 0.0680, 0.016, 10.0, [-0.0467, -0.008, 0.1056], [-0.0072, -0.0104, 0.056]),
-    ("glut_min2", 285.0, 0.0560, 0.026, 0.0, [-0.0633, -0.0065, 0.0991], [-0.0096, -0.0104, 0.056]),
-    ("glut_min3", 323.0, 0.0380, 0.051, 1.0, [-0.0834, -0.0063, 0.0856], [-0.0135, -0.0083, 0.055]),
+type GluteusPart = (&'static str, f64, f64, f64, f64, V3, V3);
+const GLUTEI: [GluteusPart; 6] = [
+    (
+        "glut_med1",
+        819.0,
+        0.0535,
+        0.078,
+        8.0,
+        [-0.0408, 0.0304, 0.1209],
+        [-0.0218, -0.0117, 0.0555],
+    ),
+    (
+        "glut_med2",
+        573.0,
+        0.0845,
+        0.053,
+        0.0,
+        [-0.0855, 0.0445, 0.0766],
+        [-0.0258, -0.0058, 0.0527],
+    ),
+    (
+        "glut_med3",
+        653.0,
+        0.0646,
+        0.053,
+        19.0,
+        [-0.1223, 0.0105, 0.0648],
+        [-0.0309, -0.0047, 0.0518],
+    ),
+    (
+        "glut_min1",
+        270.0,
+        0.0680,
+        0.016,
+        10.0,
+        [-0.0467, -0.008, 0.1056],
+        [-0.0072, -0.0104, 0.056],
+    ),
+    (
+        "glut_min2",
+        285.0,
+        0.0560,
+        0.026,
+        0.0,
+        [-0.0633, -0.0065, 0.0991],
+        [-0.0096, -0.0104, 0.056],
+    ),
+    (
+        "glut_min3",
+        323.0,
+        0.0380,
+        0.051,
+        1.0,
+        [-0.0834, -0.0063, 0.0856],
+        [-0.0135, -0.0083, 0.055],
+    ),
 ];
 
 /// The gluteus medius/minimus group: F0 = sum of the six parts (2923 N); l0, l_ts, pennation,
 /// origin and insertion = F0-weighted means of the parts (the group acts like its strong parts).
 pub(crate) fn gluteus_group() -> (f64, f64, f64, f64, V3, V3) {
     let f0: f64 = GLUTEI.iter().map(|g| g.1).sum();
-    let mean = |f: &dyn Fn(&(&str, f64, f64, f64, f64, V3, V3)) -> f64| {
-        GLUTEI.iter().map(|g| g.1 * f(g)).sum::<f64>() / f0
-    };
+    let mean =
+        |f: &dyn Fn(&GluteusPart) -> f64| GLUTEI.iter().map(|g| g.1 * f(g)).sum::<f64>() / f0;
     let l0 = mean(&|g| g.2);
     let lts = mean(&|g| g.3);
     let pen = mean(&|g| g.4) * PI / 180.0;
@@ -116,7 +163,7 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
     let deg = PI / 180.0;
     let mut out = Vec::with_capacity(10);
     for leg in [Leg::Stance, Leg::Swing] {
-        let (pel, thi, sha, foo) = match leg {
+        let (pel, thi, sha, ft) = match leg {
             Leg::Stance => (StancePelvis, StanceThigh, StanceShank, StanceFoot),
             Leg::Swing => (SwingPelvis, SwingThigh, SwingShank, SwingFoot),
         };
@@ -132,7 +179,7 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
                 pennation: 25.0 * deg,
                 path: vec![
                     pt(sha, tibia([-0.0024, -0.1533, 0.0071], len)),
-                    pt(foo, calcn([0.0, 0.031, -0.0053])),
+                    pt(ft, calcn([0.0, 0.031, -0.0053])),
                 ],
                 knee: None,
                 knee_break: None,
@@ -152,7 +199,7 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
                     pt(thi, femur([-0.019, -0.3929, -0.0235], len)),
                     pt(thi, p2),
                     pt(sha, thigh_to_shank_at_extension(p2, len)),
-                    pt(foo, calcn([0.0, 0.031, -0.0053])),
+                    pt(ft, calcn([0.0, 0.031, -0.0053])),
                 ],
                 knee: Some(knee_curve("gastrocnemius knee moment arm", leg, &GASTROC_ARM_MM)),
                 knee_break: Some(1),
@@ -169,7 +216,7 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
                 path: vec![
                     pt(sha, tibia([0.0179, -0.1624, 0.0115], len)),
                     pt(sha, tibia([0.0329, -0.3951, -0.0177], len)),
-                    pt(foo, calcn([0.1166, 0.0178, -0.0305])),
+                    pt(ft, calcn([0.1166, 0.0178, -0.0305])),
                 ],
                 knee: None,
                 knee_break: None,
