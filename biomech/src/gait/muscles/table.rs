@@ -73,9 +73,9 @@ fn knee_curve(name: &str, leg: Leg, mm: &[f64; 8]) -> KneeMomentArm {
 }
 
 /// gait2392 gluteus medius 1-3 and minimus 1-3: F0 N (REFERENCE-DATA §3), l0 m, l_ts m,
-/// pennation deg (Delp 1990 values as carried in gait2392 — from the model's parameter list,
-/// not re-checked against the file here: see the module report), origin (pelvis) and insertion
-/// (femur_r) in OpenSim body coordinates.
+/// pennation deg (gait2392 / Delp 1990 parameter values; checked against a public listing of
+/// the gait2392 parameters), origin (pelvis) and insertion (femur_r) in OpenSim body
+/// coordinates (`gait2392_thelen2003muscle.osim`, see the module header).
 type GluteusPart = (&'static str, f64, f64, f64, f64, V3, V3);
 const GLUTEI: [GluteusPart; 6] = [
     (
