@@ -1,0 +1,523 @@
+"""The OcularPlant FMU (chapter section 3, horizontal saccadic eye plant) through FMPy.
+
+What is checked, and against what:
+
+* the FMU is valid (FMPy) and at rest before the pulse;
+* a 10 deg saccade against REFERENCE-DATA.md section 2: duration by the 30 deg/s threshold in
+  40-60 ms, peak velocity in 330-500 deg/s, final position within 0.5 deg of the target;
+* the main sequence (Inchingolo 1985, peak velocity 1000 A/(18 + 1.2 A) deg/s, duration
+  1.38 A + 35.5 ms) at 5, 8, 10, 15, 20 deg within +-25 % (see `test_main_sequence`);
+* Figure 7 (pulse-width and pulse-height mismatch, Bahill 1975): overshoot with glissadic return
+  for factors > 1, undershoot for factors < 1, and at equal overshoot the height error's peak
+  velocity exceeds the width error's;
+* an independent solution of the chapter's ten state equations with scipy's Radau (written here,
+  not with the model's code), with the FMU's pulse-step and initial state;
+* external innervation mode, rejection of bad input, state save/restore.
+
+The reference model (`ChapterEyePlant`) is importable: scripts/bench_ocular.py times it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+from scipy.integrate import solve_ivp
+
+from support import ROOT, Slave, fmu_path
+
+NAME = "OcularPlant"
+H = 1e-4  # communication step [s]
+THRESHOLD = 30.0  # deg/s, Inchingolo 1985
+REC = ("theta", "theta_dot", "F_t1", "F_t2", "a1", "a2", "l_m1", "l_m2", "n1_applied", "n2_applied")
+
+
+# ---------------------------------------------------------------------------------------------
+# Running the FMU
+# ---------------------------------------------------------------------------------------------
+
+@dataclass
+class Run:
+    t: np.ndarray
+    y: dict  # name -> array over t
+    used: dict  # calculated parameters and start outputs
+    start: dict  # outputs after initialization
+
+    @property
+    def theta(self):
+        return self.y["theta"]
+
+    @property
+    def vel(self):
+        return self.y["theta_dot"]
+
+
+START_OUTPUTS = ("theta", "theta_dot", "l_m1", "v_m1", "l_m2", "v_m2", "F_t1", "F_t2", "a1", "a2")
+PARAMS = ("J_g", "B_g", "K_g", "F0", "M", "B_pm", "k_s", "tau_act", "tau_deact", "primary_innervation",
+          "onset", "antagonist_pulse")
+USED = ("pulse_width_used", "pulse_height_used", "step1_used", "step2_used")
+
+
+def run_fmu(t_end: float = 0.3, h: float = H, record=REC, **values) -> Run:
+    """Initializes a fresh OcularPlant with `values`, steps it to t_end and records `record`."""
+    s = Slave(NAME)
+    try:
+        s.init(**values)
+        used = dict(zip(USED + PARAMS, s.get(*(USED + PARAMS))))
+        start = dict(zip(START_OUTPUTS, s.get(*START_OUTPUTS)))
+        vrs = [s.vr(k) for k in record]
+        n = int(round(t_end / h))
+        out = np.empty((n + 1, len(record)))
+        out[0] = s.fmu.getReal(vrs)
+        for i in range(1, n + 1):
+            s.fmu.doStep(currentCommunicationPoint=(i - 1) * h, communicationStepSize=h)
+            out[i] = s.fmu.getReal(vrs)
+        return Run(np.arange(n + 1) * h, {k: out[:, j] for j, k in enumerate(record)}, used, start)
+    finally:
+        s.close()
+
+
+def metrics(t, theta, vel, threshold=THRESHOLD):
+    """Saccade metrics by the velocity threshold, crossings interpolated linearly between samples."""
+    k = int(np.argmax(vel))
+    if vel[k] < threshold:
+        raise AssertionError(f"no saccade: peak velocity {vel[k]} deg/s")
+    i = k
+    while i > 0 and vel[i - 1] >= threshold:
+        i -= 1
+    j = k
+    while j + 1 < len(vel) and vel[j + 1] >= threshold:
+        j += 1
+    if j + 1 >= len(vel):
+        raise AssertionError("the saccade had not ended at the last sample")
+
+    def cross(a, b):
+        return t[a] + (t[b] - t[a]) * (threshold - vel[a]) / (vel[b] - vel[a])
+
+    start = t[0] if i == 0 else cross(i - 1, i)
+    end = cross(j, j + 1)
+    return dict(start=start, end=end, duration=end - start, peak_velocity=float(vel[k]), peak_time=float(t[k]),
+                max_excursion=float(theta.max()), final=float(theta[-1]))
+
+
+def inchingolo(a):
+    """Main sequence of Inchingolo et al. (1985): peak velocity [deg/s], duration [s] of an A-degree saccade."""
+    a = np.asarray(a, dtype=float)
+    return 1000 * a / (18 + 1.2 * a), (1.38 * a + 35.5) * 1e-3
+
+
+# ---------------------------------------------------------------------------------------------
+# Independent reference: the chapter's state equations, written here for scipy
+# ---------------------------------------------------------------------------------------------
+#
+# Parameter values not exposed by the FMU are the defaults of biomech/src/ocular/params.rs
+# (RectusParams::default_rectus and OcularParams::default), each restated below with its source.
+
+G_MM = 9806.65  # mm/s^2: (M/9806.65) l_m'' is gf with M in g, l_m in mm (params.rs G_MM)
+GF_PER_N = 1000 / 9.80665
+R_GLOBE = 11.0  # mm, Enderle & Zhou 2010 / Bahill 1980 (params.rs GLOBE_RADIUS_MM)
+RHO = 180 / (math.pi * R_GLOBE)  # deg/mm, the chapter's 180/(pi r)
+
+
+def si_to_gf_per_deg(v):
+    """N/m (or N s/m) of globe-surface displacement to gf/deg at r = 11 mm (params.rs si_to_gf_per_deg)."""
+    return v * GF_PER_N * (R_GLOBE * 1e-3) * math.pi / 180
+
+
+@dataclass
+class RectusConstants:
+    """params.rs defaults that the FMU does not expose (both recti identical)."""
+
+    l0: float = 48.98  # mm, UPAT lateral rectus
+    k_ml: float = 0.2  # gf/deg, passive stiffness at slack (chosen)
+    k_me: float = 0.2  # 1/deg, passive exponential constant (chosen)
+    l_ms: float = 40.0 - 5.0 / RHO  # mm, passive slack 5 deg short of the primary 40 mm (chosen)
+    k_pm: float = si_to_gf_per_deg(60.7)  # gf/deg, Enderle length-tension 60.7 N/m
+    k_s_default: float = si_to_gf_per_deg(125.0)  # gf/deg, Enderle series elasticity 125 N/m
+    f_tc: float = 5.0  # gf, tendon transition force (chosen)
+    hill_a: float = 0.25  # Hill 1938
+    f_ecc: float = 1.8  # eccentric limit / F0 (chapter)
+    b_ag: float = si_to_gf_per_deg(5.6)  # Enderle agonist viscosity (defines v0)
+    b_ant: float = si_to_gf_per_deg(0.5)  # Enderle antagonist viscosity
+    f0_default: float = 1.471 * GF_PER_N  # gf, UPAT (v0 is derived from the default F0)
+    primary_length: float = 40.0  # mm, chapter's initial state
+    primary_tension: float = 20.0  # gf, chapter's initial state
+
+    @property
+    def k_tl(self):
+        # generic tendon's slack-to-linear stiffness ratio (2.1.5), applied to the default k_s
+        return self.k_s_default * (91.0 * 0.10377 / 37.526)
+
+    @property
+    def v0(self):
+        # mm/s: F0 (1 + 1/A)/v0 = B_ag - B_ant (in deg), converted to mm
+        return self.f0_default * (1 + 1 / self.hill_a) / (self.b_ag - self.b_ant) / RHO
+
+
+class ChapterEyePlant:
+    """x = [theta, theta', l_m1, l_m1', l_m2, l_m2', F_t1, F_t2, a1, a2] (deg, deg/s, mm, mm/s, gf, -):
+
+        theta''  = (F_t1 - F_t2 - B_g theta' - K_g theta)/J_g
+        l_mi''   = (9806.65/M)(F_ti - a_i F0 f_l(l_mi/l0) f_v(l_mi'/v0) - F_pe(l_mi) - B_pm rho l_mi')
+        F_t1'    = K_t(F_t1)(-theta' - rho l_m1'),   F_t2' = K_t(F_t2)(theta' - rho l_m2')
+        a_i'     = (n_i - a_i)/tau,  tau = tau_act if n_i > a_i else tau_deact
+
+    F_pe: the chapter's (2.1.1) exponential-linear form in rho l_m; K_t(F) = k_te F + k_tl below F_tc,
+    k_s above (2.1.2); f_l = 1 - ((l - 1)/0.5)^2 (>= 0); f_v Hill's (1 + v)/(1 - v/A) shortening,
+    (1 + c f_ecc v)/(1 + c v) lengthening with c = (1 + 1/A)/(f_ecc - 1), linear beyond |v| = 1.
+    """
+
+    def __init__(self, p: dict, c: RectusConstants | None = None):
+        c = c or RectusConstants()
+        self.c = c
+        self.j_g, self.b_g, self.k_g = p["J_g"], p["B_g"], p["K_g"]
+        self.f0, self.mass, self.b_pm, self.k_s = p["F0"], p["M"], p["B_pm"], p["k_s"]
+        self.tau_act, self.tau_deact = p["tau_act"], p["tau_deact"]
+        self.k_tl = c.k_tl
+        self.k_te = (self.k_s - self.k_tl) / c.f_tc
+        self.v0 = c.v0
+        # passive spring in x = rho l_m: slack x_s, transition where the slope reaches k_pm
+        self.pe_xs = RHO * c.l_ms
+        self.pe_xc = self.pe_xs + math.log(c.k_pm / c.k_ml) / c.k_me
+        self.pe_fc = (c.k_pm - c.k_ml) / c.k_me
+        a, fe = c.hill_a, c.f_ecc
+        self.hc = (1 + 1 / a) / (fe - 1)
+        self.fv_slope_lo = a / (1 + a)
+        self.fv_hi = (1 + self.hc * fe) / (1 + self.hc)
+        self.fv_slope_hi = self.hc * (fe - 1) / (1 + self.hc) ** 2
+
+    # constitutive curves -------------------------------------------------------------------
+    def f_pe(self, l_m):
+        x, c = RHO * l_m, self.c
+        if x < self.pe_xs:
+            return 0.0
+        if x < self.pe_xc:
+            return c.k_ml / c.k_me * math.expm1(c.k_me * (x - self.pe_xs))
+        return self.pe_fc + c.k_pm * (x - self.pe_xc)
+
+    def k_t(self, f):
+        return self.k_te * max(f, 0.0) + self.k_tl if f < self.c.f_tc else self.k_s
+
+    @staticmethod
+    def f_l(l):
+        d = (l - 1) / 0.5
+        return max(1 - d * d, 0.0)
+
+    def f_v(self, v):
+        a = self.c.hill_a
+        if v < -1:
+            return self.fv_slope_lo * (v + 1)
+        if v <= 0:
+            return (1 + v) / (1 - v / a)
+        if v <= 1:
+            return (1 + self.hc * self.c.f_ecc * v) / (1 + self.hc * v)
+        return self.fv_hi + self.fv_slope_hi * (v - 1)
+
+    # right-hand side -----------------------------------------------------------------------
+    def rhs(self, t, x, n):
+        th, om = x[0], x[1]
+        ft = (max(x[6], 0.0), max(x[7], 0.0))
+        dx = np.empty(10)
+        dx[0] = om
+        dx[1] = (ft[0] - ft[1] - self.b_g * om - self.k_g * th) / self.j_g
+        for i, sign in ((0, 1.0), (1, -1.0)):
+            l, v, a = x[2 + 2 * i], x[3 + 2 * i], x[8 + i]
+            active = min(max(a, 0.0), 1.0) * self.f0 * self.f_l(l / self.c.l0) * self.f_v(v / self.v0)
+            dx[2 + 2 * i] = v
+            dx[3 + 2 * i] = G_MM / self.mass * (ft[i] - active - self.f_pe(l) - self.b_pm * RHO * v)
+            dft = self.k_t(ft[i]) * (-sign * om - RHO * v)
+            dx[6 + i] = 0.0 if (x[6 + i] <= 0 and dft < 0) else dft
+            d = n[i] - a
+            dx[8 + i] = d / (self.tau_act if d > 0 else self.tau_deact)
+        return dx
+
+
+def pulse_step_of(run: Run):
+    """The FMU's pulse-step as (onset, width, initial, pulse, step), from its calculated parameters.
+    The innervation before the pulse is the initial activation (the FMU starts in equilibrium)."""
+    u = run.used
+    ag = 0 if u["step1_used"] >= u["step2_used"] else 1
+    pulse = [0.0, 0.0]
+    pulse[ag], pulse[1 - ag] = u["pulse_height_used"], u["antagonist_pulse"]
+    initial = [run.start["a1"], run.start["a2"]]
+    return u["onset"], u["pulse_width_used"], initial, pulse, [u["step1_used"], u["step2_used"]]
+
+
+def solve_reference(plant: ChapterEyePlant, x0, pulse_step, t_eval, method="Radau", rtol=1e-9, atol=1e-9):
+    """Integrates the plant piecewise over the pulse-step's constant pieces; returns states at t_eval (10 x N)."""
+    onset, width, initial, pulse, step = pulse_step
+    t_end = float(t_eval[-1])
+    pieces = [(0.0, onset, initial), (onset, onset + width, pulse), (onset + width, t_end, step)]
+    x = np.asarray(x0, dtype=float)
+    out = np.empty((10, len(t_eval)))
+    for a, b, n in pieces:
+        b = min(b, t_end)
+        if b <= a:
+            continue
+        last = b == t_end
+        mask = (t_eval >= a) & ((t_eval <= b) if last else (t_eval < b))
+        te = t_eval[mask]
+        extra = len(te) == 0 or te[-1] != b
+        if extra:
+            te = np.append(te, b)  # to hand the end state of this piece to the next
+        sol = solve_ivp(plant.rhs, (a, b), x, method=method, rtol=rtol, atol=atol, t_eval=te, args=(n,))
+        if not sol.success:
+            raise RuntimeError(f"scipy {method} failed on [{a}, {b}]: {sol.message}")
+        out[:, mask] = sol.y[:, :-1] if extra else sol.y
+        x = sol.y[:, -1]
+    return out
+
+
+def reference_for(run: Run, t_eval=None, method="Radau", rtol=1e-9):
+    """The scipy solution for the FMU run `run` (its parameters, pulse-step, initial state)."""
+    plant = ChapterEyePlant(run.used)
+    x0 = [run.start[k] for k in START_OUTPUTS]
+    return solve_reference(plant, x0, pulse_step_of(run), run.t if t_eval is None else t_eval, method=method, rtol=rtol)
+
+
+# ---------------------------------------------------------------------------------------------
+# Tests
+# ---------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def saccade10() -> Run:
+    return run_fmu(amplitude=10.0)
+
+
+def test_validate():
+    assert validate_fmu(str(fmu_path(NAME))) == []
+
+
+def test_no_drift_before_the_pulse(saccade10):
+    r = saccade10
+    assert r.used["onset"] == pytest.approx(0.1)
+    pre = r.t < 0.1 - 1e-12
+    assert np.max(np.abs(r.theta[pre])) < 1e-6, "the eye drifts before the pulse"
+    assert np.max(np.abs(r.vel[pre])) < 1e-4
+    assert np.allclose(r.y["n1_applied"][pre], r.start["a1"]) and np.allclose(r.y["n2_applied"][pre], r.start["a2"])
+
+
+def test_saccade_10deg(saccade10):
+    """REFERENCE-DATA.md section 2: a 10 deg saccade lasts 40-60 ms with peak velocity 330-500 deg/s."""
+    m = metrics(saccade10.t, saccade10.theta, saccade10.vel)
+    assert 0.040 <= m["duration"] <= 0.060, m
+    assert 330 <= m["peak_velocity"] <= 500, m
+    assert abs(m["final"] - 10.0) < 0.5, m
+    assert m["start"] > 0.1, "the eye moved before the pulse onset"
+    # the pulse-step in use: agonist burst 0.8 (rule), reciprocal steps, antagonist inhibited
+    u = saccade10.used
+    assert u["pulse_height_used"] == pytest.approx(0.8)
+    assert u["step1_used"] > saccade10.start["a1"] > u["step2_used"] >= 0
+    assert 0.005 < u["pulse_width_used"] < 0.05
+
+
+@pytest.mark.parametrize("amp", [5.0, 8.0, 10.0, 15.0, 20.0])
+def test_main_sequence(amp):
+    """Inchingolo et al. 1985: peak velocity 1000 A/(18 + 1.2 A) deg/s and duration (1.38 A + 35.5) ms by
+    the 30 deg/s threshold. Band: each within +-25 % of the curve (the scatter of the human main
+    sequence about its fit is of that order). Final position (0.3 s) within 0.5 deg of A."""
+    r = run_fmu(amplitude=amp, t_end=0.35)
+    m = metrics(r.t, r.theta, r.vel)
+    vp, dur = inchingolo(amp)
+    assert abs(m["peak_velocity"] / vp - 1) <= 0.25, (amp, m["peak_velocity"], float(vp))
+    assert abs(m["duration"] / dur - 1) <= 0.25, (amp, m["duration"], float(dur))
+    assert abs(np.interp(0.3, r.t, r.theta) - amp) < 0.5, m
+
+
+def test_negative_amplitude_is_the_mirror_image(saccade10):
+    """Both recti are identical: a -10 deg saccade is the +10 deg one mirrored (muscles swapped)."""
+    r = run_fmu(amplitude=-10.0)
+    assert np.max(np.abs(r.theta + saccade10.theta)) < 1e-6
+    assert np.max(np.abs(r.y["F_t1"] - saccade10.y["F_t2"])) < 1e-5
+
+
+def overshoot_of(**values) -> tuple[float, Run]:
+    r = run_fmu(t_end=0.3, **values)
+    return r.theta.max() - values.get("amplitude", 10.0), r
+
+
+@pytest.mark.parametrize("which", ["pulse_width_factor", "pulse_height_factor"])
+def test_figure7_mismatch_glissades(which):
+    """Figure 7: a too-long or too-high pulse overshoots and the eye drifts back (glissade) to the
+    target, which the correct step holds; a too-short or too-low pulse undershoots and drifts on."""
+    big = {"pulse_width_factor": 1.3, "pulse_height_factor": 1.2}[which]
+    small = {"pulse_width_factor": 0.7, "pulse_height_factor": 0.8}[which]
+    over, r = overshoot_of(amplitude=10.0, **{which: big})
+    assert over > 0.3, f"{which} = {big} does not overshoot ({over} deg)"
+    k = int(np.argmax(r.theta))
+    assert r.theta[k] - r.theta[-1] > 0.25, "no glissadic return after the overshoot"
+    assert np.min(r.vel[k:]) < 0, "the eye never moves back"
+    assert abs(r.theta[-1] - 10.0) < 0.3, "the step does not hold the target after the glissade"
+    r = run_fmu(amplitude=10.0, **{which: small})
+    m = metrics(r.t, r.theta, r.vel)
+    at_end = np.interp(m["end"], r.t, r.theta)  # where the saccade proper ends (30 deg/s)
+    assert at_end < 10.0 - 0.3, f"{which} = {small} does not undershoot (theta = {at_end} deg at the saccade's end)"
+    assert r.theta.max() < 10.0, "an undershooting pulse overshot"
+    assert r.theta[-1] > at_end + 0.2, "no glissadic drift on towards the target"
+    assert abs(r.theta[-1] - 10.0) < 0.5
+
+
+def factor_for_overshoot(which: str, target_overshoot: float, hi: float, tol=2e-3) -> tuple[float, Run]:
+    """Bisection on the mismatch factor in [1, hi] for the given overshoot [deg] of a 10 deg saccade."""
+    lo = 1.0
+    o_hi, r_hi = overshoot_of(amplitude=10.0, **{which: hi})
+    if o_hi < target_overshoot:
+        raise AssertionError(f"{which} = {hi} overshoots only {o_hi} deg")
+    r = r_hi
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        o, r_mid = overshoot_of(amplitude=10.0, **{which: mid})
+        if o < target_overshoot:
+            lo = mid
+        else:
+            hi, r = mid, r_mid
+    return hi, r
+
+
+def test_figure7_height_errors_give_larger_peak_velocities():
+    """Bahill 1975 / the chapter's Figure 7: at the same glissadic overshoot (here 0.5 deg, the
+    mismatch factor found by bisection), the pulse-height error's peak velocity exceeds the
+    pulse-width error's, which stays close to the matched saccade's."""
+    fw, rw = factor_for_overshoot("pulse_width_factor", 0.5, 2.0)
+    fh, rh = factor_for_overshoot("pulse_height_factor", 0.5, 1.25)
+    matched = run_fmu(amplitude=10.0)
+    vw, vh, v0 = rw.vel.max(), rh.vel.max(), matched.vel.max()
+    print(f"width x{fw:.3f}: {vw:.1f} deg/s, height x{fh:.3f}: {vh:.1f} deg/s, matched {v0:.1f}")
+    assert vh > vw + 10.0, (vh, vw)
+    assert vh > 1.05 * v0
+    assert abs(vw / v0 - 1) < 0.05, "a width error should leave the peak velocity near the matched one"
+
+
+def test_against_independent_scipy_solution(saccade10):
+    """The FMU (Rust, Dopri5 1e-8) against scipy Radau (rtol = atol = 1e-9) on the equations written
+    above, same parameters, pulse-step and initial state: theta within 1e-4 deg, theta' within
+    0.01 deg/s, tendon forces within 1e-4 gf, muscle lengths within 1e-5 mm, over 0.3 s (measured
+    agreement is about 1e-8 deg: both solve the same model to their tolerances)."""
+    r = saccade10
+    ref = reference_for(r)
+    # the FMU's start state is an equilibrium of the reference equations too
+    x0 = np.array([r.start[k] for k in START_OUTPUTS])
+    dx0 = ChapterEyePlant(r.used).rhs(0.0, x0, [r.start["a1"], r.start["a2"]])
+    assert np.max(np.abs(dx0)) < 1e-6, dx0
+    err_th = np.max(np.abs(ref[0] - r.theta))
+    err_v = np.max(np.abs(ref[1] - r.vel))
+    err_f = max(np.max(np.abs(ref[6] - r.y["F_t1"])), np.max(np.abs(ref[7] - r.y["F_t2"])))
+    err_l = max(np.max(np.abs(ref[2] - r.y["l_m1"])), np.max(np.abs(ref[4] - r.y["l_m2"])))
+    assert err_l < 1e-5, err_l
+    print(f"max |theta_fmu - theta_scipy| = {err_th:.2e} deg, velocity {err_v:.2e} deg/s, force {err_f:.2e} gf")
+    assert err_th < 1e-4
+    assert err_v < 0.01
+    assert err_f < 1e-4
+
+
+def test_external_innervation_holds_primary_position():
+    """neural_input = inputs with n1 = n2 = primary innervation: the eye stays at 0 (and inputs pass through)."""
+    s = Slave(NAME)
+    try:
+        p = s["primary_innervation"]
+        s.init(neural_input="inputs", n1=p, n2=p)
+        worst = 0.0
+        for _ in range(3000):
+            s.set(n1=p, n2=p)
+            s.step(H)
+            worst = max(worst, abs(s["theta"]), abs(s["theta_dot"]) * 1e-3)
+        assert worst < 1e-6
+        assert s.get("n1_applied", "n2_applied") == pytest.approx([p, p])
+    finally:
+        s.close()
+
+
+def test_external_innervation_step_levels_hold_the_target(saccade10):
+    """The rule's step levels for 10 deg, applied as inputs from t = 0, bring the eye to rest at 10 deg
+    (the rule's steps are a static equilibrium at the target), and abduct (lateral rectus = muscle 1)."""
+    u = saccade10.used
+    s = Slave(NAME)
+    try:
+        s.init(neural_input="inputs", n1=s["primary_innervation"], n2=s["primary_innervation"])
+        th = []
+        for _ in range(200):
+            s.set(n1=u["step1_used"], n2=u["step2_used"])
+            s.step(0.01)
+            th.append(s["theta"])
+        assert min(th) >= -1e-9, "the lateral rectus' step turned the eye the wrong way"
+        assert abs(th[-1] - 10.0) < 0.05, th[-1]
+    finally:
+        s.close()
+
+
+def rejected(values: dict) -> tuple[int, str]:
+    """Sets `values` and initializes; returns (status, error log) of the call that refused them."""
+    s = Slave(NAME)
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        try:
+            s.set(**values)
+        except FMICallException as e:
+            return e.status, s.log.text()
+        try:
+            s.fmu.enterInitializationMode()
+            s.fmu.exitInitializationMode()
+        except FMICallException as e:
+            return e.status, s.log.text()
+        raise AssertionError(f"{values} were accepted")
+    finally:
+        s.fmu.freeInstance()
+
+
+@pytest.mark.parametrize(
+    "values, word",
+    [
+        ({"pulse_width_factor": -0.5}, "pulse_width_factor"),
+        ({"pulse_width_factor": float("nan")}, "pulse_width_factor"),
+        ({"amplitude": float("nan")}, "amplitude"),
+        ({"pulse_height_factor": 1.3}, "pulse_height_factor"),
+        ({"amplitude": 0.3}, "amplitude"),
+        ({"amplitude": -0.2}, "amplitude"),
+        ({"pulse_step": "explicit", "pulse_width": -0.01}, "pulse_width"),
+        ({"tau_act": 0.0}, "tau_act"),
+    ],
+)
+def test_bad_input_is_an_error(values, word):
+    """Bad parameters are fmi2Error (refused setReal or exitInitializationMode), never a discard
+    or a silent run, with a message naming the parameter."""
+    status, log = rejected(values)
+    assert status == 3, f"status {status} (expected fmi2Error) for {values}: {log}"
+    assert word in log, log
+
+
+def test_state_save_restore_is_bit_exact():
+    s = Slave(NAME)
+    try:
+        s.init(amplitude=10.0)
+        for _ in range(1150):  # into the pulse (onset 0.1 s)
+            s.step(H)
+        state = s.fmu.getFMUstate()
+        t_saved = s.t
+        vrs = [s.vr(k) for k in START_OUTPUTS]
+
+        def rest():
+            out = []
+            for _ in range(1000):
+                s.step(H)
+                out.append(s.fmu.getReal(vrs))
+            return np.array(out)
+
+        first = rest()
+        s.fmu.setFMUstate(state)
+        s.t = t_saved
+        second = rest()
+        assert np.array_equal(first, second)
+        # and through serialization
+        blob = s.fmu.serializeFMUstate(state)
+        s.fmu.freeFMUstate(state)
+        state2 = s.fmu.deSerializeFMUstate(blob)
+        s.fmu.setFMUstate(state2)
+        s.t = t_saved
+        assert np.array_equal(rest(), first)
+        s.fmu.freeFMUstate(state2)
+    finally:
+        s.close()
