@@ -111,6 +111,17 @@ macro_rules! export_fmi2 {
     };
 }
 
+/// The test every FMU crate runs: the committed `modelDescription/<modelIdentifier>.xml` (beside the
+/// crate, in the workspace) is what the variable table generates now.
+pub fn committed_model_description_is_current(d: &Description, crate_dir: &str) -> Result<(), String> {
+    let fresh = xml::model_description(d, d.guid());
+    let path = std::path::Path::new(crate_dir).join("..").join("modelDescription").join(format!("{}.xml", d.model_identifier));
+    match std::fs::read_to_string(&path) {
+        Ok(committed) if committed == fresh => Ok(()),
+        _ => Err(format!("{} is stale or missing: run `cargo xtask fmu` and commit it", path.display())),
+    }
+}
+
 /// The `main` of each FMU crate's `<crate>-describe` binary, which `cargo xtask fmu` runs to get
 /// the generated files: `model-description` prints modelDescription.xml, `documentation` the
 /// HTML page (with `extra_html` about the model), `guid` the GUID.

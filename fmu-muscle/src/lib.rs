@@ -341,10 +341,6 @@ mod tests {
 
     #[test]
     fn committed_model_description_is_current() {
-        let d = description();
-        let fresh = fmi2_export::xml::model_description(d, d.guid());
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/Musculotendon.xml");
-        let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(committed == fresh, "modelDescription/Musculotendon.xml is stale: run `cargo xtask fmu` and commit it");
+        fmi2_export::committed_model_description_is_current(description(), env!("CARGO_MANIFEST_DIR")).unwrap();
     }
 }

@@ -242,20 +242,7 @@ impl PreparedTibia {
             let res = applied.internal(zeta);
             let cortex: [CortexStress; 4] = std::array::from_fn(|k| {
                 let p = ps.points[k];
-                let (sigma_axial, sigma_bending) = props.normal_stress(&res, p);
-                let (tau_torsion_eta, tau_torsion_xi) = props.torsion_stress(&res, p);
-                let (tau_shear_eta, tau_shear_xi) = props.shear_stress(&res, &ps.chords[k], ps.len_eps);
-                let s = PointStress {
-                    sigma_axial,
-                    sigma_bending,
-                    sigma: sigma_axial + sigma_bending,
-                    tau_torsion_eta,
-                    tau_torsion_xi,
-                    tau_shear_eta,
-                    tau_shear_xi,
-                    tau_eta: tau_shear_eta + tau_torsion_eta,
-                    tau_xi: tau_shear_xi + tau_torsion_xi,
-                };
+                let s = props.point_stress(&res, p, &ps.chords[k], ps.len_eps);
                 CortexStress {
                     site: Cortex::ALL[k],
                     point: p,

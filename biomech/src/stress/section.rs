@@ -283,9 +283,17 @@ impl CrossSection {
     ///   `h, H` for `τ̃_ζξ`, when S is the positive side of the chord. Where the chord length is
     ///   zero (the chord is tangent to the contour at an extreme point) the limit τ̃ = 0 is used.
     pub fn stress_at(&self, props: &SectionProperties, r: &SectionResultants, p: P2) -> PointStress {
-        let (sigma_axial, sigma_bending) = props.normal_stress(r, p);
-        let (tau_torsion_eta, tau_torsion_xi) = props.torsion_stress(r, p);
-        let (tau_shear_eta, tau_shear_xi) = props.shear_stress(r, &self.chord(p), 1e-9 * self.radius());
+        props.point_stress(r, p, &self.chord(p), 1e-9 * self.radius())
+    }
+}
+
+impl SectionProperties {
+    /// Every stress component at `p` from the section's properties and the chord quantities of
+    /// `p` (see [`CrossSection::stress_at`]); `len_eps` as in [`Self::shear_stress`].
+    pub fn point_stress(&self, r: &SectionResultants, p: P2, chord: &ChordProperties, len_eps: f64) -> PointStress {
+        let (sigma_axial, sigma_bending) = self.normal_stress(r, p);
+        let (tau_torsion_eta, tau_torsion_xi) = self.torsion_stress(r, p);
+        let (tau_shear_eta, tau_shear_xi) = self.shear_stress(r, chord, len_eps);
         PointStress {
             sigma_axial,
             sigma_bending,
