@@ -42,6 +42,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
+from cli import Parser, activation_list, positive, positive_int  # noqa: E402
 
 PROG = "bench_muscle.py"
 SLOWEST: dict[str, tuple] = {}  # contraction -> (slowest timed doStep [s], activation, t)
@@ -138,40 +139,6 @@ def run_opensim(a: float, step: float, accuracy: float):
 
 
 # --- CLI ------------------------------------------------------------------------------------
-def activation_list(text):
-    try:
-        vals = [float(x) for x in text.replace(" ", "").split(",") if x]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {text!r}")
-    if not vals or any(not 0.0 <= x <= 1.0 for x in vals):
-        raise argparse.ArgumentTypeError(f"activations must be in [0, 1]: {text!r}")
-    return vals
-
-
-def positive_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1: {text!r}")
-    return v
-
-
-def positive(text):
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}")
-    if not (v > 0 and math.isfinite(v)):
-        raise argparse.ArgumentTypeError(f"must be > 0: {text!r}")
-    return v
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
-        sys.exit(2)
 
 
 def fmt_ratio(r: float, who: str) -> str:

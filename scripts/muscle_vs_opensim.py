@@ -42,6 +42,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
+from cli import Parser, activation_list  # noqa: E402
 
 PROG = "muscle_vs_opensim.py"
 MODELS = ("ours_massless", "ours_with_mass", "opensim_thelen")
@@ -72,20 +73,6 @@ def run_theirs(a: float, step: float):
     return series["time"], series["tendon_force"], series["l_mt"]
 
 
-def activation_list(text):
-    try:
-        vals = [float(x) for x in text.replace(" ", "").split(",") if x]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {text!r}")
-    if not vals or any(not 0.0 <= x <= 1.0 for x in vals):
-        raise argparse.ArgumentTypeError(f"activations must be in [0, 1]: {text!r}")
-    return vals
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
-        sys.exit(2)
 
 
 def plot(path, acts, traces, time):

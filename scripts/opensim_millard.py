@@ -51,6 +51,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cli import Parser as _Parser, activation_list as _activation_list, positive as _positive
+
 COLUMNS = ("time", "activation", "l_mt", "tendon_force", "fibre_length", "fibre_velocity")
 
 
@@ -177,30 +179,6 @@ def write_csv(path, runs):
                 w.writerow([f"{v:.9g}" for v in row])
 
 
-def _activation_list(text):
-    try:
-        vals = [float(x) for x in text.replace(" ", "").split(",") if x != ""]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {text!r}")
-    if not vals or any(not (0.0 <= v <= 1.0) for v in vals):
-        raise argparse.ArgumentTypeError(f"activations must be in [0, 1]: {text!r}")
-    return vals
-
-
-def _positive(text):
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}")
-    if not (v > 0 and math.isfinite(v)):
-        raise argparse.ArgumentTypeError(f"must be > 0: {text!r}")
-    return v
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line, exit 2
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
-        sys.exit(2)
 
 
 def main(argv=None):
