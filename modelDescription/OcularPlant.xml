@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{2ad5ae1d-9a59-5196-9333-33c4dca37f12}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{ef7d9b77-7a74-5c0e-b865-83b53afde4d9}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OcularPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -54,8 +54,8 @@
       <Enumeration declaredType="PulseStepSource" start="1"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="amplitude" valueReference="2" causality="parameter" variability="fixed" description="Saccade amplitude A from the primary position (pulse_step = rule); positive abducts">
-      <Real start="10.0" unit="deg" min="-40.0" max="40.0"/>
+    <ScalarVariable name="amplitude" valueReference="2" causality="parameter" variability="fixed" description="Saccade amplitude A from the primary position (pulse_step = rule; 0.5 &lt;= |A|; the main sequence holds to about 20 deg); positive abducts">
+      <Real start="10.0" unit="deg" min="-30.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="onset" valueReference="3" causality="parameter" variability="fixed" description="Pulse onset time">
@@ -114,88 +114,85 @@
       <Real start="0.009788572943837918" unit="gf.s/deg" min="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="k_s" valueReference="17" causality="parameter" variability="fixed" description="Linear tendon (series elastic) stiffness k_s (Enderle &amp; Zhou 2010: 125 N/m)">
-      <Real start="2.44714323595948" unit="gf/deg" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="tau_act" valueReference="18" causality="parameter" variability="fixed" description="Activation time constant tau_1 (rising innervation)">
+    <ScalarVariable name="tau_act" valueReference="17" causality="parameter" variability="fixed" description="Activation time constant tau_1 (rising innervation)">
       <Real start="0.018" unit="s" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="tau_deact" valueReference="19" causality="parameter" variability="fixed" description="Deactivation time constant tau_2 (falling innervation; Enderle &amp; Zhou 2010: 5.4 ms)">
+    <!-- index 21 -->
+    <ScalarVariable name="tau_deact" valueReference="18" causality="parameter" variability="fixed" description="Deactivation time constant tau_2 (falling innervation; Enderle &amp; Zhou 2010: 5.4 ms)">
       <Real start="0.0054" unit="s" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <!-- index 23 -->
-    <ScalarVariable name="primary_innervation" valueReference="20" causality="parameter" variability="fixed" description="Innervation of both recti at the primary position (chapter: 0.17)">
+    <!-- index 22 -->
+    <ScalarVariable name="primary_innervation" valueReference="19" causality="parameter" variability="fixed" description="Innervation of both recti at the primary position (chapter: 0.17)">
       <Real start="0.17" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <!-- index 24 -->
-    <ScalarVariable name="pulse_width_used" valueReference="21" causality="calculatedParameter" variability="fixed" description="Pulse width in use (from the rule, with its mismatch factor, or explicit)">
+    <!-- index 23 -->
+    <ScalarVariable name="pulse_width_used" valueReference="20" causality="calculatedParameter" variability="fixed" description="Pulse width in use (from the rule, with its mismatch factor, or explicit)">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="pulse_height_used" valueReference="21" causality="calculatedParameter" variability="fixed" description="Agonist pulse height in use">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="pulse_height_used" valueReference="22" causality="calculatedParameter" variability="fixed" description="Agonist pulse height in use">
+    <ScalarVariable name="step1_used" valueReference="22" causality="calculatedParameter" variability="fixed" description="Lateral rectus step innervation in use">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="step1_used" valueReference="23" causality="calculatedParameter" variability="fixed" description="Lateral rectus step innervation in use">
+    <ScalarVariable name="step2_used" valueReference="23" causality="calculatedParameter" variability="fixed" description="Medial rectus step innervation in use">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="step2_used" valueReference="24" causality="calculatedParameter" variability="fixed" description="Medial rectus step innervation in use">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="theta" valueReference="25" causality="output" variability="continuous" description="Horizontal eye position theta (abduction positive)">
+    <ScalarVariable name="theta" valueReference="24" causality="output" variability="continuous" description="Horizontal eye position theta (abduction positive)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="theta_dot" valueReference="26" causality="output" variability="continuous" description="Eye velocity">
+    <!-- index 28 -->
+    <ScalarVariable name="theta_dot" valueReference="25" causality="output" variability="continuous" description="Eye velocity">
       <Real unit="deg/s"/>
     </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="F_t1" valueReference="26" causality="output" variability="continuous" description="Lateral rectus tendon force">
+      <Real unit="gf"/>
+    </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="F_t1" valueReference="27" causality="output" variability="continuous" description="Lateral rectus tendon force">
+    <ScalarVariable name="F_t2" valueReference="27" causality="output" variability="continuous" description="Medial rectus tendon force">
       <Real unit="gf"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="F_t2" valueReference="28" causality="output" variability="continuous" description="Medial rectus tendon force">
-      <Real unit="gf"/>
+    <ScalarVariable name="a1" valueReference="28" causality="output" variability="continuous" description="Lateral rectus activation">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="a1" valueReference="29" causality="output" variability="continuous" description="Lateral rectus activation">
+    <ScalarVariable name="a2" valueReference="29" causality="output" variability="continuous" description="Medial rectus activation">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="a2" valueReference="30" causality="output" variability="continuous" description="Medial rectus activation">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m1" valueReference="30" causality="output" variability="continuous" description="Lateral rectus muscle length">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="l_m1" valueReference="31" causality="output" variability="continuous" description="Lateral rectus muscle length">
+    <ScalarVariable name="l_m2" valueReference="31" causality="output" variability="continuous" description="Medial rectus muscle length">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="l_m2" valueReference="32" causality="output" variability="continuous" description="Medial rectus muscle length">
-      <Real unit="mm"/>
+    <ScalarVariable name="v_m1" valueReference="32" causality="output" variability="continuous" description="Lateral rectus lengthening speed">
+      <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="v_m1" valueReference="33" causality="output" variability="continuous" description="Lateral rectus lengthening speed">
+    <ScalarVariable name="v_m2" valueReference="33" causality="output" variability="continuous" description="Medial rectus lengthening speed">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="v_m2" valueReference="34" causality="output" variability="continuous" description="Medial rectus lengthening speed">
-      <Real unit="mm/s"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="n1_applied" valueReference="35" causality="output" variability="continuous" description="Lateral rectus innervation driving the plant now">
+    <ScalarVariable name="n1_applied" valueReference="34" causality="output" variability="continuous" description="Lateral rectus innervation driving the plant now">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="n2_applied" valueReference="36" causality="output" variability="continuous" description="Medial rectus innervation driving the plant now">
+    <!-- index 38 -->
+    <ScalarVariable name="n2_applied" valueReference="35" causality="output" variability="continuous" description="Medial rectus innervation driving the plant now">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
@@ -205,27 +202,26 @@
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="1"/>
-      <Unknown index="39" dependencies="2"/>
+      <Unknown index="37" dependencies="1"/>
+      <Unknown index="38" dependencies="2"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

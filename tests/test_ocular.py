@@ -57,7 +57,7 @@ class Run:
 
 
 START_OUTPUTS = ("theta", "theta_dot", "l_m1", "v_m1", "l_m2", "v_m2", "F_t1", "F_t2", "a1", "a2")
-PARAMS = ("J_g", "B_g", "K_g", "F0", "M", "B_pm", "k_s", "tau_act", "tau_deact", "primary_innervation",
+PARAMS = ("J_g", "B_g", "K_g", "F0", "M", "B_pm", "tau_act", "tau_deact", "primary_innervation",
           "onset", "antagonist_pulse")
 USED = ("pulse_width_used", "pulse_height_used", "step1_used", "step2_used")
 
@@ -175,7 +175,8 @@ class ChapterEyePlant:
         c = c or RectusConstants()
         self.c = c
         self.j_g, self.b_g, self.k_g = p["J_g"], p["B_g"], p["K_g"]
-        self.f0, self.mass, self.b_pm, self.k_s = p["F0"], p["M"], p["B_pm"], p["k_s"]
+        self.f0, self.mass, self.b_pm = p["F0"], p["M"], p["B_pm"]
+        self.k_s = c.k_s_default  # not an FMU parameter: the tendon geometry is derived from it
         self.tau_act, self.tau_deact = p["tau_act"], p["tau_deact"]
         self.k_tl = c.k_tl
         self.k_te = (self.k_s - self.k_tl) / c.f_tc

@@ -222,8 +222,9 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Make the outputs current with the values (lazy: only when an output is read).
-    fn refresh(&mut self) -> Result<(), fmi2Status> {
+    /// Make the outputs current with the values (lazy: only when an output is read); `what`
+    /// names the call in a failure's message.
+    fn refresh(&mut self, what: &str) -> Result<(), fmi2Status> {
         if !self.core.dirty {
             return Ok(());
         }
@@ -239,7 +240,7 @@ impl<M: Model> Instance<M> {
                 core.dirty = false;
                 Ok(())
             }
-            Err(f) => Err(self.failure(f, "computing outputs")),
+            Err(f) => Err(self.failure(f, what)),
         }
     }
 
@@ -431,7 +432,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
     call::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INIT, |inst| {
         // Always solve afresh here, so the initial state is exactly that of the final values.
         inst.core.dirty = true;
-        match inst.refresh() {
+        match inst.refresh("fmi2ExitInitializationMode") {
             Ok(()) => {
                 inst.core.state = st::STEP_COMPLETE;
                 fmi2OK
@@ -505,7 +506,7 @@ unsafe fn get<M: Model, T: Copy>(
             }
         }
         if needs_outputs {
-            if let Err(s) = inst.refresh() {
+            if let Err(s) = inst.refresh(fname) {
                 return s;
             }
         }

@@ -33,7 +33,6 @@ pub struct Vrs {
     pub f0: u32,
     pub mass: u32,
     pub b_pm: u32,
-    pub k_s: u32,
     pub tau_act: u32,
     pub tau_deact: u32,
     pub primary_innervation: u32,
@@ -62,7 +61,7 @@ fn build() -> (Description, Vrs) {
     ];
     let neural_input = t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
     let pulse_step = t.add(Variable::enumeration("pulse_step", E_SOURCE, C::Parameter, V::Fixed, Some(1), "How the internal pulse-step is set (neural_input = pulse_step)"));
-    let amplitude = t.add(par("amplitude", 10.0, "deg", Some(-40.0), Some(40.0), "Saccade amplitude A from the primary position (pulse_step = rule); positive abducts"));
+    let amplitude = t.add(par("amplitude", 10.0, "deg", Some(-30.0), Some(30.0), "Saccade amplitude A from the primary position (pulse_step = rule; 0.5 <= |A|; the main sequence holds to about 20 deg); positive abducts"));
     let onset = t.add(par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"));
     let pulse_width_factor = t.add(par("pulse_width_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)"));
     let pulse_height_factor = t.add(par("pulse_height_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)"));
@@ -79,7 +78,6 @@ fn build() -> (Description, Vrs) {
     let f0 = t.add(par("F0", m.f0, "gf", Some(0.0), None, "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N)"));
     let mass = t.add(par("M", m.mass, "g", Some(0.0), None, "Mass of each rectus M"));
     let b_pm = t.add(par("B_pm", m.b_pm, "gf.s/deg", Some(0.0), None, "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m)"));
-    let k_s = t.add(par("k_s", m.k_s, "gf/deg", Some(0.0), None, "Linear tendon (series elastic) stiffness k_s (Enderle & Zhou 2010: 125 N/m)"));
     let tau_act = t.add(par("tau_act", d.tau_act, "s", Some(0.0), Some(1.0), "Activation time constant tau_1 (rising innervation)"));
     let tau_deact = t.add(par("tau_deact", d.tau_deact, "s", Some(0.0), Some(1.0), "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms)"));
     let primary_innervation = t.add(par("primary_innervation", d.primary_innervation, "1", Some(0.0), Some(1.0), "Innervation of both recti at the primary position (chapter: 0.17)"));
@@ -145,7 +143,6 @@ fn build() -> (Description, Vrs) {
         f0,
         mass,
         b_pm,
-        k_s,
         tau_act,
         tau_deact,
         primary_innervation,
@@ -202,7 +199,6 @@ fn params_from(v: &Values) -> OcularParams {
         m.f0 = x(r.f0);
         m.mass = x(r.mass);
         m.b_pm = x(r.b_pm);
-        m.k_s = x(r.k_s);
     }
     p
 }
@@ -267,6 +263,29 @@ impl Model for OcularFmu {
     }
 
     fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        // Whatever stops initialization is in the parameters or start values: an error.
+        self.initialize_from(v).map_err(|f| match f {
+            Failure::Discard(m) | Failure::Error(m) => Failure::Error(m),
+        })
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+        self.step(v, t, h)
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        if self.pulse.is_none() {
+            let n = self.drive(v);
+            let r = &table().1;
+            v.reals[r.n_applied[0] as usize] = n[0];
+            v.reals[r.n_applied[1] as usize] = n[1];
+        }
+        Ok(())
+    }
+}
+
+impl OcularFmu {
+    fn initialize_from(&mut self, v: &mut Values) -> Result<(), Failure> {
         let r = &table().1;
         let plant = OcularPlant::new(params_from(v)).map_err(failure)?;
         let internal = v.integers[r.neural_input as usize] == 1;
@@ -299,7 +318,7 @@ impl Model for OcularFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+    fn step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), Failure> {
         let (Some(plant), Some(s)) = (&self.plant, &self.state) else {
             return Err(Failure::Error("the plant is not initialized".into()));
         };
@@ -316,16 +335,6 @@ impl Model for OcularFmu {
         next.write_outputs(&mut v1, n_now)?;
         self.state = Some(s1);
         *v = v1;
-        Ok(())
-    }
-
-    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
-        if self.pulse.is_none() {
-            let n = self.drive(v);
-            let r = &table().1;
-            v.reals[r.n_applied[0] as usize] = n[0];
-            v.reals[r.n_applied[1] as usize] = n[1];
-        }
         Ok(())
     }
 }
