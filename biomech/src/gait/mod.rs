@@ -49,6 +49,7 @@
 //! * [`skeleton`]: parameters of a 76 kg male, passive joint moments, soft ground contact,
 //!   `derivatives`, ground and joint reaction forces, the initial state at 14 % of the cycle.
 //! * [`muscles`]: the musculotendon geometry (origins, insertions, moment arms).
+#[rustfmt::skip] // generated: a rerun must reproduce it byte for byte
 pub mod eom_generated;
 pub mod muscles;
 pub mod skeleton;

@@ -4,6 +4,7 @@
 //! 14 % of the gait cycle. Frames and sign conventions: see the parent module.
 //!
 //! State `x = [q1..q8, u1..u8]`, `u = dq/dt` (rad, rad/s).
+#![allow(clippy::needless_range_loop)] // index loops read as the formulas
 
 use std::f64::consts::FRAC_PI_2;
 use std::fmt;

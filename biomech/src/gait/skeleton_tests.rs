@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)] // index loops read as the formulas
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::PathBuf;
 
@@ -342,6 +343,7 @@ fn energy_is_conserved_without_damping_contact_or_muscles() {
     let (tk, v, _) = s.energy(&x);
     // it moved: a lot of potential energy became kinetic
     assert!(tk > 50.0 && v < v0 - 50.0, "T = {tk}, V = {v} (V0 = {v0})");
+    eprintln!("energy: worst relative error {worst:e} over 1 s, T = {tk:.1} J at the end");
     assert!(worst < 1e-6, "relative energy error {worst:e}");
 }
 
@@ -570,4 +572,115 @@ fn initial_state_matches_the_reference_kinematics() {
     // finite speeds, a plausible forward rotation of the stance shank
     assert!(u.iter().all(|v| v.is_finite() && v.abs() < 15.0));
     s.derivatives(&x, &[0.0; NQ]).unwrap();
+}
+
+/// The generated kinematics agree with the independent hand-written one of `gait::muscles`
+/// (same chain and conventions, written separately).
+#[test]
+fn generated_kinematics_agree_with_the_muscle_geometry() {
+    use crate::gait::muscles::{Frame, SegmentLengths, SegmentPoses};
+    let s = Skeleton::default();
+    let len = SegmentLengths::winter();
+    assert_eq!(len.toe, [s.p.st_foot_toe_x, s.p.st_foot_toe_z]);
+    assert_eq!((len.shank, len.thigh, len.pelvis_width), (s.p.st_shank_len, s.p.st_thigh_len, s.p.hip_width));
+    let mut rng = Lcg(21);
+    for _ in 0..20 {
+        let (q, _) = rng.state();
+        let poses = SegmentPoses::from_q(&q, &len);
+        let r = eom::segment_rotations(&q);
+        let w = eom::segment_angular_jacobians(&q);
+        let pos = s.points(&q);
+        let pairs = [
+            (Frame::StanceFoot, eom::ST_FOOT, eom::STANCE_ANKLE),
+            (Frame::StanceShank, eom::ST_SHANK, eom::STANCE_KNEE),
+            (Frame::StanceThigh, eom::ST_THIGH, eom::STANCE_HIP),
+            (Frame::StancePelvis, eom::HAT, eom::STANCE_HIP),
+            (Frame::SwingPelvis, eom::HAT, eom::SWING_HIP),
+            (Frame::SwingThigh, eom::SW_THIGH, eom::SWING_HIP),
+            (Frame::SwingShank, eom::SW_SHANK, eom::SWING_KNEE),
+            (Frame::SwingFoot, eom::SW_FOOT, eom::SWING_ANKLE),
+        ];
+        for (f, seg, point) in pairs {
+            let k = f as usize;
+            for a in 0..3 {
+                assert!((poses.origin[k][a] - pos[point][a]).abs() < 1e-12, "{f:?} origin");
+                for b in 0..3 {
+                    assert!((poses.rot[k][a][b] - r[seg][a][b]).abs() < 1e-12, "{f:?} rotation");
+                }
+                for j in 0..NQ {
+                    assert!((poses.omega_partial[k][j][a] - w[seg][a][j]).abs() < 1e-12, "{f:?} omega partial");
+                }
+            }
+        }
+    }
+}
+
+/// The whole model with passive moments and contact (no muscles) runs from the 14 % state: it
+/// falls, the stance heel holds the body up through the foot, and nothing errors. Both the
+/// explicit and the implicit solver get through (the friction smoothing keeps it well posed).
+#[test]
+fn passive_model_runs_from_14_percent_with_contact() {
+    let s = Skeleton::default();
+    for method in [OdeMethod::Dopri5, OdeMethod::Radau5] {
+        let mut x = initial_state_14pct();
+        let ode = SkeletonOde::new(&s, [0.0; NQ]);
+        let opts = OdeOptions { method, rtol: 1e-6, atol: 1e-8, max_steps: 200_000 };
+        let mut t = 0.0;
+        let mut deepest: f64 = 0.0;
+        let mut steps = 0;
+        let started = std::time::Instant::now();
+        while t < 0.3 - 1e-12 {
+            let st = integrate(&ode, t, t + 0.01, &mut x, &opts).unwrap_or_else(|e| panic!("{method:?} at t = {t}: {e} / {:?}", ode.error.borrow()));
+            steps += st.accepted + st.rejected;
+            t += 0.01;
+            let (a, b) = s.heel_heights(&split(&x).0);
+            deepest = deepest.min(a.min(b));
+        }
+        eprintln!("{method:?}: 0.3 s in {steps} steps, {:?}; deepest heel {deepest:.4} m", started.elapsed());
+        assert!(deepest > -0.02, "{method:?}: a heel went {deepest} m deep");
+    }
+}
+
+/// The chapter's soft constraints, term by term: heel spring and damper, swing-heel friction
+/// against sliding (0.5 |F_normal|), and the flat-foot spring turning the toe up.
+#[test]
+fn soft_contact_forces_follow_the_chapter() {
+    let s = Skeleton::default();
+    let c = s.contact;
+    let mut q = STANDING;
+    q[3] = -0.02; // swing side down: the swing heel goes below the ground
+    q[7] = 0.01; // swing toe down: δ < 0
+    let mut u = [0.0; NQ];
+    u[5] = -0.2; // swing leg swinging forward: the heel slides forward
+    u[6] = -0.2;
+    u[7] = -0.2;
+    let l = s.loads(&q, &u).unwrap();
+    let v = s.point_velocity(&q, &u, eom::SWING_HEEL);
+    assert!(l.swing_heel_z < 0.0 && l.swing_sole_angle < 0.0 && v[0] > 0.05, "{l:?} {v:?}");
+    let fz = -c.k_heel * l.swing_heel_z - c.c_heel * v[2];
+    assert!((l.swing_heel_force[2] - fz).abs() < 1e-9 * fz.abs());
+    let fx = -c.mu * fz.abs() * (v[0] / c.v_slip).tanh();
+    assert!((l.swing_heel_force[0] - fx).abs() < 1e-9 * fz.abs() && fx < -0.49 * fz.abs());
+    assert_eq!(l.swing_heel_force[1], 0.0);
+    // flat-foot torque: positive (toe up) for δ < 0, and its generalized force raises δ
+    let (d, g) = eom::swing_sole_angle(&q);
+    let ddot: f64 = g.iter().zip(&u).map(|(a, b)| a * b).sum();
+    assert!((l.flat_foot_torque - (-c.k_flat * d - c.c_flat * ddot)).abs() < 1e-9);
+    assert!(l.flat_foot_torque > 0.0);
+    // stance heel above the ground here: no force
+    assert_eq!(l.stance_heel_force, [0.0; 3]);
+    // with the swing heel above ground nothing acts on the swing foot
+    let mut q2 = q;
+    q2[3] = 0.02;
+    let l2 = s.loads(&q2, &u).unwrap();
+    assert_eq!((l2.swing_heel_force, l2.flat_foot_torque), ([0.0; 3], 0.0));
+    // the generalized forces are J^T F + T dδ/dq (+ passive)
+    let mut s_nopass = s.clone();
+    s_nopass.elements.passive = false;
+    let l3 = s_nopass.loads(&q, &u).unwrap();
+    let jac = eom::point_jacobians(&s.p, &q);
+    for j in 0..NQ {
+        let want: f64 = (0..3).map(|i| jac[eom::SWING_HEEL][i][j] * l3.swing_heel_force[i]).sum::<f64>() + l3.flat_foot_torque * g[j];
+        assert!((l3.q_loads[j] - want).abs() < 1e-9 * (1.0 + want.abs()));
+    }
 }
