@@ -571,6 +571,16 @@ impl Skeleton {
         mat_vec(&eom::point_jacobians(&self.p, q)[k], u)
     }
 
+    /// Components of the N-vector `v` in the frame of segment `seg` (`eom_generated::ST_SHANK`
+    /// etc.): `R_segᵀ v`. For the stance tibia the axes are s1 = knee → ankle (distal),
+    /// s2 = n2 (left, i.e. medial for the right tibia), s3 = anterior; the stress module's
+    /// `TibiaFrame` (ζ distal, η anterior, ξ = ζ × η lateral) is `(s1, s3, −s2)`, built with
+    /// `from_joint_centres(STANCE_KNEE, STANCE_ANKLE, s3)`.
+    pub fn in_segment_frame(&self, q: &[f64; NQ], seg: usize, v: &[f64; 3]) -> [f64; 3] {
+        let r = eom::segment_rotations(q)[seg];
+        [0, 1, 2].map(|c| r[0][c] * v[0] + r[1][c] * v[1] + r[2][c] * v[2])
+    }
+
     /// Heel heights above the ground `(stance, swing)`, m.
     pub fn heel_heights(&self, q: &[f64; NQ]) -> (f64, f64) {
         let pos = eom::point_positions(&self.p, q);

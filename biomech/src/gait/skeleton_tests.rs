@@ -684,3 +684,18 @@ fn soft_contact_forces_follow_the_chapter() {
         assert!((l3.q_loads[j] - want).abs() < 1e-9 * (1.0 + want.abs()));
     }
 }
+
+#[test]
+fn tibia_frame_components() {
+    let s = Skeleton::default();
+    let x = initial_state_14pct();
+    let (q, _) = split(&x);
+    let pos = s.points(&q);
+    let d: [f64; 3] = [0, 1, 2].map(|i| pos[eom::STANCE_ANKLE][i] - pos[eom::STANCE_KNEE][i]);
+    let local = s.in_segment_frame(&q, eom::ST_SHANK, &d);
+    assert!((local[0] - s.p.st_shank_len).abs() < 1e-12 && local[1].abs() < 1e-12 && local[2].abs() < 1e-12);
+    // standing and held: the thigh pushes the tibia distally (+s1) with the upper body's weight
+    let e = s.evaluate_locked(&join(&STANDING, &[0.0; NQ]), &[0.0; NQ], &[true; NQ]).unwrap();
+    let f = s.in_segment_frame(&STANDING, eom::ST_SHANK, &e.knee_force_on_shank);
+    assert!(f[0] > 600.0 && f[1].abs() < 1e-9 && f[2].abs() < 1e-9, "{f:?}");
+}
