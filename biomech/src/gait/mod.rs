@@ -51,5 +51,6 @@
 //! * [`muscles`]: the musculotendon geometry (origins, insertions, moment arms).
 #[rustfmt::skip] // generated: a rerun must reproduce it byte for byte
 pub mod eom_generated;
+pub mod model;
 pub mod muscles;
 pub mod skeleton;

@@ -657,6 +657,20 @@ impl Muscle {
         Ok(self.derivatives_unchecked(state, u, inputs.l_mt, inputs.v_mt, y))
     }
 
+    /// Time derivatives without validation, for a model that integrates muscles inside its own
+    /// ODE: finite for every finite state and input (an integrator's trial stage may probe a
+    /// state outside the physical range, e.g. past tendon rupture, and must get a finite rate
+    /// there so it can reject the step). Check accepted states with [`Self::derivatives`].
+    pub fn derivatives_total(&self, state: &MuscleState, inputs: &MuscleInputs) -> MuscleDerivatives {
+        let p = &self.params;
+        let a = state.a.clamp(0.0, 1.0);
+        let y = match p.contraction {
+            Contraction::Massless => [a, state.f_t / p.f0, 0.0],
+            Contraction::WithMass => [a, state.l_m / p.l0, state.v_m / self.v0],
+        };
+        self.derivatives_unchecked(state, inputs.u.clamp(0.0, 1.0), inputs.l_mt, inputs.v_mt, y)
+    }
+
     fn derivatives_unchecked(&self, _s: &MuscleState, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3]) -> MuscleDerivatives {
         let p = &self.params;
         match p.contraction {

@@ -1,0 +1,486 @@
+//! The gait model assembled: the skeleton ([`super::skeleton`]) driven by the ten musculotendon
+//! actuators ([`super::muscles`] for their paths, [`crate::muscle`] for their dynamics), in the two
+//! forms the FMUs need:
+//!
+//! * **skeleton** — tendon forces come from outside (ten muscle FMUs in a co-simulation) and are
+//!   held over a step; the moment arms follow the pose within the step;
+//! * **monolithic** — the ten massless musculotendons (the chapter's 2.2.8, tendon force and
+//!   activation as states) are integrated inside the skeleton's ODE, with excitations as inputs:
+//!   the reference for the co-simulation and the fast path for optimisation.
+//!
+//! Also the outputs the stress post-processor needs for the stance tibia, in the tibia frame of
+//! [`crate::stress`] (ζ from the knee to the ankle centre, η anterior, ξ = ζ × η lateral on the
+//! right, i.e. stance, tibia; origin at the knee centre): the joint reaction forces and moments
+//! on the tibia at the knee and the ankle, and the forces of the stance muscles attached to it
+//! with their attachment points.
+
+use super::eom_generated as eom;
+use super::muscles::{Frame, Joint, SegmentLengths, SegmentPoses};
+use super::muscles::{gait_muscles, GaitMuscle, Leg};
+use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
+use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
+use crate::ode::{integrate, OdeMethod, OdeOptions};
+use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
+use std::fmt;
+
+/// Number of musculotendon actuators (five per leg).
+pub const N_MUSCLES: usize = 10;
+/// State of the monolithic model: `[q (8), u (8), a (10), F_t (10)]`.
+pub const NXM: usize = NX + 2 * N_MUSCLES;
+/// Stance-leg muscles attached to the tibia that the stress analysis can take (slots).
+pub const N_TIBIA_MUSCLES: usize = 4;
+
+/// Why a step or evaluation of the gait model failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    Skeleton(GaitError),
+    Muscle { muscle: &'static str, error: MuscleError },
+    /// A tendon force input that is not a force a tendon can pull with.
+    BadTendonForce { muscle: &'static str, value: f64 },
+    Integration(String),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::Skeleton(e) => write!(f, "skeleton: {e}"),
+            ModelError::Muscle { muscle, error } => write!(f, "muscle {muscle}: {error}"),
+            ModelError::BadTendonForce { muscle, value } => {
+                write!(f, "tendon force of {muscle} is {value} N: a tendon pulls, so it must be finite and >= 0")
+            }
+            ModelError::Integration(why) => write!(f, "integration failed: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl From<GaitError> for ModelError {
+    fn from(e: GaitError) -> Self {
+        ModelError::Skeleton(e)
+    }
+}
+
+/// Where a muscle pulls on the stance tibia: the path point on the shank that meets the rest of
+/// the path, and the path point it pulls towards.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TibiaAttachment {
+    pub muscle: usize,
+    pub at: usize,
+    pub toward: usize,
+}
+
+/// Loads on the stance tibia, in the tibia frame (SI): what `fmu-stress` takes as inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TibiaLoads {
+    pub knee_force: [f64; 3],
+    pub knee_moment: [f64; 3],
+    pub ankle_force: [f64; 3],
+    pub ankle_moment: [f64; 3],
+    /// Force on the tibia and attachment point of each attached muscle (slot order of
+    /// [`GaitModel::tibia_attachments`]; unused slots are zero force).
+    pub muscle_force: [[f64; 3]; N_TIBIA_MUSCLES],
+    pub muscle_point: [[f64; 3]; N_TIBIA_MUSCLES],
+    /// Rotation N ← tibia frame (columns ζ, η, ξ).
+    pub orientation: [[f64; 3]; 3],
+}
+
+/// Everything reported at one state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Report {
+    pub evaluation: Evaluation,
+    pub joint_angles: [f64; 7],
+    pub l_mt: [f64; N_MUSCLES],
+    pub v_mt: [f64; N_MUSCLES],
+    pub tendon_force: [f64; N_MUSCLES],
+    pub tibia: TibiaLoads,
+}
+
+/// The assembled model.
+#[derive(Debug, Clone)]
+pub struct GaitModel {
+    pub skeleton: Skeleton,
+    pub lengths: SegmentLengths,
+    pub geometry: Vec<GaitMuscle>,
+    /// The musculotendon dynamics of each actuator (massless, SIMM curves: the chapter's gait model).
+    pub actuators: Vec<Muscle>,
+    pub tibia_attachments: Vec<TibiaAttachment>,
+    pub ode: OdeOptions,
+}
+
+/// The chapter's gait musculotendon (section 2, massless, natural cubic splines through the SIMM
+/// data, τ_c = 0.1 s) scaled by the actuator's F0, l0, α0 and l_ts.
+pub fn actuator_params(m: &GaitMuscle) -> MuscleParams {
+    MuscleParams {
+        f0: m.f0,
+        l0: m.l0,
+        alpha0: m.pennation,
+        l_ts: m.l_ts,
+        contraction: Contraction::Massless,
+        active_fl: ActiveForceLength::Spline,
+        force_velocity: ForceVelocity::Spline,
+        ..MuscleParams::default()
+    }
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+impl GaitModel {
+    pub fn new() -> Result<Self, ModelError> {
+        let skeleton = Skeleton::default();
+        let lengths = SegmentLengths::winter();
+        let geometry = gait_muscles(&lengths);
+        let actuators = geometry
+            .iter()
+            .map(|m| Muscle::new(actuator_params(m)).map_err(|error| ModelError::Muscle { muscle: m.name, error }))
+            .collect::<Result<Vec<_>, _>>()?;
+        // Stance muscles with path points on the shank pull on the tibia where their path leaves
+        // it, towards the next point off the shank that does not coincide with it (the knee
+        // break's thigh-side twin coincides at full extension, so the point before it is used).
+        let mut tibia_attachments = Vec::new();
+        for (k, m) in geometry.iter().enumerate() {
+            if m.leg != Leg::Stance || tibia_attachments.len() == N_TIBIA_MUSCLES {
+                continue;
+            }
+            let on = |i: usize| m.path[i].frame == Frame::StanceShank;
+            let n = m.path.len();
+            let first = (0..n).find(|&i| on(i));
+            let Some(first) = first else { continue };
+            let last = (first..n).take_while(|&i| on(i)).last().unwrap_or(first);
+            let (at, toward) = if first == 0 {
+                (last, last + 1)
+            } else {
+                let mut t = first - 1;
+                if Some(t) == m.knee_break && t > 0 {
+                    t -= 1;
+                }
+                (first, t)
+            };
+            if toward < n {
+                tibia_attachments.push(TibiaAttachment { muscle: k, at, toward });
+            }
+        }
+        let ode = OdeOptions { method: OdeMethod::Dopri5, rtol: 1e-6, atol: 1e-8, max_steps: 100_000 };
+        Ok(GaitModel { skeleton, lengths, geometry, actuators, tibia_attachments, ode })
+    }
+
+    pub fn muscle_names(&self) -> [&'static str; N_MUSCLES] {
+        std::array::from_fn(|k| self.geometry[k].name)
+    }
+
+    pub fn poses(&self, q: &[f64; NQ]) -> SegmentPoses {
+        SegmentPoses::from_q(q, &self.lengths)
+    }
+
+    /// Path lengths and speeds of the ten actuators.
+    pub fn paths(&self, poses: &SegmentPoses, u: &[f64; NQ]) -> ([f64; N_MUSCLES], [f64; N_MUSCLES]) {
+        let mut l = [0.0; N_MUSCLES];
+        let mut v = [0.0; N_MUSCLES];
+        for (k, m) in self.geometry.iter().enumerate() {
+            (l[k], v[k]) = m.length_and_speed(poses, u);
+        }
+        (l, v)
+    }
+
+    /// Generalized forces of the ten tendon forces at a pose (the chapter's 4.0.1 and the knee
+    /// moment-arm curves, as virtual work).
+    pub fn muscle_q(&self, poses: &SegmentPoses, f_t: &[f64; N_MUSCLES]) -> [f64; NQ] {
+        super::muscles::total_generalized_forces(&self.geometry, poses, f_t)
+    }
+
+    fn check_tendon_forces(&self, f_t: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
+        for (k, &f) in f_t.iter().enumerate() {
+            if !(f.is_finite() && f >= 0.0) {
+                return Err(ModelError::BadTendonForce { muscle: self.geometry[k].name, value: f });
+            }
+        }
+        Ok(())
+    }
+
+    /// Skeleton form: advance `x` from `t` to `t + h` with the tendon forces held.
+    pub fn advance_skeleton(&self, x: &mut [f64; NX], t: f64, h: f64, f_t: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
+        self.check_tendon_forces(f_t)?;
+        struct Ode<'a> {
+            m: &'a GaitModel,
+            f_t: [f64; N_MUSCLES],
+            error: RefCell<Option<ModelError>>,
+        }
+        impl differential_equations::ode::ODE<f64, [f64; NX]> for Ode<'_> {
+            fn diff(&self, _t: f64, y: &[f64; NX], dy: &mut [f64; NX]) {
+                let (q, u) = split(y);
+                let qm = self.m.muscle_q(&self.m.poses(&q), &self.f_t);
+                match self.m.skeleton.evaluate(y, &qm) {
+                    Ok(e) => *dy = join(&u, &e.udot),
+                    Err(e) => {
+                        self.error.borrow_mut().get_or_insert(e.into());
+                        *dy = [f64::NAN; NX];
+                    }
+                }
+            }
+        }
+        let ode = Ode { m: self, f_t: *f_t, error: RefCell::new(None) };
+        let mut y = *x;
+        let r = integrate(&ode, t, t + h, &mut y, &self.ode);
+        if let Some(e) = ode.error.into_inner() {
+            return Err(e);
+        }
+        r.map_err(ModelError::Integration)?;
+        // The accepted end state must itself be valid (heel depth, finite).
+        self.skeleton.evaluate(&y, &[0.0; NQ])?;
+        *x = y;
+        Ok(())
+    }
+
+    fn muscle_state(y: &[f64; NXM], k: usize, l_mt: f64) -> MuscleState {
+        MuscleState { a: y[NX + k], f_t: y[NX + N_MUSCLES + k], l_m: 0.0, v_m: 0.0, l_mt }
+    }
+
+    /// Right-hand side of the monolithic model; with `checked`, every muscle state and input is
+    /// validated (tendon rupture, a path too short), otherwise the muscles' total right-hand
+    /// sides are used, as an integrator's trial stages need.
+    fn monolithic_rhs(&self, y: &[f64; NXM], excitation: &[f64; N_MUSCLES], checked: bool) -> Result<[f64; NXM], ModelError> {
+        let mut x = [0.0; NX];
+        x.copy_from_slice(&y[..NX]);
+        let (q, u) = split(&x);
+        let poses = self.poses(&q);
+        let (l, v) = self.paths(&poses, &u);
+        let mut dy = [0.0; NXM];
+        let mut f_t = [0.0; N_MUSCLES];
+        for k in 0..N_MUSCLES {
+            let s = Self::muscle_state(y, k, l[k]);
+            let inputs = MuscleInputs { u: excitation[k], l_mt: l[k], v_mt: v[k] };
+            let d = if checked {
+                self.actuators[k]
+                    .derivatives(&s, &inputs)
+                    .map_err(|error| ModelError::Muscle { muscle: self.geometry[k].name, error })?
+            } else {
+                self.actuators[k].derivatives_total(&s, &inputs)
+            };
+            dy[NX + k] = d.da;
+            dy[NX + N_MUSCLES + k] = d.df_t;
+            f_t[k] = s.f_t.max(0.0);
+        }
+        let e = self.skeleton.evaluate(&x, &self.muscle_q(&poses, &f_t))?;
+        dy[..NQ].copy_from_slice(&u);
+        dy[NQ..NX].copy_from_slice(&e.udot);
+        Ok(dy)
+    }
+
+    /// Right-hand side of the monolithic model at a physical state (validated).
+    pub fn monolithic_derivatives(&self, y: &[f64; NXM], excitation: &[f64; N_MUSCLES]) -> Result<[f64; NXM], ModelError> {
+        self.monolithic_rhs(y, excitation, true)
+    }
+
+    /// Monolithic form: advance `y` from `t` to `t + h` with the excitations held.
+    pub fn advance_monolithic(&self, y: &mut [f64; NXM], t: f64, h: f64, excitation: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
+        struct Ode<'a> {
+            m: &'a GaitModel,
+            e: [f64; N_MUSCLES],
+            error: RefCell<Option<ModelError>>,
+        }
+        impl differential_equations::ode::ODE<f64, [f64; NXM]> for Ode<'_> {
+            fn diff(&self, _t: f64, y: &[f64; NXM], dy: &mut [f64; NXM]) {
+                match self.m.monolithic_rhs(y, &self.e, false) {
+                    Ok(d) => *dy = d,
+                    Err(e) => {
+                        self.error.borrow_mut().get_or_insert(e);
+                        *dy = [f64::NAN; NXM];
+                    }
+                }
+            }
+        }
+        let ode = Ode { m: self, e: *excitation, error: RefCell::new(None) };
+        let mut z = *y;
+        let r = integrate(&ode, t, t + h, &mut z, &self.ode);
+        if let Some(e) = ode.error.into_inner() {
+            return Err(e);
+        }
+        r.map_err(ModelError::Integration)?;
+        for k in 0..N_MUSCLES {
+            z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
+        }
+        self.monolithic_derivatives(&z, excitation)?;
+        *y = z;
+        Ok(())
+    }
+
+    /// The monolithic state at skeleton state `x` with every musculotendon in static equilibrium
+    /// with its path at activation `a[k]` (the chapter found these by running to a steady state;
+    /// here they are solved directly).
+    pub fn monolithic_state(&self, x: &[f64; NX], excitation: &[f64; N_MUSCLES], a: &[f64; N_MUSCLES]) -> Result<[f64; NXM], ModelError> {
+        let (q, u) = split(x);
+        let (l, v) = self.paths(&self.poses(&q), &u);
+        let mut y = [0.0; NXM];
+        y[..NX].copy_from_slice(x);
+        for k in 0..N_MUSCLES {
+            let inputs = MuscleInputs { u: excitation[k], l_mt: l[k], v_mt: v[k] };
+            let s = self.actuators[k]
+                .equilibrium(a[k], &inputs)
+                .map_err(|error| ModelError::Muscle { muscle: self.geometry[k].name, error })?;
+            y[NX + k] = s.a;
+            y[NX + N_MUSCLES + k] = s.f_t;
+        }
+        self.monolithic_derivatives(&y, excitation)?;
+        Ok(y)
+    }
+
+    /// The outputs at skeleton state `x` under tendon forces `f_t`.
+    pub fn report(&self, x: &[f64; NX], f_t: &[f64; N_MUSCLES]) -> Result<Report, ModelError> {
+        self.check_tendon_forces(f_t)?;
+        let (q, u) = split(x);
+        let poses = self.poses(&q);
+        let evaluation = self.skeleton.evaluate(x, &self.muscle_q(&poses, f_t))?;
+        let (l_mt, v_mt) = self.paths(&poses, &u);
+        let tibia = self.tibia_loads(&q, &poses, &evaluation, f_t);
+        Ok(Report { evaluation, joint_angles: joint_angles(&q), l_mt, v_mt, tendon_force: *f_t, tibia })
+    }
+
+    /// The stance tibia's loads in the tibia frame (see the module docs). Joint moments on the
+    /// tibia: the passive knee and ankle moments and the knee and ankle torques of the stance
+    /// muscles that span the joints without attaching to the tibia (the gastrocnemius), as the
+    /// skeleton applies them (couples about the flexion axis n2); the attached muscles (soleus,
+    /// vasti) act through their forces at the attachments instead.
+    fn tibia_loads(&self, q: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
+        let p = &self.skeleton.p;
+        let pos = eom::point_positions(p, q);
+        let r = eom::segment_rotations(q)[eom::ST_SHANK]; // columns s1 (knee→ankle), s2 (= n2, medial), s3 (anterior)
+        let col = |c: usize| [r[0][c], r[1][c], r[2][c]];
+        let (zeta, eta, xi) = (col(0), col(2), [-r[0][1], -r[1][1], -r[2][1]]);
+        let to_tibia = |v: [f64; 3]| {
+            let d = |a: [f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+            [d(zeta), d(eta), d(xi)]
+        };
+        let knee = pos[eom::STANCE_KNEE];
+        let point = |x: [f64; 3]| to_tibia(sub(x, knee));
+        // A passive moment M (positive increasing the joint angle, conjugate to q2 for both the
+        // stance knee and the stance ankle) acts on the shank as the couple M n2.
+        let n2 = [0.0, 1.0, 0.0];
+        let scaled = |a: f64, v: [f64; 3]| [a * v[0], a * v[1], a * v[2]];
+        let add = |a: [f64; 3], b: [f64; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+        let mut m_knee = scaled(e.loads.passive[J_ST_KNEE], n2);
+        let mut m_ankle = scaled(e.loads.passive[J_ST_ANKLE], n2);
+        let attached: Vec<usize> = self.tibia_attachments.iter().map(|a| a.muscle).collect();
+        for (k, m) in self.geometry.iter().enumerate() {
+            if m.leg != Leg::Stance || attached.contains(&k) {
+                continue;
+            }
+            // The shank is the distal segment of the knee and the proximal one of the ankle.
+            for jm in m.joint_moments(poses, f_t[k]) {
+                match jm.joint {
+                    Joint::StanceKnee => m_knee = add(m_knee, jm.moment_on_distal),
+                    Joint::StanceAnkle => m_ankle = sub(m_ankle, jm.moment_on_distal),
+                    _ => {}
+                }
+            }
+        }
+        let mut t = TibiaLoads {
+            knee_force: to_tibia(e.knee_force_on_shank),
+            knee_moment: to_tibia(m_knee),
+            ankle_force: to_tibia(e.ankle_force_on_shank),
+            ankle_moment: to_tibia(m_ankle),
+            orientation: [[zeta[0], eta[0], xi[0]], [zeta[1], eta[1], xi[1]], [zeta[2], eta[2], xi[2]]],
+            ..TibiaLoads::default()
+        };
+        for (slot, a) in self.tibia_attachments.iter().enumerate() {
+            let m = &self.geometry[a.muscle];
+            let pa = poses.point(m.path[a.at].frame, m.path[a.at].local);
+            let pb = poses.point(m.path[a.toward].frame, m.path[a.toward].local);
+            let d = sub(pb, pa);
+            let n = norm(d).max(1e-12);
+            let f = f_t[a.muscle];
+            t.muscle_force[slot] = to_tibia([f * d[0] / n, f * d[1] / n, f * d[2] / n]);
+            t.muscle_point[slot] = point(pa);
+        }
+        t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::skeleton::{initial_state_14pct, SkeletonOde};
+
+    fn excitations() -> [f64; N_MUSCLES] {
+        [0.05; N_MUSCLES]
+    }
+
+    #[test]
+    fn the_tibia_muscles_are_the_stance_soleus_and_vasti() {
+        let m = GaitModel::new().unwrap();
+        let names: Vec<_> = m.tibia_attachments.iter().map(|a| m.geometry[a.muscle].name).collect();
+        assert!(names.contains(&"soleus") && names.contains(&"vasti"), "{names:?}");
+        assert!(m.tibia_attachments.iter().all(|a| m.geometry[a.muscle].leg == Leg::Stance));
+    }
+
+    #[test]
+    fn skeleton_form_without_muscle_force_is_the_bare_skeleton() {
+        let m = GaitModel::new().unwrap();
+        let x0 = initial_state_14pct();
+        let mut a = x0;
+        m.advance_skeleton(&mut a, 0.0, 0.01, &[0.0; N_MUSCLES]).unwrap();
+        let ode = SkeletonOde::new(&m.skeleton, [0.0; NQ]);
+        let mut b = x0;
+        integrate(&ode, 0.0, 0.01, &mut b, &m.ode).unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn monolithic_start_is_a_muscle_equilibrium_and_runs() {
+        let m = GaitModel::new().unwrap();
+        let x0 = initial_state_14pct();
+        let e = excitations();
+        let a: [f64; N_MUSCLES] = std::array::from_fn(|k| {
+            let p = m.actuators[k].params();
+            e[k] / (p.beta + (1.0 - p.beta) * e[k])
+        });
+        let mut y = m.monolithic_state(&x0, &e, &a).unwrap();
+        let d = m.monolithic_derivatives(&y, &e).unwrap();
+        // Activation at its steady state, tendon forces in equilibrium with the fibres (the
+        // path speeds of the start are taken up by the fibres: dF_t/dt ~ 0).
+        for k in 0..N_MUSCLES {
+            assert!(d[NX + k].abs() < 1e-9, "da/dt of {} = {}", m.geometry[k].name, d[NX + k]);
+            let p = m.actuators[k].params();
+            assert!(d[NX + N_MUSCLES + k].abs() < 1e-3 * p.f0 / p.tau_c, "dF_t/dt of {} = {}", m.geometry[k].name, d[NX + N_MUSCLES + k]);
+        }
+        let mut t = 0.0;
+        for _ in 0..50 {
+            m.advance_monolithic(&mut y, t, 2e-3, &e).unwrap();
+            t += 2e-3;
+        }
+        assert!(y.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn tibia_loads_with_no_muscle_force() {
+        let m = GaitModel::new().unwrap();
+        let x0 = initial_state_14pct();
+        let r = m.report(&x0, &[0.0; N_MUSCLES]).unwrap();
+        assert!(r.tibia.muscle_force.iter().all(|f| *f == [0.0; 3]));
+        // the stance knee and ankle are sagittal: their couples are about xi only
+        assert!(r.tibia.knee_moment[0].abs() < 1e-12 && r.tibia.knee_moment[1].abs() < 1e-12);
+        let o = r.tibia.orientation;
+        for c in 0..3 {
+            let n: f64 = (0..3).map(|i| o[i][c] * o[i][c]).sum();
+            assert!((n - 1.0).abs() < 1e-12);
+        }
+        // The joint forces carry about body weight through the stance tibia.
+        let axial = r.tibia.knee_force[0];
+        assert!(axial > 300.0 && axial < 1500.0, "axial knee force on the tibia {axial} N");
+    }
+
+    #[test]
+    fn negative_tendon_force_is_refused() {
+        let m = GaitModel::new().unwrap();
+        let mut x = initial_state_14pct();
+        let mut f = [0.0; N_MUSCLES];
+        f[3] = -1.0;
+        assert!(matches!(m.advance_skeleton(&mut x, 0.0, 1e-3, &f), Err(ModelError::BadTendonForce { .. })));
+    }
+}
