@@ -14,6 +14,7 @@ const FMUS: &[(&str, &str, &str)] = &[
     ("fmu-muscle", "fmu_muscle", "Musculotendon"),
     ("fmu-stress", "fmu_stress", "TibiaStress"),
     ("fmu-ocular", "fmu_ocular", "OcularPlant"),
+    ("fmu-gait", "fmu_gait", "GaitSkeleton"),
 ];
 
 fn root() -> PathBuf {

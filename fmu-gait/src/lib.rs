@@ -1,0 +1,356 @@
+//! The 8-DOF gait skeleton of the chapter's section 4 as an FMI 2.0 Co-Simulation FMU: the
+//! variable table and the glue to [`biomech::gait::model`]. No physics here.
+//!
+//! One FMU, two forms (parameter `muscles`): `external` takes the ten tendon forces as inputs (a
+//! co-simulation with ten Musculotendon FMUs, which take this FMU's l_mt and v_mt), `internal`
+//! integrates the ten massless musculotendons inside the skeleton with excitations as inputs
+//! (the monolithic reference and the fast path for optimisation).
+
+use biomech::gait::model::{GaitModel, ModelError, Report, NXM, N_MUSCLES, N_TIBIA_MUSCLES};
+use biomech::gait::skeleton::{initial_state_14pct, NQ, NX};
+use fmi2_export::{
+    leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
+    Values, Variability as V, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::{Arc, OnceLock};
+
+/// Short names of the ten actuators, in the model's order.
+pub const MUSCLES: [&str; N_MUSCLES] =
+    ["st_soleus", "st_gastrocnemius", "st_vasti", "st_gluteus", "st_iliopsoas", "sw_dorsiflexors", "sw_hamstrings", "sw_vasti", "sw_gluteus", "sw_iliopsoas"];
+const JOINTS: [&str; 7] =
+    ["ankle_dorsiflexion_st", "knee_flexion_st", "hip_flexion_st", "hip_abduction_st", "hip_flexion_sw", "knee_flexion_sw", "ankle_dorsiflexion_sw"];
+const AXES: [&str; 3] = ["zeta", "eta", "xi"];
+const E_MUSCLES: usize = 0;
+
+/// Value references by meaning.
+pub struct Vrs {
+    pub f_t: [u32; N_MUSCLES],
+    pub excitation: [u32; N_MUSCLES],
+    pub muscles: u32,
+    pub rtol: u32,
+    pub q_start: [u32; NQ],
+    pub u_start: [u32; NQ],
+    pub q: [u32; NQ],
+    pub u: [u32; NQ],
+    pub joint: [u32; 7],
+    pub z_heel: [u32; 2],
+    pub grf_st: [u32; 3],
+    pub grf_sw: [u32; 3],
+    pub l_mt: [u32; N_MUSCLES],
+    pub v_mt: [u32; N_MUSCLES],
+    pub f_t_norm: [u32; N_MUSCLES],
+    pub tibia_f_knee: [u32; 3],
+    pub tibia_m_knee: [u32; 3],
+    pub tibia_f_ankle: [u32; 3],
+    pub tibia_m_ankle: [u32; 3],
+    pub tibia_muscle_f: [[u32; 3]; N_TIBIA_MUSCLES],
+    pub tibia_muscle_r: [[u32; 3]; N_TIBIA_MUSCLES],
+    pub tibia_r: [[u32; 3]; 3],
+}
+
+fn model_for_table() -> &'static GaitModel {
+    static M: OnceLock<GaitModel> = OnceLock::new();
+    M.get_or_init(|| GaitModel::new().expect("the gait model's built-in parameters are valid"))
+}
+
+fn build() -> (Description, Vrs) {
+    let gm = model_for_table();
+    let x0 = initial_state_14pct();
+    let mut t = TableBuilder::default();
+    let f_t = MUSCLES.map(|m| {
+        t.add(Variable::real(leak(format!("F_t_{m}")), C::Input, V::Continuous, Some(0.0), "N", leak(format!("Tendon force of {m} (muscles = external): finite and >= 0"))))
+    });
+    let excitation = MUSCLES.map(|m| {
+        t.add(Variable::real(leak(format!("u_{m}")), C::Input, V::Continuous, Some(0.0), "1", leak(format!("Neural excitation of {m} (muscles = internal)"))).range(Some(0.0), Some(1.0)))
+    });
+    let all_f_t = leak_vrs(f_t.to_vec());
+    let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
+    let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator").range(Some(1e-12), Some(1e-2)));
+    let q_start: [u32; NQ] = std::array::from_fn(|i| {
+        t.add(Variable::real(leak(format!("q_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[i]), "rad", leak(format!("Generalized coordinate q{} at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)", i + 1))))
+    });
+    let u_start: [u32; NQ] = std::array::from_fn(|i| {
+        t.add(Variable::real(leak(format!("qd_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[NQ + i]), "rad/s", leak(format!("Generalized speed dq{}/dt at the start", i + 1))))
+    });
+    let out = |name: String, unit: &'static str, d: String| Variable::real(leak(name), C::Output, V::Continuous, None, unit, leak(d));
+    let q: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1))));
+    let u: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
+    let joint = JOINTS.map(|j| t.add(out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))));
+    let z_heel = [
+        t.add(out("z_heel_st".into(), "m", "Height of the stance heel above the ground".into())),
+        t.add(out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into())),
+    ];
+    let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [u32; 3] {
+        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(all_f_t)))
+    };
+    let grf_st = grf(&mut t, "st", "Ground reaction force on the stance foot (toe pin and heel spring)");
+    let grf_sw = grf(&mut t, "sw", "Ground reaction force on the swing foot (heel spring and friction)");
+    let l_mt = MUSCLES.map(|m| t.add(out(format!("l_mt_{m}"), "m", format!("Musculotendon path length of {m}"))));
+    let v_mt = MUSCLES.map(|m| t.add(out(format!("v_mt_{m}"), "m/s", format!("Musculotendon path speed of {m} (lengthening positive)"))));
+    let f_t_norm = MUSCLES.enumerate_map(|k, m| t.add(out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0)).depends(all_f_t)));
+    let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
+        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(all_f_t)))
+    };
+    let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
+    let tibia_m_knee = tib(&mut t, "M_knee", "N.m", "Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia)");
+    let tibia_f_ankle = tib(&mut t, "F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre");
+    let tibia_m_ankle = tib(&mut t, "M_ankle", "N.m", "Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia)");
+    let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
+    let mut tibia_muscle_f = [[0; 3]; N_TIBIA_MUSCLES];
+    let mut tibia_muscle_r = [[0; 3]; N_TIBIA_MUSCLES];
+    for k in 0..N_TIBIA_MUSCLES {
+        let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
+        tibia_muscle_f[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].F_{ax}", k + 1), "N", format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1)).depends(all_f_t)));
+        tibia_muscle_r[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].r_{ax}", k + 1), "m", format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1))));
+    }
+    let tibia_r: [[u32; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| t.add(out(format!("tibia_R[{},{}]", i + 1, j + 1), "1", format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]))))
+    });
+    let d = Description {
+        model_name: "GaitSkeleton",
+        model_identifier: "GaitSkeleton",
+        description: "8-DOF 3-D gait skeleton (Martin & Schovanec, section 4; Yamaguchi & Zajac 1990): seven segments, stance toe pinned, soft \
+                      heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the \
+                      ten musculotendons integrated inside",
+        author: "biomech FMU project",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.55, tolerance: 1e-6, step_size: 1e-3 },
+        enumerations: vec![Enumeration {
+            name: "MuscleForces",
+            description: "Where the muscle forces come from",
+            items: &[
+                ("external", "Tendon forces are inputs (F_t_*), held over each step"),
+                ("internal", "The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs"),
+            ],
+        }],
+        variables: t.variables,
+        guid_cache: Default::default(),
+    };
+    let vrs = Vrs {
+        f_t,
+        excitation,
+        muscles,
+        rtol,
+        q_start,
+        u_start,
+        q,
+        u,
+        joint,
+        z_heel,
+        grf_st,
+        grf_sw,
+        l_mt,
+        v_mt,
+        f_t_norm,
+        tibia_f_knee,
+        tibia_m_knee,
+        tibia_f_ankle,
+        tibia_m_ankle,
+        tibia_muscle_f,
+        tibia_muscle_r,
+        tibia_r,
+    };
+    (d, vrs)
+}
+
+trait EnumerateMap<T, const N: usize> {
+    fn enumerate_map<U>(self, f: impl FnMut(usize, T) -> U) -> [U; N];
+}
+
+impl<T, const N: usize> EnumerateMap<T, N> for [T; N] {
+    fn enumerate_map<U>(self, mut f: impl FnMut(usize, T) -> U) -> [U; N] {
+        let mut k = 0;
+        self.map(|x| {
+            let y = f(k, x);
+            k += 1;
+            y
+        })
+    }
+}
+
+fn table() -> &'static (Description, Vrs) {
+    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+/// The FMU's model. The assembled physics is immutable and rebuilt from the parameters when an
+/// FMU state is restored (it is not part of the state); the state is the ODE's.
+#[derive(Clone, Serialize, Deserialize, Default)]
+pub struct GaitFmu {
+    #[serde(skip)]
+    model: Option<Arc<GaitModel>>,
+    rtol: f64,
+    internal: bool,
+    /// Skeleton state [q, u], and for `internal` the muscles' [a, F_t] after it.
+    state: Vec<f64>,
+}
+
+fn failure(e: ModelError) -> Failure {
+    Failure::Discard(e.to_string())
+}
+
+fn reals<const N: usize>(v: &Values, vr: &[u32; N]) -> [f64; N] {
+    std::array::from_fn(|i| v.reals[vr[i] as usize])
+}
+
+impl GaitFmu {
+    fn model(&mut self) -> Result<Arc<GaitModel>, Failure> {
+        if self.model.is_none() {
+            let mut m = GaitModel::new().map_err(|e| Failure::Error(e.to_string()))?;
+            m.ode.rtol = self.rtol;
+            self.model = Some(Arc::new(m));
+        }
+        Ok(self.model.clone().expect("set above"))
+    }
+
+    fn skeleton_state(&self) -> [f64; NX] {
+        std::array::from_fn(|i| self.state[i])
+    }
+
+    fn tendon_forces(&self, v: &Values) -> [f64; N_MUSCLES] {
+        if self.internal {
+            std::array::from_fn(|k| self.state[NX + N_MUSCLES + k].max(0.0))
+        } else {
+            reals(v, &table().1.f_t)
+        }
+    }
+
+    /// All outputs, computed before any is written (a failure writes nothing).
+    fn outputs(&mut self, v: &mut Values) -> Result<(), Failure> {
+        let m = self.model()?;
+        let f_t = self.tendon_forces(v);
+        let x = self.skeleton_state();
+        let r: Report = m.report(&x, &f_t).map_err(failure)?;
+        let o = &table().1;
+        let put = |v: &mut Values, k: u32, x: f64| v.reals[k as usize] = x;
+        for i in 0..NQ {
+            put(v, o.q[i], x[i]);
+            put(v, o.u[i], x[NQ + i]);
+        }
+        for j in 0..7 {
+            put(v, o.joint[j], r.joint_angles[j]);
+        }
+        let e = &r.evaluation;
+        put(v, o.z_heel[0], e.loads.stance_heel_z);
+        put(v, o.z_heel[1], e.loads.swing_heel_z);
+        for i in 0..3 {
+            put(v, o.grf_st[i], e.toe_force[i] + e.loads.stance_heel_force[i]);
+            put(v, o.grf_sw[i], e.loads.swing_heel_force[i]);
+            put(v, o.tibia_f_knee[i], r.tibia.knee_force[i]);
+            put(v, o.tibia_m_knee[i], r.tibia.knee_moment[i]);
+            put(v, o.tibia_f_ankle[i], r.tibia.ankle_force[i]);
+            put(v, o.tibia_m_ankle[i], r.tibia.ankle_moment[i]);
+            for k in 0..N_TIBIA_MUSCLES {
+                put(v, o.tibia_muscle_f[k][i], r.tibia.muscle_force[k][i]);
+                // unused slots: a point on the axis inside the bone (a valid input for TibiaStress)
+                let p = if k < m.tibia_attachments.len() { r.tibia.muscle_point[k][i] } else if i == 0 { 0.1 * (k + 1) as f64 } else { 0.0 };
+                put(v, o.tibia_muscle_r[k][i], p);
+            }
+            for j in 0..3 {
+                put(v, o.tibia_r[i][j], r.tibia.orientation[i][j]);
+            }
+        }
+        for k in 0..N_MUSCLES {
+            put(v, o.l_mt[k], r.l_mt[k]);
+            put(v, o.v_mt[k], r.v_mt[k]);
+            put(v, o.f_t_norm[k], f_t[k] / m.geometry[k].f0);
+        }
+        Ok(())
+    }
+}
+
+impl Model for GaitFmu {
+    fn description() -> &'static Description {
+        &table().0
+    }
+
+    fn new() -> Self {
+        GaitFmu::default()
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        let o = &table().1;
+        let mut fresh = GaitFmu {
+            model: None,
+            rtol: v.reals[o.rtol as usize],
+            internal: v.integers[o.muscles as usize] == 2,
+            state: vec![],
+        };
+        let m = fresh.model()?;
+        let mut x = [0.0; NX];
+        x[..NQ].copy_from_slice(&reals(v, &o.q_start));
+        x[NQ..].copy_from_slice(&reals(v, &o.u_start));
+        let err = |e: ModelError| Failure::Error(format!("the start state: {e}"));
+        fresh.state = if fresh.internal {
+            // Every musculotendon starts in equilibrium with its path at the steady activation of
+            // its start excitation.
+            let e = reals(v, &o.excitation);
+            let a: [f64; N_MUSCLES] = std::array::from_fn(|k| {
+                let p = m.actuators[k].params();
+                e[k] / (p.beta + (1.0 - p.beta) * e[k])
+            });
+            m.monolithic_state(&x, &e, &a).map_err(err)?.to_vec()
+        } else {
+            m.report(&x, &reals(v, &o.f_t)).map_err(err)?;
+            x.to_vec()
+        };
+        let mut v1 = v.clone();
+        fresh.outputs(&mut v1).map_err(|f| match f {
+            Failure::Discard(m) | Failure::Error(m) => Failure::Error(m),
+        })?;
+        *v = v1;
+        *self = fresh;
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+        let m = self.model()?;
+        let o = &table().1;
+        let before = self.state.clone();
+        let r = if self.internal {
+            let mut y: [f64; NXM] = std::array::from_fn(|i| self.state[i]);
+            let e = reals(v, &o.excitation);
+            m.advance_monolithic(&mut y, t, h, &e).map(|_| y.to_vec())
+        } else {
+            let mut x = self.skeleton_state();
+            m.advance_skeleton(&mut x, t, h, &reals(v, &o.f_t)).map(|_| x.to_vec())
+        };
+        self.state = r.map_err(failure)?;
+        if let Err(f) = self.outputs(v) {
+            self.state = before;
+            return Err(f);
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        self.outputs(v)
+    }
+}
+
+fmi2_export::export_fmi2!(GaitFmu);
+
+/// Extra HTML for the FMU's documentation page.
+pub const DOCUMENTATION: &str = "<p>Ground frame: x forward, y to the subject's left, z up; the stance (right) toe is pinned at the origin. \
+q1..q3: stance foot, shank, thigh angles from the horizontal about y; q4: pelvic list about x at the stance hip; q5..q8: HAT, swing thigh, \
+shank, foot angles in the tilted plane (see biomech/src/gait/mod.rs). Long segments are upright at q = pi/2, feet flat at q = 0. \
+The tibia outputs are in the frame of the TibiaStress FMU: origin at the stance knee centre, zeta towards the ankle centre, eta anterior, \
+xi = zeta x eta (lateral); connect tibia_F_knee_* to F_knee_*, tibia_muscle[k].* to muscle[k].* and so on. The joint reaction forces \
+are those of the skeleton with the muscles acting as joint torques (the chapter's case), so use TibiaStress's reactions = chapter. \
+Outputs are given after each step; the FMU state holds the ODE state only (the model is rebuilt from the parameters).</p>";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_valid() {
+        table().0.validate().unwrap();
+    }
+
+    #[test]
+    fn committed_model_description_is_current() {
+        fmi2_export::committed_model_description_is_current(&table().0, env!("CARGO_MANIFEST_DIR")).unwrap();
+    }
+}
