@@ -1,0 +1,218 @@
+//! In-process timing of the gait model, the code behind the GaitSkeleton FMU's doStep. A
+//! benchmark, not a test (no assertions on times):
+//!
+//! ```text
+//! cargo run --release -p biomech --example gait_bench -- [options]
+//!   --t-end T        simulated time [s] (default 0.55)
+//!   --step H         communication step [s] (default 1e-3)
+//!   --excitation U   constant excitation of all ten muscles, monolithic run (default 0.1)
+//!   --repeats N      timed runs of each simulation (default 7)
+//!   --rhs-iters K    right-hand-side evaluations per timed batch (default 20000)
+//!   --only CASE      run just this case (e.g. for callgrind)
+//!   --rtol R         the integrator's relative tolerance (default: the model's, 1e-6, as the FMU)
+//! ```
+//!
+//! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
+//! `monolithic_sim`) with every repeat's wall time, the median, and for simulations the
+//! simulated time reached and the wall time per simulated second. All start from the 14 % state
+//! (`initial_state_14pct`); the monolithic model starts with every musculotendon in equilibrium
+//! at the steady activation of its excitation, as the FMU's initialization does.
+//! `skeleton_sim` is `advance_skeleton` with zero tendon forces (the FMU's `muscles = external`
+//! with zero inputs: passive moments and contact, the muscle paths still evaluated);
+//! `skeleton_bare_sim` is the bare `SkeletonOde` through `ode::integrate`, which also gives the
+//! step and right-hand-side counts. scripts/bench_gait.py runs this beside FMPy and OpenSim.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use biomech::gait::model::{GaitModel, N_MUSCLES, NXM};
+use biomech::gait::skeleton::{initial_state_14pct, SkeletonOde, NQ, NX};
+use biomech::ode::integrate;
+
+fn main() {
+    let (mut t_end, mut h, mut u, mut repeats, mut iters) = (0.55_f64, 1e-3_f64, 0.1_f64, 7_usize, 20_000_usize);
+    let mut rtol = None;
+    let mut only = String::new();
+    let mut it = std::env::args().skip(1);
+    while let Some(k) = it.next() {
+        let v = it.next().unwrap_or_else(|| die(&format!("{k} needs a value")));
+        let num = |v: &str| v.parse::<f64>().unwrap_or_else(|_| die(&format!("{k}: not a number: {v}")));
+        match k.as_str() {
+            "--t-end" => t_end = num(&v),
+            "--step" => h = num(&v),
+            "--excitation" => u = num(&v),
+            "--repeats" => repeats = num(&v).max(1.0) as usize,
+            "--rhs-iters" => iters = num(&v).max(1.0) as usize,
+            "--rtol" => rtol = Some(num(&v)),
+            "--only" => only = v.clone(),
+            o => die(&format!("unknown option {o}")),
+        }
+    }
+    if !(t_end > 0.0 && h > 0.0 && (0.0..=1.0).contains(&u)) {
+        die("need --t-end > 0, --step > 0 and 0 <= --excitation <= 1");
+    }
+    let mut m = GaitModel::new().unwrap_or_else(|e| die(&e.to_string()));
+    if let Some(r) = rtol {
+        if !(r > 0.0) {
+            die("--rtol must be > 0");
+        }
+        m.ode.rtol = r;
+    }
+    let x0 = initial_state_14pct();
+    let e = [u; N_MUSCLES];
+    let a: [f64; N_MUSCLES] = std::array::from_fn(|k| {
+        let p = m.actuators[k].params();
+        e[k] / (p.beta + (1.0 - p.beta) * e[k])
+    });
+    let y0 = m.monolithic_state(&x0, &e, &a).unwrap_or_else(|err| die(&format!("monolithic start: {err}")));
+    let n = (t_end / h).round() as usize;
+
+    // --- one right-hand side, each ------------------------------------------------------------
+    let q_ext = [0.0; NQ];
+    let skip = |name: &str| !only.is_empty() && only != name;
+    let rhs = |name: &str, f: &dyn Fn() -> f64| {
+        if skip(name) {
+            return;
+        }
+        for _ in 0..iters / 10 {
+            black_box(f()); // warm-up
+        }
+        let mut per_call = Vec::with_capacity(repeats);
+        for _ in 0..repeats {
+            let start = Instant::now();
+            let mut sink = 0.0;
+            for _ in 0..iters {
+                sink += f();
+            }
+            per_call.push(start.elapsed().as_secs_f64() / iters as f64);
+            black_box(sink);
+        }
+        println!(
+            "{{\"case\": \"{name}\", \"iters\": {iters}, \"runs_s\": [{}], \"median_s\": {:.6e}}}",
+            list(&per_call),
+            median(&per_call)
+        );
+    };
+    rhs("skeleton_rhs", &|| {
+        let d = m.skeleton.derivatives(black_box(&x0), black_box(&q_ext)).unwrap_or_else(|err| die(&err.to_string()));
+        d[NX - 1]
+    });
+    rhs("monolithic_rhs", &|| {
+        let d = m.monolithic_derivatives(black_box(&y0), black_box(&e)).unwrap_or_else(|err| die(&err.to_string()));
+        d[NXM - 1]
+    });
+
+    // --- simulations at fixed communication steps ------------------------------------------------
+    // A failure stops the run; the simulated time reached is reported (`t_reached`, `error`).
+    let sim = |name: &str, extra: String, step: &dyn Fn(usize, &mut Vec<f64>) -> Result<(), String>, start: &[f64]| {
+        if skip(name) {
+            return;
+        }
+        let mut times = Vec::with_capacity(repeats);
+        let mut reached = 0.0;
+        let mut error = String::new();
+        let mut end = start.to_vec();
+        for _ in 0..repeats {
+            let mut s = start.to_vec();
+            let mut sink = 0.0; // read a state every step, as a master reads an output
+            let mut done = n;
+            let t0 = Instant::now();
+            for i in 0..n {
+                if let Err(msg) = step(i, &mut s) {
+                    error = msg;
+                    done = i;
+                    break;
+                }
+                sink += s[4];
+            }
+            times.push(t0.elapsed().as_secs_f64());
+            black_box(sink);
+            reached = done as f64 * h;
+            end = s;
+        }
+        let med = median(&times);
+        let per = if reached > 0.0 { med / reached } else { f64::NAN };
+        println!(
+            "{{\"case\": \"{name}\", \"t_end\": {t_end}, \"step\": {h}, \"t_reached\": {reached}, \"runs_s\": [{}], \
+             \"median_s\": {med:.6e}, \"per_sim_s\": {per:.6e}, \"rtol\": {}, \"atol\": {}, \"q_end\": [{}]{extra}, \"error\": {:?}}}",
+            list(&times),
+            m.ode.rtol,
+            m.ode.atol,
+            list(&end[..NQ]),
+            error
+        );
+    };
+    let zero = [0.0; N_MUSCLES];
+    sim(
+        "skeleton_sim",
+        String::new(),
+        &|i, s| {
+            let mut x: [f64; NX] = std::array::from_fn(|k| s[k]);
+            m.advance_skeleton(&mut x, i as f64 * h, h, &zero).map_err(|err| err.to_string())?;
+            s.copy_from_slice(&x);
+            Ok(())
+        },
+        &x0,
+    );
+    // The bare skeleton ODE through the same integrator, with its statistics (one counted run).
+    let ode = SkeletonOde::new(&m.skeleton, q_ext);
+    let (mut acc, mut rej, mut fev) = (0usize, 0usize, 0usize);
+    if !skip("skeleton_bare_sim") {
+        let mut x = x0;
+        for i in 0..n {
+            match integrate(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode) {
+                Ok(st) => {
+                    acc += st.accepted;
+                    rej += st.rejected;
+                    fev += st.f_evals;
+                }
+                Err(_) => break,
+            }
+        }
+    }
+    sim(
+        "skeleton_bare_sim",
+        format!(", \"accepted\": {acc}, \"rejected\": {rej}, \"f_evals\": {fev}"),
+        &|i, s| {
+            let mut x: [f64; NX] = std::array::from_fn(|k| s[k]);
+            integrate(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode)?;
+            if let Some(err) = ode.error.borrow_mut().take() {
+                return Err(err.to_string());
+            }
+            s.copy_from_slice(&x);
+            Ok(())
+        },
+        &x0,
+    );
+    sim(
+        "monolithic_sim",
+        format!(", \"excitation\": {u}"),
+        &|i, s| {
+            let mut y: [f64; NXM] = std::array::from_fn(|k| s[k]);
+            m.advance_monolithic(&mut y, i as f64 * h, h, &e).map_err(|err| err.to_string())?;
+            s.copy_from_slice(&y);
+            Ok(())
+        },
+        &y0,
+    );
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let k = s.len() / 2;
+    if s.len() % 2 == 1 {
+        s[k]
+    } else {
+        0.5 * (s[k - 1] + s[k])
+    }
+}
+
+fn list(v: &[f64]) -> String {
+    v.iter().map(|t| format!("{t:.6e}")).collect::<Vec<_>>().join(", ")
+}
+
+fn die(msg: &str) -> ! {
+    eprintln!("gait_bench: error: {msg}");
+    std::process::exit(1)
+}
