@@ -13,5 +13,6 @@ PY=.venv/bin/python
 $PY scripts/muscle_vs_opensim.py --out out
 $PY scripts/stress_stance.py --out out
 $PY scripts/saccade_figures.py --out out
+$PY scripts/gait_runs.py --out out
 echo "run_all: figures and CSVs are in out/"
 ls out
