@@ -10,6 +10,9 @@
 //!   --rhs-iters K    right-hand-side evaluations per timed batch (default 20000)
 //!   --only CASE      run just this case (e.g. for callgrind)
 //!   --rtol R         the integrator's relative tolerance (default: the model's, 1e-6, as the FMU)
+//!   --method M       dopri5 | dop853 | radau5 (default: the model's, dopri5)
+//!   --dump PREFIX    write each simulation's q after every communication step (last run) to
+//!                    PREFIX<case>.txt, one line per step, for accuracy comparisons
 //! ```
 //!
 //! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
@@ -27,11 +30,13 @@ use std::time::Instant;
 
 use biomech::gait::model::{GaitModel, N_MUSCLES, NXM};
 use biomech::gait::skeleton::{initial_state_14pct, SkeletonOde, NQ, NX};
-use biomech::ode::integrate;
+use biomech::ode::{integrate, OdeMethod};
 
 fn main() {
     let (mut t_end, mut h, mut u, mut repeats, mut iters) = (0.55_f64, 1e-3_f64, 0.1_f64, 7_usize, 20_000_usize);
     let mut rtol = None;
+    let mut method = None;
+    let mut dump = String::new();
     let mut only = String::new();
     let mut it = std::env::args().skip(1);
     while let Some(k) = it.next() {
@@ -45,6 +50,15 @@ fn main() {
             "--rhs-iters" => iters = num(&v).max(1.0) as usize,
             "--rtol" => rtol = Some(num(&v)),
             "--only" => only = v.clone(),
+            "--dump" => dump = v.clone(),
+            "--method" => {
+                method = Some(match v.as_str() {
+                    "dopri5" => OdeMethod::Dopri5,
+                    "dop853" => OdeMethod::Dop853,
+                    "radau5" => OdeMethod::Radau5,
+                    o => die(&format!("unknown method {o}")),
+                })
+            }
             o => die(&format!("unknown option {o}")),
         }
     }
@@ -57,6 +71,9 @@ fn main() {
             die("--rtol must be > 0");
         }
         m.ode.rtol = r;
+    }
+    if let Some(me) = method {
+        m.ode.method = me;
     }
     let x0 = initial_state_14pct();
     let e = [u; N_MUSCLES];
@@ -112,7 +129,9 @@ fn main() {
         let mut reached = 0.0;
         let mut error = String::new();
         let mut end = start.to_vec();
-        for _ in 0..repeats {
+        let mut traj: Vec<Vec<f64>> = Vec::new();
+        for rep in 0..repeats {
+            let record = !dump.is_empty() && rep + 1 == repeats;
             let mut s = start.to_vec();
             let mut sink = 0.0; // read a state every step, as a master reads an output
             let mut done = n;
@@ -124,11 +143,18 @@ fn main() {
                     break;
                 }
                 sink += s[4];
+                if record {
+                    traj.push(s[..NQ].to_vec());
+                }
             }
             times.push(t0.elapsed().as_secs_f64());
             black_box(sink);
             reached = done as f64 * h;
             end = s;
+        }
+        if !dump.is_empty() {
+            let text: String = traj.iter().map(|q| q.iter().map(|v| format!("{v:.17e}")).collect::<Vec<_>>().join(" ") + "\n").collect();
+            std::fs::write(format!("{dump}{name}.txt"), text).unwrap_or_else(|err| die(&format!("--dump: {err}")));
         }
         let med = median(&times);
         let per = if reached > 0.0 { med / reached } else { f64::NAN };
