@@ -216,8 +216,8 @@ impl GaitModel {
             fn diff(&self, _t: f64, y: &[f64; NX], dy: &mut [f64; NX]) {
                 let (q, u) = split(y);
                 let qm = self.m.muscle_q(&self.m.poses(&q), &self.f_t);
-                match self.m.skeleton.evaluate(y, &qm) {
-                    Ok(e) => *dy = join(&u, &e.udot),
+                match self.m.skeleton.accelerations(y, &qm) {
+                    Ok(udot) => *dy = join(&u, &udot),
                     Err(e) => {
                         self.error.borrow_mut().get_or_insert(e.into());
                         *dy = [f64::NAN; NX];
@@ -233,7 +233,7 @@ impl GaitModel {
         }
         r.map_err(ModelError::Integration)?;
         // The accepted end state must itself be valid (heel depth, finite).
-        self.skeleton.evaluate(&y, &[0.0; NQ])?;
+        self.skeleton.accelerations(&y, &[0.0; NQ])?;
         *x = y;
         Ok(())
     }
@@ -267,9 +267,9 @@ impl GaitModel {
             dy[NX + N_MUSCLES + k] = d.df_t;
             f_t[k] = s.f_t.max(0.0);
         }
-        let e = self.skeleton.evaluate(&x, &self.muscle_q(&poses, &f_t))?;
+        let udot = self.skeleton.accelerations(&x, &self.muscle_q(&poses, &f_t))?;
         dy[..NQ].copy_from_slice(&u);
-        dy[NQ..NX].copy_from_slice(&e.udot);
+        dy[NQ..NX].copy_from_slice(&udot);
         Ok(dy)
     }
 

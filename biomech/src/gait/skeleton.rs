@@ -452,6 +452,19 @@ impl Skeleton {
                     return Err(GaitError::HeelTooDeep { heel: name, depth: -z, limit: c.max_depth });
                 }
             }
+            if l.stance_heel_z >= 0.0 && l.swing_heel_z >= 0.0 {
+                // Neither heel in the ground: the heel forces are zero, so their Jacobians (a
+                // fifth of a lean right-hand side) are not needed; the flat-foot torque only
+                // acts with the swing heel down (z <= 0).
+                if l.swing_heel_z <= 0.0 && delta < 0.0 {
+                    let ddot: f64 = ddelta.iter().zip(u).map(|(a, b)| a * b).sum();
+                    l.flat_foot_torque = -c.k_flat * delta - c.c_flat * ddot;
+                    for i in 0..NQ {
+                        l.q_loads[i] += l.flat_foot_torque * ddelta[i];
+                    }
+                }
+                return Ok(l);
+            }
             let jac = eom::point_jacobians(&self.p, q);
             // stance heel: normal spring only
             if l.stance_heel_z < 0.0 {
@@ -494,20 +507,7 @@ impl Skeleton {
         check_finite("q_ext", q_ext)?;
         let (q, u) = split(x);
         let loads = self.loads(&q, &u)?;
-        let m = eom::mass_matrix(&self.p, &q);
-        let f = eom::forcing(&self.p, &q, &u);
-        // locked coordinates: identity rows and columns, zero right-hand side
-        let mm = SMatrix::<f64, NQ, NQ>::from_fn(|i, j| match (locked[i], locked[j]) {
-            (false, false) => m[i][j],
-            _ if i == j => 1.0,
-            _ => 0.0,
-        });
-        let rhs = SVector::<f64, NQ>::from_fn(|i, _| if locked[i] { 0.0 } else { f[i] + loads.q_loads[i] + q_ext[i] });
-        let chol = mm.cholesky().ok_or(GaitError::MassMatrixNotPositiveDefinite)?;
-        let a = chol.solve(&rhs);
-        let mut udot = [0.0; NQ];
-        udot.copy_from_slice(a.as_slice());
-        check_finite("du/dt", &udot)?;
+        let udot = self.solve_accelerations(&q, &u, &loads, q_ext, locked)?;
         // reactions from the COM accelerations a = J du/dt + (dJ/dt) u
         let jac = eom::point_jacobians(&self.p, &q);
         let bias = eom::point_accel_bias(&self.p, &q, &u);
@@ -546,11 +546,53 @@ impl Skeleton {
         Ok(Evaluation { udot, loads, toe_force, ankle_force_on_shank, knee_force_on_shank })
     }
 
+    /// The accelerations `du/dt` alone (what an integrator needs): [`Skeleton::evaluate_locked`]
+    /// without the reaction forces, which cost a second set of point Jacobians and the
+    /// acceleration bias terms (about a third of the evaluation).
+    pub fn accelerations_locked(&self, x: &[f64; NX], q_ext: &[f64; NQ], locked: &[bool; NQ]) -> Result<[f64; NQ], GaitError> {
+        check_finite("state", x)?;
+        check_finite("q_ext", q_ext)?;
+        let (q, u) = split(x);
+        let loads = self.loads(&q, &u)?;
+        self.solve_accelerations(&q, &u, &loads, q_ext, locked)
+    }
+
+    /// As [`Skeleton::accelerations_locked`] with nothing locked.
+    pub fn accelerations(&self, x: &[f64; NX], q_ext: &[f64; NQ]) -> Result<[f64; NQ], GaitError> {
+        self.accelerations_locked(x, q_ext, &[false; NQ])
+    }
+
+    /// `M du/dt = forcing + loads + q_ext` with the locked rows and columns replaced by identity.
+    fn solve_accelerations(
+        &self,
+        q: &[f64; NQ],
+        u: &[f64; NQ],
+        loads: &Loads,
+        q_ext: &[f64; NQ],
+        locked: &[bool; NQ],
+    ) -> Result<[f64; NQ], GaitError> {
+        let m = eom::mass_matrix(&self.p, q);
+        let f = eom::forcing(&self.p, q, u);
+        // locked coordinates: identity rows and columns, zero right-hand side
+        let mm = SMatrix::<f64, NQ, NQ>::from_fn(|i, j| match (locked[i], locked[j]) {
+            (false, false) => m[i][j],
+            _ if i == j => 1.0,
+            _ => 0.0,
+        });
+        let rhs = SVector::<f64, NQ>::from_fn(|i, _| if locked[i] { 0.0 } else { f[i] + loads.q_loads[i] + q_ext[i] });
+        let chol = mm.cholesky().ok_or(GaitError::MassMatrixNotPositiveDefinite)?;
+        let a = chol.solve(&rhs);
+        let mut udot = [0.0; NQ];
+        udot.copy_from_slice(a.as_slice());
+        check_finite("du/dt", &udot)?;
+        Ok(udot)
+    }
+
     /// `dx/dt = [u, du/dt]`.
     pub fn derivatives(&self, x: &[f64; NX], q_ext: &[f64; NQ]) -> Result<[f64; NX], GaitError> {
-        let e = self.evaluate(x, q_ext)?;
+        let udot = self.accelerations(x, q_ext)?;
         let (_, u) = split(x);
-        Ok(join(&u, &e.udot))
+        Ok(join(&u, &udot))
     }
 
     /// Kinetic, potential and total energy, J.
@@ -621,10 +663,10 @@ impl<'a> SkeletonOde<'a> {
 
 impl differential_equations::ode::ODE<f64, [f64; NX]> for SkeletonOde<'_> {
     fn diff(&self, _t: f64, y: &[f64; NX], dy: &mut [f64; NX]) {
-        match self.skeleton.evaluate_locked(y, &self.q_ext, &self.locked) {
-            Ok(e) => {
+        match self.skeleton.accelerations_locked(y, &self.q_ext, &self.locked) {
+            Ok(udot) => {
                 let (_, u) = split(y);
-                *dy = join(&u, &e.udot);
+                *dy = join(&u, &udot);
             }
             Err(e) => {
                 self.error.borrow_mut().get_or_insert(e);
