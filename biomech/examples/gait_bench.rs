@@ -12,7 +12,8 @@
 //!   --rtol R         the integrator's relative tolerance (default: the model's, 1e-6, as the FMU)
 //!   --method M       dopri5 | dop853 | radau5 (default: the model's, dopri5)
 //!   --dump PREFIX    write each simulation's q after every communication step (last run) to
-//!                    PREFIX<case>.txt, one line per step, for accuracy comparisons
+//!                    PREFIX<case>.txt, one line per step, for accuracy comparisons (and the
+//!                    integrator's step-size hint to PREFIX<case>_hint.txt)
 //! ```
 //!
 //! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
@@ -23,14 +24,15 @@
 //! `skeleton_sim` is `advance_skeleton` with zero tendon forces (the FMU's `muscles = external`
 //! with zero inputs: passive moments and contact, the muscle paths still evaluated);
 //! `skeleton_bare_sim` is the bare `SkeletonOde` through `ode::integrate`, which also gives the
-//! step and right-hand-side counts. scripts/bench_gait.py runs this beside FMPy and OpenSim.
+//! step and right-hand-side counts. Every simulation carries the integrator's step-size hint
+//! from one communication step to the next, as the FMU does. scripts/bench_gait.py runs this beside FMPy and OpenSim.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use biomech::gait::model::{GaitModel, N_MUSCLES, NXM};
 use biomech::gait::skeleton::{initial_state_14pct, SkeletonOde, NQ, NX};
-use biomech::ode::{integrate, OdeMethod};
+use biomech::ode::{integrate_hinted, OdeMethod};
 
 fn main() {
     let (mut t_end, mut h, mut u, mut repeats, mut iters) = (0.55_f64, 1e-3_f64, 0.1_f64, 7_usize, 20_000_usize);
@@ -130,6 +132,7 @@ fn main() {
         let mut error = String::new();
         let mut end = start.to_vec();
         let mut traj: Vec<Vec<f64>> = Vec::new();
+        let mut hints: Vec<f64> = Vec::new(); // the last state component: the step-size hint
         for rep in 0..repeats {
             let record = !dump.is_empty() && rep + 1 == repeats;
             let mut s = start.to_vec();
@@ -145,6 +148,7 @@ fn main() {
                 sink += s[4];
                 if record {
                     traj.push(s[..NQ].to_vec());
+                    hints.push(s[s.len() - 1]);
                 }
             }
             times.push(t0.elapsed().as_secs_f64());
@@ -155,6 +159,8 @@ fn main() {
         if !dump.is_empty() {
             let text: String = traj.iter().map(|q| q.iter().map(|v| format!("{v:.17e}")).collect::<Vec<_>>().join(" ") + "\n").collect();
             std::fs::write(format!("{dump}{name}.txt"), text).unwrap_or_else(|err| die(&format!("--dump: {err}")));
+            let text: String = hints.iter().map(|h| format!("{h:.6e}\n")).collect();
+            std::fs::write(format!("{dump}{name}_hint.txt"), text).unwrap_or_else(|err| die(&format!("--dump: {err}")));
         }
         let med = median(&times);
         let per = if reached > 0.0 { med / reached } else { f64::NAN };
@@ -173,20 +179,24 @@ fn main() {
         "skeleton_sim",
         String::new(),
         &|i, s| {
+            // s = [x, h_hint]: the step-size hint travels with the state, as in the FMU.
             let mut x: [f64; NX] = std::array::from_fn(|k| s[k]);
-            m.advance_skeleton(&mut x, i as f64 * h, h, &zero).map_err(|err| err.to_string())?;
-            s.copy_from_slice(&x);
+            let mut hint = s[NX];
+            m.advance_skeleton_hinted(&mut x, i as f64 * h, h, &zero, &mut hint).map_err(|err| err.to_string())?;
+            s[..NX].copy_from_slice(&x);
+            s[NX] = hint;
             Ok(())
         },
-        &x0,
+        &[&x0[..], &[0.0]].concat(),
     );
     // The bare skeleton ODE through the same integrator, with its statistics (one counted run).
     let ode = SkeletonOde::new(&m.skeleton, q_ext);
     let (mut acc, mut rej, mut fev) = (0usize, 0usize, 0usize);
     if !skip("skeleton_bare_sim") {
         let mut x = x0;
+        let mut hint = 0.0;
         for i in 0..n {
-            match integrate(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode) {
+            match integrate_hinted(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode, &mut hint) {
                 Ok(st) => {
                     acc += st.accepted;
                     rej += st.rejected;
@@ -201,25 +211,29 @@ fn main() {
         format!(", \"accepted\": {acc}, \"rejected\": {rej}, \"f_evals\": {fev}"),
         &|i, s| {
             let mut x: [f64; NX] = std::array::from_fn(|k| s[k]);
-            integrate(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode)?;
+            let mut hint = s[NX];
+            integrate_hinted(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode, &mut hint)?;
             if let Some(err) = ode.error.borrow_mut().take() {
                 return Err(err.to_string());
             }
-            s.copy_from_slice(&x);
+            s[..NX].copy_from_slice(&x);
+            s[NX] = hint;
             Ok(())
         },
-        &x0,
+        &[&x0[..], &[0.0]].concat(),
     );
     sim(
         "monolithic_sim",
         format!(", \"excitation\": {u}"),
         &|i, s| {
             let mut y: [f64; NXM] = std::array::from_fn(|k| s[k]);
-            m.advance_monolithic(&mut y, i as f64 * h, h, &e).map_err(|err| err.to_string())?;
-            s.copy_from_slice(&y);
+            let mut hint = s[NXM];
+            m.advance_monolithic_hinted(&mut y, i as f64 * h, h, &e, &mut hint).map_err(|err| err.to_string())?;
+            s[..NXM].copy_from_slice(&y);
+            s[NXM] = hint;
             Ok(())
         },
-        &y0,
+        &[&y0[..], &[0.0]].concat(),
     );
 }
 

@@ -78,6 +78,13 @@ fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
     }
 }
 
+/// A step that would leave less than `(STRETCH − 1) h` of the interval is stretched to end
+/// at `t1`. `STRETCH` = 1 / the controllers' safety factor (0.9): the proposal `h` is the step
+/// whose predicted error is 0.9⁵ ≈ 0.6 of the tolerance, so up to `h / 0.9` the prediction is
+/// still within it; without this a proposal just short of the interval (0.91 ms of 1 ms,
+/// common on the monolithic gait model) costs a second, nearly empty, step.
+const STRETCH: f64 = 1.0 / 0.9;
+
 fn drive<const N: usize, S, F>(
     solver: &mut S,
     ode: &F,
@@ -85,6 +92,8 @@ fn drive<const N: usize, S, F>(
     t1: f64,
     y: &mut [f64; N],
     max_steps: usize,
+    stretch: f64,
+    h_next: &mut f64,
 ) -> Result<OdeStats, String>
 where
     S: OrdinaryNumericalMethod<f64, [f64; N]>,
@@ -95,22 +104,33 @@ where
     stats.f_evals += ev.function;
     solver.set_status(Status::Solving);
     let tiny = 10.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(1.0);
+    // The controller's last proposal before a step was clipped to end at t1: the clipped step
+    // is shorter than the error allows, so what it proposes next understates the step size.
+    let mut h_free = solver.h();
     loop {
-        if solver.t() + solver.h() > t1 {
+        let mut clipped = false;
+        if solver.t() + stretch * solver.h() >= t1 {
             let h_new = t1 - solver.t();
             if h_new.abs() <= tiny {
+                *h_next = h_free;
                 break;
             }
+            h_free = h_free.min(solver.h());
             solver.set_h(h_new);
+            clipped = true;
+        } else {
+            h_free = solver.h();
         }
         let ev = solver.step(ode).map_err(|e| describe(&e))?;
         stats.f_evals += ev.function;
         stats.jacobians += ev.jacobian;
         if let Status::RejectedStep = solver.status() {
             stats.rejected += 1;
+            h_free = h_free.min(solver.h());
         } else {
             stats.accepted += 1;
             if (t1 - solver.t()).abs() <= tiny {
+                *h_next = if clipped { h_free.max(solver.h()) } else { solver.h() };
                 break;
             }
         }
@@ -130,12 +150,47 @@ where
 
 /// Integrates `ode` from `t0` to `t1 > t0`, overwriting `y` with the state at `t1`.
 /// On error `y` is left unchanged and the message says why.
+/// The first trial step is the whole interval; see [`integrate_hinted`] to carry the step
+/// size over from the previous interval. (Bit for bit the integration of before the hint.)
 pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     ode: &F,
     t0: f64,
     t1: f64,
     y: &mut [f64; N],
     opts: &OdeOptions,
+) -> Result<OdeStats, String> {
+    integrate_with(ode, t0, t1, y, opts, &mut 0.0, 1.0)
+}
+
+/// As [`integrate`], with a step-size hint carried from one call to the next: on entry
+/// `h_hint` is the first trial step (clipped to `t1 − t0`; 0, negative or not finite: the whole
+/// interval); a step that would leave a sliver of the interval is stretched to end at `t1`
+/// (see `STRETCH`); on success it is overwritten with the step size the controller
+/// proposes for what follows (the proposal before the last step was clipped to end at `t1`,
+/// if that is larger). Why: with a whole-interval first trial, every interval on which the
+/// error allows less starts with a rejected step (on the gait skeleton, 287 rejections per
+/// 550 one-millisecond intervals). The hint is state of the caller's simulation: keep it with
+/// the ODE state (an FMU's serialized state), so that saving and restoring a state, or a
+/// reset, reproduces a run bit for bit. On error `h_hint` is left unchanged.
+pub fn integrate_hinted<const N: usize, F: ODE<f64, [f64; N]>>(
+    ode: &F,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+    h_hint: &mut f64,
+) -> Result<OdeStats, String> {
+    integrate_with(ode, t0, t1, y, opts, h_hint, STRETCH)
+}
+
+fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
+    ode: &F,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+    h_hint: &mut f64,
+    stretch: f64,
 ) -> Result<OdeStats, String> {
     if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
         return Err(format!("need finite t0 < t1, got t0 = {t0}, t1 = {t1}"));
@@ -145,31 +200,35 @@ pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     }
     let (r, a, n) = (opts.rtol, opts.atol, opts.max_steps);
     let h_max = t1 - t0;
-    // First trial step = the whole interval (a communication step is usually short enough;
-    // the controllers reject and shrink it otherwise), which saves the initial step-size
-    // heuristic's extra right-hand-side evaluations on every call.
+    let h0 = if h_hint.is_finite() && *h_hint > 0.0 { h_hint.min(h_max) } else { h_max };
+    let mut h_next = h0;
+    // First trial step = the hint or the whole interval (a communication step is usually short
+    // enough; the controllers reject and shrink it otherwise), never the crate's initial
+    // step-size heuristic, which costs extra right-hand-side evaluations on every call.
     // The solvers are configured through their public fields rather than the by-value
     // builder chain: each builder call moves the whole solver (the Dormand-Prince one holds
     // its tableau, ~1.5 kB), and at one solver per communication step those copies showed
     // up in callgrind as ~7% of the massless model's instructions.
-    match opts.method {
+    let stats = match opts.method {
         OdeMethod::Dopri5 => with_cached(ExplicitRungeKutta::dopri5, |s| {
-            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, usize::MAX);
-            drive(s, ode, t0, t1, y, n)
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
+            drive(s, ode, t0, t1, y, n, stretch, &mut h_next)
         }),
         OdeMethod::Dop853 => with_cached(ExplicitRungeKutta::dop853, |s| {
-            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, usize::MAX);
-            drive(s, ode, t0, t1, y, n)
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
+            drive(s, ode, t0, t1, y, n, stretch, &mut h_next)
         }),
         OdeMethod::Radau5 => {
             // A fresh Radau5 each call: its `init` reallocates the Jacobian and iteration
             // matrices as zeros but keeps its private "Jacobian/LU still valid" flags from the
             // previous integration, so a reused one could step with a zero Jacobian.
             let mut s = ImplicitRungeKutta::radau5();
-            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h_max, n);
-            drive(&mut s, ode, t0, t1, y, n)
+            (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, n);
+            drive(&mut s, ode, t0, t1, y, n, stretch, &mut h_next)
         }
-    }
+    }?;
+    *h_hint = h_next;
+    Ok(stats)
 }
 
 // Explicit solvers kept per thread and per type between calls. Why: building a
@@ -223,6 +282,28 @@ mod tests {
             integrate(&Decay(k), 0.0, 0.7, &mut y, &opts).unwrap();
             assert!((y[0] - (-k * 0.7f64).exp()).abs() < 1e-6, "{method:?}: {y:?}");
         }
+    }
+
+    #[test]
+    fn a_hinted_run_is_reproducible_and_needs_fewer_steps() {
+        let opts = OdeOptions { rtol: 1e-8, atol: 1e-10, ..Default::default() };
+        let run = || {
+            let (mut y, mut hint, mut steps) = ([1.0, 0.0], 0.0, 0);
+            for i in 0..100 {
+                let s = integrate_hinted(&Decay(50.0), i as f64 * 0.05, (i + 1) as f64 * 0.05, &mut y, &opts, &mut hint).unwrap();
+                steps += s.accepted + s.rejected;
+            }
+            (y, hint, steps)
+        };
+        let (a, b) = (run(), run());
+        assert_eq!(a, b);
+        let (mut y, mut steps) = ([1.0, 0.0], 0);
+        for i in 0..100 {
+            let s = integrate(&Decay(50.0), i as f64 * 0.05, (i + 1) as f64 * 0.05, &mut y, &opts).unwrap();
+            steps += s.accepted + s.rejected;
+        }
+        assert!(a.2 < steps, "hinted {} steps, unhinted {steps}", a.2);
+        assert!((a.0[1] - y[1]).abs() < 1e-6, "{:?} vs {y:?}", a.0);
     }
 
     #[test]

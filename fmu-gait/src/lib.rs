@@ -184,6 +184,10 @@ pub struct GaitFmu {
     internal: bool,
     /// Skeleton state [q, u], and for `internal` the muscles' [a, F_t] after it.
     state: Vec<f64>,
+    /// The integrator's step-size hint for the next doStep (`biomech::ode::integrate_hinted`;
+    /// 0: the whole step). Part of the FMU state, so that restoring a state or a reset
+    /// reproduces a run bit for bit.
+    h_hint: f64,
 }
 
 fn failure(e: ModelError) -> Failure {
@@ -276,6 +280,7 @@ impl Model for GaitFmu {
             rtol: v.reals[o.rtol as usize],
             internal: v.integers[o.muscles as usize] == 2,
             state: vec![],
+            h_hint: 0.0,
         };
         let m = fresh.model()?;
         let mut x = [0.0; NX];
@@ -307,18 +312,20 @@ impl Model for GaitFmu {
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
         let m = self.model()?;
         let o = &table().1;
-        let before = self.state.clone();
+        let before = (self.state.clone(), self.h_hint);
+        let mut hint = self.h_hint;
         let r = if self.internal {
             let mut y: [f64; NXM] = std::array::from_fn(|i| self.state[i]);
             let e = reals(v, &o.excitation);
-            m.advance_monolithic(&mut y, t, h, &e).map(|_| y.to_vec())
+            m.advance_monolithic_hinted(&mut y, t, h, &e, &mut hint).map(|_| y.to_vec())
         } else {
             let mut x = self.skeleton_state();
-            m.advance_skeleton(&mut x, t, h, &reals(v, &o.f_t)).map(|_| x.to_vec())
+            m.advance_skeleton_hinted(&mut x, t, h, &reals(v, &o.f_t), &mut hint).map(|_| x.to_vec())
         };
         self.state = r.map_err(failure)?;
+        self.h_hint = hint;
         if let Err(f) = self.outputs(v) {
-            self.state = before;
+            (self.state, self.h_hint) = before;
             return Err(f);
         }
         Ok(())
@@ -338,7 +345,7 @@ shank, foot angles in the tilted plane (see biomech/src/gait/mod.rs). Long segme
 The tibia outputs are in the frame of the TibiaStress FMU: origin at the stance knee centre, zeta towards the ankle centre, eta anterior, \
 xi = zeta x eta (lateral); connect tibia_F_knee_* to F_knee_*, tibia_muscle[k].* to muscle[k].* and so on. The joint reaction forces \
 are those of the skeleton with the muscles acting as joint torques (the chapter's case), so use TibiaStress's reactions = chapter. \
-Outputs are given after each step; the FMU state holds the ODE state only (the model is rebuilt from the parameters).</p>";
+Outputs are given after each step; the FMU state holds the ODE state and the integrator's step-size hint only (the model is rebuilt from the parameters).</p>";
 
 #[cfg(test)]
 mod tests {

@@ -19,7 +19,9 @@ use super::muscles::{Frame, Joint, SegmentLengths, SegmentPoses};
 use super::muscles::{gait_muscles, GaitMuscle, Leg};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
-use crate::ode::{integrate, OdeMethod, OdeOptions};
+use crate::ode::{integrate_hinted, OdeMethod, OdeOptions};
+#[cfg(test)]
+use crate::ode::integrate;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::fmt;
@@ -204,8 +206,15 @@ impl GaitModel {
         Ok(())
     }
 
-    /// Skeleton form: advance `x` from `t` to `t + h` with the tendon forces held.
+    /// Skeleton form: advance `x` from `t` to `t + h` with the tendon forces held (first trial
+    /// step the whole interval; [`GaitModel::advance_skeleton_hinted`] carries it over).
     pub fn advance_skeleton(&self, x: &mut [f64; NX], t: f64, h: f64, f_t: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
+        self.advance_skeleton_hinted(x, t, h, f_t, &mut 0.0)
+    }
+
+    /// As [`GaitModel::advance_skeleton`] with the integrator's step-size hint `h_hint`
+    /// ([`crate::ode::integrate_hinted`]): part of the simulation's state, updated on success.
+    pub fn advance_skeleton_hinted(&self, x: &mut [f64; NX], t: f64, h: f64, f_t: &[f64; N_MUSCLES], h_hint: &mut f64) -> Result<(), ModelError> {
         self.check_tendon_forces(f_t)?;
         struct Ode<'a> {
             m: &'a GaitModel,
@@ -227,7 +236,8 @@ impl GaitModel {
         }
         let ode = Ode { m: self, f_t: *f_t, error: RefCell::new(None) };
         let mut y = *x;
-        let r = integrate(&ode, t, t + h, &mut y, &self.ode);
+        let mut hint = *h_hint;
+        let r = integrate_hinted(&ode, t, t + h, &mut y, &self.ode, &mut hint);
         if let Some(e) = ode.error.into_inner() {
             return Err(e);
         }
@@ -235,6 +245,7 @@ impl GaitModel {
         // The accepted end state must itself be valid (heel depth, finite).
         self.skeleton.accelerations(&y, &[0.0; NQ])?;
         *x = y;
+        *h_hint = hint;
         Ok(())
     }
 
@@ -278,8 +289,22 @@ impl GaitModel {
         self.monolithic_rhs(y, excitation, true)
     }
 
-    /// Monolithic form: advance `y` from `t` to `t + h` with the excitations held.
+    /// Monolithic form: advance `y` from `t` to `t + h` with the excitations held (first trial
+    /// step the whole interval; [`GaitModel::advance_monolithic_hinted`] carries it over).
     pub fn advance_monolithic(&self, y: &mut [f64; NXM], t: f64, h: f64, excitation: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
+        self.advance_monolithic_hinted(y, t, h, excitation, &mut 0.0)
+    }
+
+    /// As [`GaitModel::advance_monolithic`] with the integrator's step-size hint `h_hint`
+    /// ([`crate::ode::integrate_hinted`]): part of the simulation's state, updated on success.
+    pub fn advance_monolithic_hinted(
+        &self,
+        y: &mut [f64; NXM],
+        t: f64,
+        h: f64,
+        excitation: &[f64; N_MUSCLES],
+        h_hint: &mut f64,
+    ) -> Result<(), ModelError> {
         struct Ode<'a> {
             m: &'a GaitModel,
             e: [f64; N_MUSCLES],
@@ -298,7 +323,8 @@ impl GaitModel {
         }
         let ode = Ode { m: self, e: *excitation, error: RefCell::new(None) };
         let mut z = *y;
-        let r = integrate(&ode, t, t + h, &mut z, &self.ode);
+        let mut hint = *h_hint;
+        let r = integrate_hinted(&ode, t, t + h, &mut z, &self.ode, &mut hint);
         if let Some(e) = ode.error.into_inner() {
             return Err(e);
         }
@@ -308,6 +334,7 @@ impl GaitModel {
         }
         self.monolithic_derivatives(&z, excitation)?;
         *y = z;
+        *h_hint = hint;
         Ok(())
     }
 
