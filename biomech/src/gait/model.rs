@@ -197,6 +197,33 @@ impl GaitModel {
         super::muscles::total_generalized_forces(&self.geometry, poses, f_t)
     }
 
+    /// The hot path of the right-hand sides: `(l_mt, ∂l_mt/∂q)` of the actuators with
+    /// `wanted[k]` (the others are left zero), by [`GaitMuscle::length_and_gradient`].
+    fn geometry(&self, poses: &SegmentPoses, wanted: impl Fn(usize) -> bool) -> ([f64; N_MUSCLES], [[f64; NQ]; N_MUSCLES]) {
+        let mut l = [0.0; N_MUSCLES];
+        let mut g = [[0.0; NQ]; N_MUSCLES];
+        for (k, m) in self.geometry.iter().enumerate() {
+            if wanted(k) {
+                (l[k], g[k]) = m.length_and_gradient(poses);
+            }
+        }
+        (l, g)
+    }
+
+    /// Generalized forces of tendon forces `f_t` from the path gradients (virtual work,
+    /// `Q = −Σ F_t ∂l_mt/∂q`; equal to [`GaitModel::muscle_q`] to rounding).
+    fn q_from_gradients(g: &[[f64; NQ]; N_MUSCLES], f_t: &[f64; N_MUSCLES]) -> [f64; NQ] {
+        let mut q = [0.0; NQ];
+        for (gk, &f) in g.iter().zip(f_t) {
+            if f != 0.0 {
+                for (qi, gi) in q.iter_mut().zip(gk) {
+                    *qi -= f * gi;
+                }
+            }
+        }
+        q
+    }
+
     fn check_tendon_forces(&self, f_t: &[f64; N_MUSCLES]) -> Result<(), ModelError> {
         for (k, &f) in f_t.iter().enumerate() {
             if !(f.is_finite() && f >= 0.0) {
@@ -224,7 +251,13 @@ impl GaitModel {
         impl differential_equations::ode::ODE<f64, [f64; NX]> for Ode<'_> {
             fn diff(&self, _t: f64, y: &[f64; NX], dy: &mut [f64; NX]) {
                 let (q, u) = split(y);
-                let qm = self.m.muscle_q(&self.m.poses(&q), &self.f_t);
+                // Only the paths with a force: with none (a passive skeleton) no geometry.
+                let qm = if self.f_t.iter().any(|&f| f != 0.0) {
+                    let (_, g) = self.m.geometry(&self.m.poses(&q), |k| self.f_t[k] != 0.0);
+                    GaitModel::q_from_gradients(&g, &self.f_t)
+                } else {
+                    [0.0; NQ]
+                };
                 match self.m.skeleton.accelerations(y, &qm) {
                     Ok(udot) => *dy = join(&u, &udot),
                     Err(e) => {
@@ -261,12 +294,13 @@ impl GaitModel {
         x.copy_from_slice(&y[..NX]);
         let (q, u) = split(&x);
         let poses = self.poses(&q);
-        let (l, v) = self.paths(&poses, &u);
+        let (l, g) = self.geometry(&poses, |_| true);
         let mut dy = [0.0; NXM];
         let mut f_t = [0.0; N_MUSCLES];
         for k in 0..N_MUSCLES {
             let s = Self::muscle_state(y, k, l[k]);
-            let inputs = MuscleInputs { u: excitation[k], l_mt: l[k], v_mt: v[k] };
+            let v: f64 = g[k].iter().zip(&u).map(|(a, b)| a * b).sum();
+            let inputs = MuscleInputs { u: excitation[k], l_mt: l[k], v_mt: v };
             let d = if checked {
                 self.actuators[k]
                     .derivatives(&s, &inputs)
@@ -278,7 +312,7 @@ impl GaitModel {
             dy[NX + N_MUSCLES + k] = d.df_t;
             f_t[k] = s.f_t.max(0.0);
         }
-        let udot = self.skeleton.accelerations(&x, &self.muscle_q(&poses, &f_t))?;
+        let udot = self.skeleton.accelerations(&x, &Self::q_from_gradients(&g, &f_t))?;
         dy[..NQ].copy_from_slice(&u);
         dy[NQ..NX].copy_from_slice(&udot);
         Ok(dy)
@@ -500,6 +534,32 @@ mod tests {
         // The joint forces carry about body weight through the stance tibia.
         let axial = r.tibia.knee_force[0];
         assert!(axial > 300.0 && axial < 1500.0, "axial knee force on the tibia {axial} N");
+    }
+
+    #[test]
+    fn the_hot_path_geometry_is_the_reported_one() {
+        let m = GaitModel::new().unwrap();
+        let x0 = initial_state_14pct();
+        let f_t: [f64; N_MUSCLES] = std::array::from_fn(|k| 100.0 * (k + 1) as f64);
+        for s in [0.0, 0.3, -0.2] {
+            let mut x = x0;
+            for i in 0..NX {
+                x[i] += s * (0.1 + 0.05 * i as f64).sin();
+            }
+            let (q, u) = split(&x);
+            let poses = m.poses(&q);
+            let (l0, v0) = m.paths(&poses, &u);
+            let (l, g) = m.geometry(&poses, |_| true);
+            for k in 0..N_MUSCLES {
+                let v: f64 = g[k].iter().zip(&u).map(|(a, b)| a * b).sum();
+                assert_eq!(l[k], l0[k], "{}", m.geometry[k].name);
+                assert!((v - v0[k]).abs() < 1e-12 * (1.0 + v0[k].abs()), "{}: {v} vs {}", m.geometry[k].name, v0[k]);
+            }
+            let (q0, q1) = (m.muscle_q(&poses, &f_t), GaitModel::q_from_gradients(&g, &f_t));
+            for i in 0..NQ {
+                assert!((q0[i] - q1[i]).abs() < 1e-9 * (1.0 + q0[i].abs()), "Q[{i}]: {} vs {}", q0[i], q1[i]);
+            }
+        }
     }
 
     #[test]

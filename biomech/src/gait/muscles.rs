@@ -69,7 +69,10 @@ pub use kinematics::{
 };
 pub use table::gait_muscles;
 
-use kinematics::{cross, dot, norm, scale, sub};
+use kinematics::{add, cross, dot, norm, scale, sub};
+
+/// The most path points of an actuator (the iliopsoas has five).
+pub const MAX_PATH_POINTS: usize = 6;
 
 use crate::muscle::spline::NaturalCubicSpline;
 
@@ -109,21 +112,19 @@ impl KneeMomentArm {
         } else {
             (theta_f, 0.0, -1.0)
         };
-        let mut cuts: Vec<f64> = vec![a];
-        cuts.extend(
-            self.curve
-                .knots()
-                .iter()
-                .copied()
-                .filter(|&k| k > a && k < b),
-        );
-        cuts.push(b);
-        let mut s = 0.0;
-        for w in cuts.windows(2) {
-            let (x0, x1) = (w[0], w[1]);
+        // Simpson's rule on each piece between a, the knots inside (a, b), and b; no
+        // allocation (this runs in every right-hand side of the monolithic model).
+        let piece = |x0: f64, x1: f64| {
             let xm = 0.5 * (x0 + x1);
-            s += (x1 - x0) / 6.0 * (self.arm(x0) + 4.0 * self.arm(xm) + self.arm(x1));
+            (x1 - x0) / 6.0 * (self.arm(x0) + 4.0 * self.arm(xm) + self.arm(x1))
+        };
+        let mut s = 0.0;
+        let mut x0 = a;
+        for &k in self.curve.knots().iter().filter(|&&k| k > a && k < b) {
+            s += piece(x0, k);
+            x0 = k;
         }
+        s += piece(x0, b);
         sign * s
     }
 }
@@ -259,6 +260,53 @@ impl GaitMuscle {
         }
         v += self.knee_state_derivative(&poses.q, qdot).unwrap_or(0.0);
         (self.length(poses), v)
+    }
+
+    /// `(l_mt, ∂l_mt/∂q)` (m, m/rad) at `poses`, without allocation: the hot path of the
+    /// models' right-hand sides. `v_mt = ∂l_mt/∂q · q̇` and, by virtual work, the generalized
+    /// forces of tendon force `F_t` are `Q = −F_t ∂l_mt/∂q` (the same as those of the joint
+    /// moments, [`GaitMuscle::generalized_forces`], to rounding: the tests check both). The
+    /// gradient of a straight piece is `û · (∂B/∂q − ∂A/∂q)`, zero (and skipped) when both
+    /// points are on one body; the knee part adds `m_e(θ_f) ∂θ_f/∂q`.
+    pub fn length_and_gradient(&self, poses: &SegmentPoses) -> (f64, [f64; 8]) {
+        let n = self.path.len();
+        assert!(n <= MAX_PATH_POINTS, "{}: more than {MAX_PATH_POINTS} path points", self.name);
+        let mut x = [[0.0; 3]; MAX_PATH_POINTS];
+        for (xi, p) in x.iter_mut().zip(&self.path) {
+            *xi = poses.point(p.frame, p.local);
+        }
+        let mut l = 0.0;
+        let mut g = [0.0; 8];
+        for k in 0..n - 1 {
+            if Some(k) == self.knee_break {
+                continue;
+            }
+            let d = sub(x[k + 1], x[k]);
+            let len = norm(d);
+            l += len;
+            let (fa, fb) = (self.path[k].frame, self.path[k + 1].frame);
+            if fa.same_body(fb) {
+                continue;
+            }
+            let u = scale(1.0 / len, d);
+            let (ia, ib) = (fa as usize, fb as usize);
+            let ra = sub(x[k], poses.origin[ia]);
+            let rb = sub(x[k + 1], poses.origin[ib]);
+            for (i, gi) in g.iter_mut().enumerate() {
+                let pa = add(poses.origin_partial[ia][i], cross(poses.omega_partial[ia][i], ra));
+                let pb = add(poses.origin_partial[ib][i], cross(poses.omega_partial[ib][i], rb));
+                *gi += dot(u, sub(pb, pa));
+            }
+        }
+        if let Some(kn) = &self.knee {
+            let th = kn.joint.angle(&poses.q);
+            l += kn.integral(th);
+            let m = kn.arm(th);
+            for (gi, d) in g.iter_mut().zip(kn.joint.angle_gradient()) {
+                *gi += m * d;
+            }
+        }
+        (l, g)
     }
 
     /// `∂l_mt/∂q_i` (m/rad), by the partial velocities of the path points.
