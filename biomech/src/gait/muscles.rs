@@ -97,16 +97,47 @@ pub struct KneeMomentArm {
     pub joint: Joint,
     /// Natural cubic spline over knee flexion in rad (linear beyond 0 and 90 deg).
     pub curve: NaturalCubicSpline,
+    /// `K` at each knot of `curve` (by [`KneeMomentArm::integral_from_zero`]), so that an
+    /// integral needs Simpson's rule on one piece only. Made by [`KneeMomentArm::new`].
+    pub knot_integrals: Vec<f64>,
 }
 
 impl KneeMomentArm {
+    pub fn new(joint: Joint, curve: NaturalCubicSpline) -> Self {
+        let mut k = Self { joint, curve, knot_integrals: vec![] };
+        k.knot_integrals = k.curve.knots().iter().map(|&x| k.integral_from_zero(x)).collect();
+        k
+    }
+
+    /// Simpson's rule on a piece with no knot inside: exact for the cubic.
+    fn simpson(&self, x0: f64, x1: f64) -> f64 {
+        let xm = 0.5 * (x0 + x1);
+        (x1 - x0) / 6.0 * (self.arm(x0) + 4.0 * self.arm(xm) + self.arm(x1))
+    }
+
     /// `m_e(θ_f)`, m.
     pub fn arm(&self, theta_f: f64) -> f64 {
         self.curve.eval(theta_f)
     }
 
     /// `K(θ_f) = ∫_0^θ_f m_e`, m: exact for the piecewise cubic (linear outside the knots).
+    /// From the integral at the last knot in `[0, θ_f]` when there is one (the hot path: one
+    /// piece, three spline evaluations), otherwise [`KneeMomentArm::integral_from_zero`].
     pub fn integral(&self, theta_f: f64) -> f64 {
+        let knots = self.curve.knots();
+        if theta_f >= 0.0 && self.knot_integrals.len() == knots.len() {
+            // last knot j with 0 <= knots[j] <= theta_f
+            let j = knots.partition_point(|&k| k <= theta_f);
+            if j > 0 && knots[j - 1] >= 0.0 {
+                let xj = knots[j - 1];
+                return self.knot_integrals[j - 1] + if theta_f > xj { self.simpson(xj, theta_f) } else { 0.0 };
+            }
+        }
+        self.integral_from_zero(theta_f)
+    }
+
+    /// `K(θ_f)` by Simpson's rule on every piece from 0 to `θ_f`.
+    pub fn integral_from_zero(&self, theta_f: f64) -> f64 {
         let (a, b, sign) = if theta_f >= 0.0 {
             (0.0, theta_f, 1.0)
         } else {
@@ -114,10 +145,7 @@ impl KneeMomentArm {
         };
         // Simpson's rule on each piece between a, the knots inside (a, b), and b; no
         // allocation (this runs in every right-hand side of the monolithic model).
-        let piece = |x0: f64, x1: f64| {
-            let xm = 0.5 * (x0 + x1);
-            (x1 - x0) / 6.0 * (self.arm(x0) + 4.0 * self.arm(xm) + self.arm(x1))
-        };
+        let piece = |x0: f64, x1: f64| self.simpson(x0, x1);
         let mut s = 0.0;
         let mut x0 = a;
         for &k in self.curve.knots().iter().filter(|&&k| k > a && k < b) {

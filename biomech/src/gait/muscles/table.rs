@@ -69,7 +69,7 @@ fn knee_curve(name: &str, leg: Leg, mm: &[f64; 8]) -> KneeMomentArm {
         Leg::Stance => Joint::StanceKnee,
         Leg::Swing => Joint::SwingKnee,
     };
-    KneeMomentArm { joint, curve }
+    KneeMomentArm::new(joint, curve)
 }
 
 /// gait2392 gluteus medius 1-3 and minimus 1-3: F0 N (REFERENCE-DATA §3), l0 m, l_ts m,

@@ -434,3 +434,16 @@ fn set_level_helpers_add_up() {
     let work: f64 = lv.iter().zip(&f).map(|((_, v), f)| -f * v).sum();
     assert!((power - work).abs() < 1e-9 * work.abs().max(1.0));
 }
+
+#[test]
+fn knee_integral_from_the_knot_table_is_the_piecewise_one() {
+    let len = SegmentLengths::winter();
+    for m in gait_muscles(&len) {
+        let Some(k) = &m.knee else { continue };
+        for i in -40..=200 {
+            let th = i as f64 * 0.01;
+            let (a, b) = (k.integral(th), k.integral_from_zero(th));
+            assert!((a - b).abs() < 1e-15, "{} at {th}: {a} vs {b}", m.name);
+        }
+    }
+}
