@@ -10,7 +10,7 @@
 //! state `[f64; N]` lives on the stack.
 
 use std::any::Any;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use differential_equations::error::Error;
 use differential_equations::methods::{ExplicitRungeKutta, ImplicitRungeKutta};
@@ -75,6 +75,34 @@ fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
             format!("linear algebra failure at t = {t}, y = {y:?}: {msg}")
         }
         other => format!("{other:?}"),
+    }
+}
+
+/// Dormand-Prince 5(4) is "first same as last": its seventh stage is the right-hand side at
+/// the new point, the next step's first. The crate (0.7) evaluates it as a stage and then once
+/// more at its separately summed `y_new` after accepting the step, one evaluation in seven for
+/// nothing. This wrapper returns the stage's value for that call when `t` is the same and `y`
+/// agrees to rounding (a few ulps per component: the two sums of the same terms), as Hairer's
+/// DOPRI5, which uses the one vector for both, does.
+struct Fsal<'a, F, const N: usize> {
+    ode: &'a F,
+    last: RefCell<Option<(f64, [f64; N], [f64; N])>>,
+    reused: Cell<usize>,
+}
+
+impl<F: ODE<f64, [f64; N]>, const N: usize> ODE<f64, [f64; N]> for Fsal<'_, F, N> {
+    fn diff(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        let mut last = self.last.borrow_mut();
+        if let Some((tl, yl, dyl)) = last.as_ref() {
+            let close = |a: f64, b: f64| (a - b).abs() <= 8.0 * f64::EPSILON * a.abs().max(b.abs()) + f64::MIN_POSITIVE;
+            if *tl == t && y.iter().zip(yl).all(|(a, b)| close(*a, *b)) {
+                *dy = *dyl;
+                self.reused.set(self.reused.get() + 1);
+                return;
+            }
+        }
+        self.ode.diff(t, y, dy);
+        *last = Some((t, *y, *dy));
     }
 }
 
@@ -212,7 +240,12 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     let stats = match opts.method {
         OdeMethod::Dopri5 => with_cached(ExplicitRungeKutta::dopri5, |s| {
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
-            drive(s, ode, t0, t1, y, n, stretch, &mut h_next)
+            let fsal = Fsal { ode, last: RefCell::new(None), reused: Cell::new(0) };
+            let mut st = drive(s, &fsal, t0, t1, y, n, stretch, &mut h_next);
+            if let Ok(st) = &mut st {
+                st.f_evals -= fsal.reused.get();
+            }
+            st
         }),
         OdeMethod::Dop853 => with_cached(ExplicitRungeKutta::dop853, |s| {
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
