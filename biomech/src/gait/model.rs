@@ -271,10 +271,13 @@ impl GaitModel {
         let mut y = *x;
         let mut hint = *h_hint;
         let r = integrate_hinted(&ode, t, t + h, &mut y, &self.ode, &mut hint);
-        if let Some(e) = ode.error.into_inner() {
-            return Err(e);
+        // A stage that failed (a trial state with a heel too deep, say) gave NaN derivatives,
+        // so its step was rejected and retried shorter: only if the integration itself failed
+        // is that error the reason. (No accepted step has a failed stage; the end point is
+        // checked below.)
+        if let Err(why) = r {
+            return Err(ode.error.into_inner().unwrap_or(ModelError::Integration(why)));
         }
-        r.map_err(ModelError::Integration)?;
         // The accepted end state must itself be valid (heel depth, finite).
         self.skeleton.accelerations(&y, &[0.0; NQ])?;
         *x = y;
@@ -359,10 +362,13 @@ impl GaitModel {
         let mut z = *y;
         let mut hint = *h_hint;
         let r = integrate_hinted(&ode, t, t + h, &mut z, &self.ode, &mut hint);
-        if let Some(e) = ode.error.into_inner() {
-            return Err(e);
+        // A stage that failed (a trial state with a heel too deep, say) gave NaN derivatives,
+        // so its step was rejected and retried shorter: only if the integration itself failed
+        // is that error the reason. (No accepted step has a failed stage; the end point is
+        // checked below.)
+        if let Err(why) = r {
+            return Err(ode.error.into_inner().unwrap_or(ModelError::Integration(why)));
         }
-        r.map_err(ModelError::Integration)?;
         for k in 0..N_MUSCLES {
             z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
         }
