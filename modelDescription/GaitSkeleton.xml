@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{be8cc1a4-e6c7-59d9-8773-987d8f2ab4d6}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{6c3e54a9-09f3-58a5-b8fb-82cf501d8371}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -496,51 +496,51 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="tibia_muscle[2].F_zeta" valueReference="116" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_gastrocnemius), zeta component">
+    <ScalarVariable name="tibia_muscle[2].F_zeta" valueReference="116" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), zeta component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="tibia_muscle[2].F_eta" valueReference="117" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_gastrocnemius), eta component">
+    <ScalarVariable name="tibia_muscle[2].F_eta" valueReference="117" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), eta component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="tibia_muscle[2].F_xi" valueReference="118" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_gastrocnemius), xi component">
+    <ScalarVariable name="tibia_muscle[2].F_xi" valueReference="118" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), xi component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="tibia_muscle[2].r_zeta" valueReference="119" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_gastrocnemius) in the tibia frame, zeta">
+    <ScalarVariable name="tibia_muscle[2].r_zeta" valueReference="119" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, zeta">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="tibia_muscle[2].r_eta" valueReference="120" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_gastrocnemius) in the tibia frame, eta">
+    <ScalarVariable name="tibia_muscle[2].r_eta" valueReference="120" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, eta">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="tibia_muscle[2].r_xi" valueReference="121" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_gastrocnemius) in the tibia frame, xi">
+    <ScalarVariable name="tibia_muscle[2].r_xi" valueReference="121" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, xi">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="tibia_muscle[3].F_zeta" valueReference="122" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (st_vasti), zeta component">
+    <ScalarVariable name="tibia_muscle[3].F_zeta" valueReference="122" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), zeta component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="tibia_muscle[3].F_eta" valueReference="123" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (st_vasti), eta component">
+    <ScalarVariable name="tibia_muscle[3].F_eta" valueReference="123" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), eta component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="tibia_muscle[3].F_xi" valueReference="124" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (st_vasti), xi component">
+    <ScalarVariable name="tibia_muscle[3].F_xi" valueReference="124" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), xi component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="tibia_muscle[3].r_zeta" valueReference="125" causality="output" variability="continuous" description="Attachment point of muscle 3 (st_vasti) in the tibia frame, zeta">
+    <ScalarVariable name="tibia_muscle[3].r_zeta" valueReference="125" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, zeta">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="tibia_muscle[3].r_eta" valueReference="126" causality="output" variability="continuous" description="Attachment point of muscle 3 (st_vasti) in the tibia frame, eta">
+    <ScalarVariable name="tibia_muscle[3].r_eta" valueReference="126" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, eta">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="tibia_muscle[3].r_xi" valueReference="127" causality="output" variability="continuous" description="Attachment point of muscle 3 (st_vasti) in the tibia frame, xi">
+    <ScalarVariable name="tibia_muscle[3].r_xi" valueReference="127" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, xi">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 130 -->

@@ -64,14 +64,21 @@ impl From<GaitError> for ModelError {
     }
 }
 
-/// Where a muscle pulls on the stance tibia: the path point on the shank that meets the rest of
-/// the path, and the path point it pulls towards.
+/// Where a muscle pulls on the stance tibia: a point fixed in the stance shank's frame (s1 distal
+/// from the knee centre, s2 = n2, s3 anterior; m) and the path point it pulls towards.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TibiaAttachment {
     pub muscle: usize,
-    pub at: usize,
+    pub at: [f64; 3],
     pub toward: usize,
 }
+
+/// The tibial tuberosity, where the patellar ligament carries the vasti's force to the tibia, in
+/// the stance shank's frame: 3 cm below the knee centre on the anterior surface (chosen: anatomy
+/// texts place the tuberosity 2-4 cm below the tibial plateau; 25 mm anterior of the long axis is the
+/// anterior cortex of the TibiaStress shape there). gait10dof18musc inserts the vasti on a tibia-fixed
+/// point 26 mm above the knee centre that stands in for the patella; that point is not on the bone.
+pub const TIBIAL_TUBEROSITY: [f64; 3] = [0.03, 0.0, 0.025];
 
 /// Loads on the stance tibia, in the tibia frame (SI): what `fmu-stress` takes as inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -143,30 +150,26 @@ impl GaitModel {
             .iter()
             .map(|m| Muscle::new(actuator_params(m)).map_err(|error| ModelError::Muscle { muscle: m.name, error }))
             .collect::<Result<Vec<_>, _>>()?;
-        // Stance muscles with path points on the shank pull on the tibia where their path leaves
-        // it, towards the next point off the shank that does not coincide with it (the knee
-        // break's thigh-side twin coincides at full extension, so the point before it is used).
+        // Stance muscles whose origin or insertion is on the shank pull on the tibia there, towards
+        // the neighbouring path point (muscles that only pass the shank, like the gastrocnemius
+        // with its knee-break twin point in the shank frame, act through their joint torques). An
+        // insertion above the knee centre is a patella stand-in: the ligament's force reaches the
+        // tibia at the tuberosity, pulling towards it.
         let mut tibia_attachments = Vec::new();
         for (k, m) in geometry.iter().enumerate() {
             if m.leg != Leg::Stance || tibia_attachments.len() == N_TIBIA_MUSCLES {
                 continue;
             }
-            let on = |i: usize| m.path[i].frame == Frame::StanceShank;
             let n = m.path.len();
-            let first = (0..n).find(|&i| on(i));
-            let Some(first) = first else { continue };
-            let last = (first..n).take_while(|&i| on(i)).last().unwrap_or(first);
-            let (at, toward) = if first == 0 {
-                (last, last + 1)
-            } else {
-                let mut t = first - 1;
-                if Some(t) == m.knee_break && t > 0 {
-                    t -= 1;
+            let (first, last) = (&m.path[0], &m.path[n - 1]);
+            if first.frame == Frame::StanceShank {
+                tibia_attachments.push(TibiaAttachment { muscle: k, at: first.local, toward: 1 });
+            } else if last.frame == Frame::StanceShank {
+                if last.local[0] < 0.0 {
+                    tibia_attachments.push(TibiaAttachment { muscle: k, at: TIBIAL_TUBEROSITY, toward: n - 1 });
+                } else {
+                    tibia_attachments.push(TibiaAttachment { muscle: k, at: last.local, toward: n - 2 });
                 }
-                (first, t)
-            };
-            if toward < n {
-                tibia_attachments.push(TibiaAttachment { muscle: k, at, toward });
             }
         }
         let ode = OdeOptions { method: OdeMethod::Dopri5, rtol: 1e-6, atol: 1e-8, max_steps: 100_000 };
@@ -457,7 +460,7 @@ impl GaitModel {
         };
         for (slot, a) in self.tibia_attachments.iter().enumerate() {
             let m = &self.geometry[a.muscle];
-            let pa = poses.point(m.path[a.at].frame, m.path[a.at].local);
+            let pa = poses.point(Frame::StanceShank, a.at);
             let pb = poses.point(m.path[a.toward].frame, m.path[a.toward].local);
             let d = sub(pb, pa);
             let n = norm(d).max(1e-12);
