@@ -27,11 +27,27 @@ pub const FMI2_FUNCTIONS: [&str; 34] = [
     "fmi2GetBooleanStatus", "fmi2GetStringStatus",
 ];
 
-/// Emits the 34 `extern "C"` FMI 2.0 entry points for a [`Model`] type. Invoke it once, in the
-/// cdylib crate of one FMU.
+/// Emits the 34 `extern "C"` FMI 2.0 entry points for a [`Model`] type, and the two tests every
+/// FMU crate runs (its variable table is valid; its committed modelDescription.xml is current).
+/// Invoke it once, in the cdylib crate of one FMU.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
+        #[cfg(test)]
+        mod __fmi2_table_tests {
+            #[allow(unused_imports)]
+            use super::*;
+            use $crate::Model as _;
+            #[test]
+            fn table_is_valid() {
+                <$model>::description().validate().unwrap();
+            }
+            #[test]
+            fn committed_model_description_is_current() {
+                $crate::committed_model_description_is_current(<$model>::description(), env!("CARGO_MANIFEST_DIR")).unwrap();
+            }
+        }
+
         mod __fmi2_entry_points {
             use super::*;
             use $crate::abi::*;

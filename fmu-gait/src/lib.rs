@@ -346,18 +346,3 @@ The tibia outputs are in the frame of the TibiaStress FMU: origin at the stance 
 xi = zeta x eta (lateral); connect tibia_F_knee_* to F_knee_*, tibia_muscle[k].* to muscle[k].* and so on. The joint reaction forces \
 are those of the skeleton with the muscles acting as joint torques (the chapter's case), so use TibiaStress's reactions = chapter. \
 Outputs are given after each step; the FMU state holds the ODE state and the integrator's step-size hint only (the model is rebuilt from the parameters).</p>";
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_is_valid() {
-        table().0.validate().unwrap();
-    }
-
-    #[test]
-    fn committed_model_description_is_current() {
-        fmi2_export::committed_model_description_is_current(&table().0, env!("CARGO_MANIFEST_DIR")).unwrap();
-    }
-}

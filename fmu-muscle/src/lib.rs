@@ -332,15 +332,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table_is_valid() {
-        description().validate().unwrap();
+    fn value_reference_enums_follow_the_table() {
         // The enum order above is the table order.
         assert_eq!(description().variables[R::F_pas as usize].name, "F_pas");
         assert_eq!(description().by_name("contraction").unwrap().vr, I::contraction as u32);
-    }
-
-    #[test]
-    fn committed_model_description_is_current() {
-        fmi2_export::committed_model_description_is_current(description(), env!("CARGO_MANIFEST_DIR")).unwrap();
     }
 }

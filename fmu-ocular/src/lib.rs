@@ -348,18 +348,3 @@ After fmi2ExitInitializationMode the plant is in static equilibrium with the inn
 With pulse_step = rule the pulse-step for the amplitude is derived, not tuned: the step levels hold the eye at the target \
 (a static-equilibrium solve), the burst height is fixed, and the width is solved so that the eye lands on the target; \
 pulse_width_factor and pulse_height_factor mismatch it (Figure 7). Parameter sources: biomech/src/ocular.</p>";
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_is_valid() {
-        table().0.validate().unwrap();
-    }
-
-    #[test]
-    fn committed_model_description_is_current() {
-        fmi2_export::committed_model_description_is_current(&table().0, env!("CARGO_MANIFEST_DIR")).unwrap();
-    }
-}

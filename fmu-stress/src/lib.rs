@@ -357,18 +357,3 @@ centre C_n (at zeta = length); eta anterior; xi = zeta x eta (lateral on a right
 attachment points in m. Stresses in MPa, tension positive. The outputs are the stresses of the loads on the inputs at each communication \
 point (no state). Sections past n_sections repeat the last (ankle) section. See biomech/src/stress for the equations and the tibia shape and \
 its sources.</p>";
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_is_valid() {
-        table().0.validate().unwrap();
-    }
-
-    #[test]
-    fn committed_model_description_is_current() {
-        fmi2_export::committed_model_description_is_current(&table().0, env!("CARGO_MANIFEST_DIR")).unwrap();
-    }
-}
