@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{6c3e54a9-09f3-58a5-b8fb-82cf501d8371}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{b53ac346-6fd0-52d5-a5c8-5b9cddc00948}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -116,536 +116,656 @@
       <Real start="1e-6" unit="1" min="1e-12" max="0.01"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="q_start[1]" valueReference="21" causality="parameter" variability="fixed" description="Generalized coordinate q1 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="-0.018283476734360444" unit="rad"/>
+    <ScalarVariable name="F0_st_soleus" valueReference="21" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of st_soleus (gait10dof18musc soleus_r: F0/l0/l_ts/pennation and path points P1 (tibia), P2 (calcn))">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="q_start[2]" valueReference="22" causality="parameter" variability="fixed" description="Generalized coordinate q2 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.5810428524597115" unit="rad"/>
+    <ScalarVariable name="l0_st_soleus" valueReference="22" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_soleus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="q_start[3]" valueReference="23" causality="parameter" variability="fixed" description="Generalized coordinate q3 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.1925113323152337" unit="rad"/>
+    <ScalarVariable name="alpha0_st_soleus" valueReference="23" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of st_soleus">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="q_start[4]" valueReference="24" causality="parameter" variability="fixed" description="Generalized coordinate q4 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="l_ts_st_soleus" valueReference="24" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_soleus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="q_start[5]" valueReference="25" causality="parameter" variability="fixed" description="Generalized coordinate q5 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.4417273072166101" unit="rad"/>
+    <ScalarVariable name="F0_st_gastrocnemius" valueReference="25" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of st_gastrocnemius (gait10dof18musc gastroc_r (med_gas path P1, P2 femur, P3 calcn); knee part by the REFERENCE-DATA moment-arm table)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="q_start[6]" valueReference="26" causality="parameter" variability="fixed" description="Generalized coordinate q6 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.679590958315105" unit="rad"/>
+    <ScalarVariable name="l0_st_gastrocnemius" valueReference="26" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gastrocnemius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="q_start[7]" valueReference="27" causality="parameter" variability="fixed" description="Generalized coordinate q7 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="2.453669823567259" unit="rad"/>
+    <ScalarVariable name="alpha0_st_gastrocnemius" valueReference="27" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of st_gastrocnemius">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="q_start[8]" valueReference="28" causality="parameter" variability="fixed" description="Generalized coordinate q8 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="0.9421977131872793" unit="rad"/>
+    <ScalarVariable name="l_ts_st_gastrocnemius" valueReference="28" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gastrocnemius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="qd_start[1]" valueReference="29" causality="parameter" variability="fixed" description="Generalized speed dq1/dt at the start">
-      <Real start="0.20952336612924505" unit="rad/s"/>
+    <ScalarVariable name="F0_st_vasti" valueReference="29" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of st_vasti (gait10dof18musc vasti_r (vas_int path P1, P2 femur, P4 tibia at full extension); knee part by the REFERENCE-DATA moment-arm table)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="qd_start[2]" valueReference="30" causality="parameter" variability="fixed" description="Generalized speed dq2/dt at the start">
-      <Real start="1.4136414302820053" unit="rad/s"/>
+    <ScalarVariable name="l0_st_vasti" valueReference="30" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_vasti">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="qd_start[3]" valueReference="31" causality="parameter" variability="fixed" description="Generalized speed dq3/dt at the start">
-      <Real start="1.090930715970198" unit="rad/s"/>
+    <ScalarVariable name="alpha0_st_vasti" valueReference="31" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of st_vasti">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="qd_start[4]" valueReference="32" causality="parameter" variability="fixed" description="Generalized speed dq4/dt at the start">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="l_ts_st_vasti" valueReference="32" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_vasti">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="qd_start[5]" valueReference="33" causality="parameter" variability="fixed" description="Generalized speed dq5/dt at the start">
-      <Real start="0.5582548773977734" unit="rad/s"/>
+    <ScalarVariable name="F0_st_gluteus" valueReference="33" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of st_gluteus (gait2392 glut_med1-3 + glut_min1-3: F0 summed, l0/l_ts/pennation/points F0-weighted means)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="qd_start[6]" valueReference="34" causality="parameter" variability="fixed" description="Generalized speed dq6/dt at the start">
-      <Real start="-3.6035691137113246" unit="rad/s"/>
+    <ScalarVariable name="l0_st_gluteus" valueReference="34" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="qd_start[7]" valueReference="35" causality="parameter" variability="fixed" description="Generalized speed dq7/dt at the start">
-      <Real start="3.0195906382131805" unit="rad/s"/>
+    <ScalarVariable name="alpha0_st_gluteus" valueReference="35" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of st_gluteus">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="qd_start[8]" valueReference="36" causality="parameter" variability="fixed" description="Generalized speed dq8/dt at the start">
-      <Real start="5.6850222444595335" unit="rad/s"/>
+    <ScalarVariable name="l_ts_st_gluteus" valueReference="36" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="q[1]" valueReference="37" causality="output" variability="continuous" description="Generalized coordinate q1 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="F0_st_iliopsoas" valueReference="37" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of st_iliopsoas (gait10dof18musc iliopsoas_r (psoas path P1-P3 pelvis, P4, P5 femur))">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="q[2]" valueReference="38" causality="output" variability="continuous" description="Generalized coordinate q2 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l0_st_iliopsoas" valueReference="38" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_iliopsoas">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="q[3]" valueReference="39" causality="output" variability="continuous" description="Generalized coordinate q3 (chapter Figure 8; see the documentation)">
+    <ScalarVariable name="alpha0_st_iliopsoas" valueReference="39" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of st_iliopsoas">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="q[4]" valueReference="40" causality="output" variability="continuous" description="Generalized coordinate q4 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l_ts_st_iliopsoas" valueReference="40" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_iliopsoas">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="q[5]" valueReference="41" causality="output" variability="continuous" description="Generalized coordinate q5 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="F0_sw_dorsiflexors" valueReference="41" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of sw_dorsiflexors (gait10dof18musc tib_ant_r (the group is tibialis anterior alone; gait2392&apos;s ext_dig/ext_hal not added): P1, P2 tibia, P3 calcn)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="q[6]" valueReference="42" causality="output" variability="continuous" description="Generalized coordinate q6 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l0_sw_dorsiflexors" valueReference="42" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_dorsiflexors">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="q[7]" valueReference="43" causality="output" variability="continuous" description="Generalized coordinate q7 (chapter Figure 8; see the documentation)">
+    <ScalarVariable name="alpha0_sw_dorsiflexors" valueReference="43" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of sw_dorsiflexors">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="q[8]" valueReference="44" causality="output" variability="continuous" description="Generalized coordinate q8 (chapter Figure 8; see the documentation)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l_ts_sw_dorsiflexors" valueReference="44" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_dorsiflexors">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="qd[1]" valueReference="45" causality="output" variability="continuous" description="Generalized speed dq1/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="F0_sw_hamstrings" valueReference="45" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of sw_hamstrings (gait10dof18musc hamstrings_r (bifemlh path: P1 pelvis, P2, P3 tibia); knee part by the REFERENCE-DATA moment-arm table)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="qd[2]" valueReference="46" causality="output" variability="continuous" description="Generalized speed dq2/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="l0_sw_hamstrings" valueReference="46" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_hamstrings">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="qd[3]" valueReference="47" causality="output" variability="continuous" description="Generalized speed dq3/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="alpha0_sw_hamstrings" valueReference="47" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of sw_hamstrings">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="qd[4]" valueReference="48" causality="output" variability="continuous" description="Generalized speed dq4/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="l_ts_sw_hamstrings" valueReference="48" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_hamstrings">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="qd[5]" valueReference="49" causality="output" variability="continuous" description="Generalized speed dq5/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="F0_sw_vasti" valueReference="49" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of sw_vasti (gait10dof18musc vasti_r (vas_int path P1, P2 femur, P4 tibia at full extension); knee part by the REFERENCE-DATA moment-arm table)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="qd[6]" valueReference="50" causality="output" variability="continuous" description="Generalized speed dq6/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="l0_sw_vasti" valueReference="50" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_vasti">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="qd[7]" valueReference="51" causality="output" variability="continuous" description="Generalized speed dq7/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="alpha0_sw_vasti" valueReference="51" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of sw_vasti">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="qd[8]" valueReference="52" causality="output" variability="continuous" description="Generalized speed dq8/dt">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="l_ts_sw_vasti" valueReference="52" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_vasti">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="ankle_dorsiflexion_st" valueReference="53" causality="output" variability="continuous" description="Joint angle ankle_dorsiflexion_st (Figure 11; flexion and dorsiflexion positive)">
-      <Real unit="rad"/>
+    <ScalarVariable name="F0_sw_gluteus" valueReference="53" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of sw_gluteus (gait2392 glut_med1-3 + glut_min1-3: F0 summed, l0/l_ts/pennation/points F0-weighted means)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="knee_flexion_st" valueReference="54" causality="output" variability="continuous" description="Joint angle knee_flexion_st (Figure 11; flexion and dorsiflexion positive)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l0_sw_gluteus" valueReference="54" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="hip_flexion_st" valueReference="55" causality="output" variability="continuous" description="Joint angle hip_flexion_st (Figure 11; flexion and dorsiflexion positive)">
+    <ScalarVariable name="alpha0_sw_gluteus" valueReference="55" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of sw_gluteus">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="hip_abduction_st" valueReference="56" causality="output" variability="continuous" description="Joint angle hip_abduction_st (Figure 11; flexion and dorsiflexion positive)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l_ts_sw_gluteus" valueReference="56" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="hip_flexion_sw" valueReference="57" causality="output" variability="continuous" description="Joint angle hip_flexion_sw (Figure 11; flexion and dorsiflexion positive)">
-      <Real unit="rad"/>
+    <ScalarVariable name="F0_sw_iliopsoas" valueReference="57" causality="calculatedParameter" variability="fixed" description="Maximal isometric force F0 of sw_iliopsoas (gait10dof18musc iliopsoas_r (psoas path P1-P3 pelvis, P4, P5 femur))">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="knee_flexion_sw" valueReference="58" causality="output" variability="continuous" description="Joint angle knee_flexion_sw (Figure 11; flexion and dorsiflexion positive)">
-      <Real unit="rad"/>
+    <ScalarVariable name="l0_sw_iliopsoas" valueReference="58" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_iliopsoas">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="ankle_dorsiflexion_sw" valueReference="59" causality="output" variability="continuous" description="Joint angle ankle_dorsiflexion_sw (Figure 11; flexion and dorsiflexion positive)">
+    <ScalarVariable name="alpha0_sw_iliopsoas" valueReference="59" causality="calculatedParameter" variability="fixed" description="Pennation angle alpha0 of sw_iliopsoas">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="z_heel_st" valueReference="60" causality="output" variability="continuous" description="Height of the stance heel above the ground">
+    <ScalarVariable name="l_ts_sw_iliopsoas" valueReference="60" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_iliopsoas">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="z_heel_sw" valueReference="61" causality="output" variability="continuous" description="Height of the swing heel above the ground">
-      <Real unit="m"/>
+    <ScalarVariable name="q_start[1]" valueReference="61" causality="parameter" variability="fixed" description="Generalized coordinate q1 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="-0.018283476734360444" unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="grf_st_x" valueReference="62" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), x (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[2]" valueReference="62" causality="parameter" variability="fixed" description="Generalized coordinate q2 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="1.5810428524597115" unit="rad"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="grf_st_y" valueReference="63" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), y (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[3]" valueReference="63" causality="parameter" variability="fixed" description="Generalized coordinate q3 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="1.1925113323152337" unit="rad"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="grf_st_z" valueReference="64" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), z (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[4]" valueReference="64" causality="parameter" variability="fixed" description="Generalized coordinate q4 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="grf_sw_x" valueReference="65" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), x (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[5]" valueReference="65" causality="parameter" variability="fixed" description="Generalized coordinate q5 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="1.4417273072166101" unit="rad"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="grf_sw_y" valueReference="66" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), y (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[6]" valueReference="66" causality="parameter" variability="fixed" description="Generalized coordinate q6 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="1.679590958315105" unit="rad"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="grf_sw_z" valueReference="67" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), z (x forward, y left, z up)">
-      <Real unit="N"/>
+    <ScalarVariable name="q_start[7]" valueReference="67" causality="parameter" variability="fixed" description="Generalized coordinate q7 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="2.453669823567259" unit="rad"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="l_mt_st_soleus" valueReference="68" causality="output" variability="continuous" description="Musculotendon path length of st_soleus">
-      <Real unit="m"/>
+    <ScalarVariable name="q_start[8]" valueReference="68" causality="parameter" variability="fixed" description="Generalized coordinate q8 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+      <Real start="0.9421977131872793" unit="rad"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="l_mt_st_gastrocnemius" valueReference="69" causality="output" variability="continuous" description="Musculotendon path length of st_gastrocnemius">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[1]" valueReference="69" causality="parameter" variability="fixed" description="Generalized speed dq1/dt at the start">
+      <Real start="0.20952336612924505" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="l_mt_st_vasti" valueReference="70" causality="output" variability="continuous" description="Musculotendon path length of st_vasti">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[2]" valueReference="70" causality="parameter" variability="fixed" description="Generalized speed dq2/dt at the start">
+      <Real start="1.4136414302820053" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="l_mt_st_gluteus" valueReference="71" causality="output" variability="continuous" description="Musculotendon path length of st_gluteus">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[3]" valueReference="71" causality="parameter" variability="fixed" description="Generalized speed dq3/dt at the start">
+      <Real start="1.090930715970198" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="l_mt_st_iliopsoas" valueReference="72" causality="output" variability="continuous" description="Musculotendon path length of st_iliopsoas">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[4]" valueReference="72" causality="parameter" variability="fixed" description="Generalized speed dq4/dt at the start">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="l_mt_sw_dorsiflexors" valueReference="73" causality="output" variability="continuous" description="Musculotendon path length of sw_dorsiflexors">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[5]" valueReference="73" causality="parameter" variability="fixed" description="Generalized speed dq5/dt at the start">
+      <Real start="0.5582548773977734" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="l_mt_sw_hamstrings" valueReference="74" causality="output" variability="continuous" description="Musculotendon path length of sw_hamstrings">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[6]" valueReference="74" causality="parameter" variability="fixed" description="Generalized speed dq6/dt at the start">
+      <Real start="-3.6035691137113246" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="l_mt_sw_vasti" valueReference="75" causality="output" variability="continuous" description="Musculotendon path length of sw_vasti">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[7]" valueReference="75" causality="parameter" variability="fixed" description="Generalized speed dq7/dt at the start">
+      <Real start="3.0195906382131805" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="l_mt_sw_gluteus" valueReference="76" causality="output" variability="continuous" description="Musculotendon path length of sw_gluteus">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_start[8]" valueReference="76" causality="parameter" variability="fixed" description="Generalized speed dq8/dt at the start">
+      <Real start="5.6850222444595335" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="l_mt_sw_iliopsoas" valueReference="77" causality="output" variability="continuous" description="Musculotendon path length of sw_iliopsoas">
-      <Real unit="m"/>
+    <ScalarVariable name="q[1]" valueReference="77" causality="output" variability="continuous" description="Generalized coordinate q1 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="v_mt_st_soleus" valueReference="78" causality="output" variability="continuous" description="Musculotendon path speed of st_soleus (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[2]" valueReference="78" causality="output" variability="continuous" description="Generalized coordinate q2 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="v_mt_st_gastrocnemius" valueReference="79" causality="output" variability="continuous" description="Musculotendon path speed of st_gastrocnemius (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[3]" valueReference="79" causality="output" variability="continuous" description="Generalized coordinate q3 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="v_mt_st_vasti" valueReference="80" causality="output" variability="continuous" description="Musculotendon path speed of st_vasti (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[4]" valueReference="80" causality="output" variability="continuous" description="Generalized coordinate q4 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="v_mt_st_gluteus" valueReference="81" causality="output" variability="continuous" description="Musculotendon path speed of st_gluteus (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[5]" valueReference="81" causality="output" variability="continuous" description="Generalized coordinate q5 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="v_mt_st_iliopsoas" valueReference="82" causality="output" variability="continuous" description="Musculotendon path speed of st_iliopsoas (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[6]" valueReference="82" causality="output" variability="continuous" description="Generalized coordinate q6 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="v_mt_sw_dorsiflexors" valueReference="83" causality="output" variability="continuous" description="Musculotendon path speed of sw_dorsiflexors (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[7]" valueReference="83" causality="output" variability="continuous" description="Generalized coordinate q7 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="v_mt_sw_hamstrings" valueReference="84" causality="output" variability="continuous" description="Musculotendon path speed of sw_hamstrings (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="q[8]" valueReference="84" causality="output" variability="continuous" description="Generalized coordinate q8 (chapter Figure 8; see the documentation)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="v_mt_sw_vasti" valueReference="85" causality="output" variability="continuous" description="Musculotendon path speed of sw_vasti (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="qd[1]" valueReference="85" causality="output" variability="continuous" description="Generalized speed dq1/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="v_mt_sw_gluteus" valueReference="86" causality="output" variability="continuous" description="Musculotendon path speed of sw_gluteus (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="qd[2]" valueReference="86" causality="output" variability="continuous" description="Generalized speed dq2/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="v_mt_sw_iliopsoas" valueReference="87" causality="output" variability="continuous" description="Musculotendon path speed of sw_iliopsoas (lengthening positive)">
-      <Real unit="m/s"/>
+    <ScalarVariable name="qd[3]" valueReference="87" causality="output" variability="continuous" description="Generalized speed dq3/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="F_t_norm_st_soleus" valueReference="88" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_soleus (F0 = 5137 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd[4]" valueReference="88" causality="output" variability="continuous" description="Generalized speed dq4/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="F_t_norm_st_gastrocnemius" valueReference="89" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_gastrocnemius (F0 = 2500 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd[5]" valueReference="89" causality="output" variability="continuous" description="Generalized speed dq5/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="F_t_norm_st_vasti" valueReference="90" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_vasti (F0 = 5000 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd[6]" valueReference="90" causality="output" variability="continuous" description="Generalized speed dq6/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="F_t_norm_st_gluteus" valueReference="91" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_gluteus (F0 = 2923 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd[7]" valueReference="91" causality="output" variability="continuous" description="Generalized speed dq7/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="F_t_norm_st_iliopsoas" valueReference="92" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_iliopsoas (F0 = 2342 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd[8]" valueReference="92" causality="output" variability="continuous" description="Generalized speed dq8/dt">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="F_t_norm_sw_dorsiflexors" valueReference="93" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_dorsiflexors (F0 = 3000 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="ankle_dorsiflexion_st" valueReference="93" causality="output" variability="continuous" description="Joint angle ankle_dorsiflexion_st (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="F_t_norm_sw_hamstrings" valueReference="94" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_hamstrings (F0 = 2700 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="knee_flexion_st" valueReference="94" causality="output" variability="continuous" description="Joint angle knee_flexion_st (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="F_t_norm_sw_vasti" valueReference="95" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_vasti (F0 = 5000 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="hip_flexion_st" valueReference="95" causality="output" variability="continuous" description="Joint angle hip_flexion_st (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="F_t_norm_sw_gluteus" valueReference="96" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_gluteus (F0 = 2923 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="hip_abduction_st" valueReference="96" causality="output" variability="continuous" description="Joint angle hip_abduction_st (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="F_t_norm_sw_iliopsoas" valueReference="97" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_iliopsoas (F0 = 2342 N)">
-      <Real unit="1"/>
+    <ScalarVariable name="hip_flexion_sw" valueReference="97" causality="output" variability="continuous" description="Joint angle hip_flexion_sw (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="tibia_F_knee_zeta" valueReference="98" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, zeta component in the tibia frame">
-      <Real unit="N"/>
+    <ScalarVariable name="knee_flexion_sw" valueReference="98" causality="output" variability="continuous" description="Joint angle knee_flexion_sw (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="tibia_F_knee_eta" valueReference="99" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, eta component in the tibia frame">
-      <Real unit="N"/>
+    <ScalarVariable name="ankle_dorsiflexion_sw" valueReference="99" causality="output" variability="continuous" description="Joint angle ankle_dorsiflexion_sw (Figure 11; flexion and dorsiflexion positive)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="tibia_F_knee_xi" valueReference="100" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, xi component in the tibia frame">
-      <Real unit="N"/>
+    <ScalarVariable name="z_heel_st" valueReference="100" causality="output" variability="continuous" description="Height of the stance heel above the ground">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tibia_M_knee_zeta" valueReference="101" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), zeta component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="z_heel_sw" valueReference="101" causality="output" variability="continuous" description="Height of the swing heel above the ground">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tibia_M_knee_eta" valueReference="102" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), eta component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grf_st_x" valueReference="102" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), x (x forward, y left, z up)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="tibia_M_knee_xi" valueReference="103" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), xi component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grf_st_y" valueReference="103" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), y (x forward, y left, z up)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="tibia_F_ankle_zeta" valueReference="104" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, zeta component in the tibia frame">
+    <ScalarVariable name="grf_st_z" valueReference="104" causality="output" variability="continuous" description="Ground reaction force on the stance foot (toe pin and heel spring), z (x forward, y left, z up)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="tibia_F_ankle_eta" valueReference="105" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, eta component in the tibia frame">
+    <ScalarVariable name="grf_sw_x" valueReference="105" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), x (x forward, y left, z up)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="tibia_F_ankle_xi" valueReference="106" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, xi component in the tibia frame">
+    <ScalarVariable name="grf_sw_y" valueReference="106" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), y (x forward, y left, z up)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="107" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), zeta component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grf_sw_z" valueReference="107" causality="output" variability="continuous" description="Ground reaction force on the swing foot (heel spring and friction), z (x forward, y left, z up)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="tibia_M_ankle_eta" valueReference="108" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), eta component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="l_mt_st_soleus" valueReference="108" causality="output" variability="continuous" description="Musculotendon path length of st_soleus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="tibia_M_ankle_xi" valueReference="109" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), xi component in the tibia frame">
-      <Real unit="N.m"/>
+    <ScalarVariable name="l_mt_st_gastrocnemius" valueReference="109" causality="output" variability="continuous" description="Musculotendon path length of st_gastrocnemius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="tibia_muscle[1].F_zeta" valueReference="110" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), zeta component">
-      <Real unit="N"/>
+    <ScalarVariable name="l_mt_st_vasti" valueReference="110" causality="output" variability="continuous" description="Musculotendon path length of st_vasti">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="tibia_muscle[1].F_eta" valueReference="111" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), eta component">
-      <Real unit="N"/>
+    <ScalarVariable name="l_mt_st_gluteus" valueReference="111" causality="output" variability="continuous" description="Musculotendon path length of st_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="tibia_muscle[1].F_xi" valueReference="112" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), xi component">
-      <Real unit="N"/>
+    <ScalarVariable name="l_mt_st_iliopsoas" valueReference="112" causality="output" variability="continuous" description="Musculotendon path length of st_iliopsoas">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="tibia_muscle[1].r_zeta" valueReference="113" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, zeta">
+    <ScalarVariable name="l_mt_sw_dorsiflexors" valueReference="113" causality="output" variability="continuous" description="Musculotendon path length of sw_dorsiflexors">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="tibia_muscle[1].r_eta" valueReference="114" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, eta">
+    <ScalarVariable name="l_mt_sw_hamstrings" valueReference="114" causality="output" variability="continuous" description="Musculotendon path length of sw_hamstrings">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="tibia_muscle[1].r_xi" valueReference="115" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, xi">
+    <ScalarVariable name="l_mt_sw_vasti" valueReference="115" causality="output" variability="continuous" description="Musculotendon path length of sw_vasti">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="tibia_muscle[2].F_zeta" valueReference="116" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), zeta component">
-      <Real unit="N"/>
+    <ScalarVariable name="l_mt_sw_gluteus" valueReference="116" causality="output" variability="continuous" description="Musculotendon path length of sw_gluteus">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="tibia_muscle[2].F_eta" valueReference="117" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), eta component">
-      <Real unit="N"/>
+    <ScalarVariable name="l_mt_sw_iliopsoas" valueReference="117" causality="output" variability="continuous" description="Musculotendon path length of sw_iliopsoas">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="tibia_muscle[2].F_xi" valueReference="118" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), xi component">
-      <Real unit="N"/>
+    <ScalarVariable name="v_mt_st_soleus" valueReference="118" causality="output" variability="continuous" description="Musculotendon path speed of st_soleus (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="tibia_muscle[2].r_zeta" valueReference="119" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, zeta">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_st_gastrocnemius" valueReference="119" causality="output" variability="continuous" description="Musculotendon path speed of st_gastrocnemius (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="tibia_muscle[2].r_eta" valueReference="120" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, eta">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_st_vasti" valueReference="120" causality="output" variability="continuous" description="Musculotendon path speed of st_vasti (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="tibia_muscle[2].r_xi" valueReference="121" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, xi">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_st_gluteus" valueReference="121" causality="output" variability="continuous" description="Musculotendon path speed of st_gluteus (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="tibia_muscle[3].F_zeta" valueReference="122" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), zeta component">
-      <Real unit="N"/>
+    <ScalarVariable name="v_mt_st_iliopsoas" valueReference="122" causality="output" variability="continuous" description="Musculotendon path speed of st_iliopsoas (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="tibia_muscle[3].F_eta" valueReference="123" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), eta component">
-      <Real unit="N"/>
+    <ScalarVariable name="v_mt_sw_dorsiflexors" valueReference="123" causality="output" variability="continuous" description="Musculotendon path speed of sw_dorsiflexors (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="tibia_muscle[3].F_xi" valueReference="124" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), xi component">
-      <Real unit="N"/>
+    <ScalarVariable name="v_mt_sw_hamstrings" valueReference="124" causality="output" variability="continuous" description="Musculotendon path speed of sw_hamstrings (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="tibia_muscle[3].r_zeta" valueReference="125" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, zeta">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_sw_vasti" valueReference="125" causality="output" variability="continuous" description="Musculotendon path speed of sw_vasti (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="tibia_muscle[3].r_eta" valueReference="126" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, eta">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_sw_gluteus" valueReference="126" causality="output" variability="continuous" description="Musculotendon path speed of sw_gluteus (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="tibia_muscle[3].r_xi" valueReference="127" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, xi">
-      <Real unit="m"/>
+    <ScalarVariable name="v_mt_sw_iliopsoas" valueReference="127" causality="output" variability="continuous" description="Musculotendon path speed of sw_iliopsoas (lengthening positive)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="tibia_muscle[4].F_zeta" valueReference="128" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), zeta component">
-      <Real unit="N"/>
+    <ScalarVariable name="F_t_norm_st_soleus" valueReference="128" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_soleus (F0 = 5137 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="tibia_muscle[4].F_eta" valueReference="129" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), eta component">
-      <Real unit="N"/>
+    <ScalarVariable name="F_t_norm_st_gastrocnemius" valueReference="129" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_gastrocnemius (F0 = 2500 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="tibia_muscle[4].F_xi" valueReference="130" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), xi component">
-      <Real unit="N"/>
+    <ScalarVariable name="F_t_norm_st_vasti" valueReference="130" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_vasti (F0 = 5000 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="tibia_muscle[4].r_zeta" valueReference="131" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, zeta">
-      <Real unit="m"/>
+    <ScalarVariable name="F_t_norm_st_gluteus" valueReference="131" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_gluteus (F0 = 2923 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="tibia_muscle[4].r_eta" valueReference="132" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, eta">
-      <Real unit="m"/>
+    <ScalarVariable name="F_t_norm_st_iliopsoas" valueReference="132" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of st_iliopsoas (F0 = 2342 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="tibia_muscle[4].r_xi" valueReference="133" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, xi">
-      <Real unit="m"/>
+    <ScalarVariable name="F_t_norm_sw_dorsiflexors" valueReference="133" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_dorsiflexors (F0 = 3000 N)">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="tibia_R[1,1]" valueReference="134" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the zeta axis in the ground frame">
+    <ScalarVariable name="F_t_norm_sw_hamstrings" valueReference="134" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_hamstrings (F0 = 2700 N)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="tibia_R[1,2]" valueReference="135" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the eta axis in the ground frame">
+    <ScalarVariable name="F_t_norm_sw_vasti" valueReference="135" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_vasti (F0 = 5000 N)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="tibia_R[1,3]" valueReference="136" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the xi axis in the ground frame">
+    <ScalarVariable name="F_t_norm_sw_gluteus" valueReference="136" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_gluteus (F0 = 2923 N)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="tibia_R[2,1]" valueReference="137" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the zeta axis in the ground frame">
+    <ScalarVariable name="F_t_norm_sw_iliopsoas" valueReference="137" causality="output" variability="continuous" description="Normalised tendon force F_t/F0 of sw_iliopsoas (F0 = 2342 N)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="tibia_R[2,2]" valueReference="138" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the eta axis in the ground frame">
-      <Real unit="1"/>
+    <ScalarVariable name="tibia_F_knee_zeta" valueReference="138" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, zeta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="tibia_R[2,3]" valueReference="139" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the xi axis in the ground frame">
-      <Real unit="1"/>
+    <ScalarVariable name="tibia_F_knee_eta" valueReference="139" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, eta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="tibia_R[3,1]" valueReference="140" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the zeta axis in the ground frame">
-      <Real unit="1"/>
+    <ScalarVariable name="tibia_F_knee_xi" valueReference="140" causality="output" variability="continuous" description="Knee joint reaction force on the stance tibia at the knee centre, xi component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="tibia_R[3,2]" valueReference="141" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the eta axis in the ground frame">
-      <Real unit="1"/>
+    <ScalarVariable name="tibia_M_knee_zeta" valueReference="141" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), zeta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="tibia_R[3,3]" valueReference="142" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the xi axis in the ground frame">
+    <ScalarVariable name="tibia_M_knee_eta" valueReference="142" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), eta component in the tibia frame">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="tibia_M_knee_xi" valueReference="143" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), xi component in the tibia frame">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="tibia_F_ankle_zeta" valueReference="144" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, zeta component in the tibia frame">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="tibia_F_ankle_eta" valueReference="145" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, eta component in the tibia frame">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="tibia_F_ankle_xi" valueReference="146" causality="output" variability="continuous" description="Ankle joint reaction force on the stance tibia at the ankle centre, xi component in the tibia frame">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="147" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), zeta component in the tibia frame">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="tibia_M_ankle_eta" valueReference="148" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), eta component in the tibia frame">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="tibia_M_ankle_xi" valueReference="149" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), xi component in the tibia frame">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="tibia_muscle[1].F_zeta" valueReference="150" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), zeta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="tibia_muscle[1].F_eta" valueReference="151" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), eta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="tibia_muscle[1].F_xi" valueReference="152" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 1 (st_soleus), xi component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="tibia_muscle[1].r_zeta" valueReference="153" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, zeta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="tibia_muscle[1].r_eta" valueReference="154" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, eta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="tibia_muscle[1].r_xi" valueReference="155" causality="output" variability="continuous" description="Attachment point of muscle 1 (st_soleus) in the tibia frame, xi">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="tibia_muscle[2].F_zeta" valueReference="156" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), zeta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="tibia_muscle[2].F_eta" valueReference="157" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), eta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="tibia_muscle[2].F_xi" valueReference="158" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 2 (st_vasti), xi component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="tibia_muscle[2].r_zeta" valueReference="159" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, zeta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="tibia_muscle[2].r_eta" valueReference="160" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, eta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="tibia_muscle[2].r_xi" valueReference="161" causality="output" variability="continuous" description="Attachment point of muscle 2 (st_vasti) in the tibia frame, xi">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="tibia_muscle[3].F_zeta" valueReference="162" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), zeta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="tibia_muscle[3].F_eta" valueReference="163" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), eta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="tibia_muscle[3].F_xi" valueReference="164" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 3 (unused: zero), xi component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="tibia_muscle[3].r_zeta" valueReference="165" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, zeta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="tibia_muscle[3].r_eta" valueReference="166" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, eta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="tibia_muscle[3].r_xi" valueReference="167" causality="output" variability="continuous" description="Attachment point of muscle 3 (unused: zero) in the tibia frame, xi">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="tibia_muscle[4].F_zeta" valueReference="168" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), zeta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="tibia_muscle[4].F_eta" valueReference="169" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), eta component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="tibia_muscle[4].F_xi" valueReference="170" causality="output" variability="continuous" description="Force on the stance tibia of attached muscle 4 (unused: zero), xi component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="tibia_muscle[4].r_zeta" valueReference="171" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, zeta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="tibia_muscle[4].r_eta" valueReference="172" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, eta">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="tibia_muscle[4].r_xi" valueReference="173" causality="output" variability="continuous" description="Attachment point of muscle 4 (unused: zero) in the tibia frame, xi">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="tibia_R[1,1]" valueReference="174" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the zeta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="tibia_R[1,2]" valueReference="175" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the eta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="tibia_R[1,3]" valueReference="176" causality="output" variability="continuous" description="Orientation of the tibia frame: component x of the xi axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="tibia_R[2,1]" valueReference="177" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the zeta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="tibia_R[2,2]" valueReference="178" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the eta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="tibia_R[2,3]" valueReference="179" causality="output" variability="continuous" description="Orientation of the tibia frame: component y of the xi axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="tibia_R[3,1]" valueReference="180" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the zeta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="tibia_R[3,2]" valueReference="181" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the eta axis in the ground frame">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="tibia_R[3,3]" valueReference="182" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the xi axis in the ground frame">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
@@ -657,169 +777,249 @@
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
       <Unknown index="127" dependencies=""/>
       <Unknown index="128" dependencies=""/>
       <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10"/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

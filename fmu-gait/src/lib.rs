@@ -29,6 +29,8 @@ pub struct Vrs {
     pub excitation: [u32; N_MUSCLES],
     pub muscles: u32,
     pub rtol: u32,
+    /// Per actuator: F0, l0, alpha0, l_ts (calculated parameters, to configure muscle FMUs).
+    pub actuator: [[u32; 4]; N_MUSCLES],
     pub q_start: [u32; NQ],
     pub u_start: [u32; NQ],
     pub q: [u32; NQ],
@@ -67,6 +69,17 @@ fn build() -> (Description, Vrs) {
     let all_f_t = leak_vrs(f_t.to_vec());
     let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
     let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator").range(Some(1e-12), Some(1e-2)));
+    // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
+    let actuator = MUSCLES.enumerate_map(|k, m| {
+        let g = &gm.geometry[k];
+        let calc = |name: String, unit: &'static str, d: String| Variable::real(leak(name), C::CalculatedParameter, V::Fixed, None, unit, leak(d));
+        [
+            t.add(calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source))),
+            t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m}"))),
+            t.add(calc(format!("alpha0_{m}"), "rad", format!("Pennation angle alpha0 of {m}"))),
+            t.add(calc(format!("l_ts_{m}"), "m", format!("Tendon slack length l_ts of {m}"))),
+        ]
+    });
     let q_start: [u32; NQ] = std::array::from_fn(|i| {
         t.add(Variable::real(leak(format!("q_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[i]), "rad", leak(format!("Generalized coordinate q{} at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)", i + 1))))
     });
@@ -132,6 +145,7 @@ fn build() -> (Description, Vrs) {
         excitation,
         muscles,
         rtol,
+        actuator,
         q_start,
         u_start,
         q,
@@ -256,6 +270,10 @@ impl GaitFmu {
             }
         }
         for k in 0..N_MUSCLES {
+            let g = &m.geometry[k];
+            for (vr, x) in o.actuator[k].iter().zip([g.f0, g.l0, g.pennation, g.l_ts]) {
+                put(v, *vr, x);
+            }
             put(v, o.l_mt[k], r.l_mt[k]);
             put(v, o.v_mt[k], r.v_mt[k]);
             put(v, o.f_t_norm[k], f_t[k] / m.geometry[k].f0);
