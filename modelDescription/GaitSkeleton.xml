@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{b53ac346-6fd0-52d5-a5c8-5b9cddc00948}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{574330eb-0f6f-56cd-a62c-b6a3b3e8fad6}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -10,14 +10,6 @@
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="MuscleForces" description="Where the muscle forces come from">
-      <Enumeration>
-        <Item name="external" value="1" description="Tendon forces are inputs (F_t_*), held over each step"/>
-        <Item name="internal" value="2" description="The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls of the FMI functions and model events"/>
     <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
@@ -108,8 +100,8 @@
       <Real start="0.0" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="muscles" valueReference="0" causality="parameter" variability="fixed" description="Where the muscle forces come from">
-      <Enumeration declaredType="MuscleForces" start="1"/>
+    <ScalarVariable name="muscles" valueReference="0" causality="parameter" variability="fixed" description="Where the muscle forces come from (1 = external, 2 = internal)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="rtol" valueReference="20" causality="parameter" variability="fixed" description="Relative tolerance of the step integrator">

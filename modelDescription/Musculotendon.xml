@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Musculotendon" guid="{03886e5c-5a99-5405-9721-170685899868}" description="Hill-type musculotendon actuator (Martin &amp; Schovanec, section 2): activation dynamics, generic tendon, passive and active force-length, force-velocity, pennation; massless (2.2.8) or with muscle mass (2.2.7)" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Musculotendon" guid="{ebd8555c-24e2-51a4-a2c2-78da9229c7ea}" description="Hill-type musculotendon actuator (Martin &amp; Schovanec, section 2): activation dynamics, generic tendon, passive and active force-length, force-velocity, pennation; massless (2.2.8) or with muscle mass (2.2.7)" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Musculotendon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -11,26 +11,6 @@
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="ActiveForceLength" description="Active force-length relation">
-      <Enumeration>
-        <Item name="spline" value="1" description="Natural cubic spline through the SIMM generic data (Delp 1990)"/>
-        <Item name="parabola" value="2" description="The chapter&apos;s parabola 1 - ((l_m/l0 - 1)/0.5)^2"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ForceVelocity" description="Force-velocity relation">
-      <Enumeration>
-        <Item name="spline" value="1" description="Natural cubic spline through the SIMM generic data (Delp 1990)"/>
-        <Item name="hill" value="2" description="Hill&apos;s hyperbola when shortening, a hyperbola to the eccentric limit when lengthening"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Contraction" description="Contraction dynamics">
-      <Enumeration>
-        <Item name="massless" value="1" description="No fibre mass: tendon force is the state, through f_v^-1 (chapter 2.2.8)"/>
-        <Item name="with_mass" value="2" description="Fibre mass: fibre length and speed are states, forward f_v (chapter 2.2.7)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls of the FMI functions and model events"/>
     <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
@@ -145,16 +125,16 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="active_force_length" valueReference="0" causality="parameter" variability="fixed" description="Active force-length curve f_l">
-      <Enumeration declaredType="ActiveForceLength" start="1"/>
+    <ScalarVariable name="active_force_length" valueReference="0" causality="parameter" variability="fixed" description="Active force-length curve f_l (1 = spline, 2 = parabola)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="force_velocity" valueReference="1" causality="parameter" variability="fixed" description="Force-velocity curve f_v">
-      <Enumeration declaredType="ForceVelocity" start="1"/>
+    <ScalarVariable name="force_velocity" valueReference="1" causality="parameter" variability="fixed" description="Force-velocity curve f_v (1 = spline, 2 = hill)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="contraction" valueReference="2" causality="parameter" variability="fixed" description="Contraction model">
-      <Enumeration declaredType="Contraction" start="1"/>
+    <ScalarVariable name="contraction" valueReference="2" causality="parameter" variability="fixed" description="Contraction model (1 = massless, 2 = with_mass)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

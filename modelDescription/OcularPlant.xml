@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{ef7d9b77-7a74-5c0e-b865-83b53afde4d9}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{0b11e8e2-82bf-5f1a-8c28-faf9ce81a88c}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OcularPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -14,20 +14,6 @@
     <Unit name="gf.s/deg"><BaseUnit kg="1" m="1" s="-1" rad="-1" factor="0.5618796561619688"/></Unit>
     <Unit name="gf.s2/deg"><BaseUnit kg="1" m="1" rad="-1" factor="0.5618796561619688"/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="NeuralInput" description="Source of the innervations">
-      <Enumeration>
-        <Item name="pulse_step" value="1" description="The internal pulse-step generator"/>
-        <Item name="inputs" value="2" description="The inputs n1, n2 (held over each step)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="PulseStepSource" description="How the pulse-step is set">
-      <Enumeration>
-        <Item name="rule" value="1" description="From the amplitude: steps from the static equilibrium at the target, fixed burst height, width solved to land on the target"/>
-        <Item name="explicit" value="2" description="From pulse_width, pulse_height, step1, step2, antagonist_pulse"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls of the FMI functions and model events"/>
     <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
@@ -46,12 +32,12 @@
       <Real start="0.17" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="neural_input" valueReference="0" causality="parameter" variability="fixed" description="Where the innervations come from">
-      <Enumeration declaredType="NeuralInput" start="1"/>
+    <ScalarVariable name="neural_input" valueReference="0" causality="parameter" variability="fixed" description="Where the innervations come from (1 = pulse_step, 2 = inputs)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="pulse_step" valueReference="1" causality="parameter" variability="fixed" description="How the internal pulse-step is set (neural_input = pulse_step)">
-      <Enumeration declaredType="PulseStepSource" start="1"/>
+    <ScalarVariable name="pulse_step" valueReference="1" causality="parameter" variability="fixed" description="How the internal pulse-step is set (neural_input = pulse_step) (1 = rule, 2 = explicit)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="amplitude" valueReference="2" causality="parameter" variability="fixed" description="Saccade amplitude A from the primary position (pulse_step = rule; 0.5 &lt;= |A|; the main sequence holds to about 20 deg); positive abducts">

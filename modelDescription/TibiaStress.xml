@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TibiaStress" guid="{e3cbdb53-da5b-53bf-865b-626a0ffbd4cf}" description="Tibia stress post-processor (Martin &amp; Schovanec, section 4.1): internal forces and moments at N sections from joint reactions and muscle forces, normal stress of biaxial bending and shear at the four cortices, with and without muscles" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="TibiaStress" guid="{e69b1dc0-4762-5409-96a4-4ce871c8dab9}" description="Tibia stress post-processor (Martin &amp; Schovanec, section 4.1): internal forces and moments at N sections from joint reactions and muscle forces, normal stress of biaxial bending and shear at the four cortices, with and without muscles" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TibiaStress" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -10,35 +10,6 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="MPa"><BaseUnit kg="1" m="-1" s="-2" factor="1000000.0"/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Side" description="Which tibia">
-      <Enumeration>
-        <Item name="right" value="1" description="Right tibia: +xi is lateral"/>
-        <Item name="left" value="2" description="Left tibia: +xi is medial"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="MuscleReactions" description="How the joint loads relate to the muscle forces">
-      <Enumeration>
-        <Item name="chapter" value="1" description="The chapter: joint loads are the skeleton&apos;s joint reactions; each muscle force is balanced by R_k1 = -F_k/2 at both joints and a couple R_k2"/>
-        <Item name="included" value="2" description="The joint loads already balance the muscle forces; nothing is added"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Residual" description="A net force/moment left on the bone">
-      <Enumeration>
-        <Item name="distribute" value="1" description="Spread uniformly along the bone (its distributed weight and inertia)"/>
-        <Item name="ankle" value="2" description="Taken up at the ankle centre (sections computed from the knee side, as the chapter&apos;s formulas)"/>
-        <Item name="reject" value="3" description="A discard if it exceeds residual_force_tol / residual_moment_tol"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Cortex" description="A cortex point of a section">
-      <Enumeration>
-        <Item name="anterior" value="1" description=""/>
-        <Item name="posterior" value="2" description=""/>
-        <Item name="medial" value="3" description=""/>
-        <Item name="lateral" value="4" description=""/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls of the FMI functions and model events"/>
     <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
@@ -217,16 +188,16 @@
       <Integer start="51" min="2" max="101"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="side" valueReference="1" causality="parameter" variability="fixed" description="Which tibia (names the medial and lateral cortex)">
-      <Enumeration declaredType="Side" start="1"/>
+    <ScalarVariable name="side" valueReference="1" causality="parameter" variability="fixed" description="Which tibia (names the medial and lateral cortex) (1 = right, 2 = left)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="reactions" valueReference="2" causality="parameter" variability="fixed" description="How the joint loads relate to the muscle forces">
-      <Enumeration declaredType="MuscleReactions" start="1"/>
+    <ScalarVariable name="reactions" valueReference="2" causality="parameter" variability="fixed" description="How the joint loads relate to the muscle forces (1 = chapter, 2 = included)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="residual" valueReference="3" causality="parameter" variability="fixed" description="What to do with a net force/moment left on the bone (its weight and inertia)">
-      <Enumeration declaredType="Residual" start="1"/>
+    <ScalarVariable name="residual" valueReference="3" causality="parameter" variability="fixed" description="What to do with a net force/moment left on the bone (its weight and inertia) (1 = distribute, 2 = ankle, 3 = reject)">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="zeta[1]" valueReference="41" causality="calculatedParameter" variability="fixed" description="Position of section 1 from the knee centre (slots past n_sections repeat the last)">
@@ -8721,8 +8692,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 2169 -->
-    <ScalarVariable name="site_sigma_max" valueReference="4" causality="output" variability="discrete" description="Where: cortex of sigma_max">
-      <Enumeration declaredType="Cortex"/>
+    <ScalarVariable name="site_sigma_max" valueReference="4" causality="output" variability="discrete" description="Where: cortex of sigma_max (1 = anterior, 2 = posterior, 3 = medial, 4 = lateral)">
+      <Integer min="1" max="4"/>
     </ScalarVariable>
     <!-- index 2170 -->
     <ScalarVariable name="sigma_min" valueReference="2164" causality="output" variability="continuous" description="Largest compressive axial stress on the bone (most negative sigma_zeta)">
@@ -8733,8 +8704,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 2172 -->
-    <ScalarVariable name="site_sigma_min" valueReference="5" causality="output" variability="discrete" description="Where: cortex of sigma_min">
-      <Enumeration declaredType="Cortex"/>
+    <ScalarVariable name="site_sigma_min" valueReference="5" causality="output" variability="discrete" description="Where: cortex of sigma_min (1 = anterior, 2 = posterior, 3 = medial, 4 = lateral)">
+      <Integer min="1" max="4"/>
     </ScalarVariable>
     <!-- index 2173 -->
     <ScalarVariable name="sigma_nm_max" valueReference="2166" causality="output" variability="continuous" description="Largest tensile axial stress without muscle forces (NM)">
@@ -8745,8 +8716,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 2175 -->
-    <ScalarVariable name="site_sigma_nm_max" valueReference="6" causality="output" variability="discrete" description="Where: cortex of sigma_nm_max">
-      <Enumeration declaredType="Cortex"/>
+    <ScalarVariable name="site_sigma_nm_max" valueReference="6" causality="output" variability="discrete" description="Where: cortex of sigma_nm_max (1 = anterior, 2 = posterior, 3 = medial, 4 = lateral)">
+      <Integer min="1" max="4"/>
     </ScalarVariable>
     <!-- index 2176 -->
     <ScalarVariable name="sigma_nm_min" valueReference="2168" causality="output" variability="continuous" description="Largest compressive axial stress without muscle forces (NM)">
@@ -8757,8 +8728,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 2178 -->
-    <ScalarVariable name="site_sigma_nm_min" valueReference="7" causality="output" variability="discrete" description="Where: cortex of sigma_nm_min">
-      <Enumeration declaredType="Cortex"/>
+    <ScalarVariable name="site_sigma_nm_min" valueReference="7" causality="output" variability="discrete" description="Where: cortex of sigma_nm_min (1 = anterior, 2 = posterior, 3 = medial, 4 = lateral)">
+      <Integer min="1" max="4"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

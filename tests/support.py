@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import shutil
 import tempfile
 from ctypes import byref
@@ -94,7 +95,8 @@ class Slave:
                 self.fmu.setReal([var.valueReference], [float(v)])
             elif var.type in ("Integer", "Enumeration"):
                 if isinstance(v, str):
-                    items = {i.name: int(i.value) for i in var.declaredType.items}
+                    # enumerations are Integer variables whose description ends "(1 = a, 2 = b)"
+                    items = {name: int(k) for k, name in re.findall(r"(\d+) = (\w+)", var.description or "")}
                     v = items[v]
                 self.fmu.setInteger([var.valueReference], [int(v)])
             elif var.type == "Boolean":

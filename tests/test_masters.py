@@ -25,16 +25,14 @@ def fmpy_trace(u: float, n: int, h: float) -> np.ndarray:
     return np.array(out)
 
 
-def test_runs_in_libcosim():
+def libcosim_run(u: float, n: int, h: float, integers: dict | None = None) -> float:
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
     from libcosimpy._internal import get_last_error_message
 
     log_output_level(CosimLogLevel.WARNING)
-    h, n, u = 1e-3, 200, 0.7
     ex = CosimExecution.from_step_size(step_size=int(round(h * 1e9)))  # libcosim counts nanoseconds
     slave = CosimLocalSlave(fmu_path=str(fmu_path(NAME)), instance_name="muscle")
     assert slave.ptr(), get_last_error_message()  # a NULL slave would crash add_local_slave
@@ -42,13 +40,34 @@ def test_runs_in_libcosim():
     vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
     ex.real_initial_value(idx, vr["l_mt"], L_MT)
     ex.real_initial_value(idx, vr["u"], u)
+    for name, value in (integers or {}).items():
+        # the mode parameters are Integers: libcosim ignores FMI 2.0 Enumeration variables
+        assert name in vr, f"libcosim does not see {name}"
+        ex.integer_initial_value(idx, vr[name], value)
     last = CosimObserver.create_last_value()
     ex.add_observer(observer=last)
     assert ex.step(step_count=n)
-    ft = last.last_real_values(idx, [vr["F_t"]])[0]
+    return last.last_real_values(idx, [vr["F_t"]])[0]
+
+
+def test_runs_in_libcosim():
+    h, n, u = 1e-3, 200, 0.7
+    ft = libcosim_run(u, n, h)
     ref = fmpy_trace(u, n, h)[-1]
     assert math.isfinite(ft) and ft > 0.1
     assert ft == pytest.approx(ref, rel=1e-9)
+
+
+def test_libcosim_sets_the_mode_parameters():
+    s = Slave(NAME, "ref")
+    s.init(u=0.7, a_start=0.0, l_mt=L_MT, v_mt=0.0, contraction="with_mass", force_velocity="hill")
+    for _ in range(200):
+        s.step(1e-3)
+    ref = s["F_t"]
+    s.close()
+    ft = libcosim_run(0.7, 200, 1e-3, {"contraction": 2, "force_velocity": 2})
+    assert ft == pytest.approx(ref, rel=1e-9)
+    assert ft != pytest.approx(libcosim_run(0.7, 200, 1e-3), rel=1e-6)
 
 
 def test_simulate_fmu_with_an_input_signal():

@@ -46,6 +46,12 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
+/// The description of an enumeration variable, with its items: "... (1 = massless, 2 = with_mass)".
+pub fn enumeration_description(description: &str, e: &crate::description::Enumeration) -> String {
+    let items: Vec<String> = e.items.iter().enumerate().map(|(k, (n, _))| format!("{} = {}", k + 1, n)).collect();
+    format!("{} ({})", description, items.join(", "))
+}
+
 /// The whole document. `guid` is written as given (empty while the GUID itself is computed).
 pub fn model_description(d: &Description, guid: &str) -> String {
     let mut x = String::new();
@@ -97,25 +103,9 @@ pub fn model_description(d: &Description, guid: &str) -> String {
         let _ = writeln!(w, "  </UnitDefinitions>");
     }
 
-    if !d.enumerations.is_empty() {
-        let _ = writeln!(w, "  <TypeDefinitions>");
-        for e in &d.enumerations {
-            let _ = writeln!(w, r#"    <SimpleType name="{}" description="{}">"#, esc(e.name), esc(e.description));
-            let _ = writeln!(w, "      <Enumeration>");
-            for (k, (n, desc)) in e.items.iter().enumerate() {
-                let _ = writeln!(
-                    w,
-                    r#"        <Item name="{}" value="{}" description="{}"/>"#,
-                    esc(n),
-                    k + 1,
-                    esc(desc)
-                );
-            }
-            let _ = writeln!(w, "      </Enumeration>");
-            let _ = writeln!(w, "    </SimpleType>");
-        }
-        let _ = writeln!(w, "  </TypeDefinitions>");
-    }
+    // Enumerations are written as Integer variables with min/max and their items in the
+    // description: libcosim (and other masters) ignore FMI 2.0 Enumeration variables, which would
+    // leave their parameters unsettable there; an Integer works in every master.
 
     let _ = writeln!(w, "  <LogCategories>");
     for (n, desc) in LOG_CATEGORIES {
@@ -144,7 +134,11 @@ pub fn model_description(d: &Description, guid: &str) -> String {
             causality(v.causality),
             variability(v.variability)
         );
-        let _ = writeln!(w, r#" description="{}">"#, esc(v.description));
+        let desc = match v.ty {
+            Type::Enumeration(k) => enumeration_description(v.description, &d.enumerations[k]),
+            _ => v.description.to_string(),
+        };
+        let _ = writeln!(w, r#" description="{}">"#, esc(&desc));
         let mut a = String::new();
         match v.start {
             Start::Real(s) => {
@@ -184,8 +178,8 @@ pub fn model_description(d: &Description, guid: &str) -> String {
                 "Integer".to_string()
             }
             Type::Enumeration(k) => {
-                a = format!(r#" declaredType="{}"{}"#, esc(d.enumerations[k].name), a);
-                "Enumeration".to_string()
+                let _ = write!(a, r#" min="1" max="{}""#, d.enumerations[k].items.len());
+                "Integer".to_string()
             }
             Type::Boolean => "Boolean".to_string(),
         };
