@@ -1,0 +1,143 @@
+"""The gait co-simulation (scripts/gait_cosim.py) against the monolithic GaitSkeleton.
+
+GaitSkeleton (muscles = external) + ten Musculotendon FMUs + TibiaStress under a fixed-step Gauss-Seidel master
+must converge to GaitSkeleton with the same ten musculotendons inside (muscles = internal): the only difference
+is the master's coupling error, first order in the communication step h.
+
+Measured over 0.15 s at excitation 0.1 (h = 2, 1, 0.5, 0.25 ms), largest |co-sim - monolithic|:
+  joint angles  1.84, 1.05, 0.57, 0.30 deg   (worst: ankle_dorsiflexion_sw)
+  F_t/F0        0.148, 0.083, 0.048, 0.026   (worst: sw_dorsiflexors)
+Every one of the 17 quantities shrinks by 0.51-0.65 per halving (0.51-0.58 from 1 to 0.5 ms), and Richardson
+extrapolation 2 x(h/2) - x(h) leaves at most 0.40 of the h/2 error: the co-simulation tends to the monolithic
+model, not to something else. Tolerances below: those measured values at 1 ms with about 40 % margin.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+
+import gait_cosim as gc  # noqa: E402
+
+T_END = 0.15
+H = 1e-3
+U = 0.1
+TOL_ANGLE_DEG = 1.5  # at h = 1 ms (measured 1.05 deg)
+TOL_F_NORM = 0.12  # at h = 1 ms (measured 0.083)
+KEYS = gc.JOINTS + [f"F_t_norm_{m}" for m in gc.MUSCLES]
+
+
+def err(co: dict, mono: dict, key: str, every: int = 1) -> float:
+    """Largest |co-sim - monolithic| of one quantity on the monolithic run's grid (joint angles in deg)."""
+    d = np.abs(co[key][::every] - mono[key]).max()
+    return math.degrees(d) if key in gc.JOINTS else float(d)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    co = gc.cosimulate(T_END, H, U, stress=True)
+    co_half = gc.cosimulate(T_END, H / 2, U, stress=False)
+    mono = gc.monolithic(T_END, H, U)
+    return co, co_half, mono
+
+
+def test_same_grid_and_finite(runs):
+    co, co_half, mono = runs
+    assert len(co["time"]) == round(T_END / H) + 1 and co["time"][-1] == pytest.approx(T_END)
+    assert np.array_equal(co["time"], mono["time"])
+    assert np.allclose(co_half["time"][::2], co["time"], atol=1e-12)
+    for run in runs:
+        for k in KEYS:
+            assert np.all(np.isfinite(run[k])), k
+
+
+def test_starts_in_the_monolithic_state(runs):
+    """Same start: the skeleton's q_start, and each muscle in static equilibrium with its path at the steady
+    activation of u (the muscle FMU's a_start; the monolithic model does the same inside)."""
+    co, _, mono = runs
+    for k in KEYS:
+        assert co[k][0] == pytest.approx(mono[k][0], abs=1e-9), k
+    # the muscles pull: not the passive run with F_t = 0
+    assert min(co[f"F_t_norm_{m}"][0] for m in gc.MUSCLES) > 0.1
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_agrees_with_monolithic_at_1ms(runs, key):
+    co, _, mono = runs
+    tol = TOL_ANGLE_DEG if key in gc.JOINTS else TOL_F_NORM
+    assert err(co, mono, key) < tol
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_halving_the_step_halves_the_difference(runs, key):
+    """First-order master: the error ratio for h -> h/2 is about 1/2 (measured 0.51-0.58)."""
+    co, co_half, mono = runs
+    e1, e2 = err(co, mono, key), err(co_half, mono, key, every=2)
+    assert e1 > 0.0
+    assert 0.4 < e2 / e1 < 0.7, (e1, e2)
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_richardson_extrapolation_approaches_the_monolithic_model(runs, key):
+    """The O(h) error term cancels in 2 x(h/2) - x(h): what is left is well below the h/2 error, so the two
+    set-ups differ by the coupling error only (not, say, by a muscle parameter that does not match)."""
+    co, co_half, mono = runs
+    x = 2.0 * co_half[key][::2] - co[key]
+    extrapolated = np.abs(x - mono[key]).max()
+    if key in gc.JOINTS:
+        extrapolated = math.degrees(extrapolated)
+    assert extrapolated < 0.5 * err(co_half, mono, key, every=2)
+
+
+def test_tibia_stresses_finite_and_muscles_raise_the_tensile_peak(runs):
+    """TibiaStress fed every step with the stance tibia's loads: finite stresses, tension and compression, and
+    the peak tensile stress with the muscle forces exceeds the one from the joint loads alone (NM), 49.6 vs
+    40.3 MPa (at about 0.01 s, soleus and vasti at F_t/F0 about 0.5).
+
+    Only in this window and only for tension: the compressive peak is about the same (-62.4 vs -64.2 MPa), and
+    from about 0.16 s, when the stance knee is hyperextended and its passive moment reaches -130 N.m, the NM
+    peaks are the larger ones (0.3 s run: 60 vs 50 MPa tension, -79 vs -62 MPa compression). The chapter has NM
+    underestimating the stress several times over; these runs do not show that."""
+    co, _, _ = runs
+    sig = {k: co[k] for k in gc.STRESS}
+    for k, v in sig.items():
+        assert np.all(np.isfinite(v)), k
+    assert np.all(sig["sigma_max"] > 0.0) and np.all(sig["sigma_min"] < 0.0)
+    assert np.all(sig["sigma_max"] >= sig["sigma_min"]) and np.all(sig["sigma_nm_max"] >= sig["sigma_nm_min"])
+    assert sig["sigma_max"].max() > 1.1 * sig["sigma_nm_max"].max()
+    # the muscle forces change the stress, not a copy of the NM case
+    assert np.abs(sig["sigma_max"] - sig["sigma_nm_max"]).max() > 5.0
+    # tens of MPa, not a unit error (REFERENCE-DATA 4: walking stresses are tens of MPa at most)
+    assert max(np.abs(v).max() for v in sig.values()) < 200.0
+
+
+def test_script_writes_png_and_csv(tmp_path):
+    import csv
+    import subprocess
+
+    script = Path(gc.__file__)
+    r = subprocess.run([sys.executable, str(script), "--out", str(tmp_path), "--t-end", "0.02"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "max joint-angle difference" in r.stdout
+    assert (tmp_path / "gait_cosim.png").stat().st_size > 10_000
+    with open(tmp_path / "gait_cosim.csv") as f:
+        rows = list(csv.reader(f))
+    assert len(rows) == 1 + 21
+    assert "cosim_knee_flexion_st_deg" in rows[0] and "monolithic_F_t_norm_sw_iliopsoas" in rows[0]
+
+
+def test_script_errors_are_one_line(tmp_path):
+    import subprocess
+
+    script = Path(gc.__file__)
+    r = subprocess.run([sys.executable, str(script), "--out", str(tmp_path), "--t-end", "0.0105", "--step", "0.001"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0
+    assert len(r.stderr.strip().splitlines()) == 1 and "gait_cosim: error" in r.stderr
