@@ -14,5 +14,6 @@ $PY scripts/muscle_vs_opensim.py --out out
 $PY scripts/stress_stance.py --out out
 $PY scripts/saccade_figures.py --out out
 $PY scripts/gait_runs.py --out out
+$PY scripts/gait_cosim.py --out out
 echo "run_all: figures and CSVs are in out/"
 ls out
