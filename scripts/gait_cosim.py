@@ -82,13 +82,18 @@ def steady_activation(u: float, beta: float) -> float:
     return u / (beta + (1.0 - beta) * u)
 
 
+# Every Slave made, for the FMUs' messages: FMPy's logger proxy keeps one logger per process (a static
+# in its logging.so), so each FMU's messages land in the log of the instance instantiated last.
+_MADE: list = []
+
+
 def _step(slave, h: float, what: str) -> None:
-    """fmi2DoStep; a discard or error becomes a StepFailed naming the FMU, the time and its last message."""
+    """fmi2DoStep; a discard or error becomes a StepFailed naming the FMU, the time and the last message."""
     try:
         slave.fmu.doStep(currentCommunicationPoint=slave.t, communicationStepSize=h)
     except Exception as e:
-        msg = (slave.log.messages(2) or [str(e)])[-1]
-        raise StepFailed(f"{what} failed its step at t = {slave.t:.4f} s: {msg}") from None
+        msgs = [m for s in _MADE for m in s.log.messages(2)]
+        raise StepFailed(f"{what} failed its step at t = {slave.t:.4f} s: {(msgs or [str(e)])[-1]}") from None
     slave.t += h
 
 
@@ -118,7 +123,8 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
     from support import Slave
 
     n = n_steps(t_end, h)
-    made = []
+    made = _MADE
+    made.clear()
     try:
         sk = Slave("GaitSkeleton", "skeleton")
         made.append(sk)
@@ -188,6 +194,7 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
     finally:
         for s in made:
             s.close()
+        made.clear()
     names = ["time", *JOINTS, *[f"F_t_norm_{m}" for m in MUSCLES]] + (STRESS if stress else [])
     return {k: rows[:, j].copy() for j, k in enumerate(names)}
 
@@ -198,7 +205,8 @@ def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
     from support import Slave
 
     n = n_steps(t_end, h)
-    made = []
+    made = _MADE
+    made.clear()
     try:
         sk = Slave("GaitSkeleton", "monolithic")
         made.append(sk)
@@ -228,6 +236,7 @@ def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
     finally:
         for s in made:
             s.close()
+        made.clear()
     return {k: rows[:, j].copy() for j, k in enumerate(["time", *names])}
 
 
