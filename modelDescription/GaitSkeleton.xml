@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{574330eb-0f6f-56cd-a62c-b6a3b3e8fad6}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{c3a8d22b-43ab-57b7-9213-30c60be90687}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -588,15 +588,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="tibia_M_knee_zeta" valueReference="141" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), zeta component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_zeta" valueReference="141" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), zeta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="tibia_M_knee_eta" valueReference="142" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), eta component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_eta" valueReference="142" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), eta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="tibia_M_knee_xi" valueReference="143" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia), xi component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_xi" valueReference="143" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), xi component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 146 -->
@@ -612,15 +612,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="147" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), zeta component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="147" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), zeta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="tibia_M_ankle_eta" valueReference="148" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), eta component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_eta" valueReference="148" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), eta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="tibia_M_ankle_xi" valueReference="149" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia), xi component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_xi" valueReference="149" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), xi component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 152 -->

@@ -106,9 +106,9 @@ fn build() -> (Description, Vrs) {
         AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(all_f_t)))
     };
     let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
-    let tibia_m_knee = tib(&mut t, "M_knee", "N.m", "Knee joint moment on the stance tibia (passive, and muscles spanning the knee not attached to the tibia)");
+    let tibia_m_knee = tib(&mut t, "M_knee", "N.m", "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)");
     let tibia_f_ankle = tib(&mut t, "F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre");
-    let tibia_m_ankle = tib(&mut t, "M_ankle", "N.m", "Ankle joint moment on the stance tibia (passive, and muscles spanning the ankle not attached to the tibia)");
+    let tibia_m_ankle = tib(&mut t, "M_ankle", "N.m", "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)");
     let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
     let mut tibia_muscle_f = [[0; 3]; N_TIBIA_MUSCLES];
     let mut tibia_muscle_r = [[0; 3]; N_TIBIA_MUSCLES];

@@ -15,7 +15,7 @@
 //! with their attachment points.
 
 use super::eom_generated as eom;
-use super::muscles::{Frame, Joint, SegmentLengths, SegmentPoses};
+use super::muscles::{Frame, SegmentLengths, SegmentPoses};
 use super::muscles::{gait_muscles, GaitMuscle, Leg};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
@@ -412,11 +412,13 @@ impl GaitModel {
         Ok(Report { evaluation, joint_angles: joint_angles(&q), l_mt, v_mt, tendon_force: *f_t, tibia })
     }
 
-    /// The stance tibia's loads in the tibia frame (see the module docs). Joint moments on the
-    /// tibia: the passive knee and ankle moments and the knee and ankle torques of the stance
-    /// muscles that span the joints without attaching to the tibia (the gastrocnemius), as the
-    /// skeleton applies them (couples about the flexion axis n2); the attached muscles (soleus,
-    /// vasti) act through their forces at the attachments instead.
+    /// The stance tibia's loads in the tibia frame (see the module docs): the skeleton's joint
+    /// reaction forces (muscles acting as joint torques, the chapter's case), the passive (ligament)
+    /// joint moments at the knee and the ankle, and the forces of the muscles attached to the tibia
+    /// (soleus, vasti) at their attachments. Muscles that span the tibia without attaching to it
+    /// (the gastrocnemius) are not loads of the bone in the chapter's analysis; their torques on the
+    /// shank segment are left to the stress analysis' residual (its distributed load), so that the
+    /// NM case (muscles left out) holds no muscle effect at all.
     fn tibia_loads(&self, q: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
         let p = &self.skeleton.p;
         let pos = eom::point_positions(p, q);
@@ -433,23 +435,8 @@ impl GaitModel {
         // stance knee and the stance ankle) acts on the shank as the couple M n2.
         let n2 = [0.0, 1.0, 0.0];
         let scaled = |a: f64, v: [f64; 3]| [a * v[0], a * v[1], a * v[2]];
-        let add = |a: [f64; 3], b: [f64; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-        let mut m_knee = scaled(e.loads.passive[J_ST_KNEE], n2);
-        let mut m_ankle = scaled(e.loads.passive[J_ST_ANKLE], n2);
-        let attached: Vec<usize> = self.tibia_attachments.iter().map(|a| a.muscle).collect();
-        for (k, m) in self.geometry.iter().enumerate() {
-            if m.leg != Leg::Stance || attached.contains(&k) {
-                continue;
-            }
-            // The shank is the distal segment of the knee and the proximal one of the ankle.
-            for jm in m.joint_moments(poses, f_t[k]) {
-                match jm.joint {
-                    Joint::StanceKnee => m_knee = add(m_knee, jm.moment_on_distal),
-                    Joint::StanceAnkle => m_ankle = sub(m_ankle, jm.moment_on_distal),
-                    _ => {}
-                }
-            }
-        }
+        let m_knee = scaled(e.loads.passive[J_ST_KNEE], n2);
+        let m_ankle = scaled(e.loads.passive[J_ST_ANKLE], n2);
         let mut t = TibiaLoads {
             knee_force: to_tibia(e.knee_force_on_shank),
             knee_moment: to_tibia(m_knee),
