@@ -88,14 +88,16 @@ static VERBOSE: AtomicUsize = AtomicUsize::new(0);
 /// five fixed arguments: variadic and non-variadic calls pass them in the same registers
 /// (rdi, rsi, edx, rcx, r8); the caller of a variadic function additionally sets %al to the
 /// number of vector registers used, which a non-variadic callee simply ignores, and any extra
-/// arguments are never read. The message is printed unformatted (printf arguments, if any,
-/// are not expanded — the FMU under test pre-formats its messages).
+/// arguments beyond those declared are never read. Our FMUs always log with the format "%s"
+/// and the text as its one argument, which arrives in the sixth integer register (r9) and is
+/// declared here as `arg`; any other format is printed as it is, unexpanded.
 extern "C" fn logger(
     _env: *mut c_void,
     name: *const c_char,
     status: Fmi2Status,
     category: *const c_char,
-    message: *const c_char,
+    format: *const c_char,
+    arg: *const c_char,
 ) {
     let s = |p: *const c_char| {
         if p.is_null() {
@@ -113,12 +115,13 @@ extern "C" fn logger(
             .get(status as usize)
             .copied()
             .unwrap_or("?");
-        eprintln!("[fmu {} {} {}] {}", s(name), st, s(category), s(message));
+        let text = if s(format) == "%s" { s(arg) } else { s(format) };
+        eprintln!("[fmu {} {} {}] {}", s(name), st, s(category), text);
     }
 }
 
 fn callbacks() -> Box<Fmi2CallbackFunctions> {
-    type Fixed = extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char);
+    type Fixed = extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
     // SAFETY: see the comment on `logger` (same fixed-argument ABI on x86_64 SysV).
     let logger: Fmi2Logger = unsafe { std::mem::transmute::<Fixed, Fmi2Logger>(logger) };
     Box::new(Fmi2CallbackFunctions {
