@@ -256,7 +256,11 @@ def plain(e):
 
 
 def body(exprs, shapes_out):
-    """cse over a flat list of expressions; returns (prelude lines, printed outputs)."""
+    """cse over a flat list of expressions; returns (q prelude, trig prelude, rest, printed outputs,
+    trig-used indices).
+
+    Two preludes for the same body: `q` computes the sin/cos pairs it needs from q itself,
+    `trig` reads them from a `Trig` computed once by the caller (`t`)."""
     flat = [plain(e) for e in exprs]
     reps, red = sp.cse(flat, symbols=sp.numbered_symbols("x", real=True), order="canonical")
     used = set()
@@ -264,12 +268,17 @@ def body(exprs, shapes_out):
         used |= v.free_symbols
     for v in red:
         used |= v.free_symbols
-    lines = []
+    qlines, tlines, lines, trig_used = [], [], [], []
     for i in range(NQ):
+        if QS[i] in used:
+            raise ValueError(f"q{i + 1} outside sin/cos: the Trig form cannot express it")
         if SS_[i] in used or CS_[i] in used:
-            lines.append(f"    let (s{i + 1}, c{i + 1}) = q[{i}].sin_cos();")
-        elif QS[i] in used:
-            lines.append(f"    let q{i + 1} = q[{i}];")
+            trig_used.append(i)
+            qlines.append(f"    let (s{i + 1}, c{i + 1}) = q[{i}].sin_cos();")
+            if SS_[i] in used:
+                tlines.append(f"    let s{i + 1} = t.s[{i}];")
+            if CS_[i] in used:
+                tlines.append(f"    let c{i + 1} = t.c[{i}];")
     for i in range(NQ):
         if US[i] in used:
             lines.append(f"    let u{i + 1} = u[{i}];")
@@ -278,7 +287,7 @@ def body(exprs, shapes_out):
             lines.append(f"    let {name} = p.{name};")
     for s, v in reps:
         lines.append(f"    let {s} = {PRINTER.doprint(v)};")
-    return lines, [PRINTER.doprint(v) for v in red]
+    return qlines, tlines, lines, [PRINTER.doprint(v) for v in red], trig_used
 
 
 def nest(vals, shape):
@@ -291,15 +300,30 @@ def nest(vals, shape):
 
 
 def rs_fn(doc, sig, ret, exprs, shape):
-    lines, outs = body(exprs, shape)
+    """`name(args)` from q, and `name_trig(args with t: &Trig for q)` from precomputed sin/cos.
+
+    The two share one cse body, so they return the same bits. When the body needs every sin/cos
+    pair, `name` just calls `name_trig(.., &trig(q), ..)`; otherwise (a few angles) it keeps its
+    own, cheaper prelude."""
+    name, args = sig[:sig.index("(")], sig[sig.index("(") + 1:-1].split(", ")
+    qlines, tlines, lines, outs, trig_used = body(exprs, shape)
     if shape == ():
         val = outs[0]
     elif shape == "scalar+vec":
         val = f"({outs[0]}, [{', '.join(outs[1:])}])"
     else:
         val = nest(outs, shape)
-    src = [f"/// {d}" for d in doc.split("\n")]
-    src += ["#[rustfmt::skip]", f"pub fn {sig} -> {ret} {{"] + lines + [f"    {val}", "}", ""]
+    targs = [a.replace("q: &[f64; 8]", "t: &Trig") for a in args]
+    docs = [f"/// {d}" for d in doc.split("\n")]
+    src = docs + ["#[rustfmt::skip]", f"pub fn {name}({', '.join(args)}) -> {ret} {{"]
+    if len(trig_used) == NQ:
+        call = [a.split(":")[0] for a in args]
+        call = ["&trig(q)" if a == "q" else a for a in call]
+        src += [f"    {name}_trig({', '.join(call)})", "}", ""]
+    else:
+        src += qlines + lines + [f"    {val}", "}", ""]
+    src += [f"/// As [`{name}`], with the sines and cosines of q from [`trig`].", "#[rustfmt::skip]",
+            f"pub fn {name}_trig({', '.join(targs)}) -> {ret} {{"] + tlines + lines + [f"    {val}", "}", ""]
     return "\n".join(src)
 
 
@@ -336,7 +360,29 @@ def emit(MM, FF, KE, PE, pos, jac, bias, rot, angw, delta, ddelta):
     out.append("/// Origin point (index) of each segment's frame, and its centre of mass.")
     out.append("pub const SEGMENT_ORIGIN: [usize; N_SEGMENTS] = [" + ", ".join(ORIGINS) + "];")
     out.append("pub const SEGMENT_COM: [usize; N_SEGMENTS] = [" + ", ".join(COMS) + "];")
-    out.append("")
+    out += [
+        "",
+        "/// Sines and cosines of the generalized coordinates, `s[i] = sin q_(i+1)`, `c[i] = cos q_(i+1)`:",
+        "/// computed once per right-hand side by [`trig`] and shared by the `*_trig` functions.",
+        "#[derive(Debug, Clone, Copy, PartialEq)]",
+        "pub struct Trig {",
+        "    pub s: [f64; 8],",
+        "    pub c: [f64; 8],",
+        "}",
+        "",
+        "/// The sines and cosines of q (`f64::sin_cos`, as the q-taking functions use).",
+        "#[inline]",
+        "pub fn trig(q: &[f64; 8]) -> Trig {",
+        "    let mut t = Trig { s: [0.0; 8], c: [0.0; 8] };",
+        "    for i in 0..8 {",
+        "        let (s, c) = q[i].sin_cos();",
+        "        t.s[i] = s;",
+        "        t.c[i] = c;",
+        "    }",
+        "    t",
+        "}",
+        "",
+    ]
 
     out.append(rs_fn("Mass matrix M(q) (symmetric positive definite).", f"mass_matrix({P})", "[[f64; 8]; 8]",
                      [MM[i, j] for i in range(NQ) for j in range(NQ)], (NQ, NQ)))

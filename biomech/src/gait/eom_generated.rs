@@ -102,17 +102,51 @@ pub const N_SEGMENTS: usize = 7;
 pub const SEGMENT_ORIGIN: [usize; N_SEGMENTS] = [STANCE_ANKLE, STANCE_KNEE, STANCE_HIP, HIP_CENTRE, SWING_HIP, SWING_KNEE, SWING_ANKLE];
 pub const SEGMENT_COM: [usize; N_SEGMENTS] = [COM_ST_FOOT, COM_ST_SHANK, COM_ST_THIGH, COM_HAT, COM_SW_THIGH, COM_SW_SHANK, COM_SW_FOOT];
 
+/// Sines and cosines of the generalized coordinates, `s[i] = sin q_(i+1)`, `c[i] = cos q_(i+1)`:
+/// computed once per right-hand side by [`trig`] and shared by the `*_trig` functions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trig {
+    pub s: [f64; 8],
+    pub c: [f64; 8],
+}
+
+/// The sines and cosines of q (`f64::sin_cos`, as the q-taking functions use).
+#[inline]
+pub fn trig(q: &[f64; 8]) -> Trig {
+    let mut t = Trig { s: [0.0; 8], c: [0.0; 8] };
+    for i in 0..8 {
+        let (s, c) = q[i].sin_cos();
+        t.s[i] = s;
+        t.c[i] = c;
+    }
+    t
+}
+
 /// Mass matrix M(q) (symmetric positive definite).
 #[rustfmt::skip]
 pub fn mass_matrix(p: &EomParams, q: &[f64; 8]) -> [[f64; 8]; 8] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    mass_matrix_trig(p, &trig(q))
+}
+
+/// As [`mass_matrix`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn mass_matrix_trig(p: &EomParams, t: &Trig) -> [[f64; 8]; 8] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let hat_com = p.hat_com;
     let hat_ixx = p.hat_ixx;
     let hat_iyy = p.hat_iyy;
@@ -306,14 +340,28 @@ pub fn mass_matrix(p: &EomParams, q: &[f64; 8]) -> [[f64; 8]; 8] {
 /// Forcing: gravity and the Coriolis/centrifugal terms, M du/dt = forcing + Q_ext.
 #[rustfmt::skip]
 pub fn forcing(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> [f64; 8] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    forcing_trig(p, &trig(q), u)
+}
+
+/// As [`forcing`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn forcing_trig(p: &EomParams, t: &Trig, u: &[f64; 8]) -> [f64; 8] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let u1 = u[0];
     let u2 = u[1];
     let u3 = u[2];
@@ -598,14 +646,28 @@ pub fn forcing(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> [f64; 8] {
 /// Kinetic energy (J).
 #[rustfmt::skip]
 pub fn kinetic_energy(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> f64 {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    kinetic_energy_trig(p, &trig(q), u)
+}
+
+/// As [`kinetic_energy`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn kinetic_energy_trig(p: &EomParams, t: &Trig, u: &[f64; 8]) -> f64 {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let u1 = u[0];
     let u2 = u[1];
     let u3 = u[2];
@@ -802,14 +864,23 @@ pub fn kinetic_energy(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> f64 {
 /// Potential energy of gravity (J), zero at the height of the stance toe.
 #[rustfmt::skip]
 pub fn potential_energy(p: &EomParams, q: &[f64; 8]) -> f64 {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    potential_energy_trig(p, &trig(q))
+}
+
+/// As [`potential_energy`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn potential_energy_trig(p: &EomParams, t: &Trig) -> f64 {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let s3 = t.s[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let s6 = t.s[5];
+    let s7 = t.s[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let g = p.g;
     let hat_com = p.hat_com;
     let hat_m = p.hat_m;
@@ -848,14 +919,28 @@ pub fn potential_energy(p: &EomParams, q: &[f64; 8]) -> f64 {
 /// Positions of the named points in N components (m), from the stance toe.
 #[rustfmt::skip]
 pub fn point_positions(p: &EomParams, q: &[f64; 8]) -> [[f64; 3]; N_POINTS] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    point_positions_trig(p, &trig(q))
+}
+
+/// As [`point_positions`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn point_positions_trig(p: &EomParams, t: &Trig) -> [[f64; 3]; N_POINTS] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let hat_com = p.hat_com;
     let hat_len = p.hat_len;
     let hip_width = p.hip_width;
@@ -942,14 +1027,28 @@ pub fn point_positions(p: &EomParams, q: &[f64; 8]) -> [[f64; 3]; N_POINTS] {
 /// Jacobians J[k][i][j] = d r_k,i / d q_j of the named points (velocity = J u).
 #[rustfmt::skip]
 pub fn point_jacobians(p: &EomParams, q: &[f64; 8]) -> [[[f64; 8]; 3]; N_POINTS] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    point_jacobians_trig(p, &trig(q))
+}
+
+/// As [`point_jacobians`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn point_jacobians_trig(p: &EomParams, t: &Trig) -> [[[f64; 8]; 3]; N_POINTS] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let hat_com = p.hat_com;
     let hat_len = p.hat_len;
     let hip_width = p.hip_width;
@@ -1088,14 +1187,28 @@ pub fn point_jacobians(p: &EomParams, q: &[f64; 8]) -> [[[f64; 8]; 3]; N_POINTS]
 /// (dJ/dt) u of the named points: acceleration = J du/dt + this.
 #[rustfmt::skip]
 pub fn point_accel_bias(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> [[f64; 3]; N_POINTS] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    point_accel_bias_trig(p, &trig(q), u)
+}
+
+/// As [`point_accel_bias`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn point_accel_bias_trig(p: &EomParams, t: &Trig, u: &[f64; 8]) -> [[f64; 3]; N_POINTS] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let u1 = u[0];
     let u2 = u[1];
     let u3 = u[2];
@@ -1248,14 +1361,28 @@ pub fn point_accel_bias(p: &EomParams, q: &[f64; 8], u: &[f64; 8]) -> [[f64; 3];
 /// Rotation matrices N <- segment: column c is the segment's unit vector b_(c+1) in N.
 #[rustfmt::skip]
 pub fn segment_rotations(q: &[f64; 8]) -> [[[f64; 3]; 3]; N_SEGMENTS] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let (s3, c3) = q[2].sin_cos();
-    let (s4, c4) = q[3].sin_cos();
-    let (s5, c5) = q[4].sin_cos();
-    let (s6, c6) = q[5].sin_cos();
-    let (s7, c7) = q[6].sin_cos();
-    let (s8, c8) = q[7].sin_cos();
+    segment_rotations_trig(&trig(q))
+}
+
+/// As [`segment_rotations`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn segment_rotations_trig(t: &Trig) -> [[[f64; 3]; 3]; N_SEGMENTS] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let c2 = t.c[1];
+    let s3 = t.s[2];
+    let c3 = t.c[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s5 = t.s[4];
+    let c5 = t.c[4];
+    let s6 = t.s[5];
+    let c6 = t.c[5];
+    let s7 = t.s[6];
+    let c7 = t.c[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     [[[c1, 0.0, s1],
         [0.0, 1.0, 0.0],
         [-s1, 0.0, c1]],
@@ -1306,11 +1433,50 @@ pub fn segment_angular_jacobians(q: &[f64; 8]) -> [[[f64; 8]; 3]; N_SEGMENTS] {
         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s4]]]
 }
 
+/// As [`segment_angular_jacobians`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn segment_angular_jacobians_trig(t: &Trig) -> [[[f64; 8]; 3]; N_SEGMENTS] {
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    [[[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]],
+        [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]],
+        [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]],
+        [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, c4, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, s4, 0.0, 0.0, 0.0]],
+        [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, c4, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, s4, 0.0, 0.0]],
+        [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, c4, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s4, 0.0]],
+        [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, c4],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s4]]]
+}
+
 /// Angle of the swing foot's sole line with the ground (rad, toe up positive) and its gradient.
 #[rustfmt::skip]
 pub fn swing_sole_angle(q: &[f64; 8]) -> (f64, [f64; 8]) {
     let (s4, c4) = q[3].sin_cos();
     let (s8, c8) = q[7].sin_cos();
+    let x0 = (-c4.powi(2)*s8.powi(2) + 1.0).sqrt().recip();
+    (-(c4*s8).asin(), [0.0, 0.0, 0.0, s4*s8*x0, 0.0, 0.0, 0.0, -c4*c8*x0])
+}
+
+/// As [`swing_sole_angle`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn swing_sole_angle_trig(t: &Trig) -> (f64, [f64; 8]) {
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
     let x0 = (-c4.powi(2)*s8.powi(2) + 1.0).sqrt().recip();
     (-(c4*s8).asin(), [0.0, 0.0, 0.0, s4*s8*x0, 0.0, 0.0, 0.0, -c4*c8*x0])
 }

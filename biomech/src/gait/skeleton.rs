@@ -431,11 +431,17 @@ impl Skeleton {
     pub fn loads(&self, q: &[f64; NQ], u: &[f64; NQ]) -> Result<Loads, GaitError> {
         check_finite("q", q)?;
         check_finite("u", u)?;
+        self.loads_trig(q, &eom::trig(q), u)
+    }
+
+    /// [`Skeleton::loads`] with the sines and cosines of `q` (`t = eom::trig(q)`) computed once
+    /// by the caller and shared with the mass matrix and forcing; `q`, `u` already checked.
+    fn loads_trig(&self, q: &[f64; NQ], t: &eom::Trig, u: &[f64; NQ]) -> Result<Loads, GaitError> {
         let mut l = Loads::default();
-        let pos = eom::point_positions(&self.p, q);
+        let pos = eom::point_positions_trig(&self.p, t);
         l.stance_heel_z = pos[eom::STANCE_HEEL][2];
         l.swing_heel_z = pos[eom::SWING_HEEL][2];
-        let (delta, ddelta) = eom::swing_sole_angle(q);
+        let (delta, ddelta) = eom::swing_sole_angle_trig(t);
         l.swing_sole_angle = delta;
         if self.elements.passive {
             let th = joint_angles(q);
@@ -465,7 +471,7 @@ impl Skeleton {
                 }
                 return Ok(l);
             }
-            let jac = eom::point_jacobians(&self.p, q);
+            let jac = eom::point_jacobians_trig(&self.p, t);
             // stance heel: normal spring only
             if l.stance_heel_z < 0.0 {
                 let v = mat_vec(&jac[eom::STANCE_HEEL], u);
@@ -506,11 +512,13 @@ impl Skeleton {
         check_finite("state", x)?;
         check_finite("q_ext", q_ext)?;
         let (q, u) = split(x);
-        let loads = self.loads(&q, &u)?;
-        let udot = self.solve_accelerations(&q, &u, &loads, q_ext, locked)?;
+        // sin/cos of q once for every generated function below (x is finite: checked above)
+        let t = eom::trig(&q);
+        let loads = self.loads_trig(&q, &t, &u)?;
+        let udot = self.solve_accelerations(&t, &u, &loads, q_ext, locked)?;
         // reactions from the COM accelerations a = J du/dt + (dJ/dt) u
-        let jac = eom::point_jacobians(&self.p, &q);
-        let bias = eom::point_accel_bias(&self.p, &q, &u);
+        let jac = eom::point_jacobians_trig(&self.p, &t);
+        let bias = eom::point_accel_bias_trig(&self.p, &t, &u);
         let masses = [
             self.p.st_foot_m,
             self.p.st_shank_m,
@@ -553,8 +561,10 @@ impl Skeleton {
         check_finite("state", x)?;
         check_finite("q_ext", q_ext)?;
         let (q, u) = split(x);
-        let loads = self.loads(&q, &u)?;
-        self.solve_accelerations(&q, &u, &loads, q_ext, locked)
+        // sin/cos of q once, shared by the contact kinematics, the mass matrix and the forcing
+        let t = eom::trig(&q);
+        let loads = self.loads_trig(&q, &t, &u)?;
+        self.solve_accelerations(&t, &u, &loads, q_ext, locked)
     }
 
     /// As [`Skeleton::accelerations_locked`] with nothing locked.
@@ -565,14 +575,14 @@ impl Skeleton {
     /// `M du/dt = forcing + loads + q_ext` with the locked rows and columns replaced by identity.
     fn solve_accelerations(
         &self,
-        q: &[f64; NQ],
+        t: &eom::Trig,
         u: &[f64; NQ],
         loads: &Loads,
         q_ext: &[f64; NQ],
         locked: &[bool; NQ],
     ) -> Result<[f64; NQ], GaitError> {
-        let m = eom::mass_matrix(&self.p, q);
-        let f = eom::forcing(&self.p, q, u);
+        let m = eom::mass_matrix_trig(&self.p, t);
+        let f = eom::forcing_trig(&self.p, t, u);
         // locked coordinates: identity rows and columns, zero right-hand side
         let mm = SMatrix::<f64, NQ, NQ>::from_fn(|i, j| match (locked[i], locked[j]) {
             (false, false) => m[i][j],
