@@ -255,14 +255,27 @@ def plain(e):
     return e
 
 
-def body(exprs, shapes_out):
+def body(exprs, shapes_out, keep=None):
     """cse over a flat list of expressions; returns (q prelude, trig prelude, rest, printed outputs,
     trig-used indices).
+
+    `keep`: indices of the outputs to return; the cse still runs over all of `exprs` and only the
+    subexpressions the kept outputs need are printed, so they are computed exactly as in the
+    function returning all of them (the same bits).
 
     Two preludes for the same body: `q` computes the sin/cos pairs it needs from q itself,
     `trig` reads them from a `Trig` computed once by the caller (`t`)."""
     flat = [plain(e) for e in exprs]
     reps, red = sp.cse(flat, symbols=sp.numbered_symbols("x", real=True), order="canonical")
+    if keep is not None:
+        red = [red[i] for i in keep]
+        need = set().union(*(v.free_symbols for v in red))
+        kept = []
+        for s, v in reversed(reps):
+            if s in need:
+                kept.append((s, v))
+                need |= v.free_symbols
+        reps = kept[::-1]
     used = set()
     for _, v in reps:
         used |= v.free_symbols
@@ -299,14 +312,14 @@ def nest(vals, shape):
     return "[" + ",\n        ".join(nest(vals[i * n:(i + 1) * n], shape[1:]) for i in range(shape[0])) + "]"
 
 
-def rs_fn(doc, sig, ret, exprs, shape):
+def rs_fn(doc, sig, ret, exprs, shape, keep=None):
     """`name(args)` from q, and `name_trig(args with t: &Trig for q)` from precomputed sin/cos.
 
     The two share one cse body, so they return the same bits. When the body needs every sin/cos
     pair, `name` just calls `name_trig(.., &trig(q), ..)`; otherwise (a few angles) it keeps its
     own, cheaper prelude."""
     name, args = sig[:sig.index("(")], sig[sig.index("(") + 1:-1].split(", ")
-    qlines, tlines, lines, outs, trig_used = body(exprs, shape)
+    qlines, tlines, lines, outs, trig_used = body(exprs, shape, keep)
     if shape == ():
         val = outs[0]
     elif shape == "scalar+vec":
@@ -394,6 +407,10 @@ def emit(MM, FF, KE, PE, pos, jac, bias, rot, angw, delta, ddelta):
     out.append(rs_fn("Positions of the named points in N components (m), from the stance toe.",
                      f"point_positions({P})", "[[f64; 3]; N_POINTS]",
                      [c for k in POINTS for c in pos[k]], (len(POINTS), 3)))
+    out.append(rs_fn("Heights (n3) of the stance and swing heels (m): the contact's part of `point_positions`,\n"
+                     "computed as there (the same bits) without the other points.",
+                     f"heel_heights({P})", "[f64; 2]", [c for k in POINTS for c in pos[k]], (2,),
+                     keep=[3 * POINTS.index("STANCE_HEEL") + 2, 3 * POINTS.index("SWING_HEEL") + 2]))
     out.append(rs_fn("Jacobians J[k][i][j] = d r_k,i / d q_j of the named points (velocity = J u).",
                      f"point_jacobians({P})", "[[[f64; 8]; 3]; N_POINTS]",
                      [jac[k][i][j] for k in POINTS for i in range(3) for j in range(NQ)], (len(POINTS), 3, NQ)))

@@ -1024,6 +1024,88 @@ pub fn point_positions_trig(p: &EomParams, t: &Trig) -> [[f64; 3]; N_POINTS] {
         [c8*sw_foot_com_x + s8*sw_foot_com_z - x22, s4*x37 - s4*x38 + x24, -c4*x37 + c4*x38 + x25]]
 }
 
+/// Heights (n3) of the stance and swing heels (m): the contact's part of `point_positions`,
+/// computed as there (the same bits) without the other points.
+#[rustfmt::skip]
+pub fn heel_heights(p: &EomParams, q: &[f64; 8]) -> [f64; 2] {
+    let (s1, c1) = q[0].sin_cos();
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let (s4, c4) = q[3].sin_cos();
+    let (s6, c6) = q[5].sin_cos();
+    let (s7, c7) = q[6].sin_cos();
+    let (s8, c8) = q[7].sin_cos();
+    let hip_width = p.hip_width;
+    let st_foot_heel_x = p.st_foot_heel_x;
+    let st_foot_heel_z = p.st_foot_heel_z;
+    let st_foot_toe_x = p.st_foot_toe_x;
+    let st_foot_toe_z = p.st_foot_toe_z;
+    let st_shank_len = p.st_shank_len;
+    let st_thigh_len = p.st_thigh_len;
+    let sw_foot_heel_x = p.sw_foot_heel_x;
+    let sw_foot_heel_z = p.sw_foot_heel_z;
+    let sw_shank_len = p.sw_shank_len;
+    let sw_thigh_len = p.sw_thigh_len;
+    let x1 = c1*st_foot_toe_z;
+    let x3 = -st_foot_toe_x;
+    let x4 = st_foot_heel_x + x3;
+    let x5 = -st_foot_toe_z;
+    let x6 = st_foot_heel_z + x5;
+    let x8 = s1*st_foot_toe_x + s2*st_shank_len - x1;
+    let x11 = s3*st_thigh_len + x8;
+    let x14 = hip_width*s4;
+    let x16 = x11 + x14;
+    let x19 = s6*sw_thigh_len;
+    let x21 = -c4*x19 + x16;
+    let x23 = s7*sw_shank_len;
+    let x25 = -c4*x23 + x21;
+    let x26 = s8*sw_foot_heel_x;
+    let x27 = c8*sw_foot_heel_z;
+    [c1*x6 - s1*x4, -c4*x26 + c4*x27 + x25]
+}
+
+/// As [`heel_heights`], with the sines and cosines of q from [`trig`].
+#[rustfmt::skip]
+pub fn heel_heights_trig(p: &EomParams, t: &Trig) -> [f64; 2] {
+    let s1 = t.s[0];
+    let c1 = t.c[0];
+    let s2 = t.s[1];
+    let s3 = t.s[2];
+    let s4 = t.s[3];
+    let c4 = t.c[3];
+    let s6 = t.s[5];
+    let s7 = t.s[6];
+    let s8 = t.s[7];
+    let c8 = t.c[7];
+    let hip_width = p.hip_width;
+    let st_foot_heel_x = p.st_foot_heel_x;
+    let st_foot_heel_z = p.st_foot_heel_z;
+    let st_foot_toe_x = p.st_foot_toe_x;
+    let st_foot_toe_z = p.st_foot_toe_z;
+    let st_shank_len = p.st_shank_len;
+    let st_thigh_len = p.st_thigh_len;
+    let sw_foot_heel_x = p.sw_foot_heel_x;
+    let sw_foot_heel_z = p.sw_foot_heel_z;
+    let sw_shank_len = p.sw_shank_len;
+    let sw_thigh_len = p.sw_thigh_len;
+    let x1 = c1*st_foot_toe_z;
+    let x3 = -st_foot_toe_x;
+    let x4 = st_foot_heel_x + x3;
+    let x5 = -st_foot_toe_z;
+    let x6 = st_foot_heel_z + x5;
+    let x8 = s1*st_foot_toe_x + s2*st_shank_len - x1;
+    let x11 = s3*st_thigh_len + x8;
+    let x14 = hip_width*s4;
+    let x16 = x11 + x14;
+    let x19 = s6*sw_thigh_len;
+    let x21 = -c4*x19 + x16;
+    let x23 = s7*sw_shank_len;
+    let x25 = -c4*x23 + x21;
+    let x26 = s8*sw_foot_heel_x;
+    let x27 = c8*sw_foot_heel_z;
+    [c1*x6 - s1*x4, -c4*x26 + c4*x27 + x25]
+}
+
 /// Jacobians J[k][i][j] = d r_k,i / d q_j of the named points (velocity = J u).
 #[rustfmt::skip]
 pub fn point_jacobians(p: &EomParams, q: &[f64; 8]) -> [[[f64; 8]; 3]; N_POINTS] {

@@ -438,9 +438,7 @@ impl Skeleton {
     /// by the caller and shared with the mass matrix and forcing; `q`, `u` already checked.
     fn loads_trig(&self, q: &[f64; NQ], t: &eom::Trig, u: &[f64; NQ]) -> Result<Loads, GaitError> {
         let mut l = Loads::default();
-        let pos = eom::point_positions_trig(&self.p, t);
-        l.stance_heel_z = pos[eom::STANCE_HEEL][2];
-        l.swing_heel_z = pos[eom::SWING_HEEL][2];
+        [l.stance_heel_z, l.swing_heel_z] = eom::heel_heights_trig(&self.p, t);
         let (delta, ddelta) = eom::swing_sole_angle_trig(t);
         l.swing_sole_angle = delta;
         if self.elements.passive {
@@ -635,8 +633,8 @@ impl Skeleton {
 
     /// Heel heights above the ground `(stance, swing)`, m.
     pub fn heel_heights(&self, q: &[f64; NQ]) -> (f64, f64) {
-        let pos = eom::point_positions(&self.p, q);
-        (pos[eom::STANCE_HEEL][2], pos[eom::SWING_HEEL][2])
+        let [stance, swing] = eom::heel_heights(&self.p, q);
+        (stance, swing)
     }
 
     /// Whole-body centre of mass, m.
