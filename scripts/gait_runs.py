@@ -26,14 +26,9 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from cli import Parser, positive  # noqa: E402
+from gait_names import JOINTS, MUSCLES, STANCE_J, SWING_J  # noqa: E402,F401
 
 PROG = "gait_runs"
-MUSCLES = ["st_soleus", "st_gastrocnemius", "st_vasti", "st_gluteus", "st_iliopsoas",
-           "sw_dorsiflexors", "sw_hamstrings", "sw_vasti", "sw_gluteus", "sw_iliopsoas"]
-STANCE_J = [("ankle_dorsiflexion_st", "ankle dorsiflexion"), ("knee_flexion_st", "knee flexion"),
-            ("hip_flexion_st", "hip flexion"), ("hip_abduction_st", "hip abduction")]
-SWING_J = [("ankle_dorsiflexion_sw", "ankle dorsiflexion"), ("knee_flexion_sw", "knee flexion"),
-           ("hip_flexion_sw", "hip flexion")]
 GRF = ["grf_st_x", "grf_st_z", "grf_sw_x", "grf_sw_z"]
 BW = 76.0 * 9.81
 H = 1e-3
