@@ -27,6 +27,6 @@ pub use curves::{
 };
 pub use error::MuscleError;
 pub use model::{
-    activation_rate, excitation_for_activation, Contraction, Muscle, MuscleDerivatives,
+    activation_rate, excitation_for_activation, excitation_for_activation_rate, InverseSample, Contraction, Muscle, MuscleDerivatives,
     MuscleInputs, MuscleOutputs, MuscleParams, MuscleState,
 };

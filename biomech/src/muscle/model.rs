@@ -204,6 +204,13 @@ pub fn activation_rate(u: f64, a: f64, tau_act: f64, beta: f64) -> f64 {
     (u - (beta + (1.0 - beta) * u) * a) / tau_act
 }
 
+/// The excitation that makes the activation change at `da_dt` from `a` under (2.1):
+/// u (1 - (1 - beta) a) = tau_act da/dt + beta a. Not clamped: the caller decides what an
+/// excitation outside [0, 1] means (an unreachable rate).
+pub fn excitation_for_activation_rate(a: f64, da_dt: f64, tau_act: f64, beta: f64) -> f64 {
+    (tau_act * da_dt + beta * a) / (1.0 - (1.0 - beta) * a)
+}
+
 /// The constant excitation whose steady-state activation is `a` under (2.1):
 /// a_ss = u/(beta + (1 - beta) u)  <=>  u = a beta/(1 - a (1 - beta)).
 pub fn excitation_for_activation(a: f64, beta: f64) -> f64 {
@@ -1015,6 +1022,9 @@ impl ODE<f64, [f64; 3]> for MassOde<'_> {
         dy[2] = e.dv;
     }
 }
+
+mod inverse;
+pub use inverse::InverseSample;
 
 #[cfg(test)]
 mod tests;
