@@ -47,9 +47,18 @@ if [[ ! -x "$VENV/bin/python" ]]; then
 fi
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r "$ROOT/requirements.txt"
 
+# --- the repository's own package (movesim/) on the venv's path ---------------
+# A .pth file instead of `pip install -e`: no build step, and scripts and tests import movesim without
+# sys.path changes. Rewritten only when its content differs (idempotent).
+SITE="$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+if [[ "$(cat "$SITE/movesim.pth" 2>/dev/null)" != "$ROOT" ]]; then
+  printf '%s\n' "$ROOT" > "$SITE/movesim.pth"
+fi
+
 # --- smoke test: the native parts load ----------------------------------------
 "$VENV/bin/python" - <<'PY'
-import fmpy, libcosimpy.CosimExecution, opensim, numpy, scipy, matplotlib, dask, distributed, lxml, tqdm, pytest
+import fmpy, libcosimpy.CosimExecution, opensim, numpy, scipy, matplotlib, dask, distributed, lxml, tqdm, pytest, cma
+import movesim.gait.controls
 from libcosimpy._internal import libcosimc
 libcosimc()  # dlopen libcosimc.so
 print(f"setup_venv: ok (fmpy {fmpy.__version__}, opensim {opensim.__version__}, numpy {numpy.__version__})")
