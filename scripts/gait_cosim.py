@@ -4,7 +4,7 @@ The co-simulation master is a fixed-step Gauss-Seidel scheme over twelve FMU ins
 
 * GaitSkeleton with muscles = external (tendon forces F_t_<m> are its inputs, held over each step);
 * one Musculotendon per muscle m, configured with the skeleton's calculated parameters F0_<m>, l0_<m>,
-  alpha0_<m>, l_ts_<m>, a constant excitation u and a_start = the steady activation of u,
+  alpha0_<m>, l_ts_<m>, its excitation u_m(0) and a_start = the steady activation of u_m(0),
   a = u / (beta + (1 - beta) u) with the muscle FMU's own beta; its start l_mt / v_mt are the skeleton's
   outputs after the skeleton's initialization, so each muscle starts in static equilibrium with its path;
 * TibiaStress (reactions = chapter) fed with the stance tibia loads the skeleton outputs.
@@ -15,7 +15,8 @@ F_t_<m> -> set TibiaStress's inputs -> initialize TibiaStress -> record t = 0.
 Each communication step t_n -> t_n+1 = t_n + h:
 
 1. read the skeleton's l_mt_<m>, v_mt_<m> (at t_n);
-2. set them on the ten muscles (each FMU extrapolates l_mt with v_mt over the step);
+2. set them and the excitations u(t_n) on the ten muscles (each FMU extrapolates l_mt with v_mt over the step
+   and holds u);
 3. step the ten muscles t_n -> t_n+1;
 4. read their F_t (at t_n+1);
 5. set the skeleton's F_t_<m> to them (Gauss-Seidel: the skeleton sees the muscles' new forces);
@@ -23,6 +24,11 @@ Each communication step t_n -> t_n+1 = t_n + h:
 7. set TibiaStress's inputs to the skeleton's tibia_* outputs (at t_n+1) and step it (it has no state: the
    step only moves its clock; its outputs follow its inputs);
 8. read the stresses and record the row for t_n+1.
+
+The excitations are a constant (one number for all ten muscles, the command line's --excitation), a function
+u(t) returning the ten excitations in the order of MUSCLES, or any object with such a method `u` (a
+movesim.gait.controls.Controls): see excitation_function(). Either way they are sampled at each communication
+point t_n and held over the step, in the co-simulation and in the monolithic run alike.
 
 The coupling error of this scheme is first order in h. The monolithic reference is GaitSkeleton with
 muscles = internal (the same ten massless musculotendons integrated inside the skeleton's own ODE), the same
@@ -47,6 +53,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
+if str(ROOT) not in sys.path:  # movesim, also before scripts/setup_venv.sh has written movesim.pth
+    sys.path.append(str(ROOT))
 
 from cli import Parser, positive  # noqa: E402
 from gait_names import JOINTS, MUSCLES, STANCE_J, SWING_J  # noqa: E402,F401
@@ -69,6 +77,31 @@ def unit(text: str) -> float:
     if v > 1.0:
         raise argparse.ArgumentTypeError(f"an excitation must be in (0, 1]: {text!r}")
     return v
+
+
+def excitation_function(excitation):
+    """u(t) -> the ten excitations (numpy array, order of MUSCLES) from a constant, a function of t, or an
+    object with a method u(t) (a Controls). Values are checked to lie in [0, 1]."""
+    if isinstance(excitation, (int, float)):
+        const = np.full(len(MUSCLES), float(excitation))
+        fn = lambda t: const  # noqa: E731
+    elif callable(getattr(excitation, "u", None)):
+        fn = excitation.u
+    elif callable(excitation):
+        fn = excitation
+    else:
+        raise TypeError(f"an excitation is a number, a function u(t) or an object with a method u(t), "
+                        f"not {type(excitation).__name__}")
+
+    def u(t: float) -> np.ndarray:
+        v = np.asarray(fn(t), dtype=float).reshape(-1)
+        if v.shape != (len(MUSCLES),):
+            raise ValueError(f"u({t:g}) has {v.size} values, not one per muscle ({len(MUSCLES)})")
+        if not np.all(np.isfinite(v)) or v.min() < 0.0 or v.max() > 1.0:
+            raise ValueError(f"u({t:g}) is not in [0, 1]: {v}")
+        return v
+
+    return u
 
 
 def steady_activation(u: float, beta: float) -> float:
@@ -111,12 +144,15 @@ def n_steps(t_end: float, h: float) -> int:
     return n
 
 
-def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, stress: bool = True) -> dict:
+def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = True) -> dict:
     """The co-simulation; returns arrays over the n+1 communication points: time, the joint angles (rad),
-    F_t_norm_<m> = F_t/F0 of the muscle FMUs, and (stress=True) the TibiaStress extremes (MPa)."""
+    F_t_norm_<m> = F_t/F0 of the muscle FMUs, and (stress=True) the TibiaStress extremes (MPa).
+    `excitation`: a constant, u(t) or a Controls (excitation_function())."""
     from support import Slave
 
     n = n_steps(t_end, h)
+    u_of = excitation_function(excitation)
+    u0 = u_of(0.0)
     made = _MADE
     made.clear()
     try:
@@ -134,17 +170,17 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
             s = Slave("Musculotendon", m)
             made.append(s)
             beta = float(s.vars["beta"].start)  # the muscle FMU's own default
-            a0 = steady_activation(excitation, beta)
-            s.init(stop=t_end, **params[m], u=excitation, a_start=a0, l_mt=lv[k], v_mt=lv[10 + k])
+            a0 = steady_activation(u0[k], beta)
+            s.init(stop=t_end, **params[m], u=u0[k], a_start=a0, l_mt=lv[k], v_mt=lv[10 + k])
             if abs(s["beta"] - beta) > 1e-15 or abs(s["a"] - a0) > 1e-12:
                 raise RuntimeError(f"muscle {m}: beta {s['beta']} / start activation {s['a']} are not the configured "
                                    f"{beta} / {a0}")
             mus.append(s)
-            mvr.append((s.vr("l_mt"), s.vr("v_mt"), s.vr("F_t")))
+            mvr.append((s.vr("l_mt"), s.vr("v_mt"), s.vr("F_t"), s.vr("u")))
         f0 = np.array([params[m]["F0"] for m in MUSCLES])
 
         def read_forces():
-            return [s.fmu.getReal([vf])[0] for s, (_, _, vf) in zip(mus, mvr)]
+            return [s.fmu.getReal([vf])[0] for s, (_, _, vf, _) in zip(mus, mvr)]
 
         ts = tin = tout = None
         if stress:
@@ -174,8 +210,9 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
         record(0, 0.0, ft)
         for i in range(n):
             lv = path.get()                                        # 1. skeleton path at t_n
-            for k, (s, (vl, vv, _)) in enumerate(zip(mus, mvr)):   # 2. to the muscles
-                s.fmu.setReal([vl, vv], [lv[k], lv[10 + k]])
+            un = u_of(i * h) if i else u0
+            for k, (s, (vl, vv, _, vu)) in enumerate(zip(mus, mvr)):  # 2. to the muscles, with u(t_n)
+                s.fmu.setReal([vl, vv, vu], [lv[k], lv[10 + k], float(un[k])])
             for k, s in enumerate(mus):                            # 3. step the muscles
                 _step(s, h, f"Musculotendon {MUSCLES[k]}")
             ft = read_forces()                                     # 4. F_t at t_n+1
@@ -193,18 +230,20 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
     return {k: rows[:, j].copy() for j, k in enumerate(names)}
 
 
-def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, stress: bool = False) -> dict:
-    """GaitSkeleton with muscles = internal at constant excitations, sampled every h (the skeleton's own
-    error-controlled integrator does the work); same keys as cosimulate()."""
+def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = False) -> dict:
+    """GaitSkeleton with muscles = internal, its excitations u(t_n) set before each step (held over it) and
+    sampled every h (the skeleton's own error-controlled integrator does the work); same keys as cosimulate()."""
     from support import Slave
 
     n = n_steps(t_end, h)
+    u_of = excitation_function(excitation)
     made = _MADE
     made.clear()
     try:
         sk = Slave("GaitSkeleton", "monolithic")
         made.append(sk)
-        sk.init(stop=t_end, muscles="internal", **{f"u_{m}": excitation for m in MUSCLES})
+        sk.init(stop=t_end, muscles="internal", **{f"u_{m}": x for m, x in zip(MUSCLES, u_of(0.0))})
+        u_in = _Vector(sk, [f"u_{m}" for m in MUSCLES])
         names = [*JOINTS, *[f"F_t_norm_{m}" for m in MUSCLES]]
         out = _Vector(sk, names)
         if stress:
@@ -222,6 +261,8 @@ def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation: float = 0.1, str
         rows = np.empty((n + 1, 1 + len(names)))
         rows[0] = [0.0, *out.get(), *(tout.get() if stress else [])]
         for i in range(n):
+            if i:
+                u_in.set(u_of(i * h))
             _step(sk, h, "GaitSkeleton (internal muscles)")
             if stress:
                 tin.set(tsrc.get())
@@ -260,7 +301,8 @@ def write_csv(path: Path, co: dict, mono: dict) -> None:
         w.writerows(np.column_stack(cols).tolist())
 
 
-def plot(path: Path, co: dict, mono: dict, h: float, excitation: float, diff: dict) -> None:
+def plot(path: Path, co: dict, mono: dict, h: float, excitation, diff: dict) -> None:
+    """The comparison figure; `excitation` is the constant of all ten muscles or a text naming the controls."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -314,7 +356,7 @@ def plot(path: Path, co: dict, mono: dict, h: float, excitation: float, diff: di
     jmax = max(diff[j] for j in JOINTS)
     fmax = max(diff[m] for m in MUSCLES)
     fig.suptitle(f"Gait co-simulation: GaitSkeleton + 10 Musculotendon FMUs + TibiaStress, Gauss-Seidel, h = {h * 1e3:g} ms, "
-                 f"all excitations {excitation:g}\nvs the monolithic GaitSkeleton (muscles inside): "
+                 f"{excitation if isinstance(excitation, str) else f'all excitations {excitation:g}'}\nvs the monolithic GaitSkeleton (muscles inside): "
                  f"max |diff| {jmax:.2g} deg (joint angles), {fmax:.2g} (F_t/F0)", fontsize=11)
     fig.savefig(path, dpi=110)
     plt.close(fig)
