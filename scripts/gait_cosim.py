@@ -144,13 +144,26 @@ def n_steps(t_end: float, h: float) -> int:
     return n
 
 
-def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = True) -> dict:
+def time_grid(t_end: float, h: float, shorten_last: bool = False) -> np.ndarray:
+    """The communication points 0, h, 2h, ..., t_end. t_end must be a whole number of steps unless
+    shorten_last, which ends with a shorter step exactly at t_end (as movesim.gait.simulate does)."""
+    if not shorten_last:
+        return np.arange(n_steps(t_end, h) + 1) * h
+    n = max(1, int(math.ceil(t_end / h - 1e-9)))
+    t = np.arange(n + 1) * h
+    t[-1] = t_end
+    return t
+
+
+def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = True,
+               shorten_last: bool = False) -> dict:
     """The co-simulation; returns arrays over the n+1 communication points: time, the joint angles (rad),
     F_t_norm_<m> = F_t/F0 of the muscle FMUs, and (stress=True) the TibiaStress extremes (MPa).
-    `excitation`: a constant, u(t) or a Controls (excitation_function())."""
+    `excitation`: a constant, u(t) or a Controls (excitation_function()); shorten_last: see time_grid()."""
     from support import Slave
 
-    n = n_steps(t_end, h)
+    times = time_grid(t_end, h, shorten_last)
+    n = len(times) - 1
     u_of = excitation_function(excitation)
     u0 = u_of(0.0)
     made = _MADE
@@ -209,19 +222,20 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
 
         record(0, 0.0, ft)
         for i in range(n):
+            hi = times[i + 1] - times[i]
             lv = path.get()                                        # 1. skeleton path at t_n
-            un = u_of(i * h) if i else u0
+            un = u_of(times[i]) if i else u0
             for k, (s, (vl, vv, _, vu)) in enumerate(zip(mus, mvr)):  # 2. to the muscles, with u(t_n)
                 s.fmu.setReal([vl, vv, vu], [lv[k], lv[10 + k], float(un[k])])
             for k, s in enumerate(mus):                            # 3. step the muscles
-                _step(s, h, f"Musculotendon {MUSCLES[k]}")
+                _step(s, hi, f"Musculotendon {MUSCLES[k]}")
             ft = read_forces()                                     # 4. F_t at t_n+1
             f_in.set(ft)                                           # 5. to the skeleton
-            _step(sk, h, "GaitSkeleton")                           # 6. step the skeleton
+            _step(sk, hi, "GaitSkeleton")                          # 6. step the skeleton
             if stress:                                             # 7. tibia loads at t_n+1
                 tin.set(tsrc.get())
-                _step(ts, h, "TibiaStress")
-            record(i + 1, (i + 1) * h, ft)                         # 8. stresses, angles, forces
+                _step(ts, hi, "TibiaStress")
+            record(i + 1, times[i + 1], ft)                        # 8. stresses, angles, forces
     finally:
         for s in made:
             s.close()
@@ -230,12 +244,14 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
     return {k: rows[:, j].copy() for j, k in enumerate(names)}
 
 
-def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = False) -> dict:
+def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = False,
+               shorten_last: bool = False) -> dict:
     """GaitSkeleton with muscles = internal, its excitations u(t_n) set before each step (held over it) and
     sampled every h (the skeleton's own error-controlled integrator does the work); same keys as cosimulate()."""
     from support import Slave
 
-    n = n_steps(t_end, h)
+    times = time_grid(t_end, h, shorten_last)
+    n = len(times) - 1
     u_of = excitation_function(excitation)
     made = _MADE
     made.clear()
@@ -261,13 +277,14 @@ def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
         rows = np.empty((n + 1, 1 + len(names)))
         rows[0] = [0.0, *out.get(), *(tout.get() if stress else [])]
         for i in range(n):
+            hi = times[i + 1] - times[i]
             if i:
-                u_in.set(u_of(i * h))
-            _step(sk, h, "GaitSkeleton (internal muscles)")
+                u_in.set(u_of(times[i]))
+            _step(sk, hi, "GaitSkeleton (internal muscles)")
             if stress:
                 tin.set(tsrc.get())
-                _step(ts, h, "TibiaStress")
-            rows[i + 1] = [(i + 1) * h, *out.get(), *(tout.get() if stress else [])]
+                _step(ts, hi, "TibiaStress")
+            rows[i + 1] = [times[i + 1], *out.get(), *(tout.get() if stress else [])]
     finally:
         for s in made:
             s.close()
