@@ -1,0 +1,336 @@
+"""The walking analysis of given excitation Controls: the chapter's half gait cycle (14 % to 62 % of the right
+leg's cycle) run forward, its events, the stance tibia's stresses and the co-simulation check.
+
+analyse(controls) does, in order:
+
+(a) the monolithic forward run (movesim.gait.simulate: GaitSkeleton with the ten musculotendons inside, u(t_n)
+    held over each step) at a 1 ms communication step, recording RECORD: q, qd, q_ref, qd_ref, the Figure-11
+    joint angles, the heel heights, the ground reactions, F_t/F0, l_m/l0, the activations, cycle_percent and
+    every tibia_* output (the stance tibia's loads in the TibiaStress frame);
+(b) the events (events()): the swing heel strike, the first recorded point with z_heel_sw < 0 after the swing
+    heel has been above the ground, and the flat-foot instant, the first point at or after heel strike where the
+    swing sole is flat (its angle with the ground delta = asin(-sin q8 cos q4), toe up positive, reaches 0) --
+    or, if the sole never gets flat, the end of the run (62 %); `flat_foot_rule` says which one was used;
+(c) a TibiaStress instance (reactions = chapter) fed the recorded tibia loads (TIBIA_LINKS: TibiaStress input <-
+    GaitSkeleton output) at the two instants, giving sigma_zeta at the four cortices along the bone with the
+    muscles and without them (sigma_nm_*, the chapter's NM case), and every STRESS_EVERY (5 ms) the largest
+    tensile and compressive stress of both cases over the half cycle;
+(d) the co-simulation of the same controls (scripts/gait_cosim.py: GaitSkeleton with external muscles + ten
+    Musculotendon FMUs + TibiaStress, Gauss-Seidel) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
+    monolithic FMU run at the same step (the same excitation samples), so that the differences are the
+    master's coupling error alone: max joint-angle (deg) and F_t/F0 differences per step.
+
+Body weight: the chapter's 76 kg male, BW = 76 * 9.81 N.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from movesim.gait.controls import Controls
+from movesim.gait.names import (ACTIVATIONS, EXCITATIONS, F_T_NORM, JOINTS, L_M_NORM, MUSCLES, Q, Q_REF, QD,
+                                QD_REF)
+
+ROOT = Path(__file__).resolve().parents[2]
+H = 1e-3  # communication step of the monolithic run, s
+STRESS_EVERY = 5e-3  # spacing of the peak-stress series, s
+COSIM_STEPS = (2e-3, 1e-3, 5e-4)  # the co-simulation's convergence study, s
+BODY_MASS = 76.0
+G = 9.81
+BW = BODY_MASS * G
+START_PERCENT, END_PERCENT = 14.0, 62.0
+CYCLE = 1.235  # s, the reference trial's right-leg cycle (biomech/src/gait/reference.rs)
+CORTICES = ("medial", "lateral", "anterior", "posterior")
+GRF = ["grf_st_x", "grf_st_y", "grf_st_z", "grf_sw_x", "grf_sw_y", "grf_sw_z"]
+# The six tracked angles of the chapter's Figure 12: (joint output, leg, label)
+ANGLES6 = [("hip_flexion_st", "stance", "hip flexion"), ("knee_flexion_st", "stance", "knee flexion"),
+           ("ankle_dorsiflexion_st", "stance", "ankle dorsiflexion"),
+           ("hip_flexion_sw", "swing", "hip flexion"), ("knee_flexion_sw", "swing", "knee flexion"),
+           ("ankle_dorsiflexion_sw", "swing", "ankle dorsiflexion")]
+STRESS_PEAKS = ["sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"]
+STRESS_WHERE = ["zeta_sigma_max", "zeta_sigma_min", "zeta_sigma_nm_max", "zeta_sigma_nm_min"]
+STRESS_SITES = ["site_sigma_max", "site_sigma_min", "site_sigma_nm_max", "site_sigma_nm_min"]
+SITE_NAMES = {1: "anterior", 2: "posterior", 3: "medial", 4: "lateral"}  # TibiaStress's site_* codes
+
+
+def _gait_cosim():
+    """scripts/gait_cosim.py (the master and TIBIA_LINKS), imported from its folder."""
+    for p in (ROOT / "scripts", ROOT / "tests"):
+        if str(p) not in sys.path:
+            sys.path.insert(0, str(p))
+    import gait_cosim
+
+    return gait_cosim
+
+
+def tibia_links() -> list[tuple[str, str]]:
+    """(TibiaStress input, GaitSkeleton output) pairs, from scripts/gait_cosim.py."""
+    return list(_gait_cosim().TIBIA_LINKS)
+
+
+TIBIA_R = [f"tibia_R[{i},{j}]" for i in range(1, 4) for j in range(1, 4)]
+
+
+def record_names() -> list[str]:
+    """Every output the monolithic run records."""
+    return [*Q, *QD, *Q_REF, *QD_REF, *JOINTS, "z_heel_st", "z_heel_sw", *GRF, *F_T_NORM, *L_M_NORM,
+            *ACTIVATIONS, "cycle_percent", *[b for _, b in tibia_links()], *TIBIA_R]
+
+
+# (a) the monolithic run ---------------------------------------------------------------------------------------
+def forward(controls: Controls, h: float = H, duration: float | None = None) -> dict:
+    """The monolithic forward run; adds u_<m> (the excitations handed to the FMU at each point) to the record."""
+    from movesim.gait.simulate import GaitSimulator
+
+    with GaitSimulator(record_names(), step=h) as sim:
+        rec = sim.run(controls, duration=duration)
+    rec.update({e: col for e, col in zip(EXCITATIONS, controls.u(rec["time"]).T)})
+    return rec
+
+
+def joint_angles_from_q(q: dict | np.ndarray) -> dict:
+    """The Figure-11 joint angles (rad) from generalized coordinates (biomech/src/gait/mod.rs, "Joint angles"):
+    ankle st q2 - q1 - pi/2, sw q7 - q8 - pi/2; knee st q2 - q3, sw q7 - q6; hip st q5 - q3, sw q5 - q6;
+    hip abduction q4. `q`: array (..., 8) or a sequence of 8 arrays."""
+    q = [np.asarray(x) for x in (q if not isinstance(q, np.ndarray) else np.moveaxis(q, -1, 0))]
+    q1, q2, q3, q4, q5, q6, q7, q8 = q
+    return {"ankle_dorsiflexion_st": q2 - q1 - math.pi / 2, "knee_flexion_st": q2 - q3, "hip_flexion_st": q5 - q3,
+            "hip_abduction_st": q4, "ankle_dorsiflexion_sw": q7 - q8 - math.pi / 2, "knee_flexion_sw": q7 - q6,
+            "hip_flexion_sw": q5 - q6}
+
+
+def reference_angles(rec: dict) -> dict:
+    """The joint angles of the reference state q_ref at each recorded time (rad)."""
+    return joint_angles_from_q([rec[n] for n in Q_REF])
+
+
+def check_angle_formulas(rec: dict, tol: float = 1e-9) -> float:
+    """The joint-angle formulas applied to the simulated q must give the FMU's own joint outputs (so the same
+    formulas may be used on q_ref); returns the largest deviation (rad), raising above tol."""
+    mine = joint_angles_from_q([rec[n] for n in Q])
+    dev = max(float(np.max(np.abs(mine[j] - rec[j]))) for j in JOINTS)
+    if dev > tol:
+        raise AssertionError(f"the joint-angle formulas differ from the FMU's outputs by {dev:.3g} rad")
+    return dev
+
+
+def tracking_rms(rec: dict) -> dict:
+    """RMS (deg) over the run of simulated minus reference joint angle, the six angles of ANGLES6."""
+    ref = reference_angles(rec)
+    return {j: float(np.degrees(np.sqrt(np.mean((rec[j] - ref[j]) ** 2)))) for j, _, _ in ANGLES6}
+
+
+# (b) events -----------------------------------------------------------------------------------------------------
+def sole_angle(rec: dict) -> np.ndarray:
+    """Swing sole angle with the ground, rad, toe up positive: asin(F2.x . N.z) = asin(-sin q8 cos q4)
+    (scripts/gen_gait_eom.py, the flat-foot spring's delta)."""
+    return np.arcsin(-np.sin(rec["q[8]"]) * np.cos(rec["q[4]"]))
+
+
+def events(rec: dict) -> dict:
+    """Swing heel strike and flat foot: times (s), percent of the right-leg cycle and sample indices."""
+    t, pct, z = rec["time"], rec["cycle_percent"], rec["z_heel_sw"]
+    above = np.flatnonzero(z > 0.0)
+    if above.size == 0:
+        raise ValueError("the swing heel is never above the ground: no swing")
+    after = np.flatnonzero((z < 0.0) & (np.arange(len(z)) > above[0]))
+    if after.size == 0:
+        raise ValueError(f"no swing heel strike: z_heel_sw stays >= 0 until t = {t[-1]:.4f} s "
+                         f"(min {1e3 * z[above[0]:].min():.1f} mm)")
+    i_hs = int(after[0])
+    delta = sole_angle(rec)
+    flat = np.flatnonzero((delta <= 0.0) & (np.arange(len(t)) >= i_hs))
+    if flat.size:
+        i_ff, rule = int(flat[0]), "first point at or after heel strike with the swing sole flat (delta <= 0)"
+    else:
+        i_ff, rule = len(t) - 1, "the end of the run (62 %): the swing sole never got flat"
+    return {"heel_strike_index": i_hs, "heel_strike_time": float(t[i_hs]), "heel_strike_percent": float(pct[i_hs]),
+            "flat_foot_index": i_ff, "flat_foot_time": float(t[i_ff]), "flat_foot_percent": float(pct[i_ff]),
+            "flat_foot_rule": rule, "flat_foot_by_sole": bool(flat.size), "sole_angle_at_heel_strike_deg":
+            float(np.degrees(delta[i_hs]))}
+
+
+def mean_vertical_grf_bw(rec: dict) -> float:
+    """Time average over the run of the total vertical ground reaction (stance + swing), in body weights
+    (trapezoidal rule, so a shortened last step counts for what it is)."""
+    fz = (rec["grf_st_z"] + rec["grf_sw_z"]) / BW
+    t = rec["time"]
+    return float(np.trapezoid(fz, t) / (t[-1] - t[0]))
+
+
+def fibre_ranges(rec: dict) -> dict:
+    """(min, max) of l_m/l0 per muscle over the run."""
+    return {m: (float(rec[n].min()), float(rec[n].max())) for m, n in zip(MUSCLES, L_M_NORM)}
+
+
+# (c) the tibia stresses -----------------------------------------------------------------------------------------
+class _Tibia:
+    """One TibiaStress instance (reactions = chapter), moved from recorded instant to recorded instant: it has
+    no state, so each fmi2DoStep to the next instant only moves its clock and its outputs follow the inputs."""
+
+    def __init__(self, rec: dict, t0: float, i0: int):
+        gc = _gait_cosim()
+        from support import Slave
+
+        self.rec, self.gc = rec, gc
+        self.links = tibia_links()
+        self.s = Slave("TibiaStress", "walk-tibia")
+        self.n = int(self.s.vars["n_sections"].start)
+        self.s.fmu.setupExperiment(startTime=t0, stopTime=float(rec["time"][-1]) + 1.0)
+        self.s.set(reactions="chapter")
+        self.vin = [self.s.vr(a) for a, _ in self.links]
+        self._set(i0)
+        self.s.fmu.enterInitializationMode()
+        self.s.fmu.exitInitializationMode()
+        self.s.t = t0
+        self.zeta = np.array(self.s.get(*[f"zeta[{k}]" for k in range(1, self.n + 1)]))
+        self._peak_vr = [self.s.vr(n) for n in STRESS_PEAKS + STRESS_WHERE]
+        self._site_vr = [self.s.vr(n) for n in STRESS_SITES]
+        self._prof = {f"sigma_{c}": [self.s.vr(f"sigma_{c}[{k}]") for k in range(1, self.n + 1)] for c in CORTICES}
+        self._prof.update({f"sigma_nm_{c}": [self.s.vr(f"sigma_nm_{c}[{k}]") for k in range(1, self.n + 1)]
+                           for c in CORTICES})
+
+    def _set(self, i: int) -> None:
+        self.s.fmu.setReal(self.vin, [float(self.rec[b][i]) for _, b in self.links])
+
+    def goto(self, i: int) -> None:
+        t = float(self.rec["time"][i])
+        self._set(i)
+        if t > self.s.t:
+            self.gc._step(self.s, t - self.s.t, "TibiaStress")
+        elif t < self.s.t:
+            raise ValueError("the tibia instants must come in time order")
+
+    def peaks(self) -> list[float]:
+        return self.s.fmu.getReal(self._peak_vr) + [float(x) for x in self.s.fmu.getInteger(self._site_vr)]
+
+    def profiles(self) -> dict:
+        return {k: np.array(self.s.fmu.getReal(v)) for k, v in self._prof.items()}
+
+    def close(self) -> None:
+        self.s.close()
+
+
+def tibia_stress(rec: dict, instants: dict, every: float = STRESS_EVERY) -> tuple[dict, dict]:
+    """Profiles at the named instants {name: index} and the peak series every `every` seconds (plus the
+    instants). Returns (instants: {name: {time, percent, zeta, sigma_<c>, sigma_nm_<c>, peaks...}},
+    series: {time, cycle_percent, sigma_max, ..., zeta_*, site_*})."""
+    t = rec["time"]
+    grid = set(int(i) for i in np.unique(np.searchsorted(t, np.arange(0.0, t[-1] + 1e-12, every) - 1e-9)))
+    grid |= {len(t) - 1, *instants.values()}
+    order = sorted(grid)
+    tib = _Tibia(rec, float(t[order[0]]), order[0])
+    rows, prof = [], {}
+    try:
+        for i in order:
+            tib.goto(i)
+            rows.append([float(t[i]), float(rec["cycle_percent"][i]), *tib.peaks()])
+            for name, j in instants.items():
+                if j == i:
+                    p = tib.profiles()
+                    pk = dict(zip(STRESS_PEAKS + STRESS_WHERE + STRESS_SITES, rows[-1][2:]))
+                    prof[name] = {"time": float(t[i]), "percent": float(rec["cycle_percent"][i]), "index": i,
+                                  "zeta": tib.zeta.copy(), **p, **pk}
+    finally:
+        tib.close()
+    arr = np.array(rows)
+    keys = ["time", "cycle_percent", *STRESS_PEAKS, *STRESS_WHERE, *STRESS_SITES]
+    series = {k: arr[:, j] for j, k in enumerate(keys)}
+    return prof, series
+
+
+def peak_abs(profile: dict, nm: bool) -> float:
+    """Largest |sigma_zeta| over the sections and the four cortices (MPa)."""
+    pre = "sigma_nm_" if nm else "sigma_"
+    return float(max(np.abs(profile[pre + c]).max() for c in CORTICES))
+
+
+def peak_tension(profile: dict, nm: bool) -> float:
+    pre = "sigma_nm_" if nm else "sigma_"
+    return float(max(profile[pre + c].max() for c in CORTICES))
+
+
+# (d) the co-simulation -------------------------------------------------------------------------------------------
+def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = None, stress_at: float = 1e-3) -> dict:
+    """Co-simulation against the monolithic FMU run at each step h (both end exactly at the duration).
+    Returns {h: {"co": ..., "mono": ..., "diff": {quantity: max |co - mono|}, "max_angle_deg", "max_F_norm",
+    "worst_angle", "worst_muscle"}}; the TibiaStress extremes are co-simulated at h = stress_at."""
+    gc = _gait_cosim()
+    T = float(controls.duration if duration is None else duration)
+    out = {}
+    for h in steps:
+        stress = abs(h - stress_at) < 1e-12
+        co = gc.cosimulate(T, h, controls, stress=stress, shorten_last=True)
+        mono = gc.monolithic(T, h, controls, stress=stress, shorten_last=True)
+        d = gc.differences(co, mono)
+        jw = max(JOINTS, key=d.get)
+        mw = max(MUSCLES, key=d.get)
+        out[h] = {"co": co, "mono": mono, "diff": d, "max_angle_deg": d[jw], "worst_angle": jw,
+                  "max_F_norm": d[mw], "worst_muscle": mw}
+    return out
+
+
+def convergence_ratios(study: dict) -> dict:
+    """Error ratio per halving of h (e(h/2)/e(h)) for the largest angle and force differences."""
+    hs = sorted(study, reverse=True)
+    r = {}
+    for a, b in zip(hs, hs[1:]):
+        r[(a, b)] = {"angle": study[b]["max_angle_deg"] / study[a]["max_angle_deg"],
+                     "F_norm": study[b]["max_F_norm"] / study[a]["max_F_norm"]}
+    return r
+
+
+# everything -----------------------------------------------------------------------------------------------------
+@dataclass
+class WalkResult:
+    controls: Controls
+    rec: dict
+    events: dict
+    rms_deg: dict
+    grf_mean_bw: float
+    fibres: dict
+    instants: dict
+    stress_series: dict
+    cosim: dict = field(default_factory=dict)
+    angle_formula_dev: float = 0.0
+    mono_vs_simulate: float = float("nan")
+
+    def stress_ratios(self) -> dict:
+        """With-muscle over NM peak |sigma| at each instant."""
+        return {k: peak_abs(p, False) / peak_abs(p, True) for k, p in self.instants.items()}
+
+    def summary(self) -> dict:
+        """The numbers the main job prints and the README quotes."""
+        hs, ff = self.instants["heel_strike"], self.instants["flat_foot"]
+        s = {"rms_deg": self.rms_deg, "heel_strike_percent": self.events["heel_strike_percent"],
+             "flat_foot_percent": self.events["flat_foot_percent"], "flat_foot_rule": self.events["flat_foot_rule"],
+             "grf_mean_bw": self.grf_mean_bw, "stress_ratio": self.stress_ratios(),
+             "peak_abs_MPa": {k: (peak_abs(p, False), peak_abs(p, True)) for k, p in self.instants.items()},
+             "tension_MPa": {"heel_strike": peak_tension(hs, False), "flat_foot": peak_tension(ff, False)},
+             "tension_nm_MPa": {"heel_strike": peak_tension(hs, True), "flat_foot": peak_tension(ff, True)},
+             "fibres": self.fibres}
+        if self.cosim:
+            s["cosim"] = {h: (v["max_angle_deg"], v["worst_angle"], v["max_F_norm"], v["worst_muscle"])
+                          for h, v in self.cosim.items()}
+        return s
+
+
+def analyse(controls: Controls, h: float = H, cosim_steps=COSIM_STEPS, every: float = STRESS_EVERY) -> WalkResult:
+    rec = forward(controls, h)
+    dev = check_angle_formulas(rec)
+    ev = events(rec)
+    inst, series = tibia_stress(rec, {"heel_strike": ev["heel_strike_index"], "flat_foot": ev["flat_foot_index"]},
+                                every)
+    res = WalkResult(controls, rec, ev, tracking_rms(rec), mean_vertical_grf_bw(rec), fibre_ranges(rec), inst,
+                     series, angle_formula_dev=dev)
+    if cosim_steps:
+        res.cosim = cosim_study(controls, cosim_steps)
+        if h in res.cosim:  # the same FMU, inputs and grid: the two monolithic runs must agree
+            mono = res.cosim[h]["mono"]
+            res.mono_vs_simulate = max(float(np.max(np.abs(mono[j] - rec[j]))) for j in JOINTS)
+    return res
