@@ -1,0 +1,117 @@
+"""Walking with given excitation controls (chapter section 4 and 4.1): Figures 10, 12, 13, 15, 16, the stance
+tibia's peak stresses over the half cycle and the co-simulation check, PNG + CSV into the output folder.
+
+Runs movesim.gait.walk.analyse on the controls (the monolithic GaitSkeleton at 1 ms; heel strike and flat foot;
+TibiaStress at those instants and every 5 ms; the Gauss-Seidel co-simulation at 2, 1 and 0.5 ms) and
+movesim.gait.figures.write_all, then prints the numbers the README quotes and writes them to
+gait_walk_summary.json.
+
+    .venv/bin/python scripts/gait_walk.py --controls data/gait_controls.json --out out [--no-cosim]
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+if str(ROOT) not in sys.path:  # movesim, also before scripts/setup_venv.sh has written movesim.pth
+    sys.path.append(str(ROOT))
+
+from cli import Parser  # noqa: E402
+
+PROG = "gait_walk"
+
+
+def report(res, timing, controls_path) -> list[str]:
+    from movesim.gait.walk import ANGLES6, convergence_ratios
+
+    s = res.summary()
+    ev = res.events
+    c = res.controls
+    lines = [f"controls {controls_path}: {c.n_nodes} nodes per muscle over {c.duration:g} s, cost {c.cost!r}"]
+    rms = s["rms_deg"]
+    lines.append("tracking RMS over 14-62 % (deg): " + ", ".join(
+        f"{leg} {label.split()[0]} {rms[j]:.2f}" for j, leg, label in ANGLES6))
+    lines.append(f"swing heel strike at t = {ev['heel_strike_time']:.3f} s = {ev['heel_strike_percent']:.1f} % of the "
+                 f"cycle (sole {ev['sole_angle_at_heel_strike_deg']:.1f} deg toe-up); flat foot at t = "
+                 f"{ev['flat_foot_time']:.3f} s = {ev['flat_foot_percent']:.1f} % ({ev['flat_foot_rule']})")
+    lines.append(f"mean total vertical ground reaction over the half cycle: {s['grf_mean_bw']:.3f} body weights "
+                 f"(76 kg)")
+    for k, (w, nm) in s["peak_abs_MPa"].items():
+        lines.append(f"tibia at {k.replace('_', ' ')}: peak |sigma| {w:.1f} MPa with muscles, {nm:.1f} MPa NM "
+                     f"(ratio {s['stress_ratio'][k]:.2f})")
+    tm, tn = s["tension_MPa"], s["tension_nm_MPa"]
+    lines.append(f"peak tensile stress with muscles: flat foot {tm['flat_foot']:.1f} vs heel strike "
+                 f"{tm['heel_strike']:.1f} MPa (ratio {tm['flat_foot'] / tm['heel_strike']:.2f}); NM "
+                 f"{tn['flat_foot']:.1f} vs {tn['heel_strike']:.1f} MPa")
+    ss = res.stress_series
+    lines.append(f"over the half cycle (every 5 ms): tension {ss['sigma_max'].max():.1f} MPa with muscles, "
+                 f"{ss['sigma_nm_max'].max():.1f} NM; compression {ss['sigma_min'].min():.1f} / "
+                 f"{ss['sigma_nm_min'].min():.1f} MPa")
+    lines.append("fibre length l_m/l0 (min..max): " + ", ".join(f"{m} {lo:.2f}..{hi:.2f}"
+                                                               for m, (lo, hi) in s["fibres"].items()))
+    lines.append("EMG timing, mean u while the EMG is on / off (agreement of on/off): " + ", ".join(
+        f"{r['muscle']} {r['u_on_over_u_off']:.2f} ({100 * r['agreement']:.0f} %)" for r in timing))
+    if res.cosim:
+        for h, (da, ja, df, mf) in sorted(s["cosim"].items(), reverse=True):
+            lines.append(f"co-sim vs monolithic at h = {h * 1e3:g} ms: max joint-angle difference {da:.3f} deg "
+                         f"({ja}), max F_t/F0 difference {df:.4f} ({mf})")
+        lines.append("per halving of h: " + ", ".join(
+            f"{a * 1e3:g}->{b * 1e3:g} ms: angle x{r['angle']:.2f}, F_t/F0 x{r['F_norm']:.2f}"
+            for (a, b), r in convergence_ratios(res.cosim).items()))
+        lines.append(f"monolithic FMU run (gait_cosim.monolithic) vs movesim.gait.simulate at 1 ms: "
+                     f"{math.degrees(res.mono_vs_simulate):.2g} deg")
+    return lines
+
+
+def summary_json(res, timing) -> dict:
+    from movesim.gait.walk import convergence_ratios
+
+    s = res.summary()
+    s["events"] = res.events
+    s["emg_timing"] = timing
+    s["stress_series_max"] = {k: float(res.stress_series[k].max()) for k in ("sigma_max", "sigma_nm_max")}
+    s["stress_series_min"] = {k: float(res.stress_series[k].min()) for k in ("sigma_min", "sigma_nm_min")}
+    if res.cosim:
+        s["cosim"] = {f"{h:g}": {"max_angle_deg": v[0], "worst_angle": v[1], "max_F_norm": v[2], "worst_muscle": v[3]}
+                      for h, v in s["cosim"].items()}
+        s["cosim_ratios"] = {f"{a:g}->{b:g}": r for (a, b), r in convergence_ratios(res.cosim).items()}
+    return s
+
+
+def main() -> int:
+    ap = Parser(prog=PROG, description=__doc__.split("\n")[0])
+    ap.add_argument("--controls", type=Path, default=ROOT / "data" / "gait_controls.json",
+                    help="excitation controls (JSON, movesim.gait.controls; default data/gait_controls.json)")
+    ap.add_argument("--out", type=Path, default=ROOT / "out", help="output directory (default: out/)")
+    ap.add_argument("--no-cosim", action="store_true", help="skip the co-simulation study (2, 1, 0.5 ms)")
+    a = ap.parse_args()
+    from movesim.gait import figures
+    from movesim.gait.controls import Controls
+    from movesim.gait.walk import COSIM_STEPS, analyse
+
+    controls = Controls.load(a.controls)
+    t0 = time.perf_counter()
+    res = analyse(controls, cosim_steps=() if a.no_cosim else COSIM_STEPS)
+    t1 = time.perf_counter()
+    timing = figures.write_all(res, a.out)["emg_timing"]
+    with open(a.out / "gait_walk_summary.json", "w") as f:
+        json.dump(summary_json(res, timing), f, indent=1)
+    for line in report(res, timing, a.controls):
+        print(f"{PROG}: {line}")
+    print(f"{PROG}: analysis {t1 - t0:.1f} s; wrote gait_fig10/12/13/15/16, gait_tibia_peak_stress, "
+          f"{'' if a.no_cosim else 'gait_walk_cosim, '}gait_walk_monolithic, gait_walk_summary.json to {a.out}/")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except Exception as e:  # one line, non-zero exit
+        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        sys.exit(1)
