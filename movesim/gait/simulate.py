@@ -129,6 +129,29 @@ def time_grid(duration: float, step: float) -> np.ndarray:
     return t
 
 
+def _missing(path: Path, guid: str, missing: list) -> str:
+    return (f"{path.name} (guid {guid}) has no output {compact(missing)}: rebuild it with `cargo xtask fmu` from a "
+            f"model that provides {'them' if len(missing) > 1 else 'it'}")
+
+
+def describe_fmu(fmu=None, outputs=()) -> dict:
+    """The FMU's identity {"fmu", "guid", "version", "default_duration"} from its modelDescription, after checking
+    that it has `outputs` (ModelMismatch otherwise): a cheap start-up check for a master that runs elsewhere."""
+    from fmpy import read_model_description
+
+    path = Path(fmu) if fmu is not None else DEFAULT_FMU
+    if not path.exists():
+        raise FileNotFoundError(f"{path} is missing: run `cargo xtask fmu` first")
+    md = read_model_description(str(path))
+    names = {v.name for v in md.modelVariables}
+    missing = [n for n in outputs if n not in names]
+    if missing:
+        raise ModelMismatch(_missing(path, md.guid, missing))
+    de = md.defaultExperiment
+    return {"fmu": md.modelName, "guid": md.guid, "version": md.version,
+            "default_duration": float(de.stopTime) if de is not None and de.stopTime is not None else None}
+
+
 class GaitSimulator:
     """Reusable forward runs of GaitSkeleton.fmu with the muscles inside.
 
@@ -185,9 +208,7 @@ class GaitSimulator:
     def _check_names(self) -> None:
         missing = [n for n in self.outputs if n not in self.vars]
         if missing:
-            raise ModelMismatch(f"{self.fmu_path.name} (guid {self.md.guid}) has no output {compact(missing)}: "
-                                "rebuild it with `cargo xtask fmu` from a model that provides "
-                                f"{'them' if len(missing) > 1 else 'it'}")
+            raise ModelMismatch(_missing(self.fmu_path, self.md.guid, missing))
         bad = [n for n in self.outputs if self.vars[n].type != "Real"]
         if bad:
             raise ModelMismatch(f"outputs must be Real variables: {compact(bad)}")
