@@ -1,0 +1,480 @@
+"""Phases 2 and 3 of the gait controls: CMA-ES on the excitation nodes, then a least-squares polish.
+
+Phase 2 (CMA-ES, the `cma` package, ask/tell, bounds [0.01, 1]) starts from given controls (the coarse
+controls of phase 1) and minimises J (movesim.gait.cost) over the node vector. Each generation's candidates
+are evaluated on Dask: split into batches of several candidates per task (a task costs 2-3 ms, a run of the
+half cycle tens of ms), client.map(..., pure=False), gathered in submission order, one tell per generation.
+Every worker process keeps one GaitSimulator (module-level, per thread) that it resets between runs.
+
+Reproducibility: a candidate's cost depends only on its vector (the FMU is deterministic and reset before
+every run), results are put back in submission order whatever worker ran them, and the sampling uses a
+seeded random generator that belongs to the CMA state, so a fixed seed gives the same answer with any number
+of workers. After each generation a checkpoint (the pickled CMA state with its generator, the best so far,
+the generation, the options) is written atomically, so an interrupted run resumes from the last completed
+generation and ends exactly as an uninterrupted one.
+
+A candidate whose run the FMU discards costs cost.penalty(t_fail, T) and is logged; the optimisation goes on.
+
+Phase 3 polishes the best vector with scipy.optimize.least_squares (trust-region reflective, bounds) on the
+residuals of cost.residuals (sum r^2 = J); the forward-difference Jacobian is one batch of Dask tasks per
+evaluation, in a fixed order.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import math
+import os
+import pickle
+import tempfile
+import threading
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from movesim.gait.controls import U_MAX, U_MIN, Controls
+from movesim.gait.cost import (COST_OUTPUTS, DEFAULT_WEIGHTS, SPECIFIC_TENSION_MPA, CostWeights, cost_terms, penalty,
+                               residuals)
+from movesim.gait.simulate import DEFAULT_FMU, GaitSimulator, SimulationFailed
+
+log = logging.getLogger("movesim.gait.optimize")
+CHECKPOINT_FORMAT = 1
+
+
+class OptimizeError(RuntimeError):
+    """A problem with the options, the start controls or a checkpoint (reported as one line by the CLI)."""
+
+
+# --------------------------------------------------------------------------------------------------------------
+# What a worker needs to evaluate a vector
+# --------------------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Problem:
+    """The fixed part of an evaluation: the half cycle, the node count, the step, the cost and the FMU."""
+
+    duration: float
+    n_nodes: int
+    step: float = 1e-3
+    weights: CostWeights = DEFAULT_WEIGHTS
+    specific_tension: float = SPECIFIC_TENSION_MPA
+    fmu: str = str(DEFAULT_FMU)
+    parameters: tuple = ()  # extra FMU start values as ((name, value), ...)
+
+    @property
+    def n_points(self) -> int:
+        from movesim.gait.simulate import n_steps
+
+        return n_steps(self.duration, self.step) + 1
+
+    def controls(self, x) -> Controls:
+        return Controls.from_vector(x, self.duration, self.n_nodes)
+
+
+@dataclass
+class Evaluation:
+    """One candidate's outcome. cost: J or the penalty; t_fail/message for a failed run; times in s."""
+
+    cost: float
+    failed: bool = False
+    t_fail: float | None = None
+    message: str = ""
+    tracking: float = math.nan
+    muscle: float = math.nan
+    do_step_s: float = 0.0  # inside fmi2DoStep
+    run_s: float = 0.0  # the whole GaitSimulator.run
+    eval_s: float = 0.0  # run plus cost, on the worker
+
+
+_LOCAL = threading.local()  # per worker thread: (key, GaitSimulator)
+
+
+def _simulator(problem: Problem) -> GaitSimulator:
+    """The process's (thread's) GaitSimulator for this problem, made on first use and then reused."""
+    st = os.stat(problem.fmu)
+    key = (problem.fmu, st.st_mtime_ns, st.st_size, problem.step, problem.parameters)
+    cached = getattr(_LOCAL, "sim", None)
+    if cached is not None and cached[0] == key:
+        return cached[1]
+    if cached is not None:
+        cached[1].close()
+    sim = GaitSimulator(COST_OUTPUTS, step=problem.step, parameters=dict(problem.parameters), fmu=problem.fmu)
+    _LOCAL.sim = (key, sim)
+    return sim
+
+
+def evaluate(problem: Problem, x) -> Evaluation:
+    """Run one candidate vector and return its cost (or the penalty of its failure)."""
+    t0 = time.perf_counter()
+    sim = _simulator(problem)
+    try:
+        res = sim.run(problem.controls(x), duration=problem.duration)
+    except SimulationFailed as e:
+        st = sim.last_stats
+        return Evaluation(penalty(e.time, problem.duration), True, e.time, e.message, do_step_s=st["do_step_s"],
+                          run_s=st["run_s"], eval_s=time.perf_counter() - t0)
+    terms = cost_terms(res, problem.weights, problem.specific_tension)
+    st = sim.last_stats
+    return Evaluation(terms["total"], False, tracking=terms["tracking"], muscle=terms["muscle"],
+                      do_step_s=st["do_step_s"], run_s=st["run_s"], eval_s=time.perf_counter() - t0)
+
+
+def evaluate_batch(problem: Problem, xs) -> list[Evaluation]:
+    """The Dask task: several candidates, in order."""
+    return [evaluate(problem, x) for x in xs]
+
+
+def residual_vector(problem: Problem, x) -> tuple[np.ndarray, Evaluation]:
+    """cost.residuals of one candidate (a failed run: its partial rows and the penalty element)."""
+    t0 = time.perf_counter()
+    sim = _simulator(problem)
+    try:
+        res = sim.run(problem.controls(x), duration=problem.duration)
+    except SimulationFailed as e:
+        r = residuals(e.rows, problem.weights, problem.specific_tension, n_points=problem.n_points,
+                      failed_at=e.time, duration=problem.duration)
+        st = sim.last_stats
+        return r, Evaluation(float(r @ r), True, e.time, e.message, do_step_s=st["do_step_s"], run_s=st["run_s"],
+                             eval_s=time.perf_counter() - t0)
+    r = residuals(res, problem.weights, problem.specific_tension)
+    st = sim.last_stats
+    return r, Evaluation(float(r @ r), False, do_step_s=st["do_step_s"], run_s=st["run_s"],
+                         eval_s=time.perf_counter() - t0)
+
+
+def residual_batch(problem: Problem, xs) -> list[tuple[np.ndarray, Evaluation]]:
+    return [residual_vector(problem, x) for x in xs]
+
+
+# --------------------------------------------------------------------------------------------------------------
+# Dask
+# --------------------------------------------------------------------------------------------------------------
+class Evaluator:
+    """Evaluates lists of vectors on a Dask client, several per task, results in submission order.
+
+    batches_per_worker: how many tasks per worker a list is split into (more balances uneven run times, e.g.
+    early failures; fewer saves task overhead)."""
+
+    def __init__(self, client, problem: Problem, n_workers: int, batches_per_worker: int = 2):
+        self.client, self.problem = client, problem
+        self.n_workers = max(1, int(n_workers))
+        self.batches_per_worker = max(1, int(batches_per_worker))
+        self.n_evaluations = 0
+        self.n_failed = 0
+
+    def _split(self, xs) -> list[list[np.ndarray]]:
+        xs = [np.asarray(x, dtype=float) for x in xs]
+        nb = min(len(xs), self.n_workers * self.batches_per_worker)
+        bounds = np.linspace(0, len(xs), nb + 1).round().astype(int)
+        return [xs[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
+
+    def _run(self, fn, xs) -> list:
+        batches = self._split(xs)
+        futures = self.client.map(fn, [self.problem] * len(batches), batches, pure=False)
+        out = [r for batch in self.client.gather(futures) for r in batch]  # gather keeps submission order
+        self.n_evaluations += len(out)
+        return out
+
+    def costs(self, xs) -> list[Evaluation]:
+        out = self._run(evaluate_batch, xs)
+        self.n_failed += sum(e.failed for e in out)
+        return out
+
+    def residuals(self, xs) -> list[tuple[np.ndarray, Evaluation]]:
+        out = self._run(residual_batch, xs)
+        self.n_failed += sum(e.failed for _, e in out)
+        return out
+
+
+def start_client(workers: int = 2, scheduler: str | None = None):
+    """(client, cluster, n_workers): an embedded LocalCluster of `workers` single-threaded processes, or a
+    client of the cluster at `scheduler` (cluster None; its workers must be able to import movesim and read
+    the FMU at the same path)."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        client = Client(scheduler, timeout="20s")
+        n = len(client.scheduler_info().get("workers", {})) or 1
+        return client, None, n
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                           silence_logs=logging.ERROR)
+    return Client(cluster), cluster, workers
+
+
+# --------------------------------------------------------------------------------------------------------------
+# Phase 2: CMA-ES
+# --------------------------------------------------------------------------------------------------------------
+class SeededRandn:
+    """randn(*shape) from a RandomState of its own: pickled with the CMA state, so a resumed run draws the same
+    numbers as an uninterrupted one, whatever else used numpy's global generator meanwhile."""
+
+    def __init__(self, seed: int):
+        self.rs = np.random.RandomState(seed)
+
+    def __call__(self, *shape):
+        return self.rs.standard_normal(shape if shape else None)
+
+
+@dataclass
+class CMAOptions:
+    generations: int = 50
+    popsize: int | None = None  # None: cma's default 4 + 3 ln(n)
+    sigma: float = 0.1  # initial step, in excitation units
+    seed: int = 1
+
+
+@dataclass
+class CMAResult:
+    best_x: np.ndarray
+    best_cost: float
+    best: Evaluation
+    generation: int
+    history: list = field(default_factory=list)  # (generation, best so far, generation's best, median, n failed)
+    wall_time_s: float = 0.0  # the CMA phase, earlier sessions included
+    earlier_sessions_s: float = 0.0  # the part of it from the checkpoint (before a --resume)
+    stop: dict = field(default_factory=dict)
+
+
+def _fingerprint(problem: Problem, x0: np.ndarray, opts: CMAOptions) -> dict:
+    """What a checkpoint must match to be resumed (the generation count and the workers may change)."""
+    return {"duration": problem.duration, "n_nodes": problem.n_nodes, "step": problem.step,
+            "weights": problem.weights.to_dict(), "specific_tension": problem.specific_tension,
+            "parameters": [list(p) for p in problem.parameters],
+            "x0_sha256": hashlib.sha256(np.ascontiguousarray(x0, dtype=float).tobytes()).hexdigest(),
+            "popsize": opts.popsize, "sigma": opts.sigma, "seed": opts.seed}
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def load_checkpoint(path) -> dict:
+    try:
+        with open(path, "rb") as f:
+            ck = pickle.load(f)
+    except FileNotFoundError:
+        raise OptimizeError(f"no checkpoint {path} to resume from") from None
+    except Exception as e:
+        raise OptimizeError(f"checkpoint {path} is unreadable: {type(e).__name__}: {e}") from None
+    if not isinstance(ck, dict) or ck.get("format") != CHECKPOINT_FORMAT:
+        raise OptimizeError(f"{path} is not a checkpoint of this optimiser (format {CHECKPOINT_FORMAT})")
+    return ck
+
+
+def run_cma(evaluator: Evaluator, x0, opts: CMAOptions, checkpoint=None, resume: bool = False,
+            progress: bool = True) -> CMAResult:
+    """CMA-ES from x0 for opts.generations generations (fewer if cma's own termination criteria fire)."""
+    import cma
+
+    problem = evaluator.problem
+    x0 = np.clip(np.asarray(x0, dtype=float), U_MIN, U_MAX)
+    fp = _fingerprint(problem, x0, opts)
+    checkpoint = Path(checkpoint) if checkpoint is not None else None
+    if resume:
+        if checkpoint is None:
+            raise OptimizeError("--resume needs a checkpoint path")
+        ck = load_checkpoint(checkpoint)
+        old = ck["fingerprint"]
+        diff = [k for k in fp if old.get(k) != fp[k]]
+        if diff:
+            shown = ", ".join(f"{k} = {old.get(k)!r} there, {fp[k]!r} here" for k in diff[:3])
+            raise OptimizeError(f"checkpoint {checkpoint} is of another run: {shown}")
+        es = pickle.loads(ck["es"])
+        np.random.set_state(ck["np_random_state"])
+        gen, best_x, best_cost, best = ck["generation"], ck["best_x"], ck["best_cost"], ck["best"]
+        history, wall_before = ck["history"], ck["wall_time_s"]
+        log.info("resuming from generation %d of checkpoint %s (best cost %.6g)", gen, checkpoint.name, best_cost)
+    else:
+        if checkpoint is not None and checkpoint.exists():
+            raise OptimizeError(f"checkpoint {checkpoint} exists (an interrupted run): pass --resume to continue it "
+                                "or delete it")
+        np.random.seed(opts.seed)  # for anything in cma that uses numpy's global generator
+        copts = {"bounds": [U_MIN, U_MAX], "randn": SeededRandn(opts.seed), "seed": np.nan,
+                 "verbose": -10, "verb_log": 0, "verb_disp": 0,
+                 # the generation count is ours; flat fitness (e.g. a generation of equal penalties) is no reason
+                 # to stop
+                 "tolflatfitness": 10 ** 9, "maxiter": 10 ** 9}
+        if opts.popsize is not None:
+            copts["popsize"] = int(opts.popsize)
+        es = cma.CMAEvolutionStrategy(x0, opts.sigma, copts)
+        gen, best_x, best_cost, best, history, wall_before = 0, x0.copy(), math.inf, None, [], 0.0
+
+    t_start = time.perf_counter()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=opts.generations, initial=min(gen, opts.generations), desc="CMA-ES", unit="gen",
+                   dynamic_ncols=True, leave=True)
+        if best is not None:
+            bar.set_postfix_str(f"best {best_cost:.6g}")
+    stop = {}
+    try:
+        while gen < opts.generations:
+            stop = dict(es.stop())
+            if stop:
+                log.info("CMA-ES stopped after generation %d: %s", gen, stop)
+                break
+            xs = es.ask()
+            evals = evaluator.costs(xs)
+            f = [e.cost for e in evals]
+            for i, e in enumerate(evals):
+                if e.failed:
+                    log.info("generation %d, candidate %d: the FMU failed at t = %.4f s (%s): penalty %.6g",
+                             gen + 1, i, e.t_fail, e.message, e.cost)
+            es.tell(xs, f)
+            gen += 1
+            i_min = int(np.argmin(f))  # the first of equal costs: order-independent
+            if f[i_min] < best_cost:
+                best_cost, best_x, best = f[i_min], np.array(xs[i_min], dtype=float), evals[i_min]
+            med = float(np.median(f))
+            history.append((gen, best_cost, float(f[i_min]), med, sum(e.failed for e in evals)))
+            if checkpoint is not None:
+                ck = {"format": CHECKPOINT_FORMAT, "fingerprint": fp, "options": asdict(opts),
+                      "es": pickle.dumps(es), "np_random_state": np.random.get_state(), "generation": gen,
+                      "best_x": best_x, "best_cost": best_cost, "best": best, "history": history,
+                      "wall_time_s": wall_before + time.perf_counter() - t_start}
+                _write_atomic(checkpoint, pickle.dumps(ck))
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix_str(f"best {best_cost:.6g}, median {med:.6g}")
+    finally:
+        if bar is not None:
+            bar.close()
+    if best is None:
+        raise OptimizeError("no generation was evaluated (generations = 0?)")
+    return CMAResult(best_x, best_cost, best, gen, history, wall_before + time.perf_counter() - t_start, wall_before,
+                     stop)
+
+
+# --------------------------------------------------------------------------------------------------------------
+# Phase 3: least-squares polish
+# --------------------------------------------------------------------------------------------------------------
+@dataclass
+class PolishResult:
+    x: np.ndarray
+    cost_before: float
+    cost_after: float
+    nfev: int
+    njev: int
+    message: str
+    wall_time_s: float
+
+
+def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3) -> PolishResult:
+    """scipy least_squares (trf, bounds [0.01, 1]) from x0, at most `iterations` residual evaluations; the
+    Jacobian by forward differences of step fd_step (backward where the forward point would leave the bounds),
+    all its columns in one batch of Dask tasks."""
+    from scipy.optimize import least_squares
+
+    t0 = time.perf_counter()
+    x0 = np.clip(np.asarray(x0, dtype=float), U_MIN, U_MAX)
+    cache: dict[bytes, np.ndarray] = {}
+
+    def fun(x):
+        key = np.asarray(x, dtype=float).tobytes()
+        if key not in cache:
+            (r, e), = evaluator.residuals([x])
+            if e.failed:
+                log.info("polish: the FMU failed at t = %.4f s (%s): penalty", e.t_fail, e.message)
+            cache.clear()  # only the last point is asked for again (by jac)
+            cache[key] = r
+        return cache[key]
+
+    def jac(x):
+        x = np.asarray(x, dtype=float)
+        r0 = fun(x)
+        h = np.where(x + fd_step <= U_MAX, fd_step, -fd_step)
+        xs = [x + h[j] * np.eye(len(x))[j] for j in range(len(x))]
+        cols = evaluator.residuals(xs)
+        return np.column_stack([(r - r0) / h[j] for j, (r, _) in enumerate(cols)])
+
+    r0 = fun(x0)
+    before = float(r0 @ r0)
+    if iterations <= 0:
+        return PolishResult(x0, before, before, 0, 0, "no polish iterations", time.perf_counter() - t0)
+    res = least_squares(fun, x0, jac=jac, bounds=(U_MIN, U_MAX), method="trf", max_nfev=int(iterations),
+                        x_scale="jac")
+    x = np.clip(res.x, U_MIN, U_MAX)
+    r = fun(x)
+    after = float(r @ r)
+    if after > before:  # trf accepts only decreasing steps; keep the start should rounding say otherwise
+        x, after = x0, before
+    return PolishResult(x, before, after, int(res.nfev), int(res.njev or 0), str(res.message),
+                        time.perf_counter() - t0)
+
+
+# --------------------------------------------------------------------------------------------------------------
+# Both phases
+# --------------------------------------------------------------------------------------------------------------
+@dataclass
+class OptimizeResult:
+    controls: Controls
+    cma: CMAResult
+    polish: PolishResult | None
+    wall_time_s: float
+    n_evaluations: int
+    n_failed: int
+
+
+def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: int = 2, scheduler: str | None = None,
+             checkpoint=None, resume: bool = False, polish_iterations: int = 20, weights: CostWeights = DEFAULT_WEIGHTS,
+             specific_tension: float = SPECIFIC_TENSION_MPA, fmu=None, parameters: dict | None = None,
+             progress: bool = True, client=None, n_workers: int | None = None, model: dict | None = None,
+             provenance: dict | None = None) -> OptimizeResult:
+    """CMA-ES from `start`, then the polish; returns the optimised Controls (cost and provenance filled in).
+
+    client/n_workers: use an existing Dask client instead of starting one. model: the FMU identity recorded in
+    the result (default: read from the FMU's modelDescription)."""
+    from movesim.gait.simulate import describe_fmu
+
+    t0 = time.perf_counter()
+    fmu = str(Path(fmu) if fmu is not None else DEFAULT_FMU)
+    model = model or {k: v for k, v in describe_fmu(fmu, COST_OUTPUTS).items() if k != "default_duration"}
+    problem = Problem(start.duration, start.n_nodes, float(step), weights, float(specific_tension), fmu,
+                      tuple(sorted((parameters or {}).items())))
+    own = client is None
+    cluster = None
+    if own:
+        client, cluster, n_workers = start_client(workers, scheduler)
+    try:
+        ev = Evaluator(client, problem, n_workers or workers)
+        cma_res = run_cma(ev, start.to_vector(), opts, checkpoint=checkpoint, resume=resume, progress=progress)
+        pol = None
+        x = cma_res.best_x
+        if polish_iterations > 0:
+            pol = polish(ev, x, polish_iterations)
+            log.info("polish: cost %.6g -> %.6g (%d residual evaluations, %d Jacobians, %s)", pol.cost_before,
+                     pol.cost_after, pol.nfev, pol.njev, pol.message)
+            x = pol.x
+        final = ev.costs([x])[0]
+    finally:
+        if own:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    wall = cma_res.earlier_sessions_s + time.perf_counter() - t0
+    cost = {"J": final.cost, "tracking": final.tracking, "muscle": final.muscle, "failed": final.failed,
+            "specific_tension_MPa": specific_tension, "weights": weights.to_dict(), "step": step,
+            "definition": "time integral of (4.0.2) over the half cycle, trapezoidal over the communication points"}
+    prov = {"method": "CMA-ES (cma ask/tell, bounds [0.01, 1]) then scipy least_squares (trf) polish",
+            "generations": cma_res.generation, "popsize": opts.popsize, "sigma": opts.sigma, "seed": opts.seed,
+            "cost_after_cma": cma_res.best_cost,
+            "cost_before_polish": pol.cost_before if pol else None, "cost_after_polish": pol.cost_after if pol else None,
+            "polish_evaluations": pol.nfev if pol else 0, "evaluations": ev.n_evaluations,
+            "failed_evaluations": ev.n_failed, "wall_time_s": wall, "history": cma_res.history}
+    prov.update(provenance or {})
+    out = start.with_vector(x, model=model, cost=cost, provenance=prov)
+    return OptimizeResult(out, cma_res, pol, wall, ev.n_evaluations, ev.n_failed)
