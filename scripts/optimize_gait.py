@@ -1,0 +1,132 @@
+"""Optimise the gait excitations: CMA-ES (phase 2) from given controls, then a least-squares polish (phase 3).
+
+The cost is the chapter's (4.0.2) integrated over the half cycle (movesim.gait.cost); the runs are the
+monolithic GaitSkeleton FMU (target/fmu/GaitSkeleton.fmu, muscles inside), evaluated in parallel on Dask: an
+embedded LocalCluster of --workers processes, or the cluster at --scheduler (whose workers must import movesim
+and see the FMU at the same path). A checkpoint is written after every generation; --resume continues an
+interrupted run from it, with the same result as an uninterrupted run. The checkpoint is removed once OUT is
+written (--keep-checkpoint keeps it).
+
+    .venv/bin/python scripts/optimize_gait.py --controls coarse.json --out optimised.json \\
+        [--generations 50] [--popsize N] [--sigma 0.1] [--seed 1] [--workers 2] [--scheduler ADDRESS] \\
+        [--checkpoint PATH] [--resume] [--polish-iterations 20] [--step 0.001]
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import logging
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from cli import Parser, positive, positive_int  # noqa: E402
+
+PROG = "optimize_gait"
+
+
+def non_negative_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0: {text!r}")
+    return v
+
+
+def popsize(text: str) -> int:
+    v = positive_int(text)
+    if v < 2:
+        raise argparse.ArgumentTypeError(f"CMA-ES needs a population of at least 2: {text!r}")
+    return v
+
+
+class _TqdmHandler(logging.Handler):
+    """Log lines that do not break the progress bar."""
+
+    def emit(self, record):
+        from tqdm import tqdm
+
+        tqdm.write(self.format(record), file=sys.stderr)
+
+
+def parser() -> Parser:
+    ap = Parser(prog=PROG, description=__doc__.split("\n")[0])
+    ap.add_argument("--controls", type=Path, required=True, help="start controls JSON (the coarse controls)")
+    ap.add_argument("--out", type=Path, required=True, help="the optimised controls JSON to write")
+    ap.add_argument("--generations", type=non_negative_int, default=50, help="CMA-ES generations (default 50)")
+    ap.add_argument("--popsize", type=popsize, default=None, help="CMA-ES population (default cma's 4 + 3 ln n)")
+    ap.add_argument("--sigma", type=positive, default=0.1, help="initial CMA-ES step in excitation units (default 0.1)")
+    ap.add_argument("--seed", type=non_negative_int, default=1, help="random seed (default 1)")
+    ap.add_argument("--workers", type=positive_int, default=2, help="Dask worker processes of the embedded cluster (default 2)")
+    ap.add_argument("--scheduler", metavar="ADDRESS", default=None, help="use the Dask cluster at ADDRESS instead")
+    ap.add_argument("--checkpoint", type=Path, default=None, help="checkpoint file (default OUT.checkpoint)")
+    ap.add_argument("--resume", action="store_true", help="continue the run saved in the checkpoint")
+    ap.add_argument("--keep-checkpoint", action="store_true", help="keep the checkpoint after writing OUT")
+    ap.add_argument("--polish-iterations", type=non_negative_int, default=20,
+                    help="least-squares residual evaluations of the polish, 0 = no polish (default 20)")
+    ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return ap
+
+
+def main(argv=None) -> int:
+    a = parser().parse_args(argv)
+    t0 = time.perf_counter()
+    logger = logging.getLogger("movesim.gait.optimize")
+    handler = _TqdmHandler()
+    handler.setFormatter(logging.Formatter(f"{PROG}: %(message)s"))
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    logger.propagate = False
+
+    from movesim.gait.controls import Controls
+    from movesim.gait.cost import COST_OUTPUTS
+    from movesim.gait.optimize import CMAOptions, optimize
+    from movesim.gait.simulate import describe_fmu
+
+    start = Controls.load(a.controls)
+    for p, what in ((a.out, "--out"), (a.checkpoint, "--checkpoint")):
+        if p is not None and not p.parent.resolve().is_dir():
+            raise FileNotFoundError(f"{what}: the folder {p.parent} does not exist")
+    checkpoint = a.checkpoint or a.out.with_name(a.out.name + ".checkpoint")
+    model = describe_fmu(None, COST_OUTPUTS)
+    model.pop("default_duration")
+    if isinstance(start.model, dict) and start.model.get("guid") not in (None, model["guid"]):
+        logger.info("note: %s was made with GaitSkeleton %s, the FMU now is %s", a.controls.name,
+                    start.model.get("guid"), model["guid"])
+    prov = {"tool": "scripts/optimize_gait.py", "step": a.step, "workers": None if a.scheduler else a.workers,
+            "start_controls": {"file": a.controls.name, "sha256": hashlib.sha256(a.controls.read_bytes()).hexdigest()},
+            "polish_iterations": a.polish_iterations}
+    opts = CMAOptions(generations=a.generations, popsize=a.popsize, sigma=a.sigma, seed=a.seed)
+    res = optimize(start, opts, step=a.step, workers=a.workers, scheduler=a.scheduler, checkpoint=checkpoint,
+                   resume=a.resume, polish_iterations=a.polish_iterations, progress=not a.no_progress, model=model,
+                   provenance=prov)
+    session = time.perf_counter() - t0
+    earlier = res.cma.earlier_sessions_s
+    res.controls.provenance["wall_time_s"] = earlier + session  # all sessions of a resumed run
+    res.controls.save(a.out)
+    if not a.keep_checkpoint and checkpoint.exists():
+        checkpoint.unlink()
+    c = res.controls.cost
+    pol = (f"; polish {res.polish.cost_before:.6g} -> {res.polish.cost_after:.6g}" if res.polish else "")
+    print(f"{PROG}: {res.cma.generation} generations, {res.n_evaluations} runs ({res.n_failed} failed): "
+          f"CMA-ES best {res.cma.best_cost:.6g}{pol}; J = {c['J']:.6g} (tracking {c['tracking']:.6g}, "
+          f"muscle {c['muscle']:.6g}); wrote {a.out}")
+    print(f"{PROG}: wall time {session:.1f} s" + (f" (and {earlier:.1f} s before the resume)" if earlier else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; continue with --resume", file=sys.stderr)
+        sys.exit(130)
+    except Exception as e:  # one line, non-zero exit
+        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        sys.exit(1)
