@@ -15,5 +15,6 @@ $PY scripts/stress_stance.py --out out
 $PY scripts/saccade_figures.py --out out
 $PY scripts/gait_runs.py --out out
 $PY scripts/gait_cosim.py --out out
+$PY scripts/gait_walk.py --controls data/gait_controls.json --out out
 echo "run_all: figures and CSVs are in out/"
 ls out
