@@ -16,6 +16,7 @@ import pickle
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -249,6 +250,9 @@ def test_kill_after_a_checkpoint_and_resume_gives_the_uninterrupted_result(tmp_p
     assert resumed.returncode == 0, resumed.stderr
     assert f"resuming from generation {gen}" in resumed.stderr
     assert not ck.exists()  # removed once the result is written
+    # the killed workers' FMU folders are gone too (swept by the next GaitSimulator)
+    for d in Path(tempfile.gettempdir()).glob("movesim-gait-*-*"):
+        os.kill(int(d.name.split("-")[2]), 0)  # ProcessLookupError: a dead process's folder was left
     a, b = (json.loads((tmp_path / n).read_text()) for n in ("plain.json", "resumed.json"))
     assert a["muscles"] == b["muscles"] and a["cost"]["J"] == b["cost"]["J"]
     assert a["provenance"]["history"] == b["provenance"]["history"]

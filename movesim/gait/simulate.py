@@ -7,7 +7,8 @@ output with one fmi2GetReal. The result is a dict of numpy arrays: "time" and ea
 communication point (t = 0 included).
 
 One GaitSimulator extracts the FMU once (into a temporary folder that is removed on close(), when the
-object is collected or at interpreter exit, whatever the runs did) and keeps one FMU2Slave that it resets
+object is collected or at interpreter exit, whatever the runs did; those of killed processes are removed by the
+next GaitSimulator made on the machine) and keeps one FMU2Slave that it resets
 between runs, as FMPy's examples/parameter_variation.py does; the value references are looked up once and
 the ctypes arrays for the per-step calls are allocated once.
 
@@ -89,6 +90,24 @@ def _callbacks():
         addLoggerProxy(ctypes.byref(cb))
         _CALLBACKS = cb
     return _CALLBACKS
+
+
+_TMP_PREFIX = "movesim-gait-"
+
+
+def _sweep_stale() -> None:
+    """Remove the extraction folders of processes that no longer exist (killed, so no clean-up ran)."""
+    tmp = Path(tempfile.gettempdir())
+    for d in tmp.glob(f"{_TMP_PREFIX}*-*"):
+        m = re.fullmatch(rf"{_TMP_PREFIX}(\d+)-\w+", d.name)
+        if not m or int(m.group(1)) == os.getpid():
+            continue
+        try:
+            os.kill(int(m.group(1)), 0)
+        except ProcessLookupError:
+            shutil.rmtree(d, ignore_errors=True)
+        except OSError:  # alive (or not ours to ask about): leave it
+            pass
 
 
 def compact(names) -> str:
@@ -178,7 +197,8 @@ class GaitSimulator:
         self.default_duration = float(de.stopTime) if de is not None and de.stopTime is not None else None
         self._muscles_internal = _enum_value(self.vars["muscles"], "internal")
 
-        self._tmp = tempfile.mkdtemp(prefix="movesim-gait-")
+        _sweep_stale()
+        self._tmp = tempfile.mkdtemp(prefix=f"{_TMP_PREFIX}{os.getpid()}-")
         self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
         self.fmu = None
         try:
