@@ -68,7 +68,7 @@ def parser() -> Parser:
     ap.add_argument("--resume", action="store_true", help="continue the run saved in the checkpoint")
     ap.add_argument("--keep-checkpoint", action="store_true", help="keep the checkpoint after writing OUT")
     ap.add_argument("--polish-iterations", type=non_negative_int, default=20,
-                    help="least-squares residual evaluations of the polish, 0 = no polish (default 20)")
+                    help="least-squares trust-region steps of the polish, 0 = no polish (default 20)")
     ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap

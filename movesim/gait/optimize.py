@@ -374,7 +374,8 @@ class PolishResult:
 
 
 def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3) -> PolishResult:
-    """scipy least_squares (trf, bounds [0.01, 1]) from x0, at most `iterations` residual evaluations; the
+    """scipy least_squares (trf, bounds [0.01, 1]) from x0, at most `iterations` trust-region steps (residual
+    evaluations after the first: scipy's max_nfev = iterations + 1, each accepted step followed by a Jacobian); the
     Jacobian by forward differences of step fd_step (backward where the forward point would leave the bounds),
     all its columns in one batch of Dask tasks."""
     from scipy.optimize import least_squares
@@ -397,7 +398,7 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
         x = np.asarray(x, dtype=float)
         r0 = fun(x)
         h = np.where(x + fd_step <= U_MAX, fd_step, -fd_step)
-        xs = [x + h[j] * np.eye(len(x))[j] for j in range(len(x))]
+        xs = [x + hj * e for hj, e in zip(h, np.eye(len(x)))]
         cols = evaluator.residuals(xs)
         return np.column_stack([(r - r0) / h[j] for j, (r, _) in enumerate(cols)])
 
@@ -405,7 +406,7 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
     before = float(r0 @ r0)
     if iterations <= 0:
         return PolishResult(x0, before, before, 0, 0, "no polish iterations", time.perf_counter() - t0)
-    res = least_squares(fun, x0, jac=jac, bounds=(U_MIN, U_MAX), method="trf", max_nfev=int(iterations),
+    res = least_squares(fun, x0, jac=jac, bounds=(U_MIN, U_MAX), method="trf", max_nfev=int(iterations) + 1,
                         x_scale="jac")
     x = np.clip(res.x, U_MIN, U_MAX)
     r = fun(x)
