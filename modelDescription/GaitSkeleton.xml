@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{c3a8d22b-43ab-57b7-9213-30c60be90687}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{2b260b7d-840b-5aa2-b6db-56df8111c89c}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -268,48 +268,48 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="q_start[1]" valueReference="61" causality="parameter" variability="fixed" description="Generalized coordinate q1 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="-0.018283476734360444" unit="rad"/>
+    <ScalarVariable name="q_start[1]" valueReference="61" causality="parameter" variability="fixed" description="Generalized coordinate q1 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="8.326672684688674e-17" unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="q_start[2]" valueReference="62" causality="parameter" variability="fixed" description="Generalized coordinate q2 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.5810428524597115" unit="rad"/>
+    <ScalarVariable name="q_start[2]" valueReference="62" causality="parameter" variability="fixed" description="Generalized coordinate q2 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="1.602761174849291" unit="rad"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="q_start[3]" valueReference="63" causality="parameter" variability="fixed" description="Generalized coordinate q3 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.1925113323152337" unit="rad"/>
+    <ScalarVariable name="q_start[3]" valueReference="63" causality="parameter" variability="fixed" description="Generalized coordinate q3 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="1.2137919672521267" unit="rad"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="q_start[4]" valueReference="64" causality="parameter" variability="fixed" description="Generalized coordinate q4 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
+    <ScalarVariable name="q_start[4]" valueReference="64" causality="parameter" variability="fixed" description="Generalized coordinate q4 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="q_start[5]" valueReference="65" causality="parameter" variability="fixed" description="Generalized coordinate q5 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.4417273072166101" unit="rad"/>
+    <ScalarVariable name="q_start[5]" valueReference="65" causality="parameter" variability="fixed" description="Generalized coordinate q5 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="1.4622449608674355" unit="rad"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="q_start[6]" valueReference="66" causality="parameter" variability="fixed" description="Generalized coordinate q6 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="1.679590958315105" unit="rad"/>
+    <ScalarVariable name="q_start[6]" valueReference="66" causality="parameter" variability="fixed" description="Generalized coordinate q6 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="1.7061085060251493" unit="rad"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="q_start[7]" valueReference="67" causality="parameter" variability="fixed" description="Generalized coordinate q7 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="2.453669823567259" unit="rad"/>
+    <ScalarVariable name="q_start[7]" valueReference="67" causality="parameter" variability="fixed" description="Generalized coordinate q7 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="2.4738930443441105" unit="rad"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="q_start[8]" valueReference="68" causality="parameter" variability="fixed" description="Generalized coordinate q8 at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)">
-      <Real start="0.9421977131872793" unit="rad"/>
+    <ScalarVariable name="q_start[8]" valueReference="68" causality="parameter" variability="fixed" description="Generalized coordinate q8 at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)">
+      <Real start="0.9590353260390848" unit="rad"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="qd_start[1]" valueReference="69" causality="parameter" variability="fixed" description="Generalized speed dq1/dt at the start">
-      <Real start="0.20952336612924505" unit="rad/s"/>
+      <Real start="0.008661672488844363" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="qd_start[2]" valueReference="70" causality="parameter" variability="fixed" description="Generalized speed dq2/dt at the start">
-      <Real start="1.4136414302820053" unit="rad/s"/>
+      <Real start="1.424997184914536" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="qd_start[3]" valueReference="71" causality="parameter" variability="fixed" description="Generalized speed dq3/dt at the start">
-      <Real start="1.090930715970198" unit="rad/s"/>
+      <Real start="1.19540269400599" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="qd_start[4]" valueReference="72" causality="parameter" variability="fixed" description="Generalized speed dq4/dt at the start">
@@ -317,19 +317,19 @@
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="qd_start[5]" valueReference="73" causality="parameter" variability="fixed" description="Generalized speed dq5/dt at the start">
-      <Real start="0.5582548773977734" unit="rad/s"/>
+      <Real start="0.4505605187151625" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="qd_start[6]" valueReference="74" causality="parameter" variability="fixed" description="Generalized speed dq6/dt at the start">
-      <Real start="-3.6035691137113246" unit="rad/s"/>
+      <Real start="-3.5646396864660335" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="qd_start[7]" valueReference="75" causality="parameter" variability="fixed" description="Generalized speed dq7/dt at the start">
-      <Real start="3.0195906382131805" unit="rad/s"/>
+      <Real start="3.040474800428477" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="qd_start[8]" valueReference="76" causality="parameter" variability="fixed" description="Generalized speed dq8/dt at the start">
-      <Real start="5.6850222444595335" unit="rad/s"/>
+      <Real start="5.255473095159066" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="q[1]" valueReference="77" causality="output" variability="continuous" description="Generalized coordinate q1 (chapter Figure 8; see the documentation)">

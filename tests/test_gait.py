@@ -211,9 +211,11 @@ def test_start_state_is_normal_gait_at_14_percent(gait):
     q, _ = state(gait)
     assert gait["knee_flexion_st"] == pytest.approx(q[1] - q[2], abs=1e-12)
     assert gait["ankle_dorsiflexion_sw"] == pytest.approx(q[6] - q[7] - math.pi / 2, abs=1e-12)
-    # Early single support, just after left toe-off: the stance heel is on the ground (its spring holds a share
-    # of the weight: a few mm deep), the swing heel is lifted.
-    assert -0.006 < gait["z_heel_st"] < 0.0
+    # Early single support, just after left toe-off: the stance heel is on the ground surface (the reference is
+    # turned about the stance toe so that it is, biomech/src/gait/reference.rs `turn`; not below it, so its spring
+    # pushes with nothing yet), the swing heel is lifted.
+    assert 0.0 <= gait["z_heel_st"] < 1e-9
+    assert gait["grf_st_z"] < 0.1 * BW  # the toe pin only: the heel spring is not compressed
     assert gait["z_heel_sw"] > 0.05
 
 
@@ -234,11 +236,12 @@ def test_newton_balance_of_the_whole_body_and_the_stance_shank(gait):
     """Total ground reaction = m (a_com + g) with a_com a central difference of the whole-body momentum over two
     1 ms steps (momentum from q, qd with the kinematics here, not the FMU's Jacobians); likewise for the stance
     shank, whose only other loads are the knee and ankle reactions (muscle forces are zero here).
-    At the start the vertical sum is body weight less the sagging of the unsupported body: the knee is at 22 deg,
-    so the COM starts to fall (a_z of order -0.1 g); in walking it stays within 0.83-1.08 BW (REFERENCE-DATA 3)."""
+    At the start the stance heel is on the surface (no spring force) and no muscle pulls: the passive body at 14 %
+    (knee at 22 deg) falls about the pinned toe, almost freely (a_z close to -g), so the vertical sum is a few % of
+    BW (in walking, with the muscles, it stays within 0.83-1.08 BW, REFERENCE-DATA 3)."""
     gait.init(rtol=1e-10)
     f0 = total_grf(gait)
-    assert 0.8 * BW < f0[2] < 1.1 * BW, f0[2] / BW
+    assert 0.0 < f0[2] < 0.1 * BW, f0[2] / BW
     h = 1e-3
     rec = []
     for _ in range(3):
@@ -420,8 +423,12 @@ def test_only_muscles_attached_to_the_tibia_get_a_slot(gait):
 
 def test_axial_knee_force_in_quiet_early_stance_is_about_body_weight(gait):
     """Muscles as joint torques (the chapter's reactions): the thigh pushes the tibia distally (+zeta) with about
-    the weight above the knee (94 % of BW) times (1 + a_z/g) of the upper body."""
-    gait.init()
+    the weight above the knee (94 % of BW) times (1 + a_z/g) of the upper body. The default start has the stance
+    heel on the surface and, without muscle forces, the body falls (a_z near -g): here the start is turned
+    heel-down about the pinned toe by 0.02 rad (every segment angle but q4), so the heel spring, 4.2 mm deep,
+    holds the body up as muscles would."""
+    q = {f"q_start[{i}]": gait.vars[f"q_start[{i}]"].start for i in range(1, 9)}
+    gait.init(**{k: float(v) - (0.0 if k == "q_start[4]" else 0.02) for k, v in q.items()})
     fk = gait["tibia_F_knee_zeta"]
     assert 0.5 * BW < fk < 1.5 * BW, fk / BW
 

@@ -7,7 +7,8 @@
 //! (the monolithic reference and the fast path for optimisation).
 
 use biomech::gait::model::{GaitModel, ModelError, Report, NXM, N_MUSCLES, N_TIBIA_MUSCLES};
-use biomech::gait::skeleton::{initial_state_14pct, NQ, NX};
+use biomech::gait::reference;
+use biomech::gait::skeleton::{NQ, NX};
 use fmi2_export::{
     leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
     Values, Variability as V, Variable,
@@ -58,7 +59,7 @@ fn model_for_table() -> &'static GaitModel {
 
 fn build() -> (Description, Vrs) {
     let gm = model_for_table();
-    let x0 = initial_state_14pct();
+    let x0 = reference::start_state();
     let mut t = TableBuilder::default();
     let f_t = MUSCLES.map(|m| {
         t.add(Variable::real(leak(format!("F_t_{m}")), C::Input, V::Continuous, Some(0.0), "N", leak(format!("Tendon force of {m} (muscles = external): finite and >= 0"))))
@@ -81,7 +82,7 @@ fn build() -> (Description, Vrs) {
         ]
     });
     let q_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(leak(format!("q_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[i]), "rad", leak(format!("Generalized coordinate q{} at the start (default: normal gait at 14 % of the cycle, OpenSim subject01 IK)", i + 1))))
+        t.add(Variable::real(leak(format!("q_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[i]), "rad", leak(format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1))))
     });
     let u_start: [u32; NQ] = std::array::from_fn(|i| {
         t.add(Variable::real(leak(format!("qd_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[NQ + i]), "rad/s", leak(format!("Generalized speed dq{}/dt at the start", i + 1))))

@@ -517,7 +517,13 @@ mod tests {
     #[test]
     fn tibia_loads_with_no_muscle_force() {
         let m = GaitModel::new().unwrap();
-        let x0 = initial_state_14pct();
+        // The start turned heel-down about the pinned toe by 0.02 rad: the stance heel 4.2 mm in
+        // the ground, its spring carrying ~0.85 BW (at the start itself, heel on the surface and no
+        // muscle force, the passive body falls and the tibia carries almost nothing).
+        let mut x0 = initial_state_14pct();
+        for i in [0, 1, 2, 4, 5, 6, 7] {
+            x0[i] -= 0.02;
+        }
         let r = m.report(&x0, &[0.0; N_MUSCLES]).unwrap();
         assert!(r.tibia.muscle_force.iter().all(|f| *f == [0.0; 3]));
         // the stance knee and ankle are sagittal: their couples are about xi only

@@ -1,7 +1,7 @@
 //! The gait skeleton's physics around the generated equations of motion: parameters of a
 //! 76 kg male, passive joint moments, the chapter's soft ground contact, `M u' = f` solved by
-//! Cholesky, ground and joint reaction forces, Figure-11 joint angles and the initial state at
-//! 14 % of the gait cycle. Frames and sign conventions: see the parent module.
+//! Cholesky, ground and joint reaction forces, Figure-11 joint angles and the gait cycle's
+//! timing (the reference motion and the start state are in [`super::reference`]). Frames and sign conventions: see the parent module.
 //!
 //! State `x = [q1..q8, u1..u8]`, `u = dq/dt` (rad, rad/s).
 #![allow(clippy::needless_range_loop)] // index loops read as the formulas
@@ -30,14 +30,14 @@ pub const MASS_SCALE: f64 = 76.0 / 75.0;
 ///
 /// * Masses, sagittal inertias (`iyy`), lengths and centres of mass: Winter (2009) as given for
 ///   75 kg / 1.80 m in csu-hmc/gait2d `examples/example_constants.yml`
-///   (`shared/data/gait2d_example_constants.yml`), masses and inertias scaled by 76/75
+///   (REFERENCE-DATA §3 of the project's sources), masses and inertias scaled by 76/75
 ///   (lengths kept). HAT 50.85 kg, COM 0.3155 m above the hip, I 3.1777 kg m²; thigh 7.5 kg,
 ///   0.441 m, COM 0.191 m below the hip, I 0.1522; shank 3.4875 kg, 0.4428 m, COM 0.1917 m below
 ///   the knee, I 0.0624; foot 1.0875 kg, COM (0.0768, −0.0351) m from the ankle, I 0.0184, heel
 ///   (−0.06, −0.07), toe (0.15, −0.07). Total 76.0 kg.
 /// * The two other principal inertias (about the long axis and the frontal axis; only the HAT
 ///   and swing segments use them, through the pelvic list): ratios to the sagittal inertia of
-///   the OpenSim gait10dof18musc bodies (`shared/data/opensim_gait10dof18musc.osim`) times
+///   the OpenSim gait10dof18musc bodies (`data/opensim_gait10dof18musc.osim`) times
 ///   Winter's sagittal value. Femur: long 0.0351/0.1412 = 0.2486, frontal 0.1339/0.1412 =
 ///   0.9483; tibia: 0.0051/0.0511 = 0.0998, 0.0504/0.0511 = 0.9863; foot (calcn): about the sole
 ///   line 0.0014/0.0041 = 0.3415, about the vertical 0.0039/0.0041 = 0.9512; HAT (pelvis + torso
@@ -685,98 +685,20 @@ impl differential_equations::ode::ODE<f64, [f64; NX]> for SkeletonOde<'_> {
 }
 
 // ------------------------------------------------------------------------------------------
-// Initial state at 14 % of the gait cycle
+// Gait cycle timing and the initial state at 14 % of the gait cycle
 // ------------------------------------------------------------------------------------------
 
-/// Right heel strikes in `opensim_subject01_walk_grf.mot` (first sample with the vertical
+/// Right heel strikes in `data/opensim_subject01_walk_grf.mot` (first sample with the vertical
 /// force of plate set 0, `ground_force_vy`, above 20 N; set 0 is the right foot: its stance
 /// lasts 64 % of the cycle and set 1 rises half a cycle later), s.
 pub const RIGHT_HEEL_STRIKES: [f64; 2] = [0.6183, 1.8533];
-/// Fraction of the cycle at which the chapter's simulation starts (≈ left toe-off; set 1
-/// leaves the ground at 0.7883 s = 13.8 %).
-pub const START_FRACTION: f64 = 0.14;
+pub use super::reference::START_FRACTION;
 
-/// Time of `START_FRACTION` of the right-leg cycle in the IK file, s (0.7912 s).
-pub fn start_time() -> f64 {
-    RIGHT_HEEL_STRIKES[0] + START_FRACTION * (RIGHT_HEEL_STRIKES[1] - RIGHT_HEEL_STRIKES[0])
-}
-
-/// The rows of `shared/data/opensim_subject01_walk_IK.mot` around 14 % of the cycle (t = 0.75 to
-/// 0.8333 s), verbatim (degrees), so the model needs no data file at run time; a test checks
-/// them against the shared file. Columns: time pelvis_tilt pelvis_tx pelvis_ty hip_flexion_r
-/// knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l lumbar_extension.
-pub const IK_ROWS_NEAR_START: &str = include_str!("ik_rows_14pct.txt");
-
-/// Columns of an IK row used here.
-const IK_TIME: usize = 0;
-const IK_PELVIS_TILT: usize = 1;
-const IK_HIP_R: usize = 4;
-const IK_KNEE_R: usize = 5;
-const IK_ANKLE_R: usize = 6;
-const IK_HIP_L: usize = 7;
-const IK_KNEE_L: usize = 8;
-const IK_ANKLE_L: usize = 9;
-
-/// Parse whitespace-separated numeric rows (header lines that do not parse are skipped).
-pub fn parse_ik_rows(text: &str) -> Vec<Vec<f64>> {
-    text.lines()
-        .filter_map(|l| {
-            let v: Result<Vec<f64>, _> = l.split_whitespace().map(str::parse::<f64>).collect();
-            v.ok().filter(|v| v.len() >= 10)
-        })
-        .collect()
-}
-
-/// Generalized coordinates from one IK row (degrees), stance = right leg, swing = left:
-/// the OpenSim sagittal angles are rotations about z (pointing right) = −n2, so a segment's
-/// absolute OpenSim angle φ (pelvis_tilt, + hip, + knee, + ankle) gives `q = π/2 − φ` for
-/// the long segments and `q = −φ` for the feet. The HAT takes the pelvis orientation (so the
-/// model's hip flexion equals the IK hip flexion; lumbar extension is dropped: the HAT is rigid),
-/// the knee flexion is `−knee_angle`, the 2-D IK has no pelvic list (`q4 = 0`), and the stance
-/// foot angle follows from the chain, with the toe pinned at the origin.
-pub fn q_from_ik_row(row: &[f64]) -> [f64; NQ] {
-    let d = |i: usize| row[i].to_radians();
-    let pelvis = d(IK_PELVIS_TILT);
-    let th_r = pelvis + d(IK_HIP_R);
-    let sh_r = th_r + d(IK_KNEE_R);
-    let ft_r = sh_r + d(IK_ANKLE_R);
-    let th_l = pelvis + d(IK_HIP_L);
-    let sh_l = th_l + d(IK_KNEE_L);
-    let ft_l = sh_l + d(IK_ANKLE_L);
-    [-ft_r, FRAC_PI_2 - sh_r, FRAC_PI_2 - th_r, 0.0, FRAC_PI_2 - pelvis, FRAC_PI_2 - th_l, FRAC_PI_2 - sh_l, -ft_l]
-}
-
-/// State at time `t` from IK rows: `q` linearly interpolated, `u` from central differences of
-/// the rows (at the two neighbouring samples) linearly interpolated. Needs a row on each side of
-/// the two samples bracketing `t`.
-pub fn state_from_ik(rows: &[Vec<f64>], t: f64) -> Option<[f64; NX]> {
-    let qs: Vec<[f64; NQ]> = rows.iter().map(|r| q_from_ik_row(r)).collect();
-    let ts: Vec<f64> = rows.iter().map(|r| r[IK_TIME]).collect();
-    let k = ts.windows(2).position(|w| w[0] <= t && t <= w[1])?;
-    if k == 0 || k + 2 >= ts.len() {
-        return None;
-    }
-    let deriv = |i: usize| -> [f64; NQ] {
-        let h = ts[i + 1] - ts[i - 1];
-        let mut d = [0.0; NQ];
-        for j in 0..NQ {
-            d[j] = (qs[i + 1][j] - qs[i - 1][j]) / h;
-        }
-        d
-    };
-    let s = (t - ts[k]) / (ts[k + 1] - ts[k]);
-    let (d0, d1) = (deriv(k), deriv(k + 1));
-    let mut x = [0.0; NX];
-    for j in 0..NQ {
-        x[j] = qs[k][j] + s * (qs[k + 1][j] - qs[k][j]);
-        x[NQ + j] = d0[j] + s * (d1[j] - d0[j]);
-    }
-    Some(x)
-}
-
-/// The initial state of the chapter's simulation: 14 % of the cycle (t = 0.7912 s of the IK file).
+/// The initial state of the chapter's simulation at 14 % of the cycle: the default start state
+/// [`super::reference::start_state`] (the reference motion there, with the stance heel on the
+/// ground).
 pub fn initial_state_14pct() -> [f64; NX] {
-    state_from_ik(&parse_ik_rows(IK_ROWS_NEAR_START), start_time()).expect("the embedded rows bracket the start time")
+    super::reference::start_state()
 }
 
 #[cfg(test)]
