@@ -596,6 +596,27 @@ impl Skeleton {
         Ok(udot)
     }
 
+    /// Inverse dynamics: the external generalized forces `Q_ext` (muscles and any residual) for
+    /// which [`Skeleton::accelerations`]`(x, Q_ext)` is `udot`, i.e. `M udot − forcing − loads`,
+    /// gravity, passive joint moments and the ground contact (at this state) included. N m per
+    /// rad of each `q_i`; map joint moments with [`joint_moments_to_generalized`].
+    pub fn generalized_forces_required(&self, x: &[f64; NX], udot: &[f64; NQ]) -> Result<[f64; NQ], GaitError> {
+        check_finite("state", x)?;
+        check_finite("udot", udot)?;
+        let (q, u) = split(x);
+        let t = eom::trig(&q);
+        let loads = self.loads_trig(&q, &t, &u)?;
+        let m = eom::mass_matrix_trig(&self.p, &t);
+        let f = eom::forcing_trig(&self.p, &t, &u);
+        let mut q_ext = [0.0; NQ];
+        for i in 0..NQ {
+            let mu: f64 = (0..NQ).map(|j| m[i][j] * udot[j]).sum();
+            q_ext[i] = mu - f[i] - loads.q_loads[i];
+        }
+        check_finite("Q_ext", &q_ext)?;
+        Ok(q_ext)
+    }
+
     /// `dx/dt = [u, du/dt]`.
     pub fn derivatives(&self, x: &[f64; NX], q_ext: &[f64; NQ]) -> Result<[f64; NX], GaitError> {
         let udot = self.accelerations(x, q_ext)?;

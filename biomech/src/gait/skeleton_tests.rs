@@ -689,3 +689,37 @@ fn tibia_frame_components() {
     let f = s.in_segment_frame(&STANDING, eom::ST_SHANK, &e.knee_force_on_shank);
     assert!(f[0] > 600.0 && f[1].abs() < 1e-9 && f[2].abs() < 1e-9, "{f:?}");
 }
+
+/// Inverse dynamics round trip: `accelerations(x, generalized_forces_required(x, a)) == a`, and
+/// the other way round, on states about the start with both heels in or out of the ground.
+#[test]
+fn inverse_dynamics_round_trip() {
+    let s = Skeleton::default();
+    let x0 = initial_state_14pct();
+    let mut rng = Lcg(7);
+    for k in 0..30 {
+        let mut x = x0;
+        for i in 0..NX {
+            x[i] += if i < NQ { rng.range(-0.05, 0.05) } else { rng.range(-1.0, 1.0) };
+        }
+        if k % 3 == 0 {
+            for i in [0, 1, 2, 4, 5, 6, 7] {
+                x[i] -= 0.02; // stance heel 4 mm in the ground: contact loads in play
+            }
+        }
+        let a: [f64; NQ] = std::array::from_fn(|_| rng.range(-20.0, 20.0));
+        let qe = s.generalized_forces_required(&x, &a).unwrap();
+        let back = s.accelerations(&x, &qe).unwrap();
+        for i in 0..NQ {
+            assert!((back[i] - a[i]).abs() < 1e-9 * (1.0 + a[i].abs()), "udot{}: {} vs {}", i + 1, back[i], a[i]);
+        }
+        let q2: [f64; NQ] = std::array::from_fn(|_| rng.range(-200.0, 200.0));
+        let udot = s.accelerations(&x, &q2).unwrap();
+        let q_back = s.generalized_forces_required(&x, &udot).unwrap();
+        for i in 0..NQ {
+            assert!((q_back[i] - q2[i]).abs() < 1e-8 * (1.0 + q2[i].abs()), "Q{}: {} vs {}", i + 1, q_back[i], q2[i]);
+        }
+    }
+    // bad input is an error, not a panic
+    assert!(s.generalized_forces_required(&x0, &[f64::NAN; NQ]).is_err());
+}
