@@ -273,6 +273,25 @@ def test_one_long_communication_step_equals_many_short_ones(gait):
     assert np.array(gait.get(*QS)) == pytest.approx(short, abs=1e-5)
 
 
+def test_rtol_acts_and_results_converge_as_it_shrinks():
+    """The rtol parameter reaches the integrator, with the absolute tolerance 0.01 rtol: 0.1 s in 10 ms communication
+    steps (so the tolerance, not the step, bounds the integrator) at rtol 1e-4, 1e-7, 1e-10 against rtol 1e-12; the
+    error falls by over 10x per step of rtol (measured in the model's own test: 1e-5, 1e-7, 1e-9, 1e-11 per two
+    decades)."""
+    def run_at(rtol):
+        s = Slave(NAME)
+        s.init(muscles="external", rtol=rtol)
+        for _ in range(10):
+            s.step(0.01)
+        x = np.array(s.get(*QS, *QDS))
+        s.fmu.freeInstance()
+        return x
+    ref = run_at(1e-12)
+    errs = [np.abs(run_at(r) - ref).max() for r in (1e-4, 1e-7, 1e-10)]
+    assert errs[0] > 0 and errs[1] < 0.1 * errs[0] and errs[2] < 0.1 * errs[1], errs
+    assert errs[2] < 1e-8, errs
+
+
 @pytest.fixture(scope="module")
 def passive_run():
     """0.5 s in external mode with every tendon force 0, from 14 %, rtol 1e-10 (for the energy balance)."""

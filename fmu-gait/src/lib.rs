@@ -69,7 +69,7 @@ fn build() -> (Description, Vrs) {
     });
     let all_f_t = leak_vrs(f_t.to_vec());
     let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
-    let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator").range(Some(1e-12), Some(1e-2)));
+    let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
     // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
     let actuator = MUSCLES.enumerate_map(|k, m| {
         let g = &gm.geometry[k];
@@ -217,7 +217,7 @@ impl GaitFmu {
     fn model(&mut self) -> Result<Arc<GaitModel>, Failure> {
         if self.model.is_none() {
             let mut m = GaitModel::new().map_err(|e| Failure::Error(e.to_string()))?;
-            m.ode.rtol = self.rtol;
+            m.set_rtol(self.rtol);
             self.model = Some(Arc::new(m));
         }
         Ok(self.model.clone().expect("set above"))

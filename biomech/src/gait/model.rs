@@ -30,6 +30,14 @@ use std::fmt;
 pub const N_MUSCLES: usize = 10;
 /// State of the monolithic model: `[q (8), u (8), a (10), F_t (10)]`.
 pub const NXM: usize = NX + 2 * N_MUSCLES;
+/// Default relative tolerance of the step integrator (Dormand-Prince 5(4)).
+pub const DEFAULT_RTOL: f64 = 1e-6;
+/// The absolute tolerance per unit of relative tolerance ([`GaitModel::set_rtol`]), in the units
+/// of the state (rad, rad/s; for the monolithic model also activation, 1, and tendon force, N):
+/// 0.01, i.e. the scale below which a component counts as "near zero" is 0.01 rad or rad/s,
+/// small beside the joint angles and speeds of gait (0.1-10). Chosen so that the default
+/// rtol 1e-6 gives the atol of 1e-8 used before, and default runs are unchanged bit for bit.
+pub const ATOL_PER_RTOL: f64 = 0.01;
 /// Stance-leg muscles attached to the tibia that the stress analysis can take (slots).
 pub const N_TIBIA_MUSCLES: usize = 4;
 
@@ -172,8 +180,18 @@ impl GaitModel {
                 }
             }
         }
-        let ode = OdeOptions { method: OdeMethod::Dopri5, rtol: 1e-6, atol: 1e-8, max_steps: 100_000 };
+        let ode = OdeOptions { method: OdeMethod::Dopri5, rtol: DEFAULT_RTOL, atol: ATOL_PER_RTOL * DEFAULT_RTOL, max_steps: 100_000 };
         Ok(GaitModel { skeleton, lengths, geometry, actuators, tibia_attachments, ode })
+    }
+
+    /// Sets the integrator's relative tolerance and, with it, the absolute one:
+    /// `atol = ATOL_PER_RTOL · rtol`. Why both: the error test of a component is
+    /// `err ≤ atol + rtol |y|`, and with a fixed atol (it was 1e-8) every rtol below ~1e-8 is
+    /// swamped by it (errors stopped falling at 1e-8 rad), so the tolerance could not be
+    /// tightened; a floor proportional to rtol keeps each decade of rtol a decade of local error.
+    pub fn set_rtol(&mut self, rtol: f64) {
+        self.ode.rtol = rtol;
+        self.ode.atol = ATOL_PER_RTOL * rtol;
     }
 
     pub fn muscle_names(&self) -> [&'static str; N_MUSCLES] {
@@ -571,5 +589,55 @@ mod tests {
         let mut f = [0.0; N_MUSCLES];
         f[3] = -1.0;
         assert!(matches!(m.advance_skeleton(&mut x, 0.0, 1e-3, &f), Err(ModelError::BadTendonForce { .. })));
+    }
+
+    /// The integrator's tolerance acts: results change with rtol and converge as it shrinks,
+    /// against a run at rtol 1e-12 (10 ms communication steps, so the tolerance rather than the
+    /// communication step bounds the integrator's steps; at 1 ms steps rtol above ~1e-5 makes no
+    /// difference: one step per interval meets it). Measured errors in q and u after 0.1 s
+    /// (skeleton, passive): 1.1e-5, 1.6e-7, 1.2e-9, 1.5e-11 at rtol 1e-4, 1e-6, 1e-8, 1e-10;
+    /// with the old fixed atol 1e-8 they stopped at ~2e-8 from rtol 1e-8 on.
+    #[test]
+    fn rtol_acts_and_results_converge_as_it_shrinks() {
+        let run = |rtol: f64, t_end: f64, mono: bool| -> Vec<f64> {
+            let mut m = GaitModel::new().unwrap();
+            m.set_rtol(rtol);
+            let h = 0.01;
+            let n = (t_end / h).round() as usize;
+            if mono {
+                let e = [0.1; N_MUSCLES];
+                let a: [f64; N_MUSCLES] = std::array::from_fn(|k| {
+                    let p = m.actuators[k].params();
+                    e[k] / (p.beta + (1.0 - p.beta) * e[k])
+                });
+                let mut y = m.monolithic_state(&initial_state_14pct(), &e, &a).unwrap();
+                let mut hint = 0.0;
+                for i in 0..n {
+                    m.advance_monolithic_hinted(&mut y, i as f64 * h, h, &e, &mut hint).unwrap();
+                }
+                y.to_vec()
+            } else {
+                let mut x = initial_state_14pct();
+                let mut hint = 0.0;
+                for i in 0..n {
+                    m.advance_skeleton_hinted(&mut x, i as f64 * h, h, &[0.0; N_MUSCLES], &mut hint).unwrap();
+                }
+                x.to_vec()
+            }
+        };
+        let err = |a: &[f64], b: &[f64]| (0..NX).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+        // skeleton form
+        let r = run(1e-12, 0.1, false);
+        let e: Vec<f64> = [1e-4, 1e-6, 1e-8, 1e-10].iter().map(|&rt| err(&run(rt, 0.1, false), &r)).collect();
+        eprintln!("skeleton: errors {e:?}");
+        assert!(e.windows(2).all(|w| w[1] < 0.1 * w[0]), "{e:?}");
+        assert!(e[3] < 1e-9, "{e:?}");
+        // monolithic form (shorter: its reference run is the slow one); measured 6.9e-3, 3.3e-4,
+        // 3.5e-8 at rtol 1e-4, 1e-7, 1e-10
+        let r = run(1e-12, 0.05, true);
+        let e: Vec<f64> = [1e-4, 1e-7, 1e-10].iter().map(|&rt| err(&run(rt, 0.05, true), &r)).collect();
+        eprintln!("monolithic: errors {e:?}");
+        assert!(e.windows(2).all(|w| w[1] < 0.5 * w[0]) && e[0] > 0.0, "{e:?}");
+        assert!(e[2] < 1e-6, "{e:?}");
     }
 }
