@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{31cdbbdb-662e-5c50-ac9c-d8440c4f69d1}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{404823f8-ce27-5937-9953-a03efc16e343}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -112,7 +112,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="l0_st_soleus" valueReference="22" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_soleus">
+    <ScalarVariable name="l0_st_soleus" valueReference="22" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_soleus (source table: 0.05 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 25 -->
@@ -120,7 +120,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="l_ts_st_soleus" valueReference="24" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_soleus">
+    <ScalarVariable name="l_ts_st_soleus" valueReference="24" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_soleus, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.25 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 27 -->
@@ -128,7 +128,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="l0_st_gastrocnemius" valueReference="26" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gastrocnemius">
+    <ScalarVariable name="l0_st_gastrocnemius" valueReference="26" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gastrocnemius (source table: 0.06 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
@@ -136,7 +136,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="l_ts_st_gastrocnemius" valueReference="28" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gastrocnemius">
+    <ScalarVariable name="l_ts_st_gastrocnemius" valueReference="28" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gastrocnemius, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.39 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 31 -->
@@ -144,7 +144,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="l0_st_vasti" valueReference="30" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_vasti">
+    <ScalarVariable name="l0_st_vasti" valueReference="30" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_vasti (source table: 0.087 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 33 -->
@@ -152,7 +152,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="l_ts_st_vasti" valueReference="32" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_vasti">
+    <ScalarVariable name="l_ts_st_vasti" valueReference="32" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_vasti, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.136 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 35 -->
@@ -160,7 +160,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="l0_st_gluteus" valueReference="34" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gluteus">
+    <ScalarVariable name="l0_st_gluteus" valueReference="34" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_gluteus (source table: 0.06192706123845365 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
@@ -168,7 +168,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="l_ts_st_gluteus" valueReference="36" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gluteus">
+    <ScalarVariable name="l_ts_st_gluteus" valueReference="36" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_gluteus, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.05373349298665754 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 39 -->
@@ -176,7 +176,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="l0_st_iliopsoas" valueReference="38" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_iliopsoas">
+    <ScalarVariable name="l0_st_iliopsoas" valueReference="38" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of st_iliopsoas (source table: 0.1 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 41 -->
@@ -184,7 +184,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="l_ts_st_iliopsoas" valueReference="40" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_iliopsoas">
+    <ScalarVariable name="l_ts_st_iliopsoas" valueReference="40" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of st_iliopsoas, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.16 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 43 -->
@@ -192,7 +192,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="l0_sw_dorsiflexors" valueReference="42" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_dorsiflexors">
+    <ScalarVariable name="l0_sw_dorsiflexors" valueReference="42" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_dorsiflexors (source table: 0.098 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 45 -->
@@ -200,7 +200,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="l_ts_sw_dorsiflexors" valueReference="44" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_dorsiflexors">
+    <ScalarVariable name="l_ts_sw_dorsiflexors" valueReference="44" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_dorsiflexors, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.223 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
@@ -208,7 +208,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="l0_sw_hamstrings" valueReference="46" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_hamstrings">
+    <ScalarVariable name="l0_sw_hamstrings" valueReference="46" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_hamstrings (source table: 0.109 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
@@ -216,7 +216,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="l_ts_sw_hamstrings" valueReference="48" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_hamstrings">
+    <ScalarVariable name="l_ts_sw_hamstrings" valueReference="48" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_hamstrings, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.326 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -224,7 +224,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="l0_sw_vasti" valueReference="50" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_vasti">
+    <ScalarVariable name="l0_sw_vasti" valueReference="50" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_vasti (source table: 0.087 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
@@ -232,7 +232,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="l_ts_sw_vasti" valueReference="52" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_vasti">
+    <ScalarVariable name="l_ts_sw_vasti" valueReference="52" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_vasti, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.136 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 55 -->
@@ -240,7 +240,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="l0_sw_gluteus" valueReference="54" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_gluteus">
+    <ScalarVariable name="l0_sw_gluteus" valueReference="54" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_gluteus (source table: 0.06192706123845365 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 57 -->
@@ -248,7 +248,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="l_ts_sw_gluteus" valueReference="56" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_gluteus">
+    <ScalarVariable name="l_ts_sw_gluteus" valueReference="56" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_gluteus, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.05373349298665754 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 59 -->
@@ -256,7 +256,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="l0_sw_iliopsoas" valueReference="58" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_iliopsoas">
+    <ScalarVariable name="l0_sw_iliopsoas" valueReference="58" causality="calculatedParameter" variability="fixed" description="Optimal fibre length l0 of sw_iliopsoas (source table: 0.1 m; scaled only if the path excursion along the reference needs it)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
@@ -264,7 +264,7 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="l_ts_sw_iliopsoas" valueReference="60" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_iliopsoas">
+    <ScalarVariable name="l_ts_sw_iliopsoas" valueReference="60" causality="calculatedParameter" variability="fixed" description="Tendon slack length l_ts of sw_iliopsoas, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: 0.16 m)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->

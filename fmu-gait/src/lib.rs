@@ -72,13 +72,13 @@ fn build() -> (Description, Vrs) {
     let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
     // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
     let actuator = MUSCLES.enumerate_map(|k, m| {
-        let g = &gm.geometry[k];
+        let (g, f) = (&gm.geometry[k], &gm.length_fits[k]);
         let calc = |name: String, unit: &'static str, d: String| Variable::real(leak(name), C::CalculatedParameter, V::Fixed, None, unit, leak(d));
         [
             t.add(calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source))),
-            t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m}"))),
+            t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m} (source table: {} m; scaled only if the path excursion along the reference needs it)", f.l0_source))),
             t.add(calc(format!("alpha0_{m}"), "rad", format!("Pennation angle alpha0 of {m}"))),
-            t.add(calc(format!("l_ts_{m}"), "m", format!("Tendon slack length l_ts of {m}"))),
+            t.add(calc(format!("l_ts_{m}"), "m", format!("Tendon slack length l_ts of {m}, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: {} m)", f.l_ts_source))),
         ]
     });
     let q_start: [u32; NQ] = std::array::from_fn(|i| {

@@ -16,7 +16,7 @@
 
 use super::eom_generated as eom;
 use super::muscles::{Frame, SegmentLengths, SegmentPoses};
-use super::muscles::{gait_muscles, GaitMuscle, Leg};
+use super::muscles::{fit_to_reference, gait_muscles, GaitMuscle, LengthFit, Leg};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
 use crate::ode::{integrate_hinted, OdeMethod, OdeOptions};
@@ -119,7 +119,11 @@ pub struct Report {
 pub struct GaitModel {
     pub skeleton: Skeleton,
     pub lengths: SegmentLengths,
+    /// The actuators, their tendon slack lengths (and, where needed, optimal fibre lengths)
+    /// fitted to this skeleton along the reference motion ([`fit_to_reference`]).
     pub geometry: Vec<GaitMuscle>,
+    /// What the fit changed, per actuator (the source values and the fibre ranges).
+    pub length_fits: Vec<LengthFit>,
     /// The musculotendon dynamics of each actuator (massless, SIMM curves: the chapter's gait model).
     pub actuators: Vec<Muscle>,
     pub tibia_attachments: Vec<TibiaAttachment>,
@@ -153,7 +157,8 @@ impl GaitModel {
     pub fn new() -> Result<Self, ModelError> {
         let skeleton = Skeleton::default();
         let lengths = SegmentLengths::winter();
-        let geometry = gait_muscles(&lengths);
+        let mut geometry = gait_muscles(&lengths);
+        let length_fits = fit_to_reference(&mut geometry, &lengths);
         let actuators = geometry
             .iter()
             .map(|m| Muscle::new(actuator_params(m)).map_err(|error| ModelError::Muscle { muscle: m.name, error }))
@@ -181,7 +186,7 @@ impl GaitModel {
             }
         }
         let ode = OdeOptions { method: OdeMethod::Dopri5, rtol: DEFAULT_RTOL, atol: ATOL_PER_RTOL * DEFAULT_RTOL, max_steps: 100_000 };
-        Ok(GaitModel { skeleton, lengths, geometry, actuators, tibia_attachments, ode })
+        Ok(GaitModel { skeleton, lengths, geometry, length_fits, actuators, tibia_attachments, ode })
     }
 
     /// Sets the integrator's relative tolerance and, with it, the absolute one:
@@ -632,12 +637,81 @@ mod tests {
         eprintln!("skeleton: errors {e:?}");
         assert!(e.windows(2).all(|w| w[1] < 0.1 * w[0]), "{e:?}");
         assert!(e[3] < 1e-9, "{e:?}");
-        // monolithic form (shorter: its reference run is the slow one); measured 6.9e-3, 3.3e-4,
-        // 3.5e-8 at rtol 1e-4, 1e-7, 1e-10
+        // monolithic form (shorter: its reference run is the slow one); measured 2.1e-2, 2.3e-4,
+        // 5.2e-8 at rtol 1e-4, 1e-7, 1e-10
         let r = run(1e-12, 0.05, true);
         let e: Vec<f64> = [1e-4, 1e-7, 1e-10].iter().map(|&rt| err(&run(rt, 0.05, true), &r)).collect();
         eprintln!("monolithic: errors {e:?}");
         assert!(e.windows(2).all(|w| w[1] < 0.5 * w[0]) && e[0] > 0.0, "{e:?}");
         assert!(e[2] < 1e-6, "{e:?}");
+    }
+
+    /// The fitted lengths (item: "lengths estimated so that the muscle maintained an appropriate
+    /// length throughout the gait cycle"): along the reference over 14-62 %, sampled at other
+    /// times than the fit's, every fibre of every actuator is within 0.6-1.4 l0 at tendon forces
+    /// 0 to 0.5 F0, by the muscle module's own geometry (its outputs at that tendon force), and
+    /// no path is shorter than tendon plus shortest fibre.
+    #[test]
+    fn fitted_fibres_stay_in_range_along_the_reference() {
+        use crate::gait::reference;
+        let m = GaitModel::new().unwrap();
+        let mut seen = [(f64::MAX, f64::MIN); N_MUSCLES];
+        let mut at_fit_force = [(f64::MAX, f64::MIN); N_MUSCLES];
+        let n = 997;
+        for i in 0..=n {
+            let x = reference::state(reference::half_cycle_duration() * i as f64 / n as f64);
+            let (q, _) = split(&x);
+            let (l, _) = m.paths(&m.poses(&q), &[0.0; NQ]);
+            for k in 0..N_MUSCLES {
+                let mu = &m.actuators[k];
+                assert!(l[k] > mu.min_path_length(), "{}: path {} m < {} m", m.geometry[k].name, l[k], mu.min_path_length());
+                for j in 0..=10 {
+                    let f_t = 0.05 * j as f64 * mu.params().f0;
+                    let s = MuscleState { a: 0.5, f_t, l_m: 0.0, v_m: 0.0, l_mt: l[k] };
+                    let o = mu.outputs(&s, &MuscleInputs { u: 0.5, l_mt: l[k], v_mt: 0.0 }).unwrap();
+                    let ln = o.l_m / mu.params().l0;
+                    seen[k] = (seen[k].0.min(ln), seen[k].1.max(ln));
+                    if j == 5 {
+                        at_fit_force[k] = (at_fit_force[k].0.min(ln), at_fit_force[k].1.max(ln));
+                    }
+                }
+            }
+        }
+        for k in 0..N_MUSCLES {
+            let (g, f) = (&m.geometry[k], &m.length_fits[k]);
+            eprintln!(
+                "{:?} {:24} l_ts {:.4} -> {:.4} m, l0 {:.4} -> {:.4} m: l_m/l0 {:.3}..{:.3}",
+                g.leg, g.name, f.l_ts_source, g.l_ts, f.l0_source, g.l0, seen[k].0, seen[k].1
+            );
+            assert!(seen[k].0 >= 0.6 && seen[k].1 <= 1.4, "{}: l_m/l0 {:?}", g.name, seen[k]);
+            // the fit's own account of the range agrees with the muscle module's
+            assert!((seen[k].0 - f.fibre_range.0).abs() < 2e-3 && (seen[k].1 - f.fibre_range.1).abs() < 2e-3, "{}: {:?} vs {:?}", g.name, seen[k], f.fibre_range);
+            // centred: at 0.25 F0 the mean of the shortest and longest fibre is l0 (over 0 to
+            // 0.5 F0 the range is wider on the long side: the tendon's strain is 1.35 % at 0.25 F0,
+            // 2.03 % at 0.5 F0)
+            let r = at_fit_force[k];
+            assert!((0.5 * (r.0 + r.1) - 1.0).abs() < 1e-3, "{}: {r:?} at 0.25 F0", g.name);
+            // F0 and pennation are the source table's; l0 too (no excursion needed more)
+            let src = &gait_muscles(&m.lengths)[k];
+            assert_eq!((g.f0, g.pennation, g.l0), (src.f0, src.pennation, src.l0), "{}", g.name);
+            assert_eq!((f.l_ts_source, f.l0_source), (src.l_ts, src.l0));
+        }
+    }
+
+    /// The fit's l0 rule: a path excursion too large for 0.6-1.4 l0 scales l0 up until the fibres
+    /// fit, and centres them; an excursion that fits keeps l0.
+    #[test]
+    fn a_large_excursion_scales_l0() {
+        use crate::gait::muscles::{fibre_range, fit_lengths};
+        let (l_ts, l0) = fit_lengths((0.30, 0.31), 0.05, 0.3);
+        assert_eq!(l0, 0.05);
+        let r = fibre_range((0.30, 0.31), l_ts, l0, 0.3);
+        assert!(r.0 > 0.6 && r.1 < 1.4 && (0.5 * (r.0 + r.1) - 1.0).abs() < 0.05, "{r:?}");
+        // a 6 cm excursion is 1.2 l0 of a 5 cm fibre: l0 grows to about 8 cm
+        let (l_ts, l0) = fit_lengths((0.25, 0.31), 0.05, 0.3);
+        let r = fibre_range((0.25, 0.31), l_ts, l0, 0.3);
+        eprintln!("l0 0.05 -> {l0}, l_ts {l_ts}, l_m/l0 {r:?}");
+        assert!(l0 > 0.07 && l0 < 0.09, "{l0}");
+        assert!(r.0 >= 0.6 && r.1 <= 1.4, "{r:?}");
     }
 }

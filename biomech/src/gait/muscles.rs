@@ -67,7 +67,10 @@ mod tests;
 pub use kinematics::{
     q_from_joint_angles, rot1, rot2, Frame, Joint, SegmentLengths, SegmentPoses, M3, N1, N2, N3, V3,
 };
-pub use table::gait_muscles;
+pub use table::{
+    centred_tendon_slack_length, fibre_range, fit_lengths, fit_to_reference, gait_muscles, LengthFit, FIBRE_BAND,
+    FIT_FORCE, FIT_FORCES, FIT_SAMPLES,
+};
 
 use kinematics::{add, cross, dot, norm, scale, sub};
 

@@ -297,3 +297,133 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
     }
     out
 }
+
+// ------------------------------------------------------------------------------------------
+// Actuator lengths fitted to this skeleton
+// ------------------------------------------------------------------------------------------
+
+/// Tendon force (F_t/F0) at which the fitted fibre-length range is centred on l0: 0.25, the
+/// middle of [`FIT_FORCES`] (a moderate force; tendon strain 1.35 % on the generic tendon).
+pub const FIT_FORCE: f64 = 0.25;
+/// Tendon forces (F_t/F0) over which the fibres must stay in [`FIBRE_BAND`]: 0 (slack) to 0.5,
+/// about the peak F_t/F0 of the chapter's Figure 13 for most groups.
+pub const FIT_FORCES: (f64, f64) = (0.0, 0.5);
+/// Normalised fibre lengths l_m/l0 to stay within: 0.6-1.4, where the SIMM active force-length
+/// curve is above 0.55 and the passive force below 0.2 F0 (slack at 1.13 l0).
+pub const FIBRE_BAND: (f64, f64) = (0.6, 1.4);
+/// Reference samples over the simulated half cycle (14-62 %): one per 2.5 ms of its 0.593 s.
+pub const FIT_SAMPLES: usize = 238;
+
+/// What [`fit_to_reference`] did to one actuator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LengthFit {
+    pub name: &'static str,
+    pub leg: Leg,
+    /// l_ts and l0 of the source table (gait10dof18musc / gait2392), m.
+    pub l_ts_source: f64,
+    pub l0_source: f64,
+    /// The fitted values, m (l0 is the source's unless the excursion needed more).
+    pub l_ts: f64,
+    pub l0: f64,
+    /// Shortest and longest path along the reference, 14-62 %, m.
+    pub l_mt_range: (f64, f64),
+    /// Shortest and longest fibre (l_m/l0) along it with the fitted values, over tendon forces
+    /// [`FIT_FORCES`] (shortest at the largest force).
+    pub fibre_range: (f64, f64),
+}
+
+/// Fibre length (m) at path length `l_mt` with the tendon at strain `eps`: the muscle module's
+/// constant-thickness pennation, `l_m = sqrt(x² + (l0 sin α0)²)`, `x = l_mt − l_ts (1 + ε)`.
+fn fibre_length(l_mt: f64, l_ts: f64, eps: f64, l0: f64, alpha0: f64) -> f64 {
+    let x = l_mt - l_ts * (1.0 + eps);
+    let w = l0 * alpha0.sin();
+    (x.max(0.0).powi(2) + w * w).sqrt()
+}
+
+/// The tendon slack length that centres the fibre range on `l0` (geometric midpoint: the mean
+/// of the shortest and longest fibre is l0) for paths from `l_mt.0` to `l_mt.1` with the tendon
+/// at [`FIT_FORCE`]. The midpoint falls as `l_ts` grows; bisection on `l_ts`.
+pub fn centred_tendon_slack_length(l_mt: (f64, f64), l0: f64, alpha0: f64) -> f64 {
+    let eps = crate::muscle::curves::generic_tendon().length(FIT_FORCE);
+    let mid = |l_ts: f64| 0.5 * (fibre_length(l_mt.0, l_ts, eps, l0, alpha0) + fibre_length(l_mt.1, l_ts, eps, l0, alpha0)) - l0;
+    let (mut lo, mut hi) = (0.0, l_mt.0 / (1.0 + eps));
+    if mid(hi) > 0.0 {
+        // even a tendon as long as the shortest path leaves the fibres too long: the longest
+        // tendon (the fibre then spans zero projection at the shortest path)
+        return hi;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (lo + hi);
+        if mid(m) > 0.0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Shortest and longest l_m/l0 over the path range and the tendon forces [`FIT_FORCES`].
+pub fn fibre_range(l_mt: (f64, f64), l_ts: f64, l0: f64, alpha0: f64) -> (f64, f64) {
+    let t = crate::muscle::curves::generic_tendon();
+    let (e_lo, e_hi) = (t.length(FIT_FORCES.0), t.length(FIT_FORCES.1));
+    (fibre_length(l_mt.0, l_ts, e_hi, l0, alpha0) / l0, fibre_length(l_mt.1, l_ts, e_lo, l0, alpha0) / l0)
+}
+
+/// `(l_ts, l0)` for an actuator whose path runs from `l_mt.0` to `l_mt.1`: `l_ts` by
+/// [`centred_tendon_slack_length`]; if the fibres then leave [`FIBRE_BAND`] over [`FIT_FORCES`]
+/// (the excursion is too large for the source's l0), l0 is scaled up (F0, α0 kept; the fibre
+/// width l0 sin α0 scales with it) by the ratio of the largest normalised deviation from 1 to
+/// the band's half-width 0.4 (plus 1 %), and `l_ts` re-centred, until they fit.
+pub fn fit_lengths(l_mt: (f64, f64), l0_source: f64, alpha0: f64) -> (f64, f64) {
+    let mut l0 = l0_source;
+    for _ in 0..50 {
+        let l_ts = centred_tendon_slack_length(l_mt, l0, alpha0);
+        let (lo, hi) = fibre_range(l_mt, l_ts, l0, alpha0);
+        if lo >= FIBRE_BAND.0 && hi <= FIBRE_BAND.1 {
+            return (l_ts, l0);
+        }
+        let half = 0.5 * (FIBRE_BAND.1 - FIBRE_BAND.0);
+        l0 *= 1.01 * ((hi - 1.0).max(1.0 - lo) / half).max(1.0);
+    }
+    panic!("no l0 fits the path range {l_mt:?} (source l0 {l0_source} m)")
+}
+
+/// The procedure of the chapter's "lengths estimated so that the muscle maintained an
+/// appropriate length throughout the gait cycle", for this skeleton (Winter's 76 kg segments,
+/// where the source tables' l_ts belong to gait10dof18musc / gait2392 bodies): for each actuator
+/// the path length is sampled along the reference motion over the simulated half cycle
+/// (`reference::state` at [`FIT_SAMPLES`] + 1 times from 14 % to 62 %, both legs as the model
+/// moves them) and `(l_ts, l0)` set by [`fit_lengths`]. F0 and α0 are the sources'.
+pub fn fit_to_reference(muscles: &mut [GaitMuscle], len: &SegmentLengths) -> Vec<LengthFit> {
+    use crate::gait::reference;
+    let poses: Vec<_> = (0..=FIT_SAMPLES)
+        .map(|i| {
+            let x = reference::state(reference::half_cycle_duration() * i as f64 / FIT_SAMPLES as f64);
+            let mut q = [0.0; 8];
+            q.copy_from_slice(&x[..8]);
+            super::SegmentPoses::from_q(&q, len)
+        })
+        .collect();
+    muscles
+        .iter_mut()
+        .map(|m| {
+            let l: Vec<f64> = poses.iter().map(|p| m.length(p)).collect();
+            let range = (l.iter().cloned().fold(f64::MAX, f64::min), l.iter().cloned().fold(f64::MIN, f64::max));
+            let (l_ts_source, l0_source) = (m.l_ts, m.l0);
+            let (l_ts, l0) = fit_lengths(range, m.l0, m.pennation);
+            m.l_ts = l_ts;
+            m.l0 = l0;
+            LengthFit {
+                name: m.name,
+                leg: m.leg,
+                l_ts_source,
+                l0_source,
+                l_ts,
+                l0,
+                l_mt_range: range,
+                fibre_range: fibre_range(range, l_ts, l0, m.pennation),
+            }
+        })
+        .collect()
+}
