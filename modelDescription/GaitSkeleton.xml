@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{404823f8-ce27-5937-9953-a03efc16e343}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{a4bc2e54-edcf-5b86-93f0-7e69baf83f8e}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -755,6 +755,194 @@
     <ScalarVariable name="tibia_R[3,3]" valueReference="182" causality="output" variability="continuous" description="Orientation of the tibia frame: component z of the xi axis in the ground frame">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="q_ref[1]" valueReference="183" causality="output" variability="continuous" description="Reference q1 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="q_ref[2]" valueReference="184" causality="output" variability="continuous" description="Reference q2 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="q_ref[3]" valueReference="185" causality="output" variability="continuous" description="Reference q3 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="q_ref[4]" valueReference="186" causality="output" variability="continuous" description="Reference q4 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="q_ref[5]" valueReference="187" causality="output" variability="continuous" description="Reference q5 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="q_ref[6]" valueReference="188" causality="output" variability="continuous" description="Reference q6 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="q_ref[7]" valueReference="189" causality="output" variability="continuous" description="Reference q7 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="q_ref[8]" valueReference="190" causality="output" variability="continuous" description="Reference q8 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="qd_ref[1]" valueReference="191" causality="output" variability="continuous" description="Reference dq1/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="qd_ref[2]" valueReference="192" causality="output" variability="continuous" description="Reference dq2/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="qd_ref[3]" valueReference="193" causality="output" variability="continuous" description="Reference dq3/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="qd_ref[4]" valueReference="194" causality="output" variability="continuous" description="Reference dq4/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="qd_ref[5]" valueReference="195" causality="output" variability="continuous" description="Reference dq5/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="qd_ref[6]" valueReference="196" causality="output" variability="continuous" description="Reference dq6/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="qd_ref[7]" valueReference="197" causality="output" variability="continuous" description="Reference dq7/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="qd_ref[8]" valueReference="198" causality="output" variability="continuous" description="Reference dq8/dt at this time">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="cycle_percent" valueReference="199" causality="output" variability="continuous" description="Percent of the right leg&apos;s gait cycle at this time (14 at t = 0)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="l_m_st_soleus" valueReference="200" causality="output" variability="continuous" description="Fibre length of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="l_m_st_gastrocnemius" valueReference="201" causality="output" variability="continuous" description="Fibre length of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="l_m_st_vasti" valueReference="202" causality="output" variability="continuous" description="Fibre length of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="l_m_st_gluteus" valueReference="203" causality="output" variability="continuous" description="Fibre length of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="l_m_st_iliopsoas" valueReference="204" causality="output" variability="continuous" description="Fibre length of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="l_m_sw_dorsiflexors" valueReference="205" causality="output" variability="continuous" description="Fibre length of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="l_m_sw_hamstrings" valueReference="206" causality="output" variability="continuous" description="Fibre length of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="l_m_sw_vasti" valueReference="207" causality="output" variability="continuous" description="Fibre length of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="l_m_sw_gluteus" valueReference="208" causality="output" variability="continuous" description="Fibre length of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="l_m_sw_iliopsoas" valueReference="209" causality="output" variability="continuous" description="Fibre length of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="l_m_norm_st_soleus" valueReference="210" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="l_m_norm_st_gastrocnemius" valueReference="211" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="l_m_norm_st_vasti" valueReference="212" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="l_m_norm_st_gluteus" valueReference="213" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="l_m_norm_st_iliopsoas" valueReference="214" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="l_m_norm_sw_dorsiflexors" valueReference="215" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="l_m_norm_sw_hamstrings" valueReference="216" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="l_m_norm_sw_vasti" valueReference="217" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="l_m_norm_sw_gluteus" valueReference="218" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="l_m_norm_sw_iliopsoas" valueReference="219" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="a_st_soleus" valueReference="220" causality="output" variability="continuous" description="Activation of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="a_st_gastrocnemius" valueReference="221" causality="output" variability="continuous" description="Activation of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="a_st_vasti" valueReference="222" causality="output" variability="continuous" description="Activation of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="a_st_gluteus" valueReference="223" causality="output" variability="continuous" description="Activation of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="a_st_iliopsoas" valueReference="224" causality="output" variability="continuous" description="Activation of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="a_sw_dorsiflexors" valueReference="225" causality="output" variability="continuous" description="Activation of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="a_sw_hamstrings" valueReference="226" causality="output" variability="continuous" description="Activation of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="a_sw_vasti" valueReference="227" causality="output" variability="continuous" description="Activation of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="a_sw_gluteus" valueReference="228" causality="output" variability="continuous" description="Activation of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="a_sw_iliopsoas" valueReference="229" causality="output" variability="continuous" description="Activation of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -864,6 +1052,53 @@
       <Unknown index="182" dependencies=""/>
       <Unknown index="183" dependencies=""/>
       <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
@@ -1012,6 +1247,53 @@
       <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="225" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="226" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="227" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="229" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

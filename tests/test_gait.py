@@ -404,6 +404,26 @@ def test_internal_mode_with_constant_excitations(gait):
     assert np.all(f[0] > 0)  # every muscle starts in equilibrium at its steady activation: it pulls
 
 
+def test_reference_outputs_follow_the_fmu_clock(gait):
+    """q_ref/qd_ref are the reference motion at the FMU's own time (t = 0 at 14 %): equal to the default start
+    state at t = 0; cycle_percent runs 14 -> 62 over the half cycle of the subject01 trial (1.235 s cycle, right
+    heel strikes at 0.6183 and 1.8533 s in the GRF file), whatever the state does; qd_ref is the time derivative of
+    q_ref (central differences over the run, against the mean of the two ends' rates)."""
+    gait.init(muscles="internal")
+    qref = [f"q_ref[{i}]" for i in range(1, 9)]
+    qdref = [f"qd_ref[{i}]" for i in range(1, 9)]
+    assert np.allclose(gait.get(*qref), gait.get(*QS), atol=1e-12)
+    assert np.allclose(gait.get(*qdref), gait.get(*QDS), atol=1e-12)
+    assert gait["cycle_percent"] == pytest.approx(14.0, abs=1e-9)
+    rec = run(gait, 0.05, names=[*qref, *qdref, "cycle_percent", *(f"a_{m}" for m in MUSCLES), *(f"l_m_norm_{m}" for m in MUSCLES)])
+    t, qr, qdr = rec[:, 0], rec[:, 1:9], rec[:, 9:17]
+    assert rec[-1, 17] == pytest.approx(14.0 + 48.0 * 0.05 / (0.48 * (1.8533 - 0.6183)), abs=1e-3)
+    dq = (qr[2:] - qr[:-2]) / (t[2:] - t[:-2])[:, None]
+    assert np.allclose(dq, 0.5 * (qdr[2:] + qdr[:-2]), atol=2e-3)
+    a, lm = rec[:, 18:28], rec[:, 28:38]
+    assert np.all((a >= 0.0) & (a <= 1.0)) and np.all((lm > 0.5) & (lm < 1.5))
+
+
 def test_tibia_frame_and_muscle_forces(gait):
     slot = tibia_slot(gait, "st_soleus")
     assert slot is not None

@@ -57,6 +57,9 @@ impl Values {
 pub struct Context<'a> {
     pub logger: &'a Logger,
     pub resource_dir: Option<&'a Path>,
+    /// The slave's time: the start time during initialization, the communication point a step
+    /// starts from in `do_step`, the time reached after it in `update_outputs`.
+    pub time: f64,
 }
 
 impl Context<'_> {
@@ -228,7 +231,7 @@ impl<M: Model> Instance<M> {
         if !self.core.dirty {
             return Ok(());
         }
-        let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref() };
+        let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.core.time };
         let core = &mut self.core;
         let r = match core.state {
             st::INITIALIZATION_MODE => core.model.initialize(&mut core.values, &ctx),
@@ -824,7 +827,7 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
                 return inst.error(&format!("fmi2DoStep: step to {} goes past stopTime {}", t + h, stop));
             }
         }
-        let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref() };
+        let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
         let core = &mut inst.core;
         match core.model.do_step(&mut core.values, t, h, &ctx) {
             Ok(()) => {

@@ -9,6 +9,7 @@
 use biomech::gait::model::{GaitModel, ModelError, Report, NXM, N_MUSCLES, N_TIBIA_MUSCLES};
 use biomech::gait::reference;
 use biomech::gait::skeleton::{NQ, NX};
+use biomech::muscle::{MuscleInputs, MuscleState};
 use fmi2_export::{
     leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
     Values, Variability as V, Variable,
@@ -50,6 +51,12 @@ pub struct Vrs {
     pub tibia_muscle_f: [[u32; 3]; N_TIBIA_MUSCLES],
     pub tibia_muscle_r: [[u32; 3]; N_TIBIA_MUSCLES],
     pub tibia_r: [[u32; 3]; 3],
+    pub q_ref: [u32; NQ],
+    pub u_ref: [u32; NQ],
+    pub cycle_percent: u32,
+    pub l_m: [u32; N_MUSCLES],
+    pub l_m_norm: [u32; N_MUSCLES],
+    pub activation: [u32; N_MUSCLES],
 }
 
 fn model_for_table() -> &'static GaitModel {
@@ -121,6 +128,14 @@ fn build() -> (Description, Vrs) {
     let tibia_r: [[u32; 3]; 3] = std::array::from_fn(|i| {
         std::array::from_fn(|j| t.add(out(format!("tibia_R[{},{}]", i + 1, j + 1), "1", format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]))))
     });
+    // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
+    let q_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q_ref[{}]", i + 1), "rad", format!("Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)", i + 1))));
+    let u_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
+    let cycle_percent = t.add(out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()));
+    let fibre = "muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs";
+    let l_m = MUSCLES.map(|m| t.add(out(format!("l_m_{m}"), "m", format!("Fibre length of {m} ({fibre})"))));
+    let l_m_norm = MUSCLES.map(|m| t.add(out(format!("l_m_norm_{m}"), "1", format!("Normalised fibre length l_m/l0 of {m} ({fibre})"))));
+    let activation = MUSCLES.map(|m| t.add(out(format!("a_{m}"), "1", format!("Activation of {m} ({fibre})"))));
     let d = Description {
         model_name: "GaitSkeleton",
         model_identifier: "GaitSkeleton",
@@ -165,6 +180,12 @@ fn build() -> (Description, Vrs) {
         tibia_muscle_f,
         tibia_muscle_r,
         tibia_r,
+        q_ref,
+        u_ref,
+        cycle_percent,
+        l_m,
+        l_m_norm,
+        activation,
     };
     (d, vrs)
 }
@@ -197,6 +218,8 @@ pub struct GaitFmu {
     model: Option<Arc<GaitModel>>,
     rtol: f64,
     internal: bool,
+    /// The FMU's time, s (the reference motion's clock).
+    time: f64,
     /// Skeleton state [q, u], and for `internal` the muscles' [a, F_t] after it.
     state: Vec<f64>,
     /// The integrator's step-size hint for the next doStep (`biomech::ode::integrate_hinted`;
@@ -242,10 +265,30 @@ impl GaitFmu {
         let x = self.skeleton_state();
         let r: Report = m.report(&x, &f_t).map_err(failure)?;
         let o = &table().1;
+        // Fibres of the internal musculotendons (before anything is written: this can fail).
+        let mut fibre = [(0.0, 0.0, 0.0); N_MUSCLES];
+        if self.internal {
+            for k in 0..N_MUSCLES {
+                let (a, l_mt, v_mt) = (self.state[NX + k], r.l_mt[k], r.v_mt[k]);
+                let s = MuscleState { a, f_t: f_t[k], l_m: 0.0, v_m: 0.0, l_mt };
+                let inputs = MuscleInputs { u: v.reals[o.excitation[k] as usize], l_mt, v_mt };
+                let out = m.actuators[k].outputs(&s, &inputs).map_err(|e| Failure::Discard(format!("muscle {}: {e}", MUSCLES[k])))?;
+                fibre[k] = (out.l_m, out.l_m / m.geometry[k].l0, a);
+            }
+        }
+        let x_ref = reference::state(self.time);
         let put = |v: &mut Values, k: u32, x: f64| v.reals[k as usize] = x;
         for i in 0..NQ {
             put(v, o.q[i], x[i]);
             put(v, o.u[i], x[NQ + i]);
+            put(v, o.q_ref[i], x_ref[i]);
+            put(v, o.u_ref[i], x_ref[NQ + i]);
+        }
+        put(v, o.cycle_percent, reference::cycle_percent(self.time));
+        for k in 0..N_MUSCLES {
+            put(v, o.l_m[k], fibre[k].0);
+            put(v, o.l_m_norm[k], fibre[k].1);
+            put(v, o.activation[k], fibre[k].2);
         }
         for j in 0..7 {
             put(v, o.joint[j], r.joint_angles[j]);
@@ -292,10 +335,11 @@ impl Model for GaitFmu {
         GaitFmu::default()
     }
 
-    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+    fn initialize(&mut self, v: &mut Values, ctx: &Context) -> Result<(), Failure> {
         let o = &table().1;
         let mut fresh = GaitFmu {
             model: None,
+            time: ctx.time,
             rtol: v.reals[o.rtol as usize],
             internal: v.integers[o.muscles as usize] == 2,
             state: vec![],
@@ -331,7 +375,7 @@ impl Model for GaitFmu {
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
         let m = self.model()?;
         let o = &table().1;
-        let before = (self.state.clone(), self.h_hint);
+        let before = (self.state.clone(), self.h_hint, self.time);
         let mut hint = self.h_hint;
         let r = if self.internal {
             let mut y: [f64; NXM] = std::array::from_fn(|i| self.state[i]);
@@ -343,8 +387,9 @@ impl Model for GaitFmu {
         };
         self.state = r.map_err(failure)?;
         self.h_hint = hint;
+        self.time = t + h;
         if let Err(f) = self.outputs(v) {
-            (self.state, self.h_hint) = before;
+            (self.state, self.h_hint, self.time) = before;
             return Err(f);
         }
         Ok(())
