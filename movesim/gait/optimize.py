@@ -198,8 +198,9 @@ def start_client(workers: int = 2, scheduler: str | None = None):
         client = Client(scheduler, timeout="20s")
         n = len(client.scheduler_info().get("workers", {})) or 1
         return client, None, n
+    # no dashboard; the scheduler's HTTP server (health routes) on a free port, not a warning about 8787 in use
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, silence_logs=logging.ERROR)
     return Client(cluster), cluster, workers
 
 
