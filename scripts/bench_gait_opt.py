@@ -7,7 +7,7 @@ split into simulation (inside fmi2DoStep), the Python run loop around it (settin
 cost, and the rest (Dask: task submission, transfer, scheduling, gather), the last as worker-time per
 evaluation not spent evaluating.
 
-    .venv/bin/python scripts/bench_gait_opt.py [--controls FILE] [--duration T] [--runs 48] [--popsize 16] [--step 0.001]
+    .venv/bin/python scripts/bench_gait_opt.py [--controls FILE] [--duration T] [--runs 48] [--popsize 16] [--step 0.001] [--perturb 0]
 """
 
 from __future__ import annotations
@@ -25,10 +25,11 @@ from cli import Parser, positive, positive_int  # noqa: E402
 PROG = "bench_gait_opt"
 
 
-def candidates(x0: np.ndarray, n: int, seed: int = 0) -> list[np.ndarray]:
-    """n perturbations of x0 (+-0.02, like late CMA-ES generations), inside the bounds."""
+def candidates(x0: np.ndarray, n: int, perturb: float, seed: int = 0) -> list[np.ndarray]:
+    """n copies of x0, each moved by up to +-perturb per node (0: the same controls n times; near an optimum
+    even +-0.002 turns some half cycles into late discards, and those short runs would flatter the timing)."""
     rng = np.random.default_rng(seed)
-    return [np.clip(x0 + rng.uniform(-0.02, 0.02, x0.size), 0.01, 1.0) for _ in range(n)]
+    return [np.clip(x0 + rng.uniform(-perturb, perturb, x0.size), 0.01, 1.0) for _ in range(n)]
 
 
 def split(evals, wall: float, workers: int) -> dict:
@@ -51,6 +52,7 @@ def main() -> int:
     ap.add_argument("--popsize", type=positive_int, default=16, help="candidates per generation (default 16)")
     ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
     ap.add_argument("--nodes", type=positive_int, default=11, help="nodes per muscle of the default controls (11)")
+    ap.add_argument("--perturb", type=float, default=0.0, help="random change of each node per run (default 0)")
     a = ap.parse_args()
 
     from movesim.gait.controls import Controls
@@ -66,7 +68,7 @@ def main() -> int:
         T = a.duration or model["default_duration"] or 0.5928
         c = Controls.constant(0.1, T, a.nodes)
     problem = Problem(T, c.n_nodes, a.step)
-    xs = candidates(c.to_vector(), a.runs)
+    xs = candidates(c.to_vector(), a.runs, a.perturb)
     print(f"{PROG}: GaitSkeleton {model['guid']}, {T:g} s at h = {a.step * 1e3:g} ms ({problem.n_points - 1} steps), "
           f"{c.n_nodes} nodes x 10 muscles, {a.runs} evaluations per configuration")
 
