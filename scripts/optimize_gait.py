@@ -1,4 +1,5 @@
-"""Optimise the gait excitations: CMA-ES (phase 2) from given controls, then a least-squares polish (phase 3).
+"""Optimise the gait excitations: the dynamic optimisation (phase 2: optionally a growing-horizon least squares,
+then CMA-ES) from given controls, then a least-squares polish (phase 3).
 
 The cost is the chapter's (4.0.2) integrated over the half cycle (movesim.gait.cost); the runs are the
 monolithic GaitSkeleton FMU (target/fmu/GaitSkeleton.fmu, muscles inside), evaluated in parallel on Dask: an
@@ -69,6 +70,10 @@ def parser() -> Parser:
     ap.add_argument("--keep-checkpoint", action="store_true", help="keep the checkpoint after writing OUT")
     ap.add_argument("--polish-iterations", type=non_negative_int, default=20,
                     help="least-squares trust-region steps of the polish, 0 = no polish (default 20)")
+    ap.add_argument("--horizon-stages", type=non_negative_int, default=0,
+                    help="stages of the growing-horizon least squares before CMA-ES, 0 = none (default 0)")
+    ap.add_argument("--stage-iterations", type=non_negative_int, default=10,
+                    help="least-squares steps per growing-horizon stage (default 10)")
     ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap
@@ -105,13 +110,15 @@ def main(argv=None) -> int:
     opts = CMAOptions(generations=a.generations, popsize=a.popsize, sigma=a.sigma, seed=a.seed)
     res = optimize(start, opts, step=a.step, workers=a.workers, scheduler=a.scheduler, checkpoint=checkpoint,
                    resume=a.resume, polish_iterations=a.polish_iterations, progress=not a.no_progress, model=model,
-                   provenance=prov)
+                   provenance=prov, horizon_stages=a.horizon_stages, stage_iterations=a.stage_iterations)
     session = time.perf_counter() - t0
     earlier = res.cma.earlier_sessions_s
     res.controls.provenance["wall_time_s"] = earlier + session  # all sessions of a resumed run
     res.controls.save(a.out)
-    if not a.keep_checkpoint and checkpoint.exists():
-        checkpoint.unlink()
+    if not a.keep_checkpoint:
+        for ck in (checkpoint, Path(str(checkpoint) + ".horizon")):
+            if ck.exists():
+                ck.unlink()
     c = res.controls.cost
     pol = (f"; polish {res.polish.cost_before:.6g} -> {res.polish.cost_after:.6g}" if res.polish else "")
     print(f"{PROG}: {res.cma.generation} generations, {res.n_evaluations} runs ({res.n_failed} failed): "

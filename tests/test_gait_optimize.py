@@ -67,11 +67,11 @@ def test_controls_file_round_trip_and_interpolation(tmp_path):
     t = np.linspace(-0.1, 0.7, 2001)
     u = c.u(t)
     assert u.shape == (len(t), 10) and c.u(0.2).shape == (10,)
-    # PCHIP passes through the nodes and stays within their range (no overshoot); clipped to [0.01, 1]
-    assert np.allclose(c.u(c.node_times), np.clip(c.nodes.T, 0.01, 1.0))
-    assert np.all(u >= np.clip(c.nodes.min(axis=1), 0.01, 1) - 1e-12)
-    assert np.all(u <= np.clip(c.nodes.max(axis=1), 0.01, 1) + 1e-12)
-    assert np.all(Controls.constant(0.0, 1.0, 3).u(t) == 0.01)
+    # PCHIP passes through the nodes and stays within their range (no overshoot); clipped to [0, 1]
+    assert np.allclose(c.u(c.node_times), np.clip(c.nodes.T, 0.0, 1.0))
+    assert np.all(u >= np.clip(c.nodes.min(axis=1), 0.0, 1) - 1e-12)
+    assert np.all(u <= np.clip(c.nodes.max(axis=1), 0.0, 1) + 1e-12)
+    assert np.all(Controls.constant(0.0, 1.0, 3).u(t) == 0.0)
 
 
 def _bad(edit):

@@ -23,6 +23,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.signal import savgol_filter
 
+from .controls import U_MAX, U_MIN
 from .names import MUSCLES
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -176,7 +177,7 @@ def node_values(t: np.ndarray, u: np.ndarray, duration: float, n_nodes: int) -> 
     for j, tn in enumerate(nodes):
         sel = np.abs(t - tn) <= half + 1e-12
         out[:, j] = np.mean(u[sel], axis=0)
-    return np.clip(out, 0.01, 1.0)
+    return np.clip(out, U_MIN, U_MAX)
 
 
 def coarse_controls(n_nodes: int = 12, step: float = 0.005, residual_weight: float = 1e3):

@@ -4,7 +4,7 @@ Each muscle's excitation is given at ``n_nodes`` nodes equally spaced over [0, T
 simulated half cycle, node k at t_k = k T / (n_nodes - 1)) and interpolated between them with a PCHIP
 (monotone piecewise-cubic Hermite) curve: it is C1 and never overshoots the node values, so an excitation
 stays within the range of its nodes. Outside [0, T] the end values are held. The value handed to the FMU is
-clipped to [0.01, 1] (the floor keeps every muscle slightly active, as the FMU's activation floor does).
+clipped to [0, 1] (see U_MIN for why the floor is 0).
 
 The file format (JSON)::
 
@@ -35,7 +35,13 @@ from scipy.interpolate import PchipInterpolator
 
 from movesim.gait.names import MUSCLES
 
-U_MIN, U_MAX = 0.01, 1.0  # the range handed to the FMU
+# The range handed to the FMU. The floor is 0, not 0.01: with this model's activation dynamics (beta = 0.16,
+# Schutte's rates) an excitation of 0.01 holds the activation at 0.06, which on the 3000 N swing dorsiflexors
+# is about 8 N m at the swing ankle, eight times the swing foot's weight moment, and the model has no swing
+# plantarflexor to answer it: the light swing foot could not be plantarflexed at all (measured: swing ankle
+# RMS error 32 deg with the floor at 0.01, 19 deg at 0 on the same optimiser). The singularity of f_v^-1 as
+# a -> 0 is the FMU's to handle, and it does (activation floor a_min = 0.01 inside f_v^-1).
+U_MIN, U_MAX = 0.0, 1.0
 N_MUSCLES = len(MUSCLES)
 
 
@@ -135,7 +141,7 @@ class Controls:
 
     # evaluation ----------------------------------------------------------------------------
     def u(self, t) -> np.ndarray:
-        """Excitations at time t: array (10,) for a scalar t, (len(t), 10) for an array, clipped to [0.01, 1]."""
+        """Excitations at time t: array (10,) for a scalar t, (len(t), 10) for an array, clipped to [0, 1]."""
         scalar = np.ndim(t) == 0
         tt = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
         if self._interp is None:

@@ -1,6 +1,10 @@
 """Phases 2 and 3 of the gait controls: CMA-ES on the excitation nodes, then a least-squares polish.
 
-Phase 2 (CMA-ES, the `cma` package, ask/tell, bounds [0.01, 1]) starts from given controls (the coarse
+Before CMA-ES, optionally (and by default in the documented command), the growing-horizon least squares
+(polish_by_horizon): the same cost on [0, T_k] for growing T_k, only the nodes before T_k moving. It is what
+makes single shooting of this underactuated body (the stance foot turns about a pinned toe) reach the reference.
+
+Phase 2 (CMA-ES, the `cma` package, ask/tell, bounds [0, 1]) starts from given controls (the coarse
 controls of phase 1) and minimises J (movesim.gait.cost) over the node vector. Each generation's candidates
 are evaluated on Dask: split into batches of several candidates per task (a task costs 2-3 ms, a run of the
 half cycle tens of ms), client.map(..., pure=False), gathered in submission order, one tell per generation.
@@ -22,6 +26,7 @@ evaluation, in a fixed order.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import logging
 import math
@@ -62,12 +67,19 @@ class Problem:
     specific_tension: float = SPECIFIC_TENSION_MPA
     fmu: str = str(DEFAULT_FMU)
     parameters: tuple = ()  # extra FMU start values as ((name, value), ...)
+    # Run and score only [0, horizon] (None: the whole half cycle); the nodes stay spread over `duration`. The
+    # stages of the growing-horizon polish (polish_by_horizon).
+    horizon: float | None = None
+
+    @property
+    def run_duration(self) -> float:
+        return self.duration if self.horizon is None else min(self.horizon, self.duration)
 
     @property
     def n_points(self) -> int:
         from movesim.gait.simulate import n_steps
 
-        return n_steps(self.duration, self.step) + 1
+        return n_steps(self.run_duration, self.step) + 1
 
     def controls(self, x) -> Controls:
         return Controls.from_vector(x, self.duration, self.n_nodes)
@@ -110,10 +122,10 @@ def evaluate(problem: Problem, x) -> Evaluation:
     t0 = time.perf_counter()
     sim = _simulator(problem)
     try:
-        res = sim.run(problem.controls(x), duration=problem.duration)
+        res = sim.run(problem.controls(x), duration=problem.run_duration)
     except SimulationFailed as e:
         st = sim.last_stats
-        return Evaluation(penalty(e.time, problem.duration), True, e.time, e.message, do_step_s=st["do_step_s"],
+        return Evaluation(penalty(e.time, problem.run_duration), True, e.time, e.message, do_step_s=st["do_step_s"],
                           run_s=st["run_s"], eval_s=time.perf_counter() - t0)
     terms = cost_terms(res, problem.weights, problem.specific_tension)
     st = sim.last_stats
@@ -131,10 +143,10 @@ def residual_vector(problem: Problem, x) -> tuple[np.ndarray, Evaluation]:
     t0 = time.perf_counter()
     sim = _simulator(problem)
     try:
-        res = sim.run(problem.controls(x), duration=problem.duration)
+        res = sim.run(problem.controls(x), duration=problem.run_duration)
     except SimulationFailed as e:
         r = residuals(e.rows, problem.weights, problem.specific_tension, n_points=problem.n_points,
-                      failed_at=e.time, duration=problem.duration)
+                      failed_at=e.time, duration=problem.run_duration)
         st = sim.last_stats
         return r, Evaluation(float(r @ r), True, e.time, e.message, do_step_s=st["do_step_s"], run_s=st["run_s"],
                              eval_s=time.perf_counter() - t0)
@@ -374,48 +386,122 @@ class PolishResult:
     wall_time_s: float
 
 
-def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3) -> PolishResult:
-    """scipy least_squares (trf, bounds [0.01, 1]) from x0, at most `iterations` trust-region steps (residual
+def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3, active=None) -> PolishResult:
+    """scipy least_squares (trf, bounds [0, 1]) from x0, at most `iterations` trust-region steps (residual
     evaluations after the first: scipy's max_nfev = iterations + 1, each accepted step followed by a Jacobian); the
     Jacobian by forward differences of step fd_step (backward where the forward point would leave the bounds),
-    all its columns in one batch of Dask tasks."""
+    all its columns in one batch of Dask tasks. active: the indices of x that move (None: all); the others stay
+    at x0's values."""
     from scipy.optimize import least_squares
 
     t0 = time.perf_counter()
     x0 = np.clip(np.asarray(x0, dtype=float), U_MIN, U_MAX)
+    idx = np.arange(len(x0)) if active is None else np.asarray(active, dtype=int)
     cache: dict[bytes, np.ndarray] = {}
 
-    def fun(x):
-        key = np.asarray(x, dtype=float).tobytes()
+    def full(z):
+        x = x0.copy()
+        x[idx] = z
+        return x
+
+    def fun(z):
+        key = np.asarray(z, dtype=float).tobytes()
         if key not in cache:
-            (r, e), = evaluator.residuals([x])
+            (r, e), = evaluator.residuals([full(z)])
             if e.failed:
                 log.info("polish: the FMU failed at t = %.4f s (%s): penalty", e.t_fail, e.message)
             cache.clear()  # only the last point is asked for again (by jac)
             cache[key] = r
         return cache[key]
 
-    def jac(x):
-        x = np.asarray(x, dtype=float)
-        r0 = fun(x)
-        h = np.where(x + fd_step <= U_MAX, fd_step, -fd_step)
-        xs = [x + hj * e for hj, e in zip(h, np.eye(len(x)))]
-        cols = evaluator.residuals(xs)
+    def jac(z):
+        z = np.asarray(z, dtype=float)
+        r0 = fun(z)
+        h = np.where(z + fd_step <= U_MAX, fd_step, -fd_step)
+        zs = [full(z + hj * e) for hj, e in zip(h, np.eye(len(z)))]
+        cols = evaluator.residuals(zs)
         return np.column_stack([(r - r0) / h[j] for j, (r, _) in enumerate(cols)])
 
-    r0 = fun(x0)
+    z0 = x0[idx]
+    r0 = fun(z0)
     before = float(r0 @ r0)
     if iterations <= 0:
         return PolishResult(x0, before, before, 0, 0, "no polish iterations", time.perf_counter() - t0)
-    res = least_squares(fun, x0, jac=jac, bounds=(U_MIN, U_MAX), method="trf", max_nfev=int(iterations) + 1,
+    res = least_squares(fun, z0, jac=jac, bounds=(U_MIN, U_MAX), method="trf", max_nfev=int(iterations) + 1,
                         x_scale="jac")
-    x = np.clip(res.x, U_MIN, U_MAX)
-    r = fun(x)
+    z = np.clip(res.x, U_MIN, U_MAX)
+    r = fun(z)
     after = float(r @ r)
+    x = full(z)
     if after > before:  # trf accepts only decreasing steps; keep the start should rounding say otherwise
         x, after = x0, before
     return PolishResult(x, before, after, int(res.nfev), int(res.njev or 0), str(res.message),
                         time.perf_counter() - t0)
+
+
+def horizons_for(duration: float, n_stages: int) -> list[float]:
+    """n_stages horizons equally spaced up to the whole half cycle."""
+    return [duration * (k + 1) / n_stages for k in range(n_stages)]
+
+
+def polish_by_horizon(client, problem: Problem, n_workers: int, x0, horizons, iterations: int = 10,
+                      progress: bool = True, checkpoint=None, resume: bool = False) -> tuple[np.ndarray, list, float]:
+    """The least-squares dynamic optimisation over a growing horizon: for each horizon T_k (ascending, the last
+    the whole half cycle) the nodes of the last three node intervals before T_k move (a node shapes the PCHIP curve
+    up to the next one) and the cost is that of [0, T_k]. Early excitations settle the early motion before later
+    ones are asked to correct it: single shooting over the whole half cycle at once (CMA-ES or least squares)
+    drifts into minima where the stance heel lifts early and the body never recovers (measured: J 1170-1890 from
+    the coarse controls, against 115 this way). After every stage a checkpoint (the vector and the stages so far)
+    is written atomically; resume continues after the last completed stage with the same result.
+    Returns (x, stages, wall time in s over all sessions), a stage being
+    (T_k, moving nodes per muscle, cost before, cost after, evaluations)."""
+    x = np.clip(np.asarray(x0, dtype=float), U_MIN, U_MAX)
+    n_nodes = problem.n_nodes
+    node_t = np.linspace(0.0, problem.duration, n_nodes)
+    spacing = problem.duration / (n_nodes - 1)
+    stages: list = []
+    fp = {"horizons": [float(h) for h in horizons], "iterations": int(iterations), "problem": repr(problem),
+          "x0_sha256": hashlib.sha256(np.ascontiguousarray(x, dtype=float).tobytes()).hexdigest()}
+    wall_before = 0.0
+    checkpoint = Path(checkpoint) if checkpoint is not None else None
+    if resume and checkpoint is not None and checkpoint.exists():
+        ck = load_checkpoint(checkpoint)
+        if ck.get("fingerprint") != fp:
+            raise OptimizeError(f"checkpoint {checkpoint} is of another run (horizons, iterations, problem or start)")
+        x, stages, wall_before = ck["x"], ck["stages"], ck["wall_time_s"]
+        log.info("resuming the growing-horizon stages after stage %d of %d", len(stages), len(horizons))
+    elif checkpoint is not None and checkpoint.exists():
+        raise OptimizeError(f"checkpoint {checkpoint} exists (an interrupted run): pass --resume to continue it "
+                            "or delete it")
+    t_start = time.perf_counter()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(horizons), initial=len(stages), desc="growing horizon", unit="stage",
+                   dynamic_ncols=True)
+    try:
+        for T in horizons[len(stages):]:
+            p = dataclasses.replace(problem, horizon=float(T))
+            ev = Evaluator(client, p, n_workers)
+            moving = np.flatnonzero((node_t < T + 1e-12) & (node_t > T - 3 * spacing - 1e-12))
+            active = np.concatenate([k * n_nodes + moving for k in range(len(x) // n_nodes)])
+            pr = polish(ev, x, iterations, active=active)
+            x = pr.x
+            stages.append((float(T), int(len(moving)), pr.cost_before, pr.cost_after, ev.n_evaluations))
+            log.info("horizon %.3f s: %d nodes per muscle move, cost %.6g -> %.6g", T, len(moving), pr.cost_before,
+                     pr.cost_after)
+            if checkpoint is not None:
+                ck = {"format": CHECKPOINT_FORMAT, "fingerprint": fp, "x": x, "stages": stages,
+                      "wall_time_s": wall_before + time.perf_counter() - t_start}
+                _write_atomic(checkpoint, pickle.dumps(ck))
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix_str(f"T {T:.3f} s, cost {pr.cost_after:.6g}")
+    finally:
+        if bar is not None:
+            bar.close()
+    return x, stages, wall_before + time.perf_counter() - t_start
 
 
 # --------------------------------------------------------------------------------------------------------------
@@ -435,11 +521,13 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
              checkpoint=None, resume: bool = False, polish_iterations: int = 20, weights: CostWeights = DEFAULT_WEIGHTS,
              specific_tension: float = SPECIFIC_TENSION_MPA, fmu=None, parameters: dict | None = None,
              progress: bool = True, client=None, n_workers: int | None = None, model: dict | None = None,
-             provenance: dict | None = None) -> OptimizeResult:
+             provenance: dict | None = None, horizon_stages: int = 0, stage_iterations: int = 10) -> OptimizeResult:
     """CMA-ES from `start`, then the polish; returns the optimised Controls (cost and provenance filled in).
 
     client/n_workers: use an existing Dask client instead of starting one. model: the FMU identity recorded in
-    the result (default: read from the FMU's modelDescription)."""
+    the result (default: read from the FMU's modelDescription). horizon_stages > 0: first the growing-horizon
+    least squares (polish_by_horizon, stage_iterations steps a stage, its own checkpoint CHECKPOINT.horizon),
+    and CMA-ES from its result."""
     from movesim.gait.simulate import describe_fmu
 
     t0 = time.perf_counter()
@@ -453,7 +541,15 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
         client, cluster, n_workers = start_client(workers, scheduler)
     try:
         ev = Evaluator(client, problem, n_workers or workers)
-        cma_res = run_cma(ev, start.to_vector(), opts, checkpoint=checkpoint, resume=resume, progress=progress)
+        x_start, stages, horizon_wall = start.to_vector(), [], 0.0
+        cost_start = ev.costs([x_start])[0].cost
+        if horizon_stages > 0:
+            hck = None if checkpoint is None else Path(str(checkpoint) + ".horizon")
+            x_start, stages, horizon_wall = polish_by_horizon(
+                client, problem, n_workers or workers, x_start, horizons_for(problem.duration, horizon_stages),
+                stage_iterations, progress=progress, checkpoint=hck, resume=resume)
+        cost_after_horizon = ev.costs([x_start])[0].cost if horizon_stages > 0 else None
+        cma_res = run_cma(ev, x_start, opts, checkpoint=checkpoint, resume=resume, progress=progress)
         pol = None
         x = cma_res.best_x
         if polish_iterations > 0:
@@ -471,7 +567,11 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
     cost = {"J": final.cost, "tracking": final.tracking, "muscle": final.muscle, "failed": final.failed,
             "specific_tension_MPa": specific_tension, "weights": weights.to_dict(), "step": step,
             "definition": "time integral of (4.0.2) over the half cycle, trapezoidal over the communication points"}
-    prov = {"method": "CMA-ES (cma ask/tell, bounds [0.01, 1]) then scipy least_squares (trf) polish",
+    prov = {"method": ("growing-horizon least squares, " if horizon_stages > 0 else "")
+            + "CMA-ES (cma ask/tell, bounds [0, 1]) then scipy least_squares (trf) polish",
+            "horizon_stages": [list(st) for st in stages], "stage_iterations": stage_iterations,
+            "cost_start": cost_start,
+            "cost_after_horizon": cost_after_horizon, "horizon_wall_time_s": horizon_wall,
             "generations": cma_res.generation, "popsize": opts.popsize, "sigma": opts.sigma, "seed": opts.seed,
             "cost_after_cma": cma_res.best_cost,
             "cost_before_polish": pol.cost_before if pol else None, "cost_after_polish": pol.cost_after if pol else None,
