@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{a4bc2e54-edcf-5b86-93f0-7e69baf83f8e}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{9dc56a2e-e770-55b6-90b6-7c933452d26a}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -824,123 +824,131 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="l_m_st_soleus" valueReference="200" causality="output" variability="continuous" description="Fibre length of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="z_heel_st_ref" valueReference="200" causality="output" variability="continuous" description="Height of the stance heel above the ground in the reference pose q_ref (this model&apos;s segments)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="l_m_st_gastrocnemius" valueReference="201" causality="output" variability="continuous" description="Fibre length of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="z_heel_sw_ref" valueReference="201" causality="output" variability="continuous" description="Height of the swing heel above the ground in the reference pose q_ref (this model&apos;s segments; below 0 where the subject&apos;s longer double-support loop does not close on them)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="l_m_st_vasti" valueReference="202" causality="output" variability="continuous" description="Fibre length of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_st_soleus" valueReference="202" causality="output" variability="continuous" description="Fibre length of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="l_m_st_gluteus" valueReference="203" causality="output" variability="continuous" description="Fibre length of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_st_gastrocnemius" valueReference="203" causality="output" variability="continuous" description="Fibre length of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="l_m_st_iliopsoas" valueReference="204" causality="output" variability="continuous" description="Fibre length of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_st_vasti" valueReference="204" causality="output" variability="continuous" description="Fibre length of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="l_m_sw_dorsiflexors" valueReference="205" causality="output" variability="continuous" description="Fibre length of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_st_gluteus" valueReference="205" causality="output" variability="continuous" description="Fibre length of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="l_m_sw_hamstrings" valueReference="206" causality="output" variability="continuous" description="Fibre length of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_st_iliopsoas" valueReference="206" causality="output" variability="continuous" description="Fibre length of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="l_m_sw_vasti" valueReference="207" causality="output" variability="continuous" description="Fibre length of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_sw_dorsiflexors" valueReference="207" causality="output" variability="continuous" description="Fibre length of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="l_m_sw_gluteus" valueReference="208" causality="output" variability="continuous" description="Fibre length of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_sw_hamstrings" valueReference="208" causality="output" variability="continuous" description="Fibre length of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="l_m_sw_iliopsoas" valueReference="209" causality="output" variability="continuous" description="Fibre length of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_sw_vasti" valueReference="209" causality="output" variability="continuous" description="Fibre length of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="l_m_norm_st_soleus" valueReference="210" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_gluteus" valueReference="210" causality="output" variability="continuous" description="Fibre length of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="l_m_norm_st_gastrocnemius" valueReference="211" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_iliopsoas" valueReference="211" causality="output" variability="continuous" description="Fibre length of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="l_m_norm_st_vasti" valueReference="212" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_soleus" valueReference="212" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="l_m_norm_st_gluteus" valueReference="213" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_gastrocnemius" valueReference="213" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="l_m_norm_st_iliopsoas" valueReference="214" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_vasti" valueReference="214" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="l_m_norm_sw_dorsiflexors" valueReference="215" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_gluteus" valueReference="215" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="l_m_norm_sw_hamstrings" valueReference="216" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_iliopsoas" valueReference="216" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="l_m_norm_sw_vasti" valueReference="217" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_sw_dorsiflexors" valueReference="217" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="l_m_norm_sw_gluteus" valueReference="218" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_sw_hamstrings" valueReference="218" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="l_m_norm_sw_iliopsoas" valueReference="219" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_sw_vasti" valueReference="219" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="a_st_soleus" valueReference="220" causality="output" variability="continuous" description="Activation of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_sw_gluteus" valueReference="220" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="a_st_gastrocnemius" valueReference="221" causality="output" variability="continuous" description="Activation of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_sw_iliopsoas" valueReference="221" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="a_st_vasti" valueReference="222" causality="output" variability="continuous" description="Activation of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_st_soleus" valueReference="222" causality="output" variability="continuous" description="Activation of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="a_st_gluteus" valueReference="223" causality="output" variability="continuous" description="Activation of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_st_gastrocnemius" valueReference="223" causality="output" variability="continuous" description="Activation of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="a_st_iliopsoas" valueReference="224" causality="output" variability="continuous" description="Activation of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_st_vasti" valueReference="224" causality="output" variability="continuous" description="Activation of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="a_sw_dorsiflexors" valueReference="225" causality="output" variability="continuous" description="Activation of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_st_gluteus" valueReference="225" causality="output" variability="continuous" description="Activation of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="a_sw_hamstrings" valueReference="226" causality="output" variability="continuous" description="Activation of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_st_iliopsoas" valueReference="226" causality="output" variability="continuous" description="Activation of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="a_sw_vasti" valueReference="227" causality="output" variability="continuous" description="Activation of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_sw_dorsiflexors" valueReference="227" causality="output" variability="continuous" description="Activation of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="a_sw_gluteus" valueReference="228" causality="output" variability="continuous" description="Activation of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_sw_hamstrings" valueReference="228" causality="output" variability="continuous" description="Activation of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="a_sw_iliopsoas" valueReference="229" causality="output" variability="continuous" description="Activation of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="a_sw_vasti" valueReference="229" causality="output" variability="continuous" description="Activation of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="a_sw_gluteus" valueReference="230" causality="output" variability="continuous" description="Activation of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="a_sw_iliopsoas" valueReference="231" causality="output" variability="continuous" description="Activation of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1099,6 +1107,8 @@
       <Unknown index="229" dependencies=""/>
       <Unknown index="230" dependencies=""/>
       <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
@@ -1294,6 +1304,8 @@
       <Unknown index="229" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

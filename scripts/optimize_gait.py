@@ -74,6 +74,10 @@ def parser() -> Parser:
                     help="stages of the growing-horizon least squares before CMA-ES, 0 = none (default 0)")
     ap.add_argument("--stage-iterations", type=non_negative_int, default=10,
                     help="least-squares steps per growing-horizon stage (default 10)")
+    ap.add_argument("--stage-generations", type=non_negative_int, default=0,
+                    help="CMA-ES generations inside each growing-horizon stage before its least squares (default 0)")
+    ap.add_argument("--stage-popsize", type=popsize, default=16, help="CMA-ES population inside a stage (default 16)")
+    ap.add_argument("--stage-sigma", type=positive, default=0.05, help="CMA-ES step inside a stage (default 0.05)")
     ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap
@@ -110,7 +114,9 @@ def main(argv=None) -> int:
     opts = CMAOptions(generations=a.generations, popsize=a.popsize, sigma=a.sigma, seed=a.seed)
     res = optimize(start, opts, step=a.step, workers=a.workers, scheduler=a.scheduler, checkpoint=checkpoint,
                    resume=a.resume, polish_iterations=a.polish_iterations, progress=not a.no_progress, model=model,
-                   provenance=prov, horizon_stages=a.horizon_stages, stage_iterations=a.stage_iterations)
+                   provenance=prov, horizon_stages=a.horizon_stages, stage_iterations=a.stage_iterations,
+                   stage_cma=CMAOptions(generations=a.stage_generations, popsize=a.stage_popsize, sigma=a.stage_sigma,
+                                        seed=a.seed) if a.stage_generations > 0 else None)
     session = time.perf_counter() - t0
     earlier = res.cma.earlier_sessions_s
     res.controls.provenance["wall_time_s"] = earlier + session  # all sessions of a resumed run

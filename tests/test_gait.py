@@ -415,6 +415,9 @@ def test_reference_outputs_follow_the_fmu_clock(gait):
     assert np.allclose(gait.get(*qref), gait.get(*QS), atol=1e-12)
     assert np.allclose(gait.get(*qdref), gait.get(*QDS), atol=1e-12)
     assert gait["cycle_percent"] == pytest.approx(14.0, abs=1e-9)
+    # the reference heels are this model's heels in the reference pose: at t = 0 the start pose itself
+    assert gait["z_heel_st_ref"] == pytest.approx(gait["z_heel_st"], abs=1e-12)
+    assert gait["z_heel_sw_ref"] == pytest.approx(gait["z_heel_sw"], abs=1e-12)
     rec = run(gait, 0.05, names=[*qref, *qdref, "cycle_percent", *(f"a_{m}" for m in MUSCLES), *(f"l_m_norm_{m}" for m in MUSCLES)])
     t, qr, qdr = rec[:, 0], rec[:, 1:9], rec[:, 9:17]
     assert rec[-1, 17] == pytest.approx(14.0 + 48.0 * 0.05 / (0.48 * (1.8533 - 0.6183)), abs=1e-3)

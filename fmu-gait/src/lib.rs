@@ -54,6 +54,7 @@ pub struct Vrs {
     pub q_ref: [u32; NQ],
     pub u_ref: [u32; NQ],
     pub cycle_percent: u32,
+    pub z_heel_ref: [u32; 2],
     pub l_m: [u32; N_MUSCLES],
     pub l_m_norm: [u32; N_MUSCLES],
     pub activation: [u32; N_MUSCLES],
@@ -132,6 +133,10 @@ fn build() -> (Description, Vrs) {
     let q_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q_ref[{}]", i + 1), "rad", format!("Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)", i + 1))));
     let u_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
     let cycle_percent = t.add(out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()));
+    let z_heel_ref = [
+        t.add(out("z_heel_st_ref".into(), "m", "Height of the stance heel above the ground in the reference pose q_ref (this model's segments)".into())),
+        t.add(out("z_heel_sw_ref".into(), "m", "Height of the swing heel above the ground in the reference pose q_ref (this model's segments; below 0 where the subject's longer double-support loop does not close on them)".into())),
+    ];
     let fibre = "muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs";
     let l_m = MUSCLES.map(|m| t.add(out(format!("l_m_{m}"), "m", format!("Fibre length of {m} ({fibre})"))));
     let l_m_norm = MUSCLES.map(|m| t.add(out(format!("l_m_norm_{m}"), "1", format!("Normalised fibre length l_m/l0 of {m} ({fibre})"))));
@@ -183,6 +188,7 @@ fn build() -> (Description, Vrs) {
         q_ref,
         u_ref,
         cycle_percent,
+        z_heel_ref,
         l_m,
         l_m_norm,
         activation,
@@ -285,6 +291,10 @@ impl GaitFmu {
             put(v, o.u_ref[i], x_ref[NQ + i]);
         }
         put(v, o.cycle_percent, reference::cycle_percent(self.time));
+        let q_ref: [f64; NQ] = std::array::from_fn(|i| x_ref[i]);
+        let (zs, zw) = m.skeleton.heel_heights(&q_ref);
+        put(v, o.z_heel_ref[0], zs);
+        put(v, o.z_heel_ref[1], zw);
         for k in 0..N_MUSCLES {
             put(v, o.l_m[k], fibre[k].0);
             put(v, o.l_m_norm[k], fibre[k].1);

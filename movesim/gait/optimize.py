@@ -322,7 +322,12 @@ def run_cma(evaluator: Evaluator, x0, opts: CMAOptions, checkpoint=None, resume:
         if opts.popsize is not None:
             copts["popsize"] = int(opts.popsize)
         es = cma.CMAEvolutionStrategy(x0, opts.sigma, copts)
-        gen, best_x, best_cost, best, history, wall_before = 0, x0.copy(), math.inf, None, [], 0.0
+        gen, best_x, history, wall_before = 0, x0.copy(), [], 0.0
+        # The start is a candidate too: CMA-ES only samples around its mean, and near a good start (the
+        # growing-horizon result) every sample can be worse, so without this the result could be worse than
+        # what it was given.
+        best = evaluator.costs([x0])[0]
+        best_cost = best.cost
 
     t_start = time.perf_counter()
     bar = None
@@ -439,13 +444,30 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
                         time.perf_counter() - t0)
 
 
+class SubspaceEvaluator:
+    """An Evaluator over the entries `active` of a vector, the others held at `x` (CMA-ES inside a stage)."""
+
+    def __init__(self, evaluator: Evaluator, x, active):
+        self.evaluator, self.x, self.active = evaluator, np.asarray(x, dtype=float), np.asarray(active, dtype=int)
+        self.problem = evaluator.problem
+
+    def full(self, z) -> np.ndarray:
+        x = self.x.copy()
+        x[self.active] = z
+        return x
+
+    def costs(self, zs) -> list[Evaluation]:
+        return self.evaluator.costs([self.full(z) for z in zs])
+
+
 def horizons_for(duration: float, n_stages: int) -> list[float]:
     """n_stages horizons equally spaced up to the whole half cycle."""
     return [duration * (k + 1) / n_stages for k in range(n_stages)]
 
 
 def polish_by_horizon(client, problem: Problem, n_workers: int, x0, horizons, iterations: int = 10,
-                      progress: bool = True, checkpoint=None, resume: bool = False) -> tuple[np.ndarray, list, float]:
+                      progress: bool = True, checkpoint=None, resume: bool = False,
+                      stage_cma: CMAOptions | None = None) -> tuple[np.ndarray, list, float]:
     """The least-squares dynamic optimisation over a growing horizon: for each horizon T_k (ascending, the last
     the whole half cycle) the nodes of the last three node intervals before T_k move (a node shapes the PCHIP curve
     up to the next one) and the cost is that of [0, T_k]. Early excitations settle the early motion before later
@@ -453,6 +475,9 @@ def polish_by_horizon(client, problem: Problem, n_workers: int, x0, horizons, it
     drifts into minima where the stance heel lifts early and the body never recovers (measured: J 1170-1890 from
     the coarse controls, against 115 this way). After every stage a checkpoint (the vector and the stages so far)
     is written atomically; resume continues after the last completed stage with the same result.
+    stage_cma: CMA-ES on the stage's moving nodes before its least squares (its own seed per stage, seed + k),
+    a global search inside the stage that can change which way a contact event goes (the swing heel touching
+    down a few per cent earlier or later), where least squares only follows its own basin.
     Returns (x, stages, wall time in s over all sessions), a stage being
     (T_k, moving nodes per muscle, cost before, cost after, evaluations)."""
     x = np.clip(np.asarray(x0, dtype=float), U_MIN, U_MAX)
@@ -461,6 +486,7 @@ def polish_by_horizon(client, problem: Problem, n_workers: int, x0, horizons, it
     spacing = problem.duration / (n_nodes - 1)
     stages: list = []
     fp = {"horizons": [float(h) for h in horizons], "iterations": int(iterations), "problem": repr(problem),
+          "stage_cma": None if stage_cma is None else asdict(stage_cma),
           "x0_sha256": hashlib.sha256(np.ascontiguousarray(x, dtype=float).tobytes()).hexdigest()}
     wall_before = 0.0
     checkpoint = Path(checkpoint) if checkpoint is not None else None
@@ -486,6 +512,11 @@ def polish_by_horizon(client, problem: Problem, n_workers: int, x0, horizons, it
             ev = Evaluator(client, p, n_workers)
             moving = np.flatnonzero((node_t < T + 1e-12) & (node_t > T - 3 * spacing - 1e-12))
             active = np.concatenate([k * n_nodes + moving for k in range(len(x) // n_nodes)])
+            if stage_cma is not None and stage_cma.generations > 0:
+                sub = SubspaceEvaluator(ev, x, active)
+                opts = dataclasses.replace(stage_cma, seed=stage_cma.seed + len(stages))
+                cr = run_cma(sub, x[active], opts, progress=False)
+                x = sub.full(cr.best_x)
             pr = polish(ev, x, iterations, active=active)
             x = pr.x
             stages.append((float(T), int(len(moving)), pr.cost_before, pr.cost_after, ev.n_evaluations))
@@ -521,7 +552,8 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
              checkpoint=None, resume: bool = False, polish_iterations: int = 20, weights: CostWeights = DEFAULT_WEIGHTS,
              specific_tension: float = SPECIFIC_TENSION_MPA, fmu=None, parameters: dict | None = None,
              progress: bool = True, client=None, n_workers: int | None = None, model: dict | None = None,
-             provenance: dict | None = None, horizon_stages: int = 0, stage_iterations: int = 10) -> OptimizeResult:
+             provenance: dict | None = None, horizon_stages: int = 0, stage_iterations: int = 10,
+             stage_cma: CMAOptions | None = None) -> OptimizeResult:
     """CMA-ES from `start`, then the polish; returns the optimised Controls (cost and provenance filled in).
 
     client/n_workers: use an existing Dask client instead of starting one. model: the FMU identity recorded in
@@ -547,7 +579,7 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
             hck = None if checkpoint is None else Path(str(checkpoint) + ".horizon")
             x_start, stages, horizon_wall = polish_by_horizon(
                 client, problem, n_workers or workers, x_start, horizons_for(problem.duration, horizon_stages),
-                stage_iterations, progress=progress, checkpoint=hck, resume=resume)
+                stage_iterations, progress=progress, checkpoint=hck, resume=resume, stage_cma=stage_cma)
         cost_after_horizon = ev.costs([x_start])[0].cost if horizon_stages > 0 else None
         cma_res = run_cma(ev, x_start, opts, checkpoint=checkpoint, resume=resume, progress=progress)
         pol = None
@@ -570,6 +602,7 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
     prov = {"method": ("growing-horizon least squares, " if horizon_stages > 0 else "")
             + "CMA-ES (cma ask/tell, bounds [0, 1]) then scipy least_squares (trf) polish",
             "horizon_stages": [list(st) for st in stages], "stage_iterations": stage_iterations,
+            "stage_cma": None if stage_cma is None else asdict(stage_cma),
             "cost_start": cost_start,
             "cost_after_horizon": cost_after_horizon, "horizon_wall_time_s": horizon_wall,
             "generations": cma_res.generation, "popsize": opts.popsize, "sigma": opts.sigma, "seed": opts.seed,
