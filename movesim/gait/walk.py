@@ -4,9 +4,10 @@ leg's cycle) run forward, its events, the stance tibia's stresses and the co-sim
 analyse(controls) does, in order:
 
 (a) the monolithic forward run (movesim.gait.simulate: GaitSkeleton with the ten musculotendons inside, u(t_n)
-    held over each step) at a 1 ms communication step, recording RECORD: q, qd, q_ref, qd_ref, the Figure-11
-    joint angles, the heel heights, the ground reactions, F_t/F0, l_m/l0, the activations, cycle_percent and
-    every tibia_* output (the stance tibia's loads in the TibiaStress frame);
+    held over each step) at a 1 ms communication step, recording record_names(): q, qd, q_ref, qd_ref, the
+    Figure-11 joint angles, the heel heights (and those of the reference pose), the ground reactions, F_t/F0,
+    l_m/l0, the activations, cycle_percent and every tibia_* output (the stance tibia's loads in the
+    TibiaStress frame);
 (b) the events (events()): the swing heel strike, the first recorded point with z_heel_sw < 0 after the swing
     heel has been above the ground, and the flat-foot instant, the first point at or after heel strike where the
     swing sole is flat (its angle with the ground delta = asin(-sin q8 cos q4), toe up positive, reaches 0) --
@@ -78,8 +79,8 @@ TIBIA_R = [f"tibia_R[{i},{j}]" for i in range(1, 4) for j in range(1, 4)]
 
 def record_names() -> list[str]:
     """Every output the monolithic run records."""
-    return [*Q, *QD, *Q_REF, *QD_REF, *JOINTS, "z_heel_st", "z_heel_sw", *GRF, *F_T_NORM, *L_M_NORM,
-            *ACTIVATIONS, "cycle_percent", *[b for _, b in tibia_links()], *TIBIA_R]
+    return [*Q, *QD, *Q_REF, *QD_REF, *JOINTS, "z_heel_st", "z_heel_sw", "z_heel_st_ref", "z_heel_sw_ref", *GRF,
+            *F_T_NORM, *L_M_NORM, *ACTIVATIONS, "cycle_percent", *[b for _, b in tibia_links()], *TIBIA_R]
 
 
 # (a) the monolithic run ---------------------------------------------------------------------------------------
