@@ -72,6 +72,8 @@ def parser() -> Parser:
                     help="least-squares trust-region steps of the polish, 0 = no polish (default 20)")
     ap.add_argument("--horizon-stages", type=non_negative_int, default=0,
                     help="stages of the growing-horizon least squares before CMA-ES, 0 = none (default 0)")
+    ap.add_argument("--horizon-passes", type=positive_int, default=1,
+                    help="growing-horizon passes, each from the best so far and kept only if it lowers J (default 1)")
     ap.add_argument("--stage-iterations", type=non_negative_int, default=10,
                     help="least-squares steps per growing-horizon stage (default 10)")
     ap.add_argument("--stage-generations", type=non_negative_int, default=0,
@@ -95,7 +97,7 @@ def main(argv=None) -> int:
 
     from movesim.gait.controls import Controls
     from movesim.gait.cost import COST_OUTPUTS
-    from movesim.gait.optimize import CMAOptions, optimize
+    from movesim.gait.optimize import CMAOptions, horizon_checkpoint, optimize
     from movesim.gait.simulate import describe_fmu
 
     start = Controls.load(a.controls)
@@ -115,6 +117,7 @@ def main(argv=None) -> int:
     res = optimize(start, opts, step=a.step, workers=a.workers, scheduler=a.scheduler, checkpoint=checkpoint,
                    resume=a.resume, polish_iterations=a.polish_iterations, progress=not a.no_progress, model=model,
                    provenance=prov, horizon_stages=a.horizon_stages, stage_iterations=a.stage_iterations,
+                   horizon_passes=a.horizon_passes,
                    stage_cma=CMAOptions(generations=a.stage_generations, popsize=a.stage_popsize, sigma=a.stage_sigma,
                                         seed=a.seed) if a.stage_generations > 0 else None)
     session = time.perf_counter() - t0
@@ -122,7 +125,7 @@ def main(argv=None) -> int:
     res.controls.provenance["wall_time_s"] = earlier + session  # all sessions of a resumed run
     res.controls.save(a.out)
     if not a.keep_checkpoint:
-        for ck in (checkpoint, Path(str(checkpoint) + ".horizon")):
+        for ck in (checkpoint, *(horizon_checkpoint(checkpoint, k) for k in range(a.horizon_passes))):
             if ck.exists():
                 ck.unlink()
     c = res.controls.cost

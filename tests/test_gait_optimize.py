@@ -274,3 +274,40 @@ def test_cli_errors_are_one_line(tmp_path):
     assert r.returncode != 0 and r.stderr.count("\n") == 1 and "st_gluteus" in r.stderr, r.stderr
     r = _cli(["--controls", str(bad), "--out", str(tmp_path / "o.json"), "--popsize", "x"])
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+
+
+def test_kill_in_the_growing_horizon_stages_and_resume_gives_the_uninterrupted_result(tmp_path):
+    """The growing-horizon stages (with CMA-ES inside each) checkpoint after every stage: a run killed after
+    one continues after it, and ends exactly as a run never interrupted."""
+    start = tmp_path / "start.json"
+    start_controls(0.1).save(start)
+    common = ["--controls", str(start), "--horizon-stages", "4", "--horizon-passes", "2", "--stage-iterations", "2",
+              "--stage-generations", "2", "--stage-popsize", "4", "--generations", "1", "--popsize", "4",
+              "--seed", "3", "--workers", "2", "--step", str(H), "--polish-iterations", "1", "--no-progress"]
+    plain = _cli([*common, "--out", str(tmp_path / "plain.json")])
+    assert plain.returncode == 0, plain.stderr
+    ck = tmp_path / "run.ckpt"
+    hck = Path(f"{ck}.horizon1")
+    out = tmp_path / "resumed.json"
+    p = subprocess.Popen([sys.executable, str(CLI), *common, "--out", str(out), "--checkpoint", str(ck)],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not hck.exists():
+            assert p.poll() is None, "the run ended before its first stage checkpoint"
+            assert time.monotonic() < deadline
+            time.sleep(0.002)
+        os.killpg(p.pid, signal.SIGKILL)
+    finally:
+        p.wait()
+    with open(hck, "rb") as f:
+        done = len(pickle.load(f)["stages"])
+    assert 1 <= done < 4, "killed too late to test a resume"
+    resumed = _cli([*common, "--out", str(out), "--checkpoint", str(ck), "--resume"])
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"after stage {done} of 4" in resumed.stderr
+    a, b = (json.loads((tmp_path / n).read_text()) for n in ("plain.json", "resumed.json"))
+    assert a["muscles"] == b["muscles"] and a["cost"]["J"] == b["cost"]["J"]
+    assert a["provenance"]["horizon_stages"] == b["provenance"]["horizon_stages"]
+    assert len(a["provenance"]["horizon_pass_costs"]) == 2
+    assert not hck.exists() and not ck.exists()

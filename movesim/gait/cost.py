@@ -16,6 +16,14 @@ from MRI cross-sections and MVC strength, 250 (SD 19) kN/m^2 (Narici, Landoni & 
 Physiol 65:438-444). The cubed-stress term is Crowninshield & Brand's endurance criterion (1981, J Biomech
 14:793-801, the chapter's [8]).
 
+Beyond (4.0.2): the heights of the two heels against their reference heights (outputs z_heel_st/sw and
+z_heel_st/sw_ref, the heel of this model's segments in the reference pose), the reference clipped at the ground
+(where this model's legs, shorter than the subject's, would put the swing heel below it in double support).
+Tracking the angles to about a degree leaves the swing heel's 15-20 mm clearance in late swing undecided, and
+whether the heel touches down at 42 % or at 60 % decides the rest of the half cycle (measured: runs of equal
+angle tracking up to 40 % struck at 42 % and at 61 %). The heel height is a function of the same q, so the term
+asks for nothing the states do not already hold; it makes the heel-strike timing part of what is tracked.
+
 Units: J is in "degree-equivalents": the weights are scaled so that 1 deg of error of one joint coordinate held
 for 1 s costs 1 (see CostWeights).
 """
@@ -30,8 +38,12 @@ import numpy as np
 from movesim.gait.names import F_T_NORM, MUSCLES, N_Q, Q, Q_REF, QD, QD_REF
 
 SPECIFIC_TENSION_MPA = 0.25  # Narici, Landoni & Minetti 1992 (see the module docstring)
-COST_OUTPUTS = Q + QD + Q_REF + QD_REF + F_T_NORM  # what a run must record for cost() and residuals()
+HEELS = ["z_heel_st", "z_heel_sw"]
+HEELS_REF = ["z_heel_st_ref", "z_heel_sw_ref"]
+# what a run must record for cost() and residuals()
+COST_OUTPUTS = Q + QD + Q_REF + QD_REF + HEELS + HEELS_REF + F_T_NORM
 STATE_NAMES = Q + QD
+TRACKED = STATE_NAMES + HEELS
 DEG = math.pi / 180.0
 
 # A failed run (the FMU discards) costs PENALTY_BASE + PENALTY_SLOPE * (1 - t_fail / T). The base is far above
@@ -44,15 +56,15 @@ PENALTY_SLOPE = 1.0e7
 
 
 def _default_w_q() -> tuple:
-    w = [1.0 / DEG ** 2] * N_Q
-    w[3] *= 0.1  # q4 pelvic list: no measurement behind its reference (the IK is 2-D, reference 0)
-    return tuple(w)
+    return (1.0 / DEG ** 2,) * N_Q
 
 
 def _default_w_qd() -> tuple:
-    w = [1.0 / (10.0 * DEG) ** 2] * N_Q
-    w[3] *= 0.1
-    return tuple(w)
+    return (1.0 / (10.0 * DEG) ** 2,) * N_Q
+
+
+def _default_w_heel() -> tuple:
+    return (1.0 / 0.005 ** 2,) * 2
 
 
 def _default_w_u() -> tuple:
@@ -64,12 +76,16 @@ class CostWeights:
     """Weights of (4.0.2), per second of the run.
 
     w_q (rad^-2 s^-1), one per q1..q8: 1 / (1 deg)^2, so that 1 deg of error held for 1 s costs 1. q4 (pelvic
-    list) gets a tenth of that: the 2-D IK of the reference does not measure it (its reference is 0) and the
-    model must be free to list to balance, so only about 3 deg of list costs as much as 1 deg elsewhere.
+    list) too, although the 2-D IK does not measure it (its reference is 0): the reference's foot clearance and
+    heel-strike timing are those of a level pelvis, and a cheap list (a tenth of the weight was tried) let the
+    optimiser drop the swing side 2-4 deg, the swing heel 6-10 mm, and touch down at 42-45 % of the cycle.
 
     w_qd ((rad/s)^-2 s^-1), one per dq1..dq8: 1 / (10 deg/s)^2, so that a rate error of 10 deg/s costs as much as
     1 deg of angle error (walking's joint rates reach 200-400 deg/s, its angles 20-60 deg: about this ratio);
-    dq4 again a tenth.
+    dq4 likewise.
+
+    w_heel (m^-2 s^-1), stance and swing heel height: 1 / (5 mm)^2, so that 5 mm of heel-height error costs as
+    much as 1 deg (5 mm is the heel's rise for about 1.5 deg of the 0.2 m foot or 0.4 deg of the whole leg).
 
     w_u (MPa^-3 s^-1), one per muscle in MUSCLES order: 25 / sigma^3, so that a muscle at its full isometric
     force (F_t = F0, stress sigma) costs as much as a 5 deg error of one angle. The cube makes the term small
@@ -81,9 +97,10 @@ class CostWeights:
     w_q: tuple = field(default_factory=_default_w_q)
     w_qd: tuple = field(default_factory=_default_w_qd)
     w_u: tuple = field(default_factory=_default_w_u)
+    w_heel: tuple = field(default_factory=_default_w_heel)
 
     def __post_init__(self):
-        for name, n in (("w_q", N_Q), ("w_qd", N_Q), ("w_u", len(MUSCLES))):
+        for name, n in (("w_q", N_Q), ("w_qd", N_Q), ("w_u", len(MUSCLES)), ("w_heel", 2)):
             v = tuple(float(x) for x in getattr(self, name))
             if len(v) != n or not all(math.isfinite(x) and x >= 0 for x in v):
                 raise ValueError(f"CostWeights.{name} must be {n} finite values >= 0, got {v}")
@@ -91,7 +108,8 @@ class CostWeights:
 
     @property
     def w_x(self) -> np.ndarray:
-        return np.array(self.w_q + self.w_qd)
+        """Weights of the tracked quantities, TRACKED order (16 states, 2 heels)."""
+        return np.array(self.w_q + self.w_qd + self.w_heel)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -113,8 +131,9 @@ def quadrature_weights(time) -> np.ndarray:
 
 def _arrays(result: dict):
     try:
-        x = np.column_stack([result[n] for n in STATE_NAMES])
-        xdes = np.column_stack([result[n] for n in Q_REF + QD_REF])
+        x = np.column_stack([result[n] for n in TRACKED])
+        xdes = np.column_stack([result[n] for n in Q_REF + QD_REF]
+                               + [np.maximum(result[n], 0.0) for n in HEELS_REF])
         fn = np.column_stack([result[n] for n in F_T_NORM])
     except KeyError as e:
         raise KeyError(f"the run did not record {e.args[0]}: record cost.COST_OUTPUTS") from None
@@ -137,7 +156,7 @@ def cost_terms(result: dict, weights: CostWeights = DEFAULT_WEIGHTS,
     per_muscle = c @ s3
     tracking, muscle = float(per_state.sum()), float(per_muscle.sum())
     return {"total": tracking + muscle, "tracking": tracking, "muscle": muscle,
-            "per_state": dict(zip(STATE_NAMES, per_state.tolist())),
+            "per_state": dict(zip(TRACKED, per_state.tolist())),
             "per_muscle": dict(zip(MUSCLES, per_muscle.tolist()))}
 
 
@@ -154,14 +173,14 @@ def penalty(t_fail: float, duration: float) -> float:
 
 def n_residuals(n_points: int) -> int:
     """Length of the residual vector of a run with n_points communication points."""
-    return n_points * (len(STATE_NAMES) + len(MUSCLES)) + 1
+    return n_points * (len(TRACKED) + len(MUSCLES)) + 1
 
 
 def residuals(result: dict, weights: CostWeights = DEFAULT_WEIGHTS, specific_tension: float = SPECIFIC_TENSION_MPA,
               n_points: int | None = None, failed_at: float | None = None, duration: float | None = None) -> np.ndarray:
     """Residuals r with sum(r^2) = J, for least squares.
 
-    Per point n: sqrt(c_n w_x,l) (x_l - x_l,des) for the 16 states, then sqrt(c_n w_u,l) (F_t,l/A_l)^1.5 for the
+    Per point n: sqrt(c_n w_x,l) (x_l - x_l,des) for the 16 states and the 2 heels, then sqrt(c_n w_u,l) (F_t,l/A_l)^1.5 for the
     ten muscles; the rows point after point; one last element for failures. For a run that failed
     (failed_at = its failure time, result = the rows it recorded, n_points = those of a full run, duration given)
     the missing points are 0 and the last element is sqrt(penalty(failed_at, duration)), so sum(r^2) is the
@@ -178,7 +197,7 @@ def residuals(result: dict, weights: CostWeights = DEFAULT_WEIGHTS, specific_ten
     c = quadrature_weights(t)
     rs = np.sqrt(c[:, None] * weights.w_x) * (x - xdes)
     ru = np.sqrt(c[:, None] * np.array(weights.w_u)) * muscle_stress(result, specific_tension) ** 1.5
-    rows = np.zeros((n, len(STATE_NAMES) + len(MUSCLES)))
+    rows = np.zeros((n, len(TRACKED) + len(MUSCLES)))
     rows[:m] = np.hstack([rs, ru])
     last = 0.0
     if failed_at is not None:

@@ -460,6 +460,11 @@ class SubspaceEvaluator:
         return self.evaluator.costs([self.full(z) for z in zs])
 
 
+def horizon_checkpoint(checkpoint, k: int) -> Path:
+    """The checkpoint file of growing-horizon pass k (0-based) beside the CMA-ES one."""
+    return Path(f"{checkpoint}.horizon{k + 1}")
+
+
 def horizons_for(duration: float, n_stages: int) -> list[float]:
     """n_stages horizons equally spaced up to the whole half cycle."""
     return [duration * (k + 1) / n_stages for k in range(n_stages)]
@@ -553,7 +558,7 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
              specific_tension: float = SPECIFIC_TENSION_MPA, fmu=None, parameters: dict | None = None,
              progress: bool = True, client=None, n_workers: int | None = None, model: dict | None = None,
              provenance: dict | None = None, horizon_stages: int = 0, stage_iterations: int = 10,
-             stage_cma: CMAOptions | None = None) -> OptimizeResult:
+             stage_cma: CMAOptions | None = None, horizon_passes: int = 1) -> OptimizeResult:
     """CMA-ES from `start`, then the polish; returns the optimised Controls (cost and provenance filled in).
 
     client/n_workers: use an existing Dask client instead of starting one. model: the FMU identity recorded in
@@ -575,11 +580,23 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
         ev = Evaluator(client, problem, n_workers or workers)
         x_start, stages, horizon_wall = start.to_vector(), [], 0.0
         cost_start = ev.costs([x_start])[0].cost
+        pass_costs = []
         if horizon_stages > 0:
-            hck = None if checkpoint is None else Path(str(checkpoint) + ".horizon")
-            x_start, stages, horizon_wall = polish_by_horizon(
-                client, problem, n_workers or workers, x_start, horizons_for(problem.duration, horizon_stages),
-                stage_iterations, progress=progress, checkpoint=hck, resume=resume, stage_cma=stage_cma)
+            # Pass after pass from the best so far; a pass is kept only if it lowers J over the whole half cycle
+            # (its stages are greedy: a stage that lowers the cost of its own [0, T_k] can raise what follows).
+            best_j = cost_start
+            for k in range(max(1, horizon_passes)):
+                hck = None if checkpoint is None else horizon_checkpoint(checkpoint, k)
+                xk, st, w = polish_by_horizon(
+                    client, problem, n_workers or workers, x_start, horizons_for(problem.duration, horizon_stages),
+                    stage_iterations, progress=progress, checkpoint=hck, resume=resume, stage_cma=stage_cma)
+                jk = ev.costs([xk])[0].cost
+                stages += [[k + 1, *s_] for s_ in st]
+                horizon_wall += w
+                pass_costs.append(jk)
+                log.info("growing-horizon pass %d: J %.6g (%s)", k + 1, jk, "kept" if jk < best_j else "not kept")
+                if jk < best_j:
+                    x_start, best_j = xk, jk
         cost_after_horizon = ev.costs([x_start])[0].cost if horizon_stages > 0 else None
         cma_res = run_cma(ev, x_start, opts, checkpoint=checkpoint, resume=resume, progress=progress)
         pol = None
@@ -605,6 +622,7 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
             "stage_cma": None if stage_cma is None else asdict(stage_cma),
             "cost_start": cost_start,
             "cost_after_horizon": cost_after_horizon, "horizon_wall_time_s": horizon_wall,
+            "horizon_pass_costs": pass_costs,
             "generations": cma_res.generation, "popsize": opts.popsize, "sigma": opts.sigma, "seed": opts.seed,
             "cost_after_cma": cma_res.best_cost,
             "cost_before_polish": pol.cost_before if pol else None, "cost_after_polish": pol.cost_after if pol else None,

@@ -1,0 +1,84 @@
+"""Phase 1 of the gait controls (movesim.gait.coarse and the Rust tool gait_coarse): inverse dynamics of the
+reference, static optimisation, inverted musculotendon dynamics.
+
+The inversion's own correctness (forward (2.2.8) at the inverted state gives back the prescribed dF_t/dt) is a
+Rust unit test (biomech/src/muscle/model/inverse.rs); here: the pieces as the optimiser uses them, with checks
+that can fail: the static optimisation's forces respect their bounds and balance the required moments up to
+its reported residual, the residual is what no muscle can supply (a moment about the pinned toe: equal on
+every sagittal coordinate while neither heel is on the ground), and bad input is one line and a non-zero exit.
+"""
+
+from __future__ import annotations
+
+import subprocess
+
+import numpy as np
+import pytest
+
+from movesim.gait import coarse
+from movesim.gait.controls import U_MAX, U_MIN, Controls
+
+SAGITTAL = [0, 1, 2, 4, 5, 6]  # q1..q3, q5..q7 (0-based): the coordinates a whole-body pitch about the toe turns
+
+
+@pytest.fixture(scope="module")
+def phase1():
+    inv = coarse.inverse_dynamics(0.01)
+    so = coarse.static_optimisation(inv)
+    return inv, so
+
+
+def test_inverse_dynamics_samples_the_half_cycle(phase1):
+    inv, _ = phase1
+    assert inv.t[0] == 0.0 and inv.t[-1] == pytest.approx(0.48 * (1.8533 - 0.6183), abs=1e-3)
+    assert inv.percent[0] == pytest.approx(14.0, abs=1e-6) and inv.percent[-1] == pytest.approx(62.0, abs=1e-3)
+    assert np.all(np.isfinite(inv.Q)) and np.all(np.isfinite(inv.R))
+    # every actuator can pull on its path (F_max > F_min >= 0) along the fitted reference
+    assert np.all(inv.F_min >= 0.0) and np.all(inv.F_max > inv.F_min)
+
+
+def test_static_optimisation_respects_bounds_and_balances_up_to_its_residual(phase1):
+    inv, so = phase1
+    assert np.all(so.F_t >= inv.F_min - 1e-6) and np.all(so.F_t <= inv.F_max + 1e-6)
+    assert np.all(so.ground[:, 0] >= -1e-9) and np.all(so.ground[:, 2] >= -1e-9)  # the ground only pushes
+    for i in range(len(inv.t)):
+        supplied = inv.R[i].T @ so.F_t[i] + inv.J[i, 1] * so.ground[i, 0] + inv.J[i, 2] * so.ground[i, 1] \
+            + inv.J[i, 3] * so.ground[i, 2]
+        assert np.allclose(supplied + so.residual[i], inv.Q[i], atol=1e-6)
+    # the muscles and ground carry most of what the reference needs
+    assert np.sqrt(np.mean(so.residual ** 2)) < 0.5 * np.sqrt(np.mean(inv.Q ** 2))
+
+
+def test_the_residual_while_no_heel_is_down_is_a_moment_about_the_toe(phase1):
+    """With both heels off the ground only the toe pin holds the body: muscles are internal, so what they cannot
+    supply is the whole body's pitch about the toe, a generalized force equal on every sagittal coordinate."""
+    inv, so = phase1
+    free = (inv.z_heel[:, 0] >= coarse.CONTACT_HEIGHT) & (inv.z_heel[:, 1] >= coarse.CONTACT_HEIGHT)
+    assert free.sum() >= 5
+    r = so.residual[free][:, SAGITTAL]
+    big = np.abs(r).max(axis=1) > 1.0
+    assert big.any()
+    spread = r[big].max(axis=1) - r[big].min(axis=1)
+    assert np.all(spread < 0.05 * np.abs(r[big]).max(axis=1) + 0.5), spread
+
+
+def test_coarse_controls_are_valid_controls(tmp_path):
+    c, rep = coarse.coarse_controls(n_nodes=6, step=0.02)
+    assert c.nodes.shape == (10, 6) and np.all((c.nodes >= U_MIN) & (c.nodes <= U_MAX))
+    c.save(tmp_path / "c.json")
+    assert np.array_equal(Controls.load(tmp_path / "c.json").nodes, c.nodes)
+    assert len(rep["residual_rms"]) == 8
+
+
+def test_bad_input_is_one_line_and_a_nonzero_exit(tmp_path):
+    coarse._run(["inverse", "0.05"])  # builds the tool if needed
+    bad_step = subprocess.run([str(coarse.BINARY), "inverse", "-1"], capture_output=True, text=True)
+    assert bad_step.returncode == 2 and bad_step.stderr.count("\n") == 1 and "STEP" in bad_step.stderr
+    f = tmp_path / "forces.csv"
+    f.write_text("t,F_t_st_soleus\n0,1\n")
+    r = subprocess.run([str(coarse.BINARY), "excitations", str(f)], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "F_t_st_gastrocnemius" in r.stderr
+    with pytest.raises(coarse.CoarseError, match="uniformly spaced"):
+        cols = ["t"] + [f"F_t_{m}" for m in coarse.MUSCLES]
+        f.write_text(",".join(cols) + "\n" + "\n".join(",".join([str(t)] + ["100"] * 10) for t in (0, 0.01, 0.03)) + "\n")
+        coarse._run(["excitations", str(f)])
