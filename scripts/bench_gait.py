@@ -9,7 +9,7 @@ One run, three runners, every measurement the median of --repeats:
     (muscles = external, zero tendon forces) and of the monolithic model (ten massless
     musculotendons inside, constant excitation --excitation), from the 14 % state;
 (b) FMPy: target/fmu/GaitSkeleton.fmu, the same two runs, doStep at 1 ms + getReal(q) per step;
-(c) OpenSim 4.6: gait10dof18musc (/work/shared/data/opensim_gait10dof18musc.osim; 10 coordinates,
+(c) OpenSim 4.6: gait10dof18musc (data/opensim_gait10dof18musc.osim; 10 coordinates,
     18 Millard2012EquilibriumMuscles, 56 states), all excitations constant (PrescribedController,
     Constant --excitation), activations set to it, model.equilibrateMuscles, then
     opensim.Manager (RungeKuttaMerson, accuracy --opensim-accuracy) integrate over --opensim-t-end
@@ -44,8 +44,8 @@ from cli import Parser, positive, positive_int  # noqa: E402
 
 PROG = "bench_gait.py"
 H = 1e-3
-OSIM = ROOT.parent / "shared" / "data" / "opensim_gait10dof18musc.osim"
-IK = ROOT.parent / "shared" / "data" / "opensim_subject01_walk_IK.mot"
+OSIM = ROOT / "data" / "opensim_gait10dof18musc.osim"
+IK = ROOT / "data" / "opensim_subject01_walk_IK.mot"
 # Right heel strikes of the GRF file and the chapter's start fraction (biomech::gait::skeleton).
 RIGHT_HEEL_STRIKES = (0.6183, 1.8533)
 START_FRACTION = 0.14

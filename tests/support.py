@@ -23,7 +23,7 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
-SHARED = ROOT.parent / "shared"
+DATA = ROOT / "data"  # every data file the tests read (data/README.md: sources and licences)
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 

@@ -16,14 +16,14 @@ from fmpy.fmi2 import fmi2Terminated
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
-from support import ALPHA0, F0, L0, LTS, SHARED, Slave, millard_path, run_millard, steady_excitation
+from support import ALPHA0, DATA, F0, L0, LTS, Slave, millard_path, run_millard, steady_excitation
 
 NAME = "Musculotendon"
 TAU_C = 0.1
 V0 = L0 / TAU_C
 L_W = L0 * math.sin(ALPHA0)  # constant fibre width (chapter 2.2)
 
-CURVES = json.loads((SHARED / "data" / "simm_generic_muscle_curves.json").read_text())
+CURVES = json.loads((DATA / "simm_generic_muscle_curves.json").read_text())
 FL_SPLINE = CubicSpline(CURVES["active_force_length"]["x_lm_over_l0"], CURVES["active_force_length"]["y_force_over_F0"], bc_type="natural")
 
 

@@ -187,7 +187,7 @@ pub fn generic_passive_force_length() -> ExpLinearSpring {
 
 // ---------------------------------------------------------------------------------------------
 // SIMM data (facts from opensim-core's Schutte1993 test model wrist.osim, via
-// shared/data/simm_generic_muscle_curves.json beside this repository)
+// data/simm_generic_muscle_curves.json)
 // ---------------------------------------------------------------------------------------------
 
 const SIMM_FL_X: [f64; 17] = [
