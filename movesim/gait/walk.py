@@ -16,7 +16,8 @@ analyse(controls) does, in order:
     GaitSkeleton output) at the two instants, giving sigma_zeta at the four cortices along the bone with the
     muscles and without them (sigma_nm_*, the chapter's NM case), and every STRESS_EVERY (5 ms) the largest
     tensile and compressive stress of both cases over the half cycle;
-(d) the co-simulation of the same controls (scripts/gait_cosim.py: GaitSkeleton with external muscles + ten
+(d) the co-simulation of the same controls over the first COSIM_WINDOW s (see there why not the whole half
+    cycle) (scripts/gait_cosim.py: GaitSkeleton with external muscles + ten
     Musculotendon FMUs + TibiaStress, Gauss-Seidel) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
     monolithic FMU run at the same step (the same excitation samples), so that the differences are the
     master's coupling error alone: max joint-angle (deg) and F_t/F0 differences per step.
@@ -41,6 +42,13 @@ ROOT = Path(__file__).resolve().parents[2]
 H = 1e-3  # communication step of the monolithic run, s
 STRESS_EVERY = 5e-3  # spacing of the peak-stress series, s
 COSIM_STEPS = (2e-3, 1e-3, 5e-4)  # the co-simulation's convergence study, s
+# The co-simulation is compared over the first COSIM_WINDOW s of the half cycle. The optimised walk is open-loop
+# unstable: a difference between two correct integrations grows by e about every 45 ms from ~0.15 s on (measured
+# on data/gait_controls.json: stance knee 0.39 / 1.20 / 3.11 / 8.56 deg at 0.20 / 0.25 / 0.30 / 0.35 s at 1 ms,
+# half that at 0.5 ms at every time), so over the whole half cycle the master's first-order coupling error is
+# amplified ~1e5 times and the runs part (at 2 ms the co-simulated stance soleus path even becomes too short at
+# 0.566 s). Within the window the error is still small and first order in h, which is what checks the master.
+COSIM_WINDOW = 0.25
 BODY_MASS = 76.0
 G = 9.81
 BW = BODY_MASS * G
@@ -330,8 +338,9 @@ def analyse(controls: Controls, h: float = H, cosim_steps=COSIM_STEPS, every: fl
     res = WalkResult(controls, rec, ev, tracking_rms(rec), mean_vertical_grf_bw(rec), fibre_ranges(rec), inst,
                      series, angle_formula_dev=dev)
     if cosim_steps:
-        res.cosim = cosim_study(controls, cosim_steps)
+        res.cosim = cosim_study(controls, cosim_steps, duration=min(COSIM_WINDOW, controls.duration))
         if h in res.cosim:  # the same FMU, inputs and grid: the two monolithic runs must agree
             mono = res.cosim[h]["mono"]
-            res.mono_vs_simulate = max(float(np.max(np.abs(mono[j] - rec[j]))) for j in JOINTS)
+            n = len(mono["time"])
+            res.mono_vs_simulate = max(float(np.max(np.abs(mono[j] - rec[j][:n]))) for j in JOINTS)
     return res
