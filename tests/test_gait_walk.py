@@ -1,0 +1,238 @@
+"""The walk under the committed controls data/gait_controls.json (movesim.gait.walk, scripts/gait_walk.py).
+
+What the chapter's half cycle (14 % to 62 % of the right leg's cycle) must do, each a check that can fail:
+
+* tracking: RMS of simulated minus reference hip, knee and ankle flexion of both legs <= 5 deg each;
+* the swing (left) heel strikes at 50 +- 4 % of the cycle (the reference trial: 50.9 %);
+* mean total vertical ground reaction over the half cycle within 10 % of body weight (76 kg): the body neither
+  sinks nor is thrown up on average;
+* no FMU step fails, in the monolithic run and in the co-simulation at 2, 1 and 0.5 ms (each reaches the end);
+* every fibre stays within 0.5-1.5 l0 (where the SIMM active force-length curve has force);
+* at heel strike and at flat foot the largest |sigma_zeta| on the tibia with the muscle forces exceeds the NM
+  one (joint reactions alone);
+* stress magnitudes: printed against the in-vivo range of REFERENCE-DATA section 4 (about 5-15 MPa in walking,
+  tens of MPa at most) and asserted below 100 MPa anywhere over the half cycle: cortical bone's tensile
+  strength is about 130 MPa (Reilly & Burstein 1975, longitudinal), so a walking stress above 100 MPa means a
+  unit or load error, not bone;
+* the co-simulation (GaitSkeleton external + ten Musculotendon FMUs + TibiaStress, Gauss-Seidel) agrees with the
+  monolithic GaitSkeleton at the same step within the tolerances below and converges at first order.
+
+Convergence study behind the co-simulation tolerances (these controls, over the first walk.COSIM_WINDOW = 0.25 s:
+the optimised walk is open-loop unstable, a difference grows by e about every 45 ms, so over the whole half
+cycle two correct integrations part; see walk.COSIM_WINDOW), largest |co-sim - monolithic| against the
+monolithic FMU run at the same step (gait_walk prints it):
+  MEASURED_COSIM = {h: (max joint-angle difference in deg, max F_t/F0 difference)}
+Tolerances: the 1 ms values with a 40 % margin; the ratio per halving of h must lie in 0.4-0.7 (first order).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+if str(ROOT) not in sys.path:
+    sys.path.append(str(ROOT))
+
+from movesim.gait import figures  # noqa: E402
+from movesim.gait import walk  # noqa: E402
+from movesim.gait.controls import Controls  # noqa: E402
+from movesim.gait.names import JOINTS, L_M_NORM, MUSCLES  # noqa: E402
+
+# GAIT_CONTROLS may point at another controls file (development); by default the committed one, and a missing
+# file is an error, not a skip.
+CONTROLS = Path(os.environ.get("GAIT_CONTROLS", ROOT / "data" / "gait_controls.json"))
+RMS_MAX_DEG = 5.0
+HEEL_STRIKE_PERCENT, HEEL_STRIKE_TOL = 50.0, 4.0
+GRF_TOL = 0.10
+FIBRE_RANGE = (0.5, 1.5)
+STRESS_CEILING_MPA = 100.0
+IN_VIVO_MPA = (5.0, 15.0)
+# measured on data/gait_controls.json (2026-12-15), worst angle the stance knee, worst force the stance iliopsoas
+MEASURED_COSIM = {2e-3: (2.137, 0.0154), 1e-3: (1.196, 0.0090), 5e-4: (0.632, 0.0049)}
+TOL_COSIM_ANGLE_DEG = 1.4 * MEASURED_COSIM[1e-3][0]
+TOL_COSIM_F_NORM = 1.4 * MEASURED_COSIM[1e-3][1]
+
+
+@pytest.fixture(scope="module")
+def res():
+    controls = Controls.load(CONTROLS)
+    return walk.analyse(controls)
+
+
+def test_controls_cover_the_half_cycle():
+    c = Controls.load(CONTROLS)
+    assert c.duration == pytest.approx((0.62 - 0.14) * walk.CYCLE, abs=1e-3)
+
+
+# Aims the committed controls do not meet yet, with the measured value: a strict xfail, so the test still runs
+# and the suite fails (XPASS) the day the aim is met and the entry is stale. README "Walking" says why.
+KNOWN_SHORT = {
+    "ankle_dorsiflexion_sw": "6.3 deg RMS: the swing foot slaps dorsiflexed at touch-down (no swing plantarflexor "
+                             "in the chapter's muscle set, passive ankle moment ~0 inside -42..30 deg)",
+}
+
+
+@pytest.mark.parametrize("angle", [pytest.param(j, marks=pytest.mark.xfail(strict=True, reason=KNOWN_SHORT[j]))
+                                   if j in KNOWN_SHORT else j for j, _, _ in walk.ANGLES6])
+def test_tracking_rms(res, angle):
+    print("\ntracking RMS (deg): " + ", ".join(f"{j} {v:.2f}" for j, v in res.rms_deg.items()))
+    assert set(res.rms_deg) == {j for j, _, _ in walk.ANGLES6}
+    assert res.rms_deg[angle] <= RMS_MAX_DEG, f"{angle}: RMS {res.rms_deg[angle]:.2f} deg above {RMS_MAX_DEG} deg"
+
+
+def test_reference_is_the_fmu_reference(res):
+    """The tracked reference comes from the FMU's q_ref through the same joint-angle formulas that reproduce the
+    FMU's own joint outputs from q; it starts at the simulated start state (q_start = reference at 14 %)."""
+    assert res.angle_formula_dev <= 1e-9
+    ref = walk.reference_angles(res.rec)
+    for j in JOINTS:
+        assert abs(ref[j][0] - res.rec[j][0]) < math.radians(0.5), j
+    assert res.rec["cycle_percent"][0] == pytest.approx(14.0, abs=1e-6)
+    assert res.rec["cycle_percent"][-1] == pytest.approx(62.0, abs=1e-6)
+
+
+def test_swing_heel_strike_at_half_cycle(res):
+    ev = res.events
+    print(f"\nswing heel strike at {ev['heel_strike_percent']:.1f} % (t = {ev['heel_strike_time']:.3f} s); flat foot at "
+          f"{ev['flat_foot_percent']:.1f} % ({ev['flat_foot_rule']})")
+    assert abs(ev["heel_strike_percent"] - HEEL_STRIKE_PERCENT) <= HEEL_STRIKE_TOL
+    assert ev["flat_foot_time"] >= ev["heel_strike_time"]
+    # before heel strike the swing heel is off the ground, at it below
+    z = res.rec["z_heel_sw"]
+    assert z[ev["heel_strike_index"]] < 0.0 and z[ev["heel_strike_index"] - 1] >= 0.0
+
+
+def test_mean_vertical_ground_reaction_is_body_weight(res):
+    print(f"\nmean total vertical GRF {res.grf_mean_bw:.3f} BW")
+    assert abs(res.grf_mean_bw - 1.0) <= GRF_TOL
+
+
+def test_no_fmu_step_fails(res):
+    """Every run reached the end of the half cycle (a failed step raises, or would leave the record short)."""
+    T = res.controls.duration
+    assert res.rec["time"][-1] == pytest.approx(T, abs=1e-12)
+    assert np.all(np.isfinite(np.column_stack([res.rec[k] for k in res.rec])))
+    assert set(res.cosim) == set(walk.COSIM_STEPS)
+    for h, v in res.cosim.items():
+        for run in ("co", "mono"):  # over the co-simulation's window (walk.COSIM_WINDOW)
+            assert v[run]["time"][-1] == pytest.approx(min(walk.COSIM_WINDOW, T), abs=1e-12), (h, run)
+            assert np.all(np.isfinite(np.column_stack([v[run][k] for k in v[run]]))), (h, run)
+
+
+def test_fibres_stay_within_half_and_one_and_a_half_l0(res):
+    print("\nl_m/l0: " + ", ".join(f"{m} {lo:.2f}..{hi:.2f}" for m, (lo, hi) in res.fibres.items()))
+    lo, hi = FIBRE_RANGE
+    bad = {m: r for m, r in res.fibres.items() if not (lo <= r[0] and r[1] <= hi)}
+    assert not bad, f"fibres outside {FIBRE_RANGE} l0: {bad}"
+    assert len(res.fibres) == 10 and all(f"l_m_norm_{m}" in L_M_NORM for m in MUSCLES)
+
+
+@pytest.mark.parametrize("instant", ["heel_strike", "flat_foot"])
+def test_muscles_raise_the_peak_stress(res, instant):
+    p = res.instants[instant]
+    w, nm = walk.peak_abs(p, nm=False), walk.peak_abs(p, nm=True)
+    print(f"\n{instant}: peak |sigma| {w:.1f} MPa with muscles, {nm:.1f} MPa NM, ratio {w / nm:.2f} "
+          f"(the chapter: NM underestimates by about an order of magnitude)")
+    assert w > nm
+    # the two cases differ along the bone, not just at one section
+    assert max(np.abs(p[f"sigma_{c}"] - p[f"sigma_nm_{c}"]).max() for c in walk.CORTICES) > 1.0
+
+
+def test_stress_magnitudes_are_bone_like(res):
+    s = res.stress_series
+    peak = max(float(np.abs(s[k]).max()) for k in walk.STRESS_PEAKS)
+    inst = {k: walk.peak_abs(p, nm=False) for k, p in res.instants.items()}
+    tm = {k: walk.peak_tension(p, nm=False) for k, p in res.instants.items()}
+    print(f"\npeak |sigma| over the half cycle {peak:.1f} MPa; heel strike {inst['heel_strike']:.1f}, flat foot "
+          f"{inst['flat_foot']:.1f} MPa; tension at flat foot {tm['flat_foot']:.1f} vs heel strike "
+          f"{tm['heel_strike']:.1f} MPa; in vivo (REFERENCE-DATA 4): {IN_VIVO_MPA[0]:g}-{IN_VIVO_MPA[1]:g} MPa "
+          f"typical, tens of MPa at most")
+    assert np.all(np.isfinite([s[k] for k in walk.STRESS_PEAKS]))
+    assert np.all(s["sigma_max"] >= s["sigma_min"]) and np.all(s["sigma_nm_max"] >= s["sigma_nm_min"])
+    assert peak < STRESS_CEILING_MPA
+    # loaded bone: well above zero somewhere (a load that never reached the FMU would leave about 0)
+    assert max(inst.values()) > 1.0
+    # the series holds both instants
+    for p in res.instants.values():
+        k = int(np.argmin(np.abs(s["time"] - p["time"])))
+        assert s["time"][k] == pytest.approx(p["time"], abs=1e-12)
+        assert s["sigma_max"][k] == pytest.approx(max(p[f"sigma_{c}"].max() for c in walk.CORTICES), abs=1e-9)
+
+
+def test_cosim_agrees_with_monolithic(res):
+    study = res.cosim
+    for h in sorted(study, reverse=True):
+        v = study[h]
+        print(f"\nh = {h * 1e3:g} ms: {v['max_angle_deg']:.3f} deg ({v['worst_angle']}), F_t/F0 {v['max_F_norm']:.4f} "
+              f"({v['worst_muscle']})", end="")
+    v = study[1e-3]
+    assert v["max_angle_deg"] < TOL_COSIM_ANGLE_DEG
+    assert v["max_F_norm"] < TOL_COSIM_F_NORM
+    # the two monolithic runs (scripts/gait_cosim.py and movesim.gait.simulate) are the same run
+    assert res.mono_vs_simulate <= 1e-12
+
+
+def test_cosim_converges_at_first_order(res):
+    for (a, b), r in walk.convergence_ratios(res.cosim).items():
+        assert 0.4 < r["angle"] < 0.7, (a, b, r)
+        assert 0.4 < r["F_norm"] < 0.7, (a, b, r)
+
+
+# the EMG table and its use ----------------------------------------------------------------------------------
+def test_emg_table():
+    rows = figures.load_emg()
+    groups = {r["muscle_group"] for r in rows}
+    assert groups == set(figures.EMG_GROUP.values())
+    for r in rows:
+        assert 0.0 <= r["on"] < r["off"] <= 100.0, r
+        assert r["timing"] in ("primary", "alternate")
+    with open(figures.EMG_FILE, newline="") as f:
+        assert next(csv.reader(f)) == ["muscle_group", "perry_abbr", "muscle", "burst", "on_percent_gc",
+                                       "off_percent_gc", "timing"]
+
+
+def test_swing_emg_is_shifted_half_a_cycle():
+    """Perry's iliacus fires at 60-72 % of its own leg's cycle: the stance (right) iliopsoas there, the swing
+    (left) one at 10-22 % of the right leg's cycle; tibialis anterior's 54-100 % + 0-9 % becomes 4-59 %."""
+    emg = figures.load_emg()
+    assert figures.emg_bursts(emg, "st_iliopsoas") == {"IL": [(60.0, 72.0)]}
+    assert figures.emg_bursts(emg, "sw_iliopsoas") == {"IL": [(10.0, 22.0)]}
+    pct = np.array([3.0, 5.0, 30.0, 58.0, 60.0])
+    assert figures.emg_on(emg, "sw_dorsiflexors", pct).tolist() == [False, True, True, True, True]  # EDL to 61
+    ta = figures.emg_bursts(emg, "sw_dorsiflexors")["TA"]
+    assert sorted(ta) == [(4.0, 50.0), (50.0, 59.0)]
+
+
+# the script -----------------------------------------------------------------------------------------------------
+def test_script_writes_figures_and_csvs(tmp_path):
+    script = ROOT / "scripts" / "gait_walk.py"
+    r = subprocess.run([sys.executable, str(script), "--controls", str(CONTROLS), "--out", str(tmp_path), "--no-cosim"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "tracking RMS" in r.stdout and "swing heel strike" in r.stdout
+    for stem in ("gait_fig10_excitations", "gait_fig12_joint_angles", "gait_fig13_tendon_forces",
+                 "gait_fig15_tibia_stress_heel_strike", "gait_fig16_tibia_stress_flat_foot", "gait_tibia_peak_stress"):
+        assert (tmp_path / f"{stem}.png").stat().st_size > 10_000, stem
+        with open(tmp_path / f"{stem}.csv") as f:
+            rows = list(csv.reader(f))
+        assert len(rows) > 2 and all(len(x) == len(rows[0]) for x in rows), stem
+    with open(tmp_path / "gait_fig15_tibia_stress_heel_strike.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0][:2] == ["zeta_m", "sigma_medial_MPa"] and len(rows) == 1 + 51
+
+
+def test_script_errors_are_one_line(tmp_path):
+    script = ROOT / "scripts" / "gait_walk.py"
+    r = subprocess.run([sys.executable, str(script), "--controls", str(tmp_path / "none.json"), "--out", str(tmp_path)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode != 0
+    assert len(r.stderr.strip().splitlines()) == 1 and "gait_walk: error" in r.stderr
