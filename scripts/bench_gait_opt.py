@@ -29,7 +29,9 @@ def candidates(x0: np.ndarray, n: int, perturb: float, seed: int = 0) -> list[np
     """n copies of x0, each moved by up to +-perturb per node (0: the same controls n times; near an optimum
     even +-0.002 turns some half cycles into late discards, and those short runs would flatter the timing)."""
     rng = np.random.default_rng(seed)
-    return [np.clip(x0 + rng.uniform(-perturb, perturb, x0.size), 0.01, 1.0) for _ in range(n)]
+    from movesim.gait.controls import U_MAX, U_MIN
+
+    return [np.clip(x0 + rng.uniform(-perturb, perturb, x0.size), U_MIN, U_MAX) for _ in range(n)]
 
 
 def split(evals, wall: float, workers: int) -> dict:
