@@ -69,7 +69,11 @@ STRESS = ["sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"]
 
 
 class StepFailed(RuntimeError):
-    pass
+    """A discarded or refused step. cosimulate() attaches `rows`, the arrays recorded up to the last
+    communication point reached (the keys of its result), and `time`, the start of the failed step."""
+
+    rows: dict | None = None
+    time: float | None = None
 
 
 def unit(text: str) -> float:
@@ -220,27 +224,33 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
                 row += tout.get()
             rows[i] = row
 
+        names = ["time", *JOINTS, *[f"F_t_norm_{m}" for m in MUSCLES]] + (STRESS if stress else [])
         record(0, 0.0, ft)
-        for i in range(n):
-            hi = times[i + 1] - times[i]
-            lv = path.get()                                        # 1. skeleton path at t_n
-            un = u_of(times[i]) if i else u0
-            for k, (s, (vl, vv, _, vu)) in enumerate(zip(mus, mvr)):  # 2. to the muscles, with u(t_n)
-                s.fmu.setReal([vl, vv, vu], [lv[k], lv[10 + k], float(un[k])])
-            for k, s in enumerate(mus):                            # 3. step the muscles
-                _step(s, hi, f"Musculotendon {MUSCLES[k]}")
-            ft = read_forces()                                     # 4. F_t at t_n+1
-            f_in.set(ft)                                           # 5. to the skeleton
-            _step(sk, hi, "GaitSkeleton")                          # 6. step the skeleton
-            if stress:                                             # 7. tibia loads at t_n+1
-                tin.set(tsrc.get())
-                _step(ts, hi, "TibiaStress")
-            record(i + 1, times[i + 1], ft)                        # 8. stresses, angles, forces
+        i = 0
+        try:
+            for i in range(n):
+                hi = times[i + 1] - times[i]
+                lv = path.get()                                        # 1. skeleton path at t_n
+                un = u_of(times[i]) if i else u0
+                for k, (s, (vl, vv, _, vu)) in enumerate(zip(mus, mvr)):  # 2. to the muscles, with u(t_n)
+                    s.fmu.setReal([vl, vv, vu], [lv[k], lv[10 + k], float(un[k])])
+                for k, s in enumerate(mus):                            # 3. step the muscles
+                    _step(s, hi, f"Musculotendon {MUSCLES[k]}")
+                ft = read_forces()                                     # 4. F_t at t_n+1
+                f_in.set(ft)                                           # 5. to the skeleton
+                _step(sk, hi, "GaitSkeleton")                          # 6. step the skeleton
+                if stress:                                             # 7. tibia loads at t_n+1
+                    tin.set(tsrc.get())
+                    _step(ts, hi, "TibiaStress")
+                record(i + 1, times[i + 1], ft)                        # 8. stresses, angles, forces
+        except StepFailed as e:  # keep what was reached: points 0..i
+            e.rows = {k: rows[:i + 1, j].copy() for j, k in enumerate(names)}
+            e.time = float(times[i])
+            raise
     finally:
         for s in made:
             s.close()
         made.clear()
-    names = ["time", *JOINTS, *[f"F_t_norm_{m}" for m in MUSCLES]] + (STRESS if stress else [])
     return {k: rows[:, j].copy() for j, k in enumerate(names)}
 
 
@@ -276,15 +286,21 @@ def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
             names += STRESS
         rows = np.empty((n + 1, 1 + len(names)))
         rows[0] = [0.0, *out.get(), *(tout.get() if stress else [])]
-        for i in range(n):
-            hi = times[i + 1] - times[i]
-            if i:
-                u_in.set(u_of(times[i]))
-            _step(sk, hi, "GaitSkeleton (internal muscles)")
-            if stress:
-                tin.set(tsrc.get())
-                _step(ts, hi, "TibiaStress")
-            rows[i + 1] = [times[i + 1], *out.get(), *(tout.get() if stress else [])]
+        i = 0
+        try:
+            for i in range(n):
+                hi = times[i + 1] - times[i]
+                if i:
+                    u_in.set(u_of(times[i]))
+                _step(sk, hi, "GaitSkeleton (internal muscles)")
+                if stress:
+                    tin.set(tsrc.get())
+                    _step(ts, hi, "TibiaStress")
+                rows[i + 1] = [times[i + 1], *out.get(), *(tout.get() if stress else [])]
+        except StepFailed as e:  # keep what was reached: points 0..i
+            e.rows = {k: rows[:i + 1, j].copy() for j, k in enumerate(["time", *names])}
+            e.time = float(times[i])
+            raise
     finally:
         for s in made:
             s.close()
