@@ -28,12 +28,16 @@ PROG = "gait_walk"
 
 
 def report(res, timing, controls_path) -> list[str]:
+    import numpy as np
+
+    from movesim.gait.names import JOINTS, MUSCLES
     from movesim.gait.walk import ANGLES6, convergence_ratios
 
     s = res.summary()
     ev = res.events
     c = res.controls
-    lines = [f"controls {controls_path}: {c.n_nodes} nodes per muscle over {c.duration:g} s, cost {c.cost!r}"]
+    cost = c.cost.get("J") if isinstance(c.cost, dict) else c.cost
+    lines = [f"controls {controls_path}: {c.n_nodes} nodes per muscle over {c.duration:g} s, J = {cost}"]
     rms = s["rms_deg"]
     lines.append("tracking RMS over 14-62 % (deg): " + ", ".join(
         f"{leg} {label.split()[0]} {rms[j]:.2f}" for j, leg, label in ANGLES6))
@@ -58,12 +62,30 @@ def report(res, timing, controls_path) -> list[str]:
     lines.append("EMG timing, mean u while the EMG is on / off (agreement of on/off): " + ", ".join(
         f"{r['muscle']} {r['u_on_over_u_off']:.2f} ({100 * r['agreement']:.0f} %)" for r in timing))
     if res.cosim:
+        win = s["cosim_window_s"]
         for h, (da, ja, df, mf) in sorted(s["cosim"].items(), reverse=True):
-            lines.append(f"co-sim vs monolithic at h = {h * 1e3:g} ms: max joint-angle difference {da:.3f} deg "
-                         f"({ja}), max F_t/F0 difference {df:.4f} ({mf})")
+            v = res.cosim[h]
+            full = v["diff_full"]
+            reached = min(v["co"]["time"][-1], v["mono"]["time"][-1])
+            fail = (f"co-simulation failed at {v['co_failed'][0]:.4f} s: {v['co_failed'][1]}" if v["co_failed"]
+                    else "co-simulation reached the end")
+            mfail = f"; the monolithic run failed at {v['mono_failed'][0]:.4f} s" if v["mono_failed"] else ""
+            lines.append(f"co-sim vs monolithic at h = {h * 1e3:g} ms over 0-{win:g} s: max joint-angle difference "
+                         f"{da:.3f} deg ({ja}), max F_t/F0 difference {df:.4f} ({mf}); over 0-{reached:.3f} s: "
+                         f"{max(full[j] for j in JOINTS):.1f} deg, F_t/F0 {max(full[m] for m in MUSCLES):.3f}; "
+                         f"{fail}{mfail}")
         lines.append("per halving of h: " + ", ".join(
             f"{a * 1e3:g}->{b * 1e3:g} ms: angle x{r['angle']:.2f}, F_t/F0 x{r['F_norm']:.2f}"
             for (a, b), r in convergence_ratios(res.cosim).items()))
+        lines.append(f"open-loop growth of a difference (co-sim vs monolithic at 1 ms, 0.15-0.35 s): x e every "
+                     f"{1e3 * s['efolding_s']:.0f} ms")
+        for h, v in sorted(res.cosim.items(), reverse=True):
+            tm, d = v["mono_vs_1ms"]
+            if len(d) and abs(h - 1e-3) > 1e-12:
+                at = {T: d[np.argmin(np.abs(tm - T))] for T in (0.3, 0.4, 0.5) if tm[-1] >= T - 1e-9}
+                lines.append(f"monolithic at h = {h * 1e3:g} ms vs at 1 ms (excitation sampling alone): " + ", ".join(
+                    f"{x:.1f} deg at {T:g} s" for T, x in at.items())
+                    + (f"; fails at {v['mono_failed'][0]:.4f} s" if v["mono_failed"] else "; reaches the end"))
         lines.append(f"monolithic FMU run (gait_cosim.monolithic) vs movesim.gait.simulate at 1 ms: "
                      f"{math.degrees(res.mono_vs_simulate):.2g} deg")
     return lines
@@ -80,6 +102,8 @@ def summary_json(res, timing) -> dict:
     if res.cosim:
         s["cosim"] = {f"{h:g}": {"max_angle_deg": v[0], "worst_angle": v[1], "max_F_norm": v[2], "worst_muscle": v[3]}
                       for h, v in s["cosim"].items()}
+        s["cosim_failed_at"] = {f"{h:g}": v for h, v in s["cosim_failed_at"].items()}
+        s["mono_failed_at"] = {f"{h:g}": v for h, v in s["mono_failed_at"].items()}
         s["cosim_ratios"] = {f"{a:g}->{b:g}": r for (a, b), r in convergence_ratios(res.cosim).items()}
     return s
 

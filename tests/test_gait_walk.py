@@ -6,7 +6,9 @@ What the chapter's half cycle (14 % to 62 % of the right leg's cycle) must do, e
 * the swing (left) heel strikes at 50 +- 4 % of the cycle (the reference trial: 50.9 %);
 * mean total vertical ground reaction over the half cycle within 10 % of body weight (76 kg): the body neither
   sinks nor is thrown up on average;
-* no FMU step fails, in the monolithic run and in the co-simulation at 2, 1 and 0.5 ms (each reaches the end);
+* no FMU step fails in the walk (the monolithic run every figure comes from) nor in the monolithic runs at 2, 1
+  and 0.5 ms, each reaching the end; the co-simulation gets through its comparison window at every step and past
+  the swing heel strike to at least 0.55 s (it stops at 0.566-0.574 s: see below);
 * every fibre stays within 0.5-1.5 l0 (where the SIMM active force-length curve has force);
 * at heel strike and at flat foot the largest |sigma_zeta| on the tibia with the muscle forces exceeds the NM
   one (joint reactions alone);
@@ -17,12 +19,18 @@ What the chapter's half cycle (14 % to 62 % of the right leg's cycle) must do, e
 * the co-simulation (GaitSkeleton external + ten Musculotendon FMUs + TibiaStress, Gauss-Seidel) agrees with the
   monolithic GaitSkeleton at the same step within the tolerances below and converges at first order.
 
-Convergence study behind the co-simulation tolerances (these controls, over the first walk.COSIM_WINDOW = 0.25 s:
-the optimised walk is open-loop unstable, a difference grows by e about every 45 ms, so over the whole half
-cycle two correct integrations part; see walk.COSIM_WINDOW), largest |co-sim - monolithic| against the
-monolithic FMU run at the same step (gait_walk prints it):
-  MEASURED_COSIM = {h: (max joint-angle difference in deg, max F_t/F0 difference)}
-Tolerances: the 1 ms values with a 40 % margin; the ratio per halving of h must lie in 0.4-0.7 (first order).
+Convergence study behind the co-simulation tolerances (these controls; largest |co-sim - monolithic| against the
+monolithic FMU run at the same step, over the first walk.COSIM_WINDOW = 0.25 s; scripts/gait_walk.py prints it):
+  h = 2 ms    2.14 deg (stance knee), F_t/F0 0.0154 (stance iliopsoas)
+  h = 1 ms    1.20 deg,               F_t/F0 0.0090
+  h = 0.5 ms  0.63 deg,               F_t/F0 0.0049
+  per halving x0.53-0.59: first order.
+Tolerances: the 1 ms values with a 40 % margin (1.67 deg, 0.0126); the ratio per halving in 0.4-0.7.
+Why only 0.25 s: the optimised walk is open-loop unstable (a difference grows by e every ~48 ms from 0.15 s);
+the co-simulated and monolithic runs are tens of degrees apart by 0.45 s, and every co-simulated run stops at
+0.566-0.574 s (the stance soleus path too short for its tendon), later for a smaller step. The monolithic walk
+is as sensitive to the sampling of its own excitations: at 0.5 ms it is 26 deg from the 1 ms run at 0.5 s, and
+at 0.25 ms it fails at 0.586 s (walk.py, COSIM_WINDOW).
 """
 
 from __future__ import annotations
@@ -56,6 +64,7 @@ GRF_TOL = 0.10
 FIBRE_RANGE = (0.5, 1.5)
 STRESS_CEILING_MPA = 100.0
 IN_VIVO_MPA = (5.0, 15.0)
+COSIM_REACHES_S = 0.55  # every co-simulated run gets past heel strike to at least here (measured 0.566-0.574 s)
 # measured on data/gait_controls.json (2026-12-15), worst angle the stance knee, worst force the stance iliopsoas
 MEASURED_COSIM = {2e-3: (2.137, 0.0154), 1e-3: (1.196, 0.0090), 5e-4: (0.632, 0.0049)}
 TOL_COSIM_ANGLE_DEG = 1.4 * MEASURED_COSIM[1e-3][0]
@@ -117,15 +126,33 @@ def test_mean_vertical_ground_reaction_is_body_weight(res):
 
 
 def test_no_fmu_step_fails(res):
-    """Every run reached the end of the half cycle (a failed step raises, or would leave the record short)."""
+    """The walk (the monolithic run at 1 ms that every figure comes from) reaches the end of the half cycle with
+    no failed step (a failed step raises SimulationFailed), so do the monolithic runs at 2, 1 and 0.5 ms of the
+    co-simulation study, and every co-simulated run gets through the comparison window without one."""
     T = res.controls.duration
     assert res.rec["time"][-1] == pytest.approx(T, abs=1e-12)
+    assert len(res.rec["time"]) == int(np.ceil(T / walk.H - 1e-9)) + 1
     assert np.all(np.isfinite(np.column_stack([res.rec[k] for k in res.rec])))
     assert set(res.cosim) == set(walk.COSIM_STEPS)
     for h, v in res.cosim.items():
-        for run in ("co", "mono"):  # over the co-simulation's window (walk.COSIM_WINDOW)
-            assert v[run]["time"][-1] == pytest.approx(min(walk.COSIM_WINDOW, T), abs=1e-12), (h, run)
+        assert v["mono_failed"] is None, (h, v["mono_failed"])
+        assert v["mono"]["time"][-1] == pytest.approx(T, abs=1e-12), h
+        assert v["co"]["time"][-1] >= walk.COSIM_WINDOW - 1e-12, (h, v["co_failed"])
+        for run in ("co", "mono"):
             assert np.all(np.isfinite(np.column_stack([v[run][k] for k in v[run]]))), (h, run)
+
+
+def test_cosim_over_the_whole_half_cycle(res):
+    """What the co-simulation does past the window (module docstring): it may stop, but only late, after the
+    swing heel strike, on a muscle path made too short by the runs' open-loop parting, never in the skeleton."""
+    hs = res.events["heel_strike_time"]
+    for h, v in sorted(res.cosim.items(), reverse=True):
+        reached = v["co"]["time"][-1]
+        print(f"\nh = {h * 1e3:g} ms: co-simulation reached {reached:.4f} s"
+              + (f", failed: {v['co_failed'][1]}" if v["co_failed"] else ""), end="")
+        assert reached >= max(COSIM_REACHES_S, hs)
+        if v["co_failed"]:
+            assert v["co_failed"][1].startswith("Musculotendon") and "path length" in v["co_failed"][1]
 
 
 def test_fibres_stay_within_half_and_one_and_a_half_l0(res):

@@ -274,21 +274,24 @@ def figure_peak_stress(res, out: Path) -> None:
 
 # co-simulation --------------------------------------------------------------------------------------------------
 def figure_cosim(res, out: Path) -> None:
+    from movesim.gait.walk import COSIM_WINDOW, H
+
     plt = _plt()
     study = res.cosim
     hs = sorted(study, reverse=True)
-    fig = plt.figure(figsize=(12, 10), layout="constrained")
-    gs = fig.add_gridspec(3, 2)
-    h1 = min(hs, key=lambda h: abs(h - 1e-3))
+    fig = plt.figure(figsize=(12, 13), layout="constrained")
+    gs = fig.add_gridspec(4, 2)
+    h1 = min(hs, key=lambda h: abs(h - H))
     co, mono = study[h1]["co"], study[h1]["mono"]
-    pct = START_PERCENT + 100.0 * co["time"] / CYCLE
+    pc = lambda t: START_PERCENT + 100.0 * t / CYCLE  # noqa: E731
     for c, joints in enumerate((["ankle_dorsiflexion_st", "knee_flexion_st", "hip_flexion_st", "hip_abduction_st"],
                                 ["ankle_dorsiflexion_sw", "knee_flexion_sw", "hip_flexion_sw"])):
         ax = fig.add_subplot(gs[0, c])
         for k, j in enumerate(joints):
             col = f"C{k}"
-            ax.plot(pct, np.degrees(mono[j]), color=col, lw=3, alpha=0.35)
-            ax.plot(pct, np.degrees(co[j]), color=col, lw=1.0, ls="--", label=j)
+            ax.plot(pc(mono["time"]), np.degrees(mono[j]), color=col, lw=3, alpha=0.35)
+            ax.plot(pc(co["time"]), np.degrees(co[j]), color=col, lw=1.0, ls="--", label=j)
+        ax.axvline(pc(COSIM_WINDOW), color="0.4", lw=0.8, ls=":")
         ax.set_title(f"joint angles at h = {h1 * 1e3:g} ms: monolithic (wide) vs co-simulation (dashed)", fontsize=9)
         ax.set_ylabel("deg")
         ax.legend(fontsize=7)
@@ -298,14 +301,30 @@ def figure_cosim(res, out: Path) -> None:
         ax = fig.add_subplot(gs[1, c])
         for h in hs:
             cc, mm = study[h]["co"], study[h]["mono"]
-            d = np.max([np.abs(scale(cc[k] - mm[k])) for k in keys], axis=0)
-            ax.plot(START_PERCENT + 100.0 * cc["time"] / CYCLE, d, lw=1.0, label=f"h = {h * 1e3:g} ms")
-        ax.set_title(f"largest |co-sim - monolithic| over the {'7 joint angles' if c == 0 else '10 muscles'}",
-                     fontsize=9)
+            n = min(len(cc["time"]), len(mm["time"]))
+            d = np.max([np.abs(scale(cc[k][:n] - mm[k][:n])) for k in keys], axis=0)
+            line, = ax.semilogy(pc(cc["time"][:n]), np.maximum(d, 1e-6), lw=1.0, label=f"h = {h * 1e3:g} ms")
+            if study[h]["co_failed"]:
+                ax.plot(pc(study[h]["co_failed"][0]), d[-1], "x", color=line.get_color(), ms=7)
+        ax.axvline(pc(COSIM_WINDOW), color="0.4", lw=0.8, ls=":", label=f"comparison window ({COSIM_WINDOW:g} s)")
+        ax.set_title(f"largest |co-sim - monolithic| over the {'7 joint angles' if c == 0 else '10 muscles'} "
+                     "(x: the co-simulation's failed step)", fontsize=9)
         ax.set_ylabel(unit)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7.5)
         _xaxis(ax)
     ax = fig.add_subplot(gs[2, :])
+    for h in hs:
+        if abs(h - h1) < 1e-12:
+            continue
+        tm, d = study[h]["mono_vs_1ms"]
+        ax.semilogy(pc(tm), np.maximum(d, 1e-6), lw=1.0, label=f"monolithic at h = {h * 1e3:g} ms vs at 1 ms"
+                    + (f" (fails at {study[h]['mono_failed'][0]:.3f} s)" if study[h]["mono_failed"] else ""))
+    ax.set_title("the monolithic walk's own sensitivity to the sampling of its excitations (u(t_n) held over each "
+                 "step): largest joint-angle difference", fontsize=9)
+    ax.set_ylabel("deg")
+    ax.legend(fontsize=8)
+    _xaxis(ax)
+    ax = fig.add_subplot(gs[3, :])
     hh = np.array(hs)
     ea = np.array([study[h]["max_angle_deg"] for h in hs])
     ef = np.array([study[h]["max_F_norm"] for h in hs])
@@ -313,7 +332,8 @@ def figure_cosim(res, out: Path) -> None:
     ax.loglog(hh * 1e3, ef, "s-", label="max F_t/F0 difference")
     ax.loglog(hh * 1e3, ea[0] * hh / hh[0], "k:", lw=0.8, label="first order (slope 1)")
     ax.set_xlabel("communication step h (ms)")
-    ax.set_title("convergence of the Gauss-Seidel co-simulation to the monolithic model", fontsize=9)
+    ax.set_title(f"convergence of the Gauss-Seidel co-simulation to the monolithic model over the first "
+                 f"{COSIM_WINDOW:g} s", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.suptitle("GaitSkeleton (external muscles) + 10 Musculotendon FMUs + TibiaStress, Gauss-Seidel, under the "
@@ -322,10 +342,21 @@ def figure_cosim(res, out: Path) -> None:
     plt.close(fig)
     with open(out / "gait_walk_cosim.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["step_s", "quantity", "max_abs_difference", "unit"])
+        w.writerow(["step_s", "span", "quantity", "max_abs_difference", "unit"])
         for h in hs:
-            for k, v in study[h]["diff"].items():
-                w.writerow([h, k, v, "deg" if k in JOINTS else "F_t/F0"])
+            reached = min(study[h]["co"]["time"][-1], study[h]["mono"]["time"][-1])
+            for span, diff in ((f"0-{COSIM_WINDOW:g} s", study[h]["diff"]), (f"0-{reached:.4f} s", study[h]["diff_full"])):
+                for k, v in diff.items():
+                    w.writerow([h, span, k, v, "deg" if k in JOINTS else "F_t/F0"])
+    with open(out / "gait_walk_cosim_growth.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["step_s", "time_s", "max_joint_angle_difference_deg", "monolithic_vs_1ms_deg"])
+        for h in hs:
+            t, d = study[h]["angle_growth"]
+            tm, dm = study[h]["mono_vs_1ms"]
+            dmap = dict(zip(np.round(tm, 9), dm))
+            for ti, di in zip(t, d):
+                w.writerow([h, ti, di, dmap.get(round(float(ti), 9), "")])
 
 
 def write_all(res, out: Path, emg_path: Path = EMG_FILE) -> dict:

@@ -16,11 +16,13 @@ analyse(controls) does, in order:
     GaitSkeleton output) at the two instants, giving sigma_zeta at the four cortices along the bone with the
     muscles and without them (sigma_nm_*, the chapter's NM case), and every STRESS_EVERY (5 ms) the largest
     tensile and compressive stress of both cases over the half cycle;
-(d) the co-simulation of the same controls over the first COSIM_WINDOW s (see there why not the whole half
-    cycle) (scripts/gait_cosim.py: GaitSkeleton with external muscles + ten
+(d) the co-simulation of the same controls (scripts/gait_cosim.py: GaitSkeleton with external muscles + ten
     Musculotendon FMUs + TibiaStress, Gauss-Seidel) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
     monolithic FMU run at the same step (the same excitation samples), so that the differences are the
-    master's coupling error alone: max joint-angle (deg) and F_t/F0 differences per step.
+    master's coupling error alone: max joint-angle (deg) and F_t/F0 differences per step over the first
+    COSIM_WINDOW s (see there why not the whole half cycle), and, over the whole half cycle, how far each run
+    got and how the difference grew; also each monolithic run against the 1 ms one (what the sampling of the
+    excitations alone does).
 
 Body weight: the chapter's 76 kg male, BW = 76 * 9.81 N.
 """
@@ -43,11 +45,20 @@ H = 1e-3  # communication step of the monolithic run, s
 STRESS_EVERY = 5e-3  # spacing of the peak-stress series, s
 COSIM_STEPS = (2e-3, 1e-3, 5e-4)  # the co-simulation's convergence study, s
 # The co-simulation is compared over the first COSIM_WINDOW s of the half cycle. The optimised walk is open-loop
-# unstable: a difference between two correct integrations grows by e about every 45 ms from ~0.15 s on (measured
-# on data/gait_controls.json: stance knee 0.39 / 1.20 / 3.11 / 8.56 deg at 0.20 / 0.25 / 0.30 / 0.35 s at 1 ms,
-# half that at 0.5 ms at every time), so over the whole half cycle the master's first-order coupling error is
-# amplified ~1e5 times and the runs part (at 2 ms the co-simulated stance soleus path even becomes too short at
-# 0.566 s). Within the window the error is still small and first order in h, which is what checks the master.
+# unstable: a difference between two correct integrations grows by e about every 45 ms from ~0.15 s on. Measured
+# on data/gait_controls.json (largest joint-angle difference, co-sim vs monolithic at the same step):
+#   t          0.20   0.25   0.30   0.35   0.40   0.50 s
+#   h = 2 ms   0.69   2.14   5.57   15.9   35.6   63.7 deg
+#   h = 1 ms   0.39   1.20   3.11   8.56   22.0   47.2
+#   h = 0.5    0.21   0.63   1.64   4.42   11.3   17.5
+#   h = 0.25   0.11   0.33   0.84   2.25   5.83   8.15
+# first order in h at every time up to ~0.35 s, then the runs part (tens of degrees); every co-simulated run
+# stops at 0.566-0.576 s (stance soleus path too short), later for smaller h. The monolithic run is as sensitive
+# to the sampling of its excitations (u(t_n) held over each step): at 0.5 ms it differs from the 1 ms run by
+# 1.0 deg at 0.30 s, 7.9 at 0.40 s and 26 at 0.50 s, and at 0.25 ms it fails at 0.586 s (the same soleus
+# path); the integrator's tolerance does not matter (rtol 1e-6 vs 1e-10: 0.04 deg at the end). So the
+# optimised walk is that of the 1 ms samples; within the window the master's error is still small and first
+# order in h, which is what checks the master.
 COSIM_WINDOW = 0.25
 BODY_MASS = 76.0
 G = 9.81
@@ -265,23 +276,72 @@ def peak_tension(profile: dict, nm: bool) -> float:
 
 
 # (d) the co-simulation -------------------------------------------------------------------------------------------
-def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = None, stress_at: float = 1e-3) -> dict:
-    """Co-simulation against the monolithic FMU run at each step h (both end exactly at the duration).
-    Returns {h: {"co": ..., "mono": ..., "diff": {quantity: max |co - mono|}, "max_angle_deg", "max_F_norm",
-    "worst_angle", "worst_muscle"}}; the TibiaStress extremes are co-simulated at h = stress_at."""
+def _run_to_failure(fn, T: float, h: float, controls, **kw):
+    """A gait_cosim run over [0, T]; a failed step gives the points reached and the failure time."""
+    gc = _gait_cosim()
+    try:
+        return fn(T, h, controls, shorten_last=True, **kw), None
+    except gc.StepFailed as e:
+        if e.rows is None:
+            raise
+        return e.rows, (e.time, str(e))
+
+
+def _upto(run: dict, n: int) -> dict:
+    return {k: v[:n] for k, v in run.items()}
+
+
+def _max_angle(a: dict, b: dict) -> np.ndarray:
+    return np.max([np.abs(np.degrees(a[j] - b[j])) for j in JOINTS], axis=0)
+
+
+def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = None, window: float = COSIM_WINDOW,
+                stress_at: float = 1e-3) -> dict:
+    """Co-simulation against the monolithic FMU run at each step h, over the whole duration (both end exactly
+    at it, or where a step fails). Returns {h: {...}} with "co", "mono" (the runs, up to where they got),
+    "diff" (max |co - mono| per quantity over [0, window]: joint angles in deg, F_t/F0), "max_angle_deg",
+    "worst_angle", "max_F_norm", "worst_muscle" (of "diff"), "diff_full" (the same up to where both got),
+    "co_failed" / "mono_failed" (None, or (time, message)), "angle_growth" (t, largest joint-angle
+    difference over time) and "mono_vs_1ms" (largest joint-angle difference of this step's monolithic run
+    from the 1 ms one, over time, on the common points). TibiaStress is co-simulated at h = stress_at."""
     gc = _gait_cosim()
     T = float(controls.duration if duration is None else duration)
     out = {}
     for h in steps:
         stress = abs(h - stress_at) < 1e-12
-        co = gc.cosimulate(T, h, controls, stress=stress, shorten_last=True)
-        mono = gc.monolithic(T, h, controls, stress=stress, shorten_last=True)
-        d = gc.differences(co, mono)
+        co, co_failed = _run_to_failure(gc.cosimulate, T, h, controls, stress=stress)
+        mono, mono_failed = _run_to_failure(gc.monolithic, T, h, controls, stress=stress)
+        n = min(len(co["time"]), len(mono["time"]))
+        co_n, mono_n = _upto(co, n), _upto(mono, n)
+        win = int(np.searchsorted(co_n["time"], window + 1e-12))
+        if win < 2 or co_n["time"][win - 1] < window - 1e-12:
+            raise RuntimeError(f"h = {h:g} s: the runs did not reach the comparison window's end {window:g} s "
+                               f"(co-simulation: {co_failed}, monolithic: {mono_failed})")
+        d = gc.differences(_upto(co_n, win), _upto(mono_n, win))
         jw = max(JOINTS, key=d.get)
         mw = max(MUSCLES, key=d.get)
         out[h] = {"co": co, "mono": mono, "diff": d, "max_angle_deg": d[jw], "worst_angle": jw,
-                  "max_F_norm": d[mw], "worst_muscle": mw}
+                  "max_F_norm": d[mw], "worst_muscle": mw, "diff_full": gc.differences(co_n, mono_n),
+                  "co_failed": co_failed, "mono_failed": mono_failed,
+                  "angle_growth": (co_n["time"], _max_angle(co_n, mono_n))}
+    h1 = min(out, key=lambda h: abs(h - H))
+    ref = out[h1]["mono"]
+    for h, v in out.items():
+        tm = v["mono"]["time"]
+        ia = np.flatnonzero(np.isin(np.round(tm, 9), np.round(ref["time"], 9)))
+        ib = np.searchsorted(np.round(ref["time"], 9), np.round(tm[ia], 9))
+        v["mono_vs_1ms"] = (tm[ia], _max_angle(_pick(v["mono"], ia), _pick(ref, ib)))
     return out
+
+
+def _pick(run: dict, idx) -> dict:
+    return {k: v[idx] for k, v in run.items()}
+
+
+def efolding_time(t: np.ndarray, d: np.ndarray, t0: float = 0.15, t1: float = 0.35) -> float:
+    """Time (s) in which a difference d(t) > 0 grows by e, from a straight-line fit of ln d over [t0, t1]."""
+    k = (t >= t0) & (t <= t1) & (d > 0)
+    return float(1.0 / np.polyfit(t[k], np.log(d[k]), 1)[0])
 
 
 def convergence_ratios(study: dict) -> dict:
@@ -326,6 +386,12 @@ class WalkResult:
         if self.cosim:
             s["cosim"] = {h: (v["max_angle_deg"], v["worst_angle"], v["max_F_norm"], v["worst_muscle"])
                           for h, v in self.cosim.items()}
+            s["cosim_window_s"] = COSIM_WINDOW
+            s["cosim_failed_at"] = {h: (v["co_failed"][0] if v["co_failed"] else None) for h, v in self.cosim.items()}
+            s["mono_failed_at"] = {h: (v["mono_failed"][0] if v["mono_failed"] else None)
+                                   for h, v in self.cosim.items()}
+            h1 = min(self.cosim, key=lambda h: abs(h - H))
+            s["efolding_s"] = efolding_time(*self.cosim[h1]["angle_growth"])
         return s
 
 
@@ -338,7 +404,7 @@ def analyse(controls: Controls, h: float = H, cosim_steps=COSIM_STEPS, every: fl
     res = WalkResult(controls, rec, ev, tracking_rms(rec), mean_vertical_grf_bw(rec), fibre_ranges(rec), inst,
                      series, angle_formula_dev=dev)
     if cosim_steps:
-        res.cosim = cosim_study(controls, cosim_steps, duration=min(COSIM_WINDOW, controls.duration))
+        res.cosim = cosim_study(controls, cosim_steps)
         if h in res.cosim:  # the same FMU, inputs and grid: the two monolithic runs must agree
             mono = res.cosim[h]["mono"]
             n = len(mono["time"])
