@@ -4,8 +4,8 @@ reference, static optimisation, inverted musculotendon dynamics.
 The inversion's own correctness (forward (2.2.8) at the inverted state gives back the prescribed dF_t/dt) is a
 Rust unit test (biomech/src/muscle/model/inverse.rs); here: the pieces as the optimiser uses them, with checks
 that can fail: the static optimisation's forces respect their bounds and balance the required moments up to
-its reported residual, the residual is what no muscle can supply (a moment about the pinned toe: equal on
-every sagittal coordinate while neither heel is on the ground), and bad input is one line and a non-zero exit.
+its reported residual, no muscle can pitch the whole body about the pinned toe (the residual's share that only
+the ground could supply), and bad input is one line and a non-zero exit.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import pytest
 from movesim.gait import coarse
 from movesim.gait.controls import U_MAX, U_MIN, Controls
 
-SAGITTAL = [0, 1, 2, 4, 5, 6]  # q1..q3, q5..q7 (0-based): the coordinates a whole-body pitch about the toe turns
+SAGITTAL = [0, 1, 2, 4, 5, 6, 7]  # q1..q3, q5..q8 (0-based): the coordinates a whole-body pitch about the toe turns
 
 
 @pytest.fixture(scope="module")
@@ -49,17 +49,20 @@ def test_static_optimisation_respects_bounds_and_balances_up_to_its_residual(pha
     assert np.sqrt(np.mean(so.residual ** 2)) < 0.5 * np.sqrt(np.mean(inv.Q ** 2))
 
 
-def test_the_residual_while_no_heel_is_down_is_a_moment_about_the_toe(phase1):
-    """With both heels off the ground only the toe pin holds the body: muscles are internal, so what they cannot
-    supply is the whole body's pitch about the toe, a generalized force equal on every sagittal coordinate."""
+def test_no_muscle_can_pitch_the_whole_body_about_the_toe(phase1):
+    """Turning every sagittal segment by the same angle (a rigid pitch of the whole body about the pinned toe)
+    changes no path length, so every muscle's generalized forces sum to zero over those coordinates: muscles are
+    internal and only the ground can supply that moment. Where neither heel is down and no muscle is at a bound,
+    the static optimisation's residual is therefore exactly such a pitch moment (equal on every sagittal q)."""
     inv, so = phase1
+    sums = inv.R[:, :, SAGITTAL].sum(axis=2)  # (n, 10), m
+    assert np.abs(sums).max() < 1e-9, np.abs(sums).max()
     free = (inv.z_heel[:, 0] >= coarse.CONTACT_HEIGHT) & (inv.z_heel[:, 1] >= coarse.CONTACT_HEIGHT)
-    assert free.sum() >= 5
+    tol = 1e-3 * inv.F0
+    free &= np.all((so.F_t < inv.F_max - tol) & (so.F_t > inv.F_min + tol), axis=1)
     r = so.residual[free][:, SAGITTAL]
-    big = np.abs(r).max(axis=1) > 1.0
-    assert big.any()
-    spread = r[big].max(axis=1) - r[big].min(axis=1)
-    assert np.all(spread < 0.05 * np.abs(r[big]).max(axis=1) + 0.5), spread
+    assert len(r) >= 1
+    assert np.all(r.max(axis=1) - r.min(axis=1) < 1e-3 * (1.0 + np.abs(r).max(axis=1)))
 
 
 def test_coarse_controls_are_valid_controls(tmp_path):

@@ -328,6 +328,9 @@ def run_cma(evaluator: Evaluator, x0, opts: CMAOptions, checkpoint=None, resume:
         # what it was given.
         best = evaluator.costs([x0])[0]
         best_cost = best.cost
+        if best.failed:
+            log.info("the start: the FMU failed at t = %.4f s (%s): penalty %.6g", best.t_fail, best.message,
+                     best.cost)
 
     t_start = time.perf_counter()
     bar = None
@@ -579,12 +582,17 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
     try:
         ev = Evaluator(client, problem, n_workers or workers)
         x_start, stages, horizon_wall = start.to_vector(), [], 0.0
-        cost_start = ev.costs([x_start])[0].cost
+        cost_start = None
+        if horizon_stages > 0:  # (without them CMA-ES evaluates the start itself)
+            e0 = ev.costs([x_start])[0]
+            cost_start = e0.cost
+            if e0.failed:
+                log.info("the start: the FMU failed at t = %.4f s (%s): penalty %.6g", e0.t_fail, e0.message, e0.cost)
         pass_costs = []
         if horizon_stages > 0:
             # Pass after pass from the best so far; a pass is kept only if it lowers J over the whole half cycle
             # (its stages are greedy: a stage that lowers the cost of its own [0, T_k] can raise what follows).
-            best_j = cost_start
+            best_j = cost_start if cost_start is not None else math.inf
             for k in range(max(1, horizon_passes)):
                 hck = None if checkpoint is None else horizon_checkpoint(checkpoint, k)
                 xk, st, w = polish_by_horizon(
@@ -598,7 +606,9 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
                 if jk < best_j:
                     x_start, best_j = xk, jk
         cost_after_horizon = ev.costs([x_start])[0].cost if horizon_stages > 0 else None
-        cma_res = run_cma(ev, x_start, opts, checkpoint=checkpoint, resume=resume, progress=progress)
+        # a run killed before its CMA-ES phase has no CMA checkpoint yet: that phase then starts afresh
+        resume_cma = resume and (checkpoint is None or Path(checkpoint).exists())
+        cma_res = run_cma(ev, x_start, opts, checkpoint=checkpoint, resume=resume_cma, progress=progress)
         pol = None
         x = cma_res.best_x
         if polish_iterations > 0:
