@@ -217,6 +217,22 @@ def _cli(args, **kw):
     return subprocess.run([sys.executable, str(CLI), *args], capture_output=True, text=True, **kw)
 
 
+def _kill_when_written(args, path: Path) -> None:
+    """Run the CLI and SIGKILL it, with its embedded cluster, as soon as `path` (a checkpoint) exists."""
+    # its own session, so that the kill reaches the embedded cluster's worker processes too
+    p = subprocess.Popen([sys.executable, str(CLI), *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not path.exists():
+            assert p.poll() is None, f"the run ended before {path.name} was written"
+            assert time.monotonic() < deadline
+            time.sleep(0.002)
+        os.killpg(p.pid, signal.SIGKILL)
+    finally:
+        p.wait()
+
+
 def test_kill_after_a_checkpoint_and_resume_gives_the_uninterrupted_result(tmp_path):
     start = tmp_path / "start.json"
     start_controls(0.1).save(start)
@@ -227,18 +243,7 @@ def test_kill_after_a_checkpoint_and_resume_gives_the_uninterrupted_result(tmp_p
 
     ck = tmp_path / "run.ckpt"
     out = tmp_path / "resumed.json"
-    # its own session, so that the kill reaches the embedded cluster's worker processes too
-    p = subprocess.Popen([sys.executable, str(CLI), *common, "--out", str(out), "--checkpoint", str(ck)],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    try:
-        deadline = time.monotonic() + 60
-        while not ck.exists():
-            assert p.poll() is None, "the run ended before its first checkpoint"
-            assert time.monotonic() < deadline
-            time.sleep(0.002)
-        os.killpg(p.pid, signal.SIGKILL)
-    finally:
-        p.wait()
+    _kill_when_written([*common, "--out", str(out), "--checkpoint", str(ck)], ck)
     assert not out.exists()
     with open(ck, "rb") as f:
         gen = pickle.load(f)["generation"]
@@ -289,17 +294,7 @@ def test_kill_in_the_growing_horizon_stages_and_resume_gives_the_uninterrupted_r
     ck = tmp_path / "run.ckpt"
     hck = Path(f"{ck}.horizon1")
     out = tmp_path / "resumed.json"
-    p = subprocess.Popen([sys.executable, str(CLI), *common, "--out", str(out), "--checkpoint", str(ck)],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    try:
-        deadline = time.monotonic() + 60
-        while not hck.exists():
-            assert p.poll() is None, "the run ended before its first stage checkpoint"
-            assert time.monotonic() < deadline
-            time.sleep(0.002)
-        os.killpg(p.pid, signal.SIGKILL)
-    finally:
-        p.wait()
+    _kill_when_written([*common, "--out", str(out), "--checkpoint", str(ck)], hck)
     with open(hck, "rb") as f:
         done = len(pickle.load(f)["stages"])
     assert 1 <= done < 4, "killed too late to test a resume"

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import io
 import subprocess
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -153,13 +154,10 @@ def invert_muscles(t: np.ndarray, F_t: np.ndarray, smooth_window: int = 9) -> di
         Fs = np.maximum(savgol_filter(F_t, smooth_window, 3, axis=0), 0.0)
     lines = ["t," + ",".join(f"F_t_{m}" for m in MUSCLES)]
     lines += [",".join(f"{v:.9e}" for v in [ti, *row]) for ti, row in zip(t, Fs)]
-    tmp = ROOT / "target" / "gait_coarse_forces.csv"
-    tmp.parent.mkdir(parents=True, exist_ok=True)
-    tmp.write_text("\n".join(lines) + "\n")
-    try:
+    with tempfile.TemporaryDirectory(prefix="movesim-coarse-") as tmpdir:  # removed, failed runs included
+        tmp = Path(tmpdir) / "forces.csv"
+        tmp.write_text("\n".join(lines) + "\n")
         d = _table(_run(["excitations", str(tmp)]))
-    finally:
-        tmp.unlink(missing_ok=True)
     return {"t": d["t"], "F_t": Fs,
             "a": np.column_stack([d[f"a_{m}"] for m in MUSCLES]),
             "u": np.column_stack([d[f"u_{m}"] for m in MUSCLES]),

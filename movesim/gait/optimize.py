@@ -374,8 +374,6 @@ def run_cma(evaluator: Evaluator, x0, opts: CMAOptions, checkpoint=None, resume:
     finally:
         if bar is not None:
             bar.close()
-    if best is None:
-        raise OptimizeError("no generation was evaluated (generations = 0?)")
     return CMAResult(best_x, best_cost, best, gen, history, wall_before + time.perf_counter() - t_start, wall_before,
                      stop)
 
