@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cli import Parser, positive, positive_int  # noqa: E402
+from cli import Parser, positive, positive_int, run_main  # noqa: E402
 
 PROG = "bench_gait_opt"
 
@@ -108,8 +108,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Exception as e:  # one line, non-zero exit
-        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_main(main, PROG)

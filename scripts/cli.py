@@ -28,14 +28,31 @@ def positive(text: str) -> float:
     return v
 
 
-def positive_int(text: str) -> int:
+def _int_at_least(text: str, low: int) -> int:
     try:
         v = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1: {text!r}")
+    if v < low:
+        raise argparse.ArgumentTypeError(f"must be >= {low}: {text!r}")
     return v
+
+
+def positive_int(text: str) -> int:
+    return _int_at_least(text, 1)
+
+
+def non_negative_int(text: str) -> int:
+    return _int_at_least(text, 0)
+
+
+def run_main(main, prog: str) -> None:
+    """A script's entry point: its exit code, or a one-line error and exit code 1 for any exception."""
+    try:
+        sys.exit(main())
+    except Exception as e:  # one line, non-zero exit
+        print(f"{prog}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        sys.exit(1)
 
 
 class Parser(argparse.ArgumentParser):

@@ -56,7 +56,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 if str(ROOT) not in sys.path:  # movesim, also before scripts/setup_venv.sh has written movesim.pth
     sys.path.append(str(ROOT))
 
-from cli import Parser, positive  # noqa: E402
+from cli import Parser, positive, run_main  # noqa: E402
 from gait_names import JOINTS, MUSCLES, STANCE_J, SWING_J  # noqa: E402,F401
 
 PROG = "gait_cosim"
@@ -423,8 +423,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Exception as e:  # one line, non-zero exit
-        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_main(main, PROG)

@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from cli import Parser, positive  # noqa: E402
+from cli import Parser, positive, run_main  # noqa: E402
 from gait_names import JOINTS, MUSCLES, STANCE_J, SWING_J  # noqa: E402,F401
 
 PROG = "gait_runs"
@@ -150,8 +150,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Exception as e:  # one line, non-zero exit
-        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_main(main, PROG)

@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 if str(ROOT) not in sys.path:  # movesim, also before scripts/setup_venv.sh has written movesim.pth
     sys.path.append(str(ROOT))
 
-from cli import Parser  # noqa: E402
+from cli import Parser, run_main  # noqa: E402
 
 PROG = "gait_walk"
 
@@ -134,8 +134,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Exception as e:  # one line, non-zero exit
-        print(f"{PROG}: error: {type(e).__name__}: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_main(main, PROG)

@@ -36,7 +36,7 @@ from .cost import SPECIFIC_TENSION_MPA  # noqa: E402
 
 
 class CoarseError(RuntimeError):
-    pass
+    """The Rust tool failed (its one-line message) or its output could not be read."""
 
 
 def _run(args: list[str]) -> str:
