@@ -108,6 +108,11 @@ class Slave:
     def __getitem__(self, name: str) -> float:
         return self.get(name)[0]
 
+    def start(self, name: str) -> float:
+        """The start value modelDescription.xml declares (what a master knows before initialization
+        mode, where FMI 2.0 allows no fmi2Get*)."""
+        return float(self.vars[name].start)
+
     # life cycle -----------------------------------------------------------------------------
     def init(self, start: float = 0.0, stop: float | None = None, **values):
         self.fmu.setupExperiment(startTime=start, stopTime=stop)
@@ -167,7 +172,7 @@ def run_millard(slave: Slave, a: float, h: float = 1e-3, t_end: float = 1.0, **p
     slave.fmu.setupExperiment(startTime=0.0)
     slave.set(**params)
     if beta is None:
-        beta = slave.fmu.getReal([slave.vr("beta")])[0]
+        beta = slave.start("beta")
     u = steady_excitation(a, beta)
     slave.set(u=u, a_start=a, l_mt=float(l), v_mt=float(v))
     slave.fmu.enterInitializationMode()

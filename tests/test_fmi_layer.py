@@ -114,10 +114,18 @@ def test_setting_what_is_not_settable(slave):
     slave.set(u=0.5)  # an input is fine
 
 
-def test_outputs_are_not_available_before_initialization(slave):
-    with pytest.raises(FMICallException):
-        slave.get("F_t")
-    assert slave.get("F0") == [1.0]  # a parameter is
+def test_nothing_is_read_before_initialization_mode(slave):
+    """FMI 2.0 (and Reference-FMUs' MASK_fmi2GetReal): no fmi2Get* in `instantiated`, not even a
+    parameter's start value (the master has it from modelDescription.xml); in initialization mode
+    both are there."""
+    for name in ("F_t", "F0"):
+        with pytest.raises(FMICallException):
+            slave.get(name)
+    assert any("fmi2GetReal must not be called in state instantiated" in m for m in slave.log.messages(ERROR))
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
+    assert slave.get("F0") == [1.0]
+    assert math.isfinite(slave.get("F_t")[0])
 
 
 def test_unknown_value_reference(slave):
@@ -302,6 +310,8 @@ def test_reset_restores_start_values(slave):
     slave.set(F0=3.0)
     start(slave)
     slave.fmu.reset()
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
     assert slave.get("F0") == [1.0]
 
 

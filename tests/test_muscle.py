@@ -91,7 +91,7 @@ ISOMETRIC = [(a, d) for a in (0.2, 0.6, 1.0) for d in (-0.25, 0.0, 0.2, 0.4)]
 def test_isometric_force_is_the_static_equilibrium(slave, contraction, curve, a, delta):
     l_mt = L0 * math.cos(ALPHA0) + LTS + delta * L0
     want = static_equilibrium(a, l_mt, curve)
-    beta = slave["beta"]
+    beta = slave.start("beta")
     slave.init(u=steady_excitation(a, beta), a_start=a, l_mt=l_mt, v_mt=0.0, contraction=contraction, active_force_length=curve)
     assert slave["F_t"] == pytest.approx(want, rel=1e-3, abs=1e-6)
     # ... and it is an equilibrium: held for 0.2 s the force does not move.

@@ -4,7 +4,12 @@
 //! `modelDescription.xml` are all derived from a [`Description`], so the XML and the
 //! binary cannot drift apart.
 
+use std::borrow::Cow;
 use std::fmt::Write as _;
+
+/// A name or description: a literal, or generated when the table is built (owned by the table, so
+/// it is freed with it; see [`crate::statics`]).
+pub type Text = Cow<'static, str>;
 
 /// Base type of a scalar variable. Integers and enumerations share one value-reference space
 /// (both are read and written with `fmi2GetInteger`/`fmi2SetInteger`).
@@ -54,7 +59,7 @@ pub enum Start {
 /// One scalar variable of the table.
 #[derive(Clone, Debug)]
 pub struct Variable {
-    pub name: &'static str,
+    pub name: Text,
     /// Value reference; dense from 0 within each value-reference space (Real, Integer+Enumeration,
     /// Boolean), in table order. [`Description::validate`] checks this.
     pub vr: u32,
@@ -67,10 +72,10 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub nominal: Option<f64>,
-    pub description: &'static str,
+    pub description: Text,
     /// For outputs: the value references (Real) of the inputs this output depends on directly
     /// within a communication point (feedthrough). Empty means it depends on the FMU's state only.
-    pub depends_on: &'static [u32],
+    pub depends_on: Cow<'static, [u32]>,
 }
 
 impl Variable {
@@ -209,7 +214,7 @@ impl Description {
         let mut next = [0u32; 3];
         let mut names = std::collections::HashSet::new();
         for v in &self.variables {
-            if !names.insert(v.name) {
+            if !names.insert(v.name.as_ref()) {
                 return Err(format!("variable name '{}' appears twice", v.name));
             }
             let k = v.space() as usize;
@@ -270,7 +275,7 @@ impl Description {
             if v.causality == Causality::Input && v.variability != Variability::Continuous && v.ty == Type::Real {
                 return Err(format!("variable '{}': Real inputs are continuous", v.name));
             }
-            for &d in v.depends_on {
+            for &d in v.depends_on.iter() {
                 let ok = self
                     .variables
                     .iter()
@@ -324,9 +329,9 @@ impl Description {
 
 impl Variable {
     /// A Real variable; `start` is required for inputs and parameters, absent otherwise.
-    pub fn real(name: &'static str, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: &'static str) -> Variable {
+    pub fn real(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: impl Into<Text>) -> Variable {
         Variable {
-            name,
+            name: name.into(),
             vr: 0,
             ty: Type::Real,
             causality,
@@ -336,21 +341,21 @@ impl Variable {
             min: None,
             max: None,
             nominal: None,
-            description,
-            depends_on: &[],
+            description: description.into(),
+            depends_on: Cow::Borrowed(&[]),
         }
     }
 
-    pub fn integer(name: &'static str, causality: Causality, variability: Variability, start: Option<i32>, description: &'static str) -> Variable {
+    pub fn integer(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<i32>, description: impl Into<Text>) -> Variable {
         Variable { ty: Type::Integer, start: start.map(Start::Integer).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
     }
 
     /// An enumeration of [`Description::enumerations`]`[e]`; items count from 1.
-    pub fn enumeration(name: &'static str, e: usize, causality: Causality, variability: Variability, start: Option<i32>, description: &'static str) -> Variable {
+    pub fn enumeration(name: impl Into<Text>, e: usize, causality: Causality, variability: Variability, start: Option<i32>, description: impl Into<Text>) -> Variable {
         Variable { ty: Type::Enumeration(e), ..Variable::integer(name, causality, variability, start, description) }
     }
 
-    pub fn boolean(name: &'static str, causality: Causality, variability: Variability, start: Option<bool>, description: &'static str) -> Variable {
+    pub fn boolean(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<bool>, description: impl Into<Text>) -> Variable {
         Variable { ty: Type::Boolean, start: start.map(Start::Boolean).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
     }
 
@@ -360,8 +365,9 @@ impl Variable {
         self
     }
 
-    pub fn depends(mut self, on: &'static [u32]) -> Variable {
-        self.depends_on = on;
+    /// The inputs this output depends on directly (copied into the table).
+    pub fn depends(mut self, on: &[u32]) -> Variable {
+        self.depends_on = Cow::Owned(on.to_vec());
         self
     }
 }
@@ -382,14 +388,4 @@ impl TableBuilder {
         self.variables.push(v);
         self.next[k] - 1
     }
-}
-
-/// A generated name or description, kept for the life of the process (tables are built once).
-pub fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
-/// Likewise for a generated dependency list.
-pub fn leak_vrs(v: Vec<u32>) -> &'static [u32] {
-    Box::leak(v.into_boxed_slice())
 }

@@ -46,6 +46,15 @@ impl Values {
                 (Space::Real, Start::Real(s)) => v.reals[k] = s,
                 (Space::Integer, Start::Integer(s)) => v.integers[k] = s,
                 (Space::Boolean, Start::Boolean(s)) => v.booleans[k] = s,
+                // A computed Integer read before it is computed (after a failed initialization)
+                // still lies in its declared range: an enumeration's first item, else 0 within
+                // [min, max].
+                (Space::Integer, Start::None) => {
+                    v.integers[k] = match var.ty {
+                        crate::description::Type::Enumeration(_) => 1,
+                        _ => (0.0f64).max(var.min.unwrap_or(f64::MIN)).min(var.max.unwrap_or(f64::MAX)) as i32,
+                    }
+                }
                 _ => {}
             }
         }
@@ -89,58 +98,87 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     fn update_outputs(&mut self, v: &mut Values, ctx: &Context) -> Result<(), Failure>;
 }
 
-/// States of the co-simulation slave (bit flags, so a mask lists the legal ones).
-pub mod st {
-    pub const START_AND_END: u32 = 1 << 0;
-    pub const INSTANTIATED: u32 = 1 << 1;
-    pub const INITIALIZATION_MODE: u32 = 1 << 2;
-    pub const STEP_COMPLETE: u32 = 1 << 3;
-    pub const STEP_FAILED: u32 = 1 << 4;
-    pub const TERMINATED: u32 = 1 << 5;
-    pub const ERROR: u32 = 1 << 6;
+/// The states of a co-simulation slave (FMI 2.0.4 section 4.2.4) that an instance can be in.
+/// `startAndEnd` is no instance at all; `stepInProgress` and `stepCanceled` never occur, since
+/// no step of ours is asynchronous.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
 
-    pub fn name(s: u32) -> &'static str {
-        match s {
-            START_AND_END => "startAndEnd",
-            INSTANTIATED => "instantiated",
-            INITIALIZATION_MODE => "initializationMode",
-            STEP_COMPLETE => "stepComplete",
-            STEP_FAILED => "stepFailed",
-            TERMINATED => "terminated",
-            ERROR => "error",
-            _ => "unknown",
+impl State {
+    pub const ALL: [State; 6] =
+        [State::Instantiated, State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error];
+
+    /// The standard's name of the state.
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "instantiated",
+            State::InitializationMode => "initializationMode",
+            State::StepComplete => "stepComplete",
+            State::StepFailed => "stepFailed",
+            State::Terminated => "terminated",
+            State::Error => "error",
         }
     }
 }
 
-/// Masks of the states in which each function may be called.
+/// A set of states: those in which a function may be called.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Mask(u32);
+
+impl Mask {
+    pub const NONE: Mask = Mask(0);
+    pub const fn of(states: &[State]) -> Mask {
+        let mut bits = 0;
+        let mut k = 0;
+        while k < states.len() {
+            bits |= 1 << states[k] as u32;
+            k += 1;
+        }
+        Mask(bits)
+    }
+    pub const fn contains(self, s: State) -> bool {
+        self.0 & (1 << s as u32) != 0
+    }
+}
+
+/// The one table of call rules: the states in which each function may be called, as
+/// Reference-FMUs' `fmi2Functions.c` masks give them for a co-simulation slave (the unit tests
+/// hold this table against theirs).
 pub mod mask {
-    use super::st::*;
-    pub const ANY_LIVE: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-    pub const SET_DEBUG_LOGGING: u32 = ANY_LIVE;
-    pub const SETUP_EXPERIMENT: u32 = INSTANTIATED;
-    pub const ENTER_INIT: u32 = INSTANTIATED;
-    pub const EXIT_INIT: u32 = INITIALIZATION_MODE;
-    pub const TERMINATE: u32 = STEP_COMPLETE | STEP_FAILED;
-    pub const RESET: u32 = ANY_LIVE;
-    /// Getters: also in `instantiated`, for variables that have a start value (parameters,
-    /// inputs); outputs are refused there with a message.
-    pub const GET: u32 = ANY_LIVE;
-    pub const SET: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE;
-    pub const FMU_STATE: u32 = ANY_LIVE;
-    pub const DIRECTIONAL_DERIVATIVE: u32 = INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-    pub const INPUT_DERIVATIVES: u32 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE;
-    pub const OUTPUT_DERIVATIVES: u32 = STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-    pub const DO_STEP: u32 = STEP_COMPLETE;
-    pub const CANCEL_STEP: u32 = 0; // no asynchronous steps: never legal
-    pub const GET_STATUS: u32 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
+    use super::Mask;
+    use super::State::*;
+    pub const ANY_LIVE: Mask = Mask::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_DEBUG_LOGGING: Mask = ANY_LIVE;
+    pub const SETUP_EXPERIMENT: Mask = Mask::of(&[Instantiated]);
+    pub const ENTER_INIT: Mask = Mask::of(&[Instantiated]);
+    pub const EXIT_INIT: Mask = Mask::of(&[InitializationMode]);
+    pub const TERMINATE: Mask = Mask::of(&[StepComplete, StepFailed]);
+    pub const RESET: Mask = ANY_LIVE;
+    /// Not in `instantiated`: nothing has a value to read before initialization mode.
+    pub const GET: Mask = Mask::of(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET: Mask = Mask::of(&[Instantiated, InitializationMode, StepComplete]);
+    pub const FMU_STATE: Mask = ANY_LIVE;
+    pub const DIRECTIONAL_DERIVATIVE: Mask = Mask::of(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const INPUT_DERIVATIVES: Mask = Mask::of(&[Instantiated, InitializationMode, StepComplete]);
+    pub const OUTPUT_DERIVATIVES: Mask = Mask::of(&[StepComplete, StepFailed, Terminated, Error]);
+    pub const DO_STEP: Mask = Mask::of(&[StepComplete]);
+    /// Only in `stepInProgress`, which no instance of ours is ever in.
+    pub const CANCEL_STEP: Mask = Mask::NONE;
+    pub const GET_STATUS: Mask = Mask::of(&[StepComplete, StepFailed, Terminated]);
 }
 
 /// Everything of an instance that an FMU state captures.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "M: Model")]
 pub struct Core<M: Model> {
-    pub state: u32,
+    pub state: State,
     pub time: f64,
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
@@ -155,7 +193,7 @@ pub struct Core<M: Model> {
 impl<M: Model> Core<M> {
     fn new() -> Self {
         Core {
-            state: st::INSTANTIATED,
+            state: State::Instantiated,
             time: 0.0,
             stop_time: None,
             tolerance: None,
@@ -174,8 +212,11 @@ pub struct Instance<M: Model> {
     pub resource_dir: Option<PathBuf>,
 }
 
-/// Magic and version of serialized FMU states.
-const STATE_MAGIC: &[u8; 8] = b"RSFMI2S\x01";
+/// Magic and version of serialized FMU states. The layout: magic (8 bytes), the body's length
+/// (u64, little endian), its CRC-32 (u32, little endian), the body (postcard). The length and
+/// checksum let fmi2DeSerializeFMUstate refuse a truncated, extended or damaged copy.
+const STATE_MAGIC: &[u8; 8] = b"RSFMI2S\x02";
+const STATE_HEADER: usize = 8 + 8 + 4;
 
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "M: Model")]
@@ -234,8 +275,8 @@ impl<M: Model> Instance<M> {
         let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.core.time };
         let core = &mut self.core;
         let r = match core.state {
-            st::INITIALIZATION_MODE => core.model.initialize(&mut core.values, &ctx),
-            st::STEP_COMPLETE => core.model.update_outputs(&mut core.values, &ctx),
+            State::InitializationMode => core.model.initialize(&mut core.values, &ctx),
+            State::StepComplete => core.model.update_outputs(&mut core.values, &ctx),
             _ => Ok(()),
         };
         match r {
@@ -251,11 +292,11 @@ impl<M: Model> Instance<M> {
     fn settable(&self, causality: Causality, variability: Variability) -> bool {
         match self.core.state {
             // initial = exact or approx: parameters and inputs (inputs have a start value).
-            st::INSTANTIATED | st::INITIALIZATION_MODE => {
+            State::Instantiated | State::InitializationMode => {
                 variability != Variability::Constant
                     && matches!(causality, Causality::Parameter | Causality::Input)
             }
-            st::STEP_COMPLETE => {
+            State::StepComplete => {
                 causality == Causality::Input
                     || (causality == Causality::Parameter && variability == Variability::Tunable)
             }
@@ -264,26 +305,35 @@ impl<M: Model> Instance<M> {
     }
 }
 
-/// Runs `body` on the instance behind `c` if the call is legal in its state; catches panics.
-pub fn call<M: Model>(c: fmi2Component, fname: &str, legal: u32, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+/// Runs `body` on the instance behind `c` if the call is legal in its state. Everything, the
+/// state check and the trace included, runs under `catch_unwind`: a panic becomes fmi2Error with
+/// its message and puts the instance into the error state.
+///
+/// # Safety
+/// `c` is NULL or a component from [`instantiate`] for this `M`, not yet freed.
+pub unsafe fn call<M: Model>(c: fmi2Component, fname: &str, legal: Mask, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     if c.is_null() {
         // No instance, so no logger to report through.
         return fmi2Error;
     }
     let p = c as *mut Instance<M>;
-    {
-        let inst = unsafe { &mut *p };
-        if inst.core.state & legal == 0 {
-            return inst.error(&format!("{} must not be called in state {}", fname, st::name(inst.core.state)));
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &mut *p;
+        if !legal.contains(inst.core.state) {
+            return inst.error(&format!("{} must not be called in state {}", fname, inst.core.state.name()));
         }
         inst.logger.event(fname);
-    }
-    match catch_unwind(AssertUnwindSafe(|| body(unsafe { &mut *p }))) {
+        body(inst)
+    }));
+    match r {
         Ok(s) => s,
         Err(e) => {
-            let inst = unsafe { &mut *p };
-            inst.core.state = st::ERROR;
-            inst.error(&format!("{}: internal error (panic: {}); the instance is now in the error state", fname, panic_text(&*e)))
+            let inst = &mut *p;
+            inst.core.state = State::Error;
+            let msg = format!("{}: internal error (panic: {}); the instance is now in the error state", fname, panic_text(&*e));
+            // The logger is the master's code: if it panics too, there is no one left to tell.
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.status(fmi2Error, &msg)));
+            fmi2Error
         }
     }
 }
@@ -312,39 +362,47 @@ pub unsafe fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let r = catch_unwind(AssertUnwindSafe(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        let f = *functions;
-        let name = cstr(instance_name);
-        let logger = Logger::new(f.logger, f.componentEnvironment, name.unwrap_or(""), logging_on != fmi2False);
-        let Some(_name) = name else {
-            logger.status(fmi2Error, "fmi2Instantiate: instanceName is NULL or not UTF-8");
-            return std::ptr::null_mut();
-        };
-        if f.logger.is_none() {
-            return std::ptr::null_mut();
+    // Without callbacks or a logger there is no one to tell why (Reference-FMUs: NULL likewise).
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    let f = *functions;
+    if f.logger.is_none() {
+        return std::ptr::null_mut();
+    }
+    let name = cstr(instance_name);
+    let logger = Logger::new(f.logger, f.componentEnvironment, name.unwrap_or(""), logging_on != fmi2False);
+    let checked = catch_unwind(AssertUnwindSafe(|| -> Option<(Core<M>, Option<PathBuf>)> {
+        match name {
+            None => {
+                logger.status(fmi2Error, "fmi2Instantiate: instanceName is NULL or not UTF-8");
+                return None;
+            }
+            Some(n) if n.trim().is_empty() => {
+                logger.status(fmi2Error, "fmi2Instantiate: instanceName is empty or blank (the master names each instance)");
+                return None;
+            }
+            Some(_) => {}
         }
         let d = M::description();
         if let Err(e) = d.validate() {
             logger.status(fmi2Fatal, &format!("fmi2Instantiate: the FMU's variable table is invalid: {}", e));
-            return std::ptr::null_mut();
+            return None;
         }
         if fmu_type != fmi2CoSimulation {
             logger.status(fmi2Error, "fmi2Instantiate: this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)");
-            return std::ptr::null_mut();
+            return None;
         }
         let guid = guid_of::<M>();
         match cstr(fmu_guid) {
             Some(g) if g == guid => {}
             Some(g) => {
                 logger.status(fmi2Error, &format!("fmi2Instantiate: GUID '{}' does not match this binary's '{}' (modelDescription.xml and binary out of step?)", g, guid));
-                return std::ptr::null_mut();
+                return None;
             }
             None => {
                 logger.status(fmi2Error, "fmi2Instantiate: fmuGUID is NULL");
-                return std::ptr::null_mut();
+                return None;
             }
         }
         let resource_dir = match cstr(resource_location) {
@@ -357,11 +415,21 @@ pub unsafe fn instantiate<M: Model>(
                 }
             },
         };
-        logger.event("fmi2Instantiate");
-        let inst = Box::new(Instance::<M> { core: Core::new(), logger, resource_dir });
-        Box::into_raw(inst) as fmi2Component
+        Some((Core::new(), resource_dir))
     }));
-    r.unwrap_or(std::ptr::null_mut())
+    match checked {
+        Ok(Some((core, resource_dir))) => {
+            logger.event("fmi2Instantiate");
+            crate::statics::instance_created();
+            Box::into_raw(Box::new(Instance::<M> { core, logger, resource_dir })) as fmi2Component
+        }
+        Ok(None) => std::ptr::null_mut(),
+        Err(e) => {
+            let msg = format!("fmi2Instantiate: internal error (panic: {})", panic_text(&*e));
+            let _ = catch_unwind(AssertUnwindSafe(|| logger.status(fmi2Fatal, &msg)));
+            std::ptr::null_mut()
+        }
+    }
 }
 
 /// # Safety
@@ -375,6 +443,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         b.logger.event("fmi2FreeInstance");
         drop(b);
     }));
+    crate::statics::instance_freed();
 }
 
 /// # Safety
@@ -423,7 +492,7 @@ pub unsafe fn setup_experiment<M: Model>(c: fmi2Component, tol_defined: fmi2Bool
 /// FMI contract.
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INIT, |inst| {
-        inst.core.state = st::INITIALIZATION_MODE;
+        inst.core.state = State::InitializationMode;
         inst.core.dirty = true;
         fmi2OK
     })
@@ -437,14 +506,14 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
         inst.core.dirty = true;
         match inst.refresh("fmi2ExitInitializationMode") {
             Ok(()) => {
-                inst.core.state = st::STEP_COMPLETE;
+                inst.core.state = State::StepComplete;
                 fmi2OK
             }
             Err(s) => {
                 // The model cannot start from these values: they can be corrected in
                 // initialization mode (a discard) or not at all (an error).
                 if s == fmi2Error {
-                    inst.core.state = st::ERROR;
+                    inst.core.state = State::Error;
                 }
                 s
             }
@@ -456,7 +525,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 /// FMI contract.
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
-        inst.core.state = st::TERMINATED;
+        inst.core.state = State::Terminated;
         fmi2OK
     })
 }
@@ -502,9 +571,6 @@ unsafe fn get<M: Model, T: Copy>(
             }
             let var = d.find(space, r).expect("dense table");
             if matches!(var.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local) {
-                if inst.core.state == st::INSTANTIATED {
-                    return inst.error(&format!("{}: '{}' is computed and has no value before initialization mode", fname, var.name));
-                }
                 needs_outputs = true;
             }
         }
@@ -581,7 +647,7 @@ unsafe fn set<M: Model, T: Copy>(
                     var.name,
                     var.causality,
                     var.variability,
-                    st::name(inst.core.state)
+                    inst.core.state.name()
                 ));
             }
             match check(var, *vals.add(k)) {
@@ -720,9 +786,41 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 fn serialize_core<M: Model>(core: &Core<M>) -> Result<Vec<u8>, String> {
     let s = SerializedState { guid: guid_of::<M>().to_string(), core: core.clone() };
     let body = postcard::to_allocvec(&s).map_err(|e| e.to_string())?;
-    let mut out = STATE_MAGIC.to_vec();
+    let mut out = Vec::with_capacity(STATE_HEADER + body.len());
+    out.extend_from_slice(STATE_MAGIC);
+    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+    out.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
     out.extend_from_slice(&body);
     Ok(out)
+}
+
+/// The inverse of [`serialize_core`], refusing anything that is not exactly what it wrote.
+fn deserialize_core<M: Model>(b: &[u8]) -> Result<Core<M>, String> {
+    if b.len() < STATE_HEADER || &b[..8] != STATE_MAGIC.as_slice() {
+        return Err("not a serialized state of this FMU format (bad magic or version, or too short)".into());
+    }
+    let len = u64::from_le_bytes(b[8..16].try_into().expect("8 bytes"));
+    let crc = u32::from_le_bytes(b[16..20].try_into().expect("4 bytes"));
+    let body = &b[STATE_HEADER..];
+    if len != body.len() as u64 {
+        return Err(format!("{} bytes of state after the header, but it says {}", body.len(), len));
+    }
+    if crc32fast::hash(body) != crc {
+        return Err("checksum mismatch: the state was damaged".into());
+    }
+    let (s, rest): (SerializedState<M>, _) = postcard::take_from_bytes(body).map_err(|e| format!("corrupt state: {}", e))?;
+    if !rest.is_empty() {
+        return Err(format!("corrupt state: {} bytes left over", rest.len()));
+    }
+    if s.guid != guid_of::<M>() {
+        return Err(format!("the state was saved by another FMU (GUID {})", s.guid));
+    }
+    let [nr, ni, nb] = M::description().counts();
+    let v = &s.core.values;
+    if (v.reals.len(), v.integers.len(), v.booleans.len()) != (nr, ni, nb) {
+        return Err("the state's variable counts do not match this FMU's".into());
+    }
+    Ok(s.core)
 }
 
 /// # Safety
@@ -768,20 +866,14 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fm
             return inst.error("fmi2DeSerializeFMUstate: byte array or FMUstate pointer is NULL");
         }
         let b = std::slice::from_raw_parts(bytes as *const u8, size);
-        let Some(body) = b.strip_prefix(STATE_MAGIC.as_slice()) else {
-            return inst.error("fmi2DeSerializeFMUstate: not a serialized state of this FMU format (bad magic or version)");
+        let core = match deserialize_core::<M>(b) {
+            Ok(c) => c,
+            Err(e) => return inst.error(&format!("fmi2DeSerializeFMUstate: {}", e)),
         };
-        let s: SerializedState<M> = match postcard::from_bytes(body) {
-            Ok(s) => s,
-            Err(e) => return inst.error(&format!("fmi2DeSerializeFMUstate: corrupt state: {}", e)),
-        };
-        if s.guid != guid_of::<M>() {
-            return inst.error(&format!("fmi2DeSerializeFMUstate: the state was saved by another FMU (GUID {})", s.guid));
-        }
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(s.core)) as fmi2FMUstate;
+            *state = Box::into_raw(Box::new(core)) as fmi2FMUstate;
         } else {
-            *(*state as *mut Core<M>) = s.core;
+            *(*state as *mut Core<M>) = core;
         }
         fmi2OK
     })
@@ -818,20 +910,27 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return inst.error(&format!("fmi2DoStep: currentCommunicationPoint {} and communicationStepSize {} must be finite, the step > 0", t, h));
         }
+        let t_end = t + h;
+        if !t_end.is_finite() {
+            return inst.error(&format!("fmi2DoStep: the step from {} by {} ends at {}, not a finite time", t, h, t_end));
+        }
+        if t_end <= t {
+            return inst.error(&format!("fmi2DoStep: communicationStepSize {} is below the resolution of the time {} (t + h == t): time would not advance", h, t));
+        }
         let tol = 1e-9 * inst.core.time.abs().max(1.0);
         if (t - inst.core.time).abs() > tol {
             return inst.error(&format!("fmi2DoStep: currentCommunicationPoint {} is not the slave's time {}", t, inst.core.time));
         }
         if let Some(stop) = inst.core.stop_time {
-            if t + h > stop + tol {
-                return inst.error(&format!("fmi2DoStep: step to {} goes past stopTime {}", t + h, stop));
+            if t_end > stop + tol {
+                return inst.error(&format!("fmi2DoStep: step to {} goes past stopTime {}", t_end, stop));
             }
         }
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
         let core = &mut inst.core;
         match core.model.do_step(&mut core.values, t, h, &ctx) {
             Ok(()) => {
-                core.time = t + h;
+                core.time = t_end;
                 core.last_successful_time = core.time;
                 core.dirty = false;
                 fmi2OK
@@ -840,10 +939,10 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
                 let discard = matches!(f, Failure::Discard(_));
                 let s = inst.failure(f, &format!("fmi2DoStep at t = {}", t));
                 if discard {
-                    inst.core.state = st::STEP_FAILED;
+                    inst.core.state = State::StepFailed;
                     inst.core.terminated = true;
                 } else {
-                    inst.core.state = st::ERROR;
+                    inst.core.state = State::Error;
                 }
                 s
             }
@@ -928,3 +1027,7 @@ pub unsafe fn get_string_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKin
         fmi2Discard
     })
 }
+
+#[cfg(all(test, not(target_vendor = "apple")))]
+#[path = "instance_tests.rs"]
+mod tests;

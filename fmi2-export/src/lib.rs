@@ -10,6 +10,7 @@ pub mod description;
 pub mod instance;
 pub mod logger;
 pub mod resource;
+pub mod statics;
 pub mod xml;
 
 pub use description::*;
@@ -54,6 +55,14 @@ macro_rules! export_fmi2 {
             use $crate::instance as i;
             use std::os::raw::c_char;
             type M = $model;
+
+            /// Frees the FMU's tables when the library is unloaded ([`$crate::statics`]). The
+            /// entry sits here, in the cdylib itself, because the linker may drop a `#[used]`
+            /// static that lives in a dependency's object file.
+            #[cfg(all(target_os = "linux", not(test)))]
+            #[used]
+            #[link_section = ".fini_array"]
+            static __FMI2_UNLOAD: extern "C" fn() = $crate::statics::unload;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { i::get_types_platform() }

@@ -129,13 +129,13 @@ pub fn model_description(d: &Description, guid: &str) -> String {
         let _ = write!(
             w,
             r#"    <ScalarVariable name="{}" valueReference="{}" causality="{}" variability="{}""#,
-            esc(v.name),
+            esc(&v.name),
             v.vr,
             causality(v.causality),
             variability(v.variability)
         );
         let desc = match v.ty {
-            Type::Enumeration(k) => enumeration_description(v.description, &d.enumerations[k]),
+            Type::Enumeration(k) => enumeration_description(&v.description, &d.enumerations[k]),
             _ => v.description.to_string(),
         };
         let _ = writeln!(w, r#" description="{}">"#, esc(&desc));
@@ -273,7 +273,7 @@ pub fn documentation_html(d: &Description, extra_html: &str) -> String {
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            esc(v.name),
+            esc(&v.name),
             causality(v.causality),
             variability(v.variability),
             esc(&ty),
@@ -281,7 +281,7 @@ pub fn documentation_html(d: &Description, extra_html: &str) -> String {
             esc(v.unit),
             f(v.min),
             f(v.max),
-            esc(v.description)
+            esc(&v.description)
         );
     }
     let _ = writeln!(h, "</table></body></html>");

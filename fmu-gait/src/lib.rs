@@ -11,11 +11,12 @@ use biomech::gait::reference;
 use biomech::gait::skeleton::{NQ, NX};
 use biomech::muscle::{MuscleInputs, MuscleState};
 use fmi2_export::{
-    leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
     Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::{Arc, OnceLock};
+use fmi2_export::statics::UnloadCell;
+use std::sync::Arc;
 
 /// Short names of the ten actuators, in the model's order.
 pub const MUSCLES: [&str; N_MUSCLES] =
@@ -60,28 +61,24 @@ pub struct Vrs {
     pub activation: [u32; N_MUSCLES],
 }
 
-fn model_for_table() -> &'static GaitModel {
-    static M: OnceLock<GaitModel> = OnceLock::new();
-    M.get_or_init(|| GaitModel::new().expect("the gait model's built-in parameters are valid"))
-}
-
 fn build() -> (Description, Vrs) {
-    let gm = model_for_table();
+    // The default model, for the calculated parameters' descriptions and start values.
+    let gm = &GaitModel::new().expect("the gait model's built-in parameters are valid");
     let x0 = reference::start_state();
     let mut t = TableBuilder::default();
     let f_t = MUSCLES.map(|m| {
-        t.add(Variable::real(leak(format!("F_t_{m}")), C::Input, V::Continuous, Some(0.0), "N", leak(format!("Tendon force of {m} (muscles = external): finite and >= 0"))))
+        t.add(Variable::real(format!("F_t_{m}"), C::Input, V::Continuous, Some(0.0), "N", format!("Tendon force of {m} (muscles = external): finite and >= 0")))
     });
     let excitation = MUSCLES.map(|m| {
-        t.add(Variable::real(leak(format!("u_{m}")), C::Input, V::Continuous, Some(0.0), "1", leak(format!("Neural excitation of {m} (muscles = internal)"))).range(Some(0.0), Some(1.0)))
+        t.add(Variable::real(format!("u_{m}"), C::Input, V::Continuous, Some(0.0), "1", format!("Neural excitation of {m} (muscles = internal)")).range(Some(0.0), Some(1.0)))
     });
-    let all_f_t = leak_vrs(f_t.to_vec());
+    let all_f_t = f_t.to_vec();
     let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
     let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
     // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
     let actuator = MUSCLES.enumerate_map(|k, m| {
         let (g, f) = (&gm.geometry[k], &gm.length_fits[k]);
-        let calc = |name: String, unit: &'static str, d: String| Variable::real(leak(name), C::CalculatedParameter, V::Fixed, None, unit, leak(d));
+        let calc = |name: String, unit: &'static str, d: String| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
         [
             t.add(calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source))),
             t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m} (source table: {} m; scaled only if the path excursion along the reference needs it)", f.l0_source))),
@@ -90,12 +87,12 @@ fn build() -> (Description, Vrs) {
         ]
     });
     let q_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(leak(format!("q_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[i]), "rad", leak(format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1))))
+        t.add(Variable::real(format!("q_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[i]), "rad", format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1)))
     });
     let u_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(leak(format!("qd_start[{}]", i + 1)), C::Parameter, V::Fixed, Some(x0[NQ + i]), "rad/s", leak(format!("Generalized speed dq{}/dt at the start", i + 1))))
+        t.add(Variable::real(format!("qd_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[NQ + i]), "rad/s", format!("Generalized speed dq{}/dt at the start", i + 1)))
     });
-    let out = |name: String, unit: &'static str, d: String| Variable::real(leak(name), C::Output, V::Continuous, None, unit, leak(d));
+    let out = |name: String, unit: &'static str, d: String| Variable::real(name, C::Output, V::Continuous, None, unit, d);
     let q: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1))));
     let u: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
     let joint = JOINTS.map(|j| t.add(out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))));
@@ -104,15 +101,15 @@ fn build() -> (Description, Vrs) {
         t.add(out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into())),
     ];
     let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [u32; 3] {
-        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(all_f_t)))
+        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&all_f_t)))
     };
     let grf_st = grf(&mut t, "st", "Ground reaction force on the stance foot (toe pin and heel spring)");
     let grf_sw = grf(&mut t, "sw", "Ground reaction force on the swing foot (heel spring and friction)");
     let l_mt = MUSCLES.map(|m| t.add(out(format!("l_mt_{m}"), "m", format!("Musculotendon path length of {m}"))));
     let v_mt = MUSCLES.map(|m| t.add(out(format!("v_mt_{m}"), "m/s", format!("Musculotendon path speed of {m} (lengthening positive)"))));
-    let f_t_norm = MUSCLES.enumerate_map(|k, m| t.add(out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0)).depends(all_f_t)));
+    let f_t_norm = MUSCLES.enumerate_map(|k, m| t.add(out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0)).depends(&all_f_t)));
     let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
-        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(all_f_t)))
+        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(&all_f_t)))
     };
     let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
     let tibia_m_knee = tib(&mut t, "M_knee", "N.m", "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)");
@@ -123,7 +120,7 @@ fn build() -> (Description, Vrs) {
     let mut tibia_muscle_r = [[0; 3]; N_TIBIA_MUSCLES];
     for k in 0..N_TIBIA_MUSCLES {
         let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
-        tibia_muscle_f[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].F_{ax}", k + 1), "N", format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1)).depends(all_f_t)));
+        tibia_muscle_f[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].F_{ax}", k + 1), "N", format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1)).depends(&all_f_t)));
         tibia_muscle_r[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].r_{ax}", k + 1), "m", format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1))));
     }
     let tibia_r: [[u32; 3]; 3] = std::array::from_fn(|i| {
@@ -212,7 +209,7 @@ impl<T, const N: usize> EnumerateMap<T, N> for [T; N] {
 }
 
 fn table() -> &'static (Description, Vrs) {
-    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    static T: UnloadCell<(Description, Vrs)> = UnloadCell::new();
     T.get_or_init(build)
 }
 

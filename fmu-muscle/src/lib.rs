@@ -7,11 +7,11 @@ use biomech::muscle::{
     MuscleParams, MuscleState,
 };
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Start, Type, Values,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Values,
     Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use fmi2_export::statics::UnloadCell;
 
 /// Real value references, in table order.
 #[allow(non_camel_case_types)]
@@ -75,37 +75,12 @@ fn real(
     description: &'static str,
     depends_on: &'static [u32],
 ) -> Variable {
-    Variable {
-        name,
-        vr: vr as u32,
-        ty: Type::Real,
-        causality,
-        variability,
-        start: start.map(Start::Real).unwrap_or(Start::None),
-        unit,
-        min,
-        max,
-        nominal: None,
-        description,
-        depends_on,
-    }
+    // The shared constructor, with the value reference this crate's enum fixes.
+    Variable { vr: vr as u32, ..Variable::real(name, causality, variability, start, unit, description).range(min, max).depends(depends_on) }
 }
 
 fn enumeration(vr: I, name: &'static str, e: usize, start: i32, description: &'static str) -> Variable {
-    Variable {
-        name,
-        vr: vr as u32,
-        ty: Type::Enumeration(e),
-        causality: C::Parameter,
-        variability: V::Fixed,
-        start: Start::Integer(start),
-        unit: "",
-        min: None,
-        max: None,
-        nominal: None,
-        description,
-        depends_on: &[],
-    }
+    Variable { vr: vr as u32, ..Variable::enumeration(name, e, C::Parameter, V::Fixed, Some(start), description) }
 }
 
 /// Outputs computed from the fibre geometry depend directly on the path length input.
@@ -230,7 +205,7 @@ fn inputs_from(v: &Values) -> MuscleInputs {
 fn failure(e: MuscleError) -> Failure {
     if let MuscleError::InvalidParameter { name, value, why } = &e {
         // Name the parameter as the FMU's variable table does (the physics spells it in snake case).
-        let fmu_name = description().variables.iter().map(|v| v.name).find(|n| n.eq_ignore_ascii_case(name)).unwrap_or(name);
+        let fmu_name = description().variables.iter().map(|v| v.name.as_ref()).find(|n| n.eq_ignore_ascii_case(name)).unwrap_or(name);
         return Failure::Error(format!("invalid parameter {} = {}: {}", fmu_name, value, why));
     }
     if e.is_parameter_error() {
@@ -271,7 +246,7 @@ fn not_initialized() -> Failure {
 }
 
 fn description() -> &'static Description {
-    static D: OnceLock<Description> = OnceLock::new();
+    static D: UnloadCell<Description> = UnloadCell::new();
     D.get_or_init(build_description)
 }
 

@@ -9,11 +9,11 @@ use biomech::stress::{
     TibiaGeometry, TibiaLoads, Vec3,
 };
 use fmi2_export::{
-    leak, leak_vrs, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
     Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use fmi2_export::statics::UnloadCell;
 
 /// Output slots for sections; `n_sections` may be at most this (FMI 2.0 has no arrays whose size
 /// is a parameter, so the table holds the most and slots past `n_sections` repeat the last section).
@@ -63,7 +63,7 @@ pub struct Vrs {
 
 fn build() -> (Description, Vrs) {
     let mut t = TableBuilder::default();
-    let input = |name: String, unit, d: String| Variable::real(leak(name), C::Input, V::Continuous, Some(0.0), unit, leak(d));
+    let input = |name: String, unit, d: String| Variable::real(name, C::Input, V::Continuous, Some(0.0), unit, d);
     let vec_inputs = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
         AXES.map(|ax| t.add(input(format!("{what}_{ax}"), unit, format!("{d}, {ax} component (tibia frame)"))))
     };
@@ -80,12 +80,12 @@ fn build() -> (Description, Vrs) {
         for (a, ax) in AXES.iter().enumerate() {
             let start = if a == 0 { z0 } else { 0.0 };
             muscle_point[k][a] = t.add(Variable::real(
-                leak(format!("muscle[{}].r_{ax}", k + 1)),
+                format!("muscle[{}].r_{ax}", k + 1),
                 C::Input,
                 V::Continuous,
                 Some(start),
                 "m",
-                leak(format!("Attachment point A_k of muscle {}, {ax} coordinate (tibia frame, from the knee centre)", k + 1)),
+                format!("Attachment point A_k of muscle {}, {ax} coordinate (tibia frame, from the knee centre)", k + 1),
             ));
         }
     }
@@ -100,7 +100,7 @@ fn build() -> (Description, Vrs) {
     let reactions = t.add(Variable::enumeration("reactions", E_REACTIONS, C::Parameter, V::Fixed, Some(1), "How the joint loads relate to the muscle forces"));
     let residual = t.add(Variable::enumeration("residual", E_RESIDUAL, C::Parameter, V::Fixed, Some(1), "What to do with a net force/moment left on the bone (its weight and inertia)"));
 
-    let calc = |name: String, unit, d: String| Variable::real(leak(name), C::CalculatedParameter, V::Fixed, None, unit, leak(d));
+    let calc = |name: String, unit, d: String| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
     let (mut zeta, mut area, mut i_eta, mut i_xi, mut i_eta_xi) = (vec![], vec![], vec![], vec![], vec![]);
     for k in 1..=N_MAX {
         zeta.push(t.add(calc(format!("zeta[{k}]"), "m", format!("Position of section {k} from the knee centre (slots past n_sections repeat the last)"))));
@@ -110,8 +110,8 @@ fn build() -> (Description, Vrs) {
         i_eta_xi.push(t.add(calc(format!("I_eta_xi[{k}]"), "m4", format!("Product of inertia I_eta_xi of section {k}"))));
     }
     let all_inputs: Vec<u32> = t.variables.iter().filter(|v| v.causality == C::Input).map(|v| v.vr).collect();
-    let deps = leak_vrs(all_inputs);
-    let out = |name: String, unit, d: String| Variable::real(leak(name), C::Output, V::Continuous, None, unit, leak(d)).depends(deps);
+    let deps = all_inputs;
+    let out = |name: String, unit, d: String| Variable::real(name, C::Output, V::Continuous, None, unit, d).depends(&deps);
     let per_cortex = |t: &mut TableBuilder, what: &str, d: &str| -> Vec<[u32; 4]> {
         (1..=N_MAX)
             .map(|k| CORTEX.map(|(c, _)| t.add(out(format!("{what}_{c}[{k}]"), "MPa", format!("{d} at the {c} cortex of section {k}")))))
@@ -124,7 +124,7 @@ fn build() -> (Description, Vrs) {
     let peak = |t: &mut TableBuilder, name: &str, d: &str| {
         let s = t.add(out(name.to_string(), "MPa", d.to_string()));
         let z = t.add(out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}")));
-        let c = t.add(Variable::enumeration(leak(format!("site_{name}")), E_CORTEX, C::Output, V::Discrete, None, leak(format!("Where: cortex of {name}"))).depends(deps));
+        let c = t.add(Variable::enumeration(format!("site_{name}"), E_CORTEX, C::Output, V::Discrete, None, format!("Where: cortex of {name}")).depends(&deps));
         (s, z, c)
     };
     let peaks = [
@@ -200,7 +200,7 @@ fn build() -> (Description, Vrs) {
 }
 
 fn table() -> &'static (Description, Vrs) {
-    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    static T: UnloadCell<(Description, Vrs)> = UnloadCell::new();
     T.get_or_init(build)
 }
 

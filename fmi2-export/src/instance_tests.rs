@@ -1,0 +1,461 @@
+//! The state machine of [`super`] held against Reference-FMUs' call rules, through the generic
+//! entry points and a toy model: every function in every state.
+
+use super::*;
+use crate::description::{DefaultExperiment, Variable};
+use std::ffi::{c_void, CString};
+use std::sync::{Mutex, OnceLock};
+
+/// A toy model: parameter `k`, input `u`, output `y` with `dy/dt = k u`. `k = 0` cannot be
+/// initialised (fmi2Error), a negative `u` cannot be stepped (fmi2Discard), `u = 13` panics.
+#[derive(Clone, Serialize, Deserialize, Default)]
+struct Toy {
+    y: f64,
+}
+
+const K: u32 = 0;
+const U: u32 = 1;
+const Y: u32 = 2;
+
+impl Model for Toy {
+    fn description() -> &'static Description {
+        static D: OnceLock<Description> = OnceLock::new();
+        D.get_or_init(|| Description {
+            model_name: "Toy",
+            model_identifier: "Toy",
+            description: "test model",
+            author: "tests",
+            version: "0",
+            default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
+            enumerations: vec![],
+            variables: vec![
+                Variable { vr: K, ..Variable::real("k", Causality::Parameter, Variability::Fixed, Some(1.0), "", "gain").range(Some(0.0), Some(10.0)) },
+                Variable { vr: U, ..Variable::real("u", Causality::Input, Variability::Continuous, Some(0.0), "", "input") },
+                Variable { vr: Y, ..Variable::real("y", Causality::Output, Variability::Continuous, None, "", "output").depends(&[]) },
+            ],
+            guid_cache: Default::default(),
+        })
+    }
+    fn new() -> Self {
+        Toy::default()
+    }
+    fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        if v.reals[K as usize] == 0.0 {
+            return Err(Failure::Error("k = 0".into()));
+        }
+        self.y = 0.0;
+        v.reals[Y as usize] = self.y;
+        Ok(())
+    }
+    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, _ctx: &Context) -> Result<(), Failure> {
+        let u = v.reals[U as usize];
+        if u == 13.0 {
+            panic!("thirteen");
+        }
+        if u < 0.0 {
+            return Err(Failure::Discard("u < 0".into()));
+        }
+        self.y += h * v.reals[K as usize] * u;
+        v.reals[Y as usize] = self.y;
+        Ok(())
+    }
+    fn update_outputs(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
+        v.reals[Y as usize] = self.y;
+        Ok(())
+    }
+}
+
+/// What the logger received: (status, message).
+type Sink = Mutex<Vec<(fmi2Status, String)>>;
+
+// The master's logger is variadic; Rust cannot define a variadic function on stable, so the test
+// logger takes the fixed arguments plus the one "%s" argument we always pass, which is how the
+// x86-64 and AArch64 (non-Apple) C calling conventions deliver it.
+unsafe extern "C" fn log6(env: fmi2ComponentEnvironment, _n: fmi2String, status: fmi2Status, _c: fmi2String, _fmt: fmi2String, msg: *const c_char) {
+    let sink = &*(env as *const Sink);
+    let m = CStr::from_ptr(msg).to_string_lossy().into_owned();
+    sink.lock().unwrap().push((status, m));
+}
+
+struct Harness {
+    sink: Box<Sink>,
+    c: fmi2Component,
+    _shared: std::sync::RwLockReadGuard<'static, ()>,
+}
+
+fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+    let logger = unsafe {
+        std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(log6)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: sink as *const Sink as *mut c_void,
+    }
+}
+
+fn new_instance(sink: &Sink, name: &str) -> fmi2Component {
+    let f = callbacks(sink);
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(Toy::description().guid()).unwrap();
+    unsafe { instantiate::<Toy>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &f, fmi2False, fmi2False) }
+}
+
+impl Harness {
+    fn new() -> Harness {
+        let shared = crate::statics::TEST_LOCK.read().unwrap_or_else(|e| e.into_inner());
+        let sink = Box::new(Sink::default());
+        let c = new_instance(&sink, "toy");
+        assert!(!c.is_null());
+        Harness { sink, c, _shared: shared }
+    }
+    fn state(&self) -> State {
+        unsafe { (*(self.c as *const Instance<Toy>)).core.state }
+    }
+    fn set(&self, vr: u32, x: f64) -> fmi2Status {
+        unsafe { set_real::<Toy>(self.c, &vr, 1, &x) }
+    }
+    fn get(&self, vr: u32) -> (fmi2Status, f64) {
+        let mut x = f64::NAN;
+        let s = unsafe { get_real::<Toy>(self.c, &vr, 1, &mut x) };
+        (s, x)
+    }
+    fn time(&self) -> f64 {
+        unsafe { (*(self.c as *const Instance<Toy>)).core.time }
+    }
+    fn step(&self, h: f64) -> fmi2Status {
+        unsafe { do_step::<Toy>(self.c, self.time(), h, fmi2True) }
+    }
+    fn log(&self) -> Vec<(fmi2Status, String)> {
+        self.sink.lock().unwrap().clone()
+    }
+    fn clear_log(&self) {
+        self.sink.lock().unwrap().clear();
+    }
+
+    /// A fresh instance driven into `s` by legal calls.
+    fn in_state(s: State) -> Harness {
+        let h = Harness::new();
+        unsafe {
+            match s {
+                State::Instantiated => {}
+                State::InitializationMode => assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK),
+                State::StepComplete | State::StepFailed | State::Terminated => {
+                    assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+                    assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+                    if s == State::StepFailed {
+                        assert_eq!(h.set(U, -1.0), fmi2OK);
+                        assert_eq!(h.step(0.01), fmi2Discard);
+                    }
+                    if s == State::Terminated {
+                        assert_eq!(terminate::<Toy>(h.c), fmi2OK);
+                    }
+                }
+                State::Error => {
+                    assert_eq!(h.set(K, 0.0), fmi2OK);
+                    assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+                    assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2Error);
+                }
+            }
+        }
+        assert_eq!(h.state(), s);
+        h.clear_log();
+        h
+    }
+}
+
+impl Drop for Harness {
+    fn drop(&mut self) {
+        unsafe { free_instance::<Toy>(self.c) };
+    }
+}
+
+/// Reference-FMUs' masks (modelica/Reference-FMUs, src/fmi2Functions.c, `MASK_fmi2...`) for the
+/// states a co-simulation instance of ours can be in; written out here from their file, so that
+/// our table in `mask` is checked against an independent one, not against itself.
+fn reference_mask(function: &str) -> &'static [State] {
+    use State::*;
+    const FREE_INSTANCE: &[State] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    const GET_REAL: &[State] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    const SET_REAL: &[State] = &[Instantiated, InitializationMode, StepComplete];
+    const GET_STATUS: &[State] = &[StepComplete, StepFailed, Terminated];
+    match function {
+        "fmi2SetDebugLogging" => FREE_INSTANCE,
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => &[Instantiated],
+        "fmi2ExitInitializationMode" => &[InitializationMode],
+        "fmi2Terminate" => &[StepComplete, StepFailed],
+        "fmi2Reset" => FREE_INSTANCE,
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" => GET_REAL,
+        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => SET_REAL,
+        "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => FREE_INSTANCE,
+        "fmi2GetDirectionalDerivative" => GET_REAL,
+        "fmi2SetRealInputDerivatives" => &[Instantiated, InitializationMode, StepComplete],
+        "fmi2GetRealOutputDerivatives" => &[StepComplete, StepFailed, Terminated, Error],
+        "fmi2DoStep" => &[StepComplete],
+        "fmi2CancelStep" => &[], // StepInProgress only
+        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus" | "fmi2GetStringStatus" => GET_STATUS,
+        _ => panic!("no reference mask for {function}"),
+    }
+}
+
+/// Calls `function` on `c` with harmless arguments; returns its status.
+unsafe fn call_named(function: &str, c: fmi2Component, t: f64) -> fmi2Status {
+    let vr = [0u32];
+    let mut r = [0.0f64];
+    let mut i = [0i32];
+    let mut st = fmi2OK;
+    let mut size = 0usize;
+    match function {
+        "fmi2SetDebugLogging" => set_debug_logging::<Toy>(c, fmi2False, 0, std::ptr::null()),
+        "fmi2SetupExperiment" => setup_experiment::<Toy>(c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+        "fmi2EnterInitializationMode" => enter_initialization_mode::<Toy>(c),
+        "fmi2ExitInitializationMode" => exit_initialization_mode::<Toy>(c),
+        "fmi2Terminate" => terminate::<Toy>(c),
+        "fmi2Reset" => reset::<Toy>(c),
+        "fmi2GetReal" => get_real::<Toy>(c, vr.as_ptr(), 1, r.as_mut_ptr()),
+        "fmi2GetInteger" => get_integer::<Toy>(c, vr.as_ptr(), 0, i.as_mut_ptr()),
+        "fmi2GetBoolean" => get_boolean::<Toy>(c, vr.as_ptr(), 0, i.as_mut_ptr()),
+        "fmi2GetString" => get_string::<Toy>(c, vr.as_ptr(), 0, [std::ptr::null()].as_mut_ptr()),
+        "fmi2SetReal" => set_real::<Toy>(c, [U].as_ptr(), 1, [0.5].as_ptr()),
+        "fmi2SetInteger" => set_integer::<Toy>(c, vr.as_ptr(), 0, i.as_ptr()),
+        "fmi2SetBoolean" => set_boolean::<Toy>(c, vr.as_ptr(), 0, i.as_ptr()),
+        "fmi2SetString" => set_string::<Toy>(c, vr.as_ptr(), 0, [std::ptr::null()].as_ptr()),
+        "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => {
+            // Each of these needs a state; take one with the call itself when it is the one under
+            // test, so its own rule decides.
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            let inst = &mut *(c as *mut Instance<Toy>);
+            let state_now = inst.core.state;
+            let own = || Box::into_raw(Box::new(inst.core.clone())) as fmi2FMUstate;
+            let status = match function {
+                "fmi2GetFMUstate" => get_fmu_state::<Toy>(c, &mut s),
+                "fmi2SetFMUstate" => {
+                    s = own();
+                    set_fmu_state::<Toy>(c, s)
+                }
+                "fmi2FreeFMUstate" => {
+                    s = own();
+                    let st = free_fmu_state::<Toy>(c, &mut s);
+                    if st == fmi2OK {
+                        assert!(s.is_null());
+                    }
+                    st
+                }
+                "fmi2SerializedFMUstateSize" => {
+                    s = own();
+                    serialized_fmu_state_size::<Toy>(c, s, &mut size)
+                }
+                "fmi2SerializeFMUstate" => {
+                    s = own();
+                    let mut buf = vec![0 as fmi2Byte; 4096];
+                    serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr(), buf.len())
+                }
+                _ => {
+                    let bytes = serialize_core::<Toy>(&inst.core).unwrap();
+                    deserialize_fmu_state::<Toy>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+                }
+            };
+            if !s.is_null() {
+                drop(Box::from_raw(s as *mut Core<Toy>));
+            }
+            assert_eq!(inst.core.state, state_now, "{function} must not change the state");
+            status
+        }
+        "fmi2GetDirectionalDerivative" => get_directional_derivative::<Toy>(c),
+        "fmi2SetRealInputDerivatives" => set_real_input_derivatives::<Toy>(c),
+        "fmi2GetRealOutputDerivatives" => get_real_output_derivatives::<Toy>(c),
+        "fmi2DoStep" => do_step::<Toy>(c, t, 0.01, fmi2True),
+        "fmi2CancelStep" => cancel_step::<Toy>(c),
+        "fmi2GetStatus" => get_status::<Toy>(c, fmi2DoStepStatus, &mut st),
+        "fmi2GetRealStatus" => get_real_status::<Toy>(c, fmi2LastSuccessfulTime, r.as_mut_ptr()),
+        "fmi2GetIntegerStatus" => get_integer_status::<Toy>(c, fmi2DoStepStatus, i.as_mut_ptr()),
+        "fmi2GetBooleanStatus" => get_boolean_status::<Toy>(c, fmi2Terminated, i.as_mut_ptr()),
+        "fmi2GetStringStatus" => get_string_status::<Toy>(c, fmi2DoStepStatus, [std::ptr::null()].as_mut_ptr()),
+        _ => panic!("unknown function {function}"),
+    }
+}
+
+/// The functions that take an instance (fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion and
+/// fmi2GetTypesPlatform have no state to check).
+const WITH_INSTANCE: [&str; 30] = [
+    "fmi2SetDebugLogging", "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+    "fmi2Reset", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
+    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+];
+
+#[test]
+fn every_function_in_every_state_follows_the_reference_rules() {
+    assert_eq!(WITH_INSTANCE.len() + 4, crate::FMI2_FUNCTIONS.len());
+    for &f in &WITH_INSTANCE {
+        assert!(crate::FMI2_FUNCTIONS.contains(&f));
+        let legal = reference_mask(f);
+        for s in State::ALL {
+            let h = Harness::in_state(s);
+            let status = unsafe { call_named(f, h.c, h.time()) };
+            let refused = h.log().iter().any(|(st, m)| *st == fmi2Error && m.contains("must not be called in state"));
+            if legal.contains(&s) {
+                assert!(!refused, "{f} is legal in {} but was refused: {:?}", s.name(), h.log());
+            } else {
+                assert_eq!(status, fmi2Error, "{f} is illegal in {} but returned {status}", s.name());
+                assert!(refused, "{f} in {}: no message naming the state: {:?}", s.name(), h.log());
+                assert_eq!(h.state(), s, "{f}: a refused call must not change the state");
+            }
+        }
+    }
+}
+
+#[test]
+fn our_masks_are_the_reference_masks() {
+    let ours: [(&str, Mask); 12] = [
+        ("fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING),
+        ("fmi2SetupExperiment", mask::SETUP_EXPERIMENT),
+        ("fmi2EnterInitializationMode", mask::ENTER_INIT),
+        ("fmi2ExitInitializationMode", mask::EXIT_INIT),
+        ("fmi2Terminate", mask::TERMINATE),
+        ("fmi2Reset", mask::RESET),
+        ("fmi2GetReal", mask::GET),
+        ("fmi2SetReal", mask::SET),
+        ("fmi2GetFMUstate", mask::FMU_STATE),
+        ("fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE),
+        ("fmi2DoStep", mask::DO_STEP),
+        ("fmi2GetStatus", mask::GET_STATUS),
+    ];
+    for (f, m) in ours {
+        assert_eq!(m, Mask::of(reference_mask(f)), "{f}");
+    }
+    assert_eq!(mask::INPUT_DERIVATIVES, Mask::of(reference_mask("fmi2SetRealInputDerivatives")));
+    assert_eq!(mask::OUTPUT_DERIVATIVES, Mask::of(reference_mask("fmi2GetRealOutputDerivatives")));
+    assert_eq!(mask::CANCEL_STEP, Mask::of(reference_mask("fmi2CancelStep")));
+}
+
+#[test]
+fn the_state_transitions() {
+    let h = Harness::new();
+    unsafe {
+        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.state(), State::InitializationMode);
+        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.state(), State::StepComplete);
+        assert_eq!(h.set(U, 2.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2OK);
+        assert_eq!(h.get(Y), (fmi2OK, 1.0));
+        assert_eq!(h.set(U, -1.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2Discard);
+        assert_eq!(h.state(), State::StepFailed);
+        let mut term = fmi2False;
+        assert_eq!(get_boolean_status::<Toy>(h.c, fmi2Terminated, &mut term), fmi2OK);
+        assert_eq!(term, fmi2True);
+        let mut last = 0.0;
+        assert_eq!(get_real_status::<Toy>(h.c, fmi2LastSuccessfulTime, &mut last), fmi2OK);
+        assert_eq!(last, 0.5);
+        assert_eq!(terminate::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.state(), State::Terminated);
+        assert_eq!(reset::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.state(), State::Instantiated);
+    }
+}
+
+#[test]
+fn a_panic_is_an_error_with_its_message_and_the_instance_goes_to_error() {
+    let h = Harness::in_state(State::StepComplete);
+    assert_eq!(h.set(U, 13.0), fmi2OK);
+    assert_eq!(h.step(0.1), fmi2Error);
+    assert_eq!(h.state(), State::Error);
+    assert!(h.log().iter().any(|(s, m)| *s == fmi2Error && m.contains("panic: thirteen")), "{:?}", h.log());
+    // reset brings it back
+    assert_eq!(unsafe { reset::<Toy>(h.c) }, fmi2OK);
+    assert_eq!(h.state(), State::Instantiated);
+}
+
+#[test]
+fn blank_or_missing_instance_names_are_refused() {
+    let _shared = crate::statics::TEST_LOCK.read().unwrap_or_else(|e| e.into_inner());
+    let sink = Sink::default();
+    for name in ["", "   ", "\t"] {
+        assert!(new_instance(&sink, name).is_null(), "{name:?}");
+    }
+    assert!(sink.lock().unwrap().iter().all(|(s, m)| *s == fmi2Error && m.contains("instanceName")));
+    let f = callbacks(&sink);
+    let guid = CString::new(Toy::description().guid()).unwrap();
+    let c = unsafe { instantiate::<Toy>(std::ptr::null(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(c.is_null());
+}
+
+#[test]
+fn steps_that_do_not_advance_time_or_end_beyond_it_are_refused() {
+    let h = Harness::new();
+    unsafe {
+        assert_eq!(setup_experiment::<Toy>(h.c, fmi2False, 0.0, 1.0e6, fmi2False, 0.0), fmi2OK);
+        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+        // 1e-12 is below the spacing of doubles at 1e6 (1.2e-10)
+        assert_eq!(do_step::<Toy>(h.c, 1.0e6, 1.0e-12, fmi2True), fmi2Error);
+        assert!(h.log().iter().any(|(_, m)| m.contains("resolution")), "{:?}", h.log());
+        assert_eq!(h.time(), 1.0e6);
+    }
+    let h = Harness::new();
+    unsafe {
+        assert_eq!(setup_experiment::<Toy>(h.c, fmi2False, 0.0, 1.0e308, fmi2False, 0.0), fmi2OK);
+        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(do_step::<Toy>(h.c, 1.0e308, 1.0e308, fmi2True), fmi2Error);
+        assert!(h.log().iter().any(|(_, m)| m.contains("not a finite time")), "{:?}", h.log());
+    }
+}
+
+#[test]
+fn a_serialized_state_is_restored_only_exactly_as_written() {
+    let h = Harness::in_state(State::StepComplete);
+    assert_eq!(h.set(U, 2.0), fmi2OK);
+    assert_eq!(h.step(0.25), fmi2OK);
+    let good = serialize_core::<Toy>(unsafe { &(*(h.c as *const Instance<Toy>)).core }).unwrap();
+    let restore = |b: &[u8]| -> fmi2Status {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        let st = unsafe { deserialize_fmu_state::<Toy>(h.c, b.as_ptr() as *const fmi2Byte, b.len(), &mut s) };
+        if !s.is_null() {
+            unsafe { drop(Box::from_raw(s as *mut Core<Toy>)) };
+        }
+        st
+    };
+    assert_eq!(restore(&good), fmi2OK);
+    let mut longer = good.clone();
+    longer.push(0);
+    assert_eq!(restore(&longer), fmi2Error);
+    assert_eq!(restore(&good[..good.len() - 1]), fmi2Error);
+    assert_eq!(restore(&good[..5]), fmi2Error);
+    for bit in [0usize, 8 * 9, 8 * 17 + 3, 8 * (good.len() - 1) + 7, 8 * (STATE_HEADER + 4) + 1] {
+        let mut flipped = good.clone();
+        flipped[bit / 8] ^= 1 << (bit % 8);
+        assert_eq!(restore(&flipped), fmi2Error, "bit {bit}");
+    }
+    assert!(h.log().iter().filter(|(s, _)| *s == fmi2Error).count() >= 8);
+}
+
+#[test]
+fn computed_integers_lie_in_their_range_before_they_are_computed() {
+    use crate::description::{Enumeration, Start};
+    let d = Description {
+        model_name: "T",
+        model_identifier: "T",
+        description: "",
+        author: "",
+        version: "0",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
+        enumerations: vec![Enumeration { name: "E", description: "", items: &[("a", ""), ("b", "")] }],
+        variables: vec![
+            Variable { vr: 0, ..Variable::enumeration("e", 0, Causality::Output, Variability::Discrete, None, "") },
+            Variable { vr: 1, ..Variable::integer("n", Causality::Output, Variability::Discrete, None, "").range(Some(2.0), Some(5.0)) },
+            Variable { vr: 2, ..Variable::integer("m", Causality::Parameter, Variability::Fixed, Some(4), "") },
+        ],
+        guid_cache: Default::default(),
+    };
+    assert_eq!(d.variables[2].start, Start::Integer(4));
+    assert_eq!(Values::from_start(&d).integers, vec![1, 2, 4]);
+}
