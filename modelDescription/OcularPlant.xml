@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{0b11e8e2-82bf-5f1a-8c28-faf9ce81a88c}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OcularPlant" guid="{c114514c-dd9d-5c8b-96dd-e6f604ec4839}" description="Horizontal saccadic eye plant (Martin &amp; Schovanec, section 3): globe with lateral and medial rectus Hill-type musculotendons with muscle mass, driven by pulse-step innervation; the chapter&apos;s 10 states" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OcularPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -76,39 +76,39 @@
       <Real start="0.0" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="J_g" valueReference="11" causality="parameter" variability="fixed" description="Globe inertia J_g (Bahill 1980, Enderle &amp; Zhou 2010: 2.2e-3 N s2/m at r = 11 mm)">
-      <Real start="4.3069720952886844e-5" unit="gf.s2/deg" min="0.0"/>
+    <ScalarVariable name="J_g" valueReference="11" causality="parameter" variability="fixed" description="Globe inertia J_g (Bahill 1980, Enderle &amp; Zhou 2010: 2.2e-3 N s2/m at r = 11 mm). Bounds 1/10 to 10 times that: a 7.5 g globe of 12 mm radius (2/5 m r^2) is within a factor 2 of it">
+      <Real start="4.3069720952886844e-5" unit="gf.s2/deg" min="4.306972095288685e-6" max="0.00043069720952886844"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="B_g" valueReference="12" causality="parameter" variability="fixed" description="Globe viscosity B_g (Bahill 1980: 3.1 N s/m)">
-      <Real start="0.060689152251795095" unit="gf.s/deg" min="0.0"/>
+    <ScalarVariable name="B_g" valueReference="12" causality="parameter" variability="fixed" description="Globe viscosity B_g (Bahill 1980: 3.1 N s/m). Bounds 1/100 to 100 times that: the published values differ 10 times (Enderle &amp; Zhou 2010: 0.327 N s/m)">
+      <Real start="0.060689152251795095" unit="gf.s/deg" min="0.0006068915225179509" max="6.068915225179509"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="K_g" valueReference="13" causality="parameter" variability="fixed" description="Globe elasticity K_g (Bahill 1980: 25 N/m)">
-      <Real start="0.489428647191896" unit="gf/deg" min="0.0"/>
+    <ScalarVariable name="K_g" valueReference="13" causality="parameter" variability="fixed" description="Globe elasticity K_g (Bahill 1980: 25 N/m; Enderle &amp; Zhou 2010: 16.34 N/m). Bounds 1/100 to 100 times Bahill&apos;s">
+      <Real start="0.489428647191896" unit="gf/deg" min="0.00489428647191896" max="48.9428647191896"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="F0" valueReference="14" causality="parameter" variability="fixed" description="Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N)">
-      <Real start="150.00025492905328" unit="gf" min="0.0"/>
+    <ScalarVariable name="F0" valueReference="14" causality="parameter" variability="fixed" description="Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N). Bounds 1/10 to 10 times that (15-1500 gf; at 1/10 no innervation holds the eye 10 deg out)">
+      <Real start="150.00025492905328" unit="gf" min="15.000025492905328" max="1500.002549290533"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="M" valueReference="15" causality="parameter" variability="fixed" description="Mass of each rectus M">
-      <Real start="0.2545751826666667" unit="g" min="0.0"/>
+    <ScalarVariable name="M" valueReference="15" causality="parameter" variability="fixed" description="Mass of each rectus M (density 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0). Bounds 1/10 to 10 times that (0.025-2.5 g; MRI volumes of the human horizontal recti, about 0.7 cm3 (Clark &amp; Demer 2016), weigh 0.7 g); the muscle-mass mode&apos;s time constant is proportional to M, and below 1/10 the plant gets too stiff for the explicit integrator (initialization would end in its work budget)">
+      <Real start="0.2545751826666667" unit="g" min="0.025457518266666666" max="2.5457518266666668"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="B_pm" valueReference="16" causality="parameter" variability="fixed" description="Passive muscle viscosity B_pm (Enderle &amp; Zhou 2010, 0.5 N s/m)">
-      <Real start="0.009788572943837918" unit="gf.s/deg" min="0.0"/>
+    <ScalarVariable name="B_pm" valueReference="16" causality="parameter" variability="fixed" description="Passive muscle viscosity B_pm (Enderle &amp; Zhou 2010, 0.5 N s/m). Bounds 1/100 to 100 times that (Enderle&apos;s agonist viscosity, 5.6 N s/m, is 11 times it)">
+      <Real start="0.009788572943837918" unit="gf.s/deg" min="9.788572943837918e-5" max="0.9788572943837918"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="tau_act" valueReference="17" causality="parameter" variability="fixed" description="Activation time constant tau_1 (rising innervation)">
-      <Real start="0.018" unit="s" min="0.0" max="1.0"/>
+    <ScalarVariable name="tau_act" valueReference="17" causality="parameter" variability="fixed" description="Activation time constant tau_1 (rising innervation; calibrated to the main sequence, twice Enderle &amp; Zhou&apos;s 2010 9 ms). Bounds 1/10 to 10 times theirs">
+      <Real start="0.018" unit="s" min="0.0009" max="0.09"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="tau_deact" valueReference="18" causality="parameter" variability="fixed" description="Deactivation time constant tau_2 (falling innervation; Enderle &amp; Zhou 2010: 5.4 ms)">
-      <Real start="0.0054" unit="s" min="0.0" max="1.0"/>
+    <ScalarVariable name="tau_deact" valueReference="18" causality="parameter" variability="fixed" description="Deactivation time constant tau_2 (falling innervation; Enderle &amp; Zhou 2010: 5.4 ms). Bounds 1/10 to 10 times that">
+      <Real start="0.0054" unit="s" min="0.00054" max="0.054000000000000006"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="primary_innervation" valueReference="19" causality="parameter" variability="fixed" description="Innervation of both recti at the primary position (chapter: 0.17)">
+    <ScalarVariable name="primary_innervation" valueReference="19" causality="parameter" variability="fixed" description="Innervation of both recti at the primary position (chapter: 0.17; normalised, 0 &lt; n &lt; 1)">
       <Real start="0.17" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 23 -->

@@ -20,6 +20,7 @@ The reference model (`ChapterEyePlant`) is importable: scripts/bench_ocular.py t
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -419,7 +420,7 @@ def test_external_innervation_holds_primary_position():
     """neural_input = inputs with n1 = n2 = primary innervation: the eye stays at 0 (and inputs pass through)."""
     s = Slave(NAME)
     try:
-        p = s["primary_innervation"]
+        p = s.start("primary_innervation")
         s.init(neural_input="inputs", n1=p, n2=p)
         worst = 0.0
         for _ in range(3000):
@@ -438,7 +439,7 @@ def test_external_innervation_step_levels_hold_the_target(saccade10):
     u = saccade10.used
     s = Slave(NAME)
     try:
-        s.init(neural_input="inputs", n1=s["primary_innervation"], n2=s["primary_innervation"])
+        s.init(neural_input="inputs", n1=s.start("primary_innervation"), n2=s.start("primary_innervation"))
         th = []
         for _ in range(200):
             s.set(n1=u["step1_used"], n2=u["step2_used"])
@@ -488,6 +489,80 @@ def test_bad_input_is_an_error(values, word):
     status, log = rejected(values)
     assert status == 3, f"status {status} (expected fmi2Error) for {values}: {log}"
     assert word in log, log
+
+
+def bound(name: str, which: str) -> float:
+    """The min or max of a variable in the packaged modelDescription.xml."""
+    s = Slave(NAME)
+    try:
+        return float(getattr(s.vars[name], which))
+    finally:
+        s.fmu.freeInstance()
+
+
+def timed_init(values: dict) -> tuple[int, str, float, dict]:
+    """Sets `values` and initializes: (status of the first call that failed, or 0; error log;
+    seconds the set-up and initialization took; the used pulse-step on success)."""
+    s = Slave(NAME)
+    t0 = time.perf_counter()
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        try:
+            s.set(**values)
+            s.fmu.enterInitializationMode()
+            s.fmu.exitInitializationMode()
+        except FMICallException as e:
+            return e.status, s.log.text(), time.perf_counter() - t0, {}
+        dt = time.perf_counter() - t0
+        return 0, s.log.text(), dt, dict(zip(USED, s.get(*USED)))
+    finally:
+        s.fmu.freeInstance()
+
+
+def test_tiny_muscle_mass_is_refused_at_once():
+    """Issue 13 (fuzz): M = 6.5e-6 g was accepted and fmi2ExitInitializationMode spent 146 s in the
+    pulse-width search on the stiff plant. It is now below M's minimum: refused by fmi2SetReal with
+    fmi2Error and a message naming M (the work budget behind it is tested in biomech and below)."""
+    assert bound("M", "min") > 6.5e-6
+    status, log, dt, _ = timed_init({"M": 6.5e-6})
+    assert status == 3, f"status {status}: {log}"
+    assert "'M'" in log and "below its minimum" in log, log
+    assert dt < 3.0, f"{dt:.2f} s"
+
+
+def test_stiffest_muscle_mass_in_range_initializes_quickly():
+    """M at its minimum (the stiffest muscle mode the bounds allow): the 10 deg pulse-step is found,
+    in bounded time, and the saccade still lands on the target."""
+    m_min = bound("M", "min")
+    status, log, dt, used = timed_init({"M": m_min, "amplitude": 10.0})
+    assert status == 0, log
+    assert dt < 5.0, f"{dt:.2f} s"
+    r = run_fmu(t_end=0.3, M=m_min, amplitude=10.0)
+    assert abs(r.theta[-1] - 10.0) < 0.05, r.theta[-1]
+    assert np.max(r.theta) < 10.0 + 0.05
+
+
+STIFF_CORNER = {"M": "min", "F0": "max", "B_pm": "max", "J_g": "min", "B_g": "max", "tau_act": "min", "tau_deact": "min"}
+
+
+@pytest.mark.parametrize("amplitude", [10.0, -1.0])
+def test_stiff_corner_of_the_bounds_ends_initialization_in_bounded_time(amplitude):
+    """Every plant parameter at its stiff bound at once (globe time constant 1000 times, muscle mode
+    10 times shorter than the default's): fmi2ExitInitializationMode returns within a few seconds,
+    either with a pulse-step or with fmi2Error whose message says which budget ran out and which
+    parameter is the likely cause (without the budget the search took 0.6-1.3 s here and more than
+    a minute for M = 6.5e-6 g)."""
+    values = {k: bound(k, w) for k, w in STIFF_CORNER.items()}
+    status, log, dt, used = timed_init({**values, "amplitude": amplitude})
+    assert dt < 5.0, f"{dt:.2f} s: {log}"
+    assert status in (0, 3), f"status {status}: {log}"
+    if status == 3:
+        assert "work budget exceeded" in log or "no pulse width" in log, log
+        if "work budget exceeded" in log:
+            assert "integrator steps" in log and "likely cause" in log, log
+            assert any(f"{k} = " in log for k in STIFF_CORNER), log
+    else:
+        assert 0.0 < used["pulse_width_used"] <= 0.5, used
 
 
 def test_state_save_restore_is_bit_exact():

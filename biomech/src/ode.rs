@@ -66,7 +66,7 @@ pub struct OdeStats {
 fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
     match e {
         Error::BadInput { msg } => format!("bad input: {msg}"),
-        Error::MaxSteps { t, y } => format!("maximum step count reached at t = {t}, y = {y:?}"),
+        Error::MaxSteps { t, y } => format!("{CRATE_STEP_LIMIT} at t = {t}, y = {y:?}"),
         Error::StepSize { t, y } => format!("step size became too small at t = {t}, y = {y:?}"),
         Error::Stiffness { t, y } => {
             format!("stiffness detected at t = {t}, y = {y:?}: use an implicit method")
@@ -112,6 +112,18 @@ impl<F: ODE<f64, [f64; N]>, const N: usize> ODE<f64, [f64; N]> for Fsal<'_, F, N
 /// still within it; without this a proposal just short of the interval (0.91 ms of 1 ms,
 /// common on the monolithic gait model) costs a second, nearly empty, step.
 const STRETCH: f64 = 1.0 / 0.9;
+
+/// How the message of an integration stopped by `OdeOptions::max_steps` begins (see
+/// [`is_step_limit`]): the limit enforced by `drive`, and the crate's own (Radau5 keeps it).
+const STEP_LIMIT: &str = "more than";
+const CRATE_STEP_LIMIT: &str = "maximum step count reached";
+
+/// Whether an error message of [`integrate`] / [`integrate_hinted`] says that the call was
+/// stopped by its step limit `OdeOptions::max_steps` (and not by a failure of the method):
+/// callers that pass a remaining work budget as the step limit tell the two apart with it.
+pub fn is_step_limit(message: &str) -> bool {
+    (message.starts_with(STEP_LIMIT) && message.contains(" steps between t = ")) || message.starts_with(CRATE_STEP_LIMIT)
+}
 
 fn drive<const N: usize, S, F>(
     solver: &mut S,
@@ -164,7 +176,7 @@ where
         }
         if stats.accepted + stats.rejected > max_steps {
             return Err(format!(
-                "more than {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})",
+                "{STEP_LIMIT} {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})",
                 solver.t()
             ));
         }
@@ -337,6 +349,18 @@ mod tests {
         }
         assert!(a.2 < steps, "hinted {} steps, unhinted {steps}", a.2);
         assert!((a.0[1] - y[1]).abs() < 1e-6, "{:?} vs {y:?}", a.0);
+    }
+
+    #[test]
+    fn the_step_limit_is_told_apart_from_other_failures() {
+        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5] {
+            let mut y = [1.0, 0.0];
+            let opts = OdeOptions { method, rtol: 1e-10, atol: 1e-12, max_steps: 3 };
+            let e = integrate(&Decay(50.0), 0.0, 10.0, &mut y, &opts).unwrap_err();
+            assert!(is_step_limit(&e), "{method:?}: {e}");
+        }
+        let e = integrate(&Decay(1.0), 1.0, 1.0, &mut [1.0, 0.0], &OdeOptions::default()).unwrap_err();
+        assert!(!is_step_limit(&e), "{e}");
     }
 
     #[test]

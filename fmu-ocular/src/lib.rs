@@ -61,6 +61,11 @@ fn build() -> (Description, Vrs) {
     ];
     let neural_input = t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
     let pulse_step = t.add(Variable::enumeration("pulse_step", E_SOURCE, C::Parameter, V::Fixed, Some(1), "How the internal pulse-step is set (neural_input = pulse_step)"));
+    // Pulse-step parameters: innervations are normalised to [0, 1]; a pulse is at most
+    // biomech's MAX_PULSE_WIDTH = 0.5 s (the longest saccades last ~150 ms); the amplitude is
+    // where the main sequence and the rule hold (|A| <= 30 deg); the mismatch factors go to 5
+    // (a product beyond 0.5 s or an innervation beyond 1 is refused at initialization); the
+    // onset is simulation time, bounded only so that a mistyped value is caught.
     let amplitude = t.add(par("amplitude", 10.0, "deg", Some(-30.0), Some(30.0), "Saccade amplitude A from the primary position (pulse_step = rule; 0.5 <= |A|; the main sequence holds to about 20 deg); positive abducts"));
     let onset = t.add(par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"));
     let pulse_width_factor = t.add(par("pulse_width_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)"));
@@ -72,15 +77,99 @@ fn build() -> (Description, Vrs) {
         t.add(par("step2", d.primary_innervation, "1", Some(0.0), Some(1.0), "Medial rectus innervation after the pulse (pulse_step = explicit)")),
     ];
     let antagonist_pulse = t.add(par("antagonist_pulse", d.rule.antagonist_pulse, "1", Some(0.0), Some(1.0), "Antagonist innervation during the pulse (0: inhibited, Enderle & Zhou 2010)"));
-    let j_g = t.add(par("J_g", d.j_g, "gf.s2/deg", Some(0.0), None, "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm)"));
-    let b_g = t.add(par("B_g", d.b_g, "gf.s/deg", Some(0.0), None, "Globe viscosity B_g (Bahill 1980: 3.1 N s/m)"));
-    let k_g = t.add(par("K_g", d.k_g, "gf/deg", Some(0.0), None, "Globe elasticity K_g (Bahill 1980: 25 N/m)"));
-    let f0 = t.add(par("F0", m.f0, "gf", Some(0.0), None, "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N)"));
-    let mass = t.add(par("M", m.mass, "g", Some(0.0), None, "Mass of each rectus M"));
-    let b_pm = t.add(par("B_pm", m.b_pm, "gf.s/deg", Some(0.0), None, "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m)"));
-    let tau_act = t.add(par("tau_act", d.tau_act, "s", Some(0.0), Some(1.0), "Activation time constant tau_1 (rising innervation)"));
-    let tau_deact = t.add(par("tau_deact", d.tau_deact, "s", Some(0.0), Some(1.0), "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms)"));
-    let primary_innervation = t.add(par("primary_innervation", d.primary_innervation, "1", Some(0.0), Some(1.0), "Innervation of both recti at the primary position (chapter: 0.17)"));
+    // Bounds of the plant parameters: every one is a factor of its published value, wide
+    // enough for every published set and for parameter studies, narrow enough that the plant
+    // stays a human eye (and the pulse-width search of the initialization within its budget,
+    // biomech::ocular::sim::PULSE_WIDTH_STEP_BUDGET, which still ends anything beyond it in
+    // fmi2Error). The stiffest direction is the muscle-mass mode, time constant
+    // M/(g (F0 (1 + 1/A)/v0 + B_pm rho)) = 4.5e-5 s by default: M/10, F0 x10 and B_pm x10 at
+    // once (with J_g/10 and the shortest time constants) need 10 times the default's work, and
+    // M = 6.5e-6 g (4e4 times shorter, the fuzz finding of issue 13) is refused here.
+    let j_g = t.add(par(
+        "J_g",
+        d.j_g,
+        "gf.s2/deg",
+        Some(d.j_g / 10.0),
+        Some(d.j_g * 10.0),
+        "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm). Bounds 1/10 to 10 times that: \
+         a 7.5 g globe of 12 mm radius (2/5 m r^2) is within a factor 2 of it",
+    ));
+    let b_g = t.add(par(
+        "B_g",
+        d.b_g,
+        "gf.s/deg",
+        Some(d.b_g / 100.0),
+        Some(d.b_g * 100.0),
+        "Globe viscosity B_g (Bahill 1980: 3.1 N s/m). Bounds 1/100 to 100 times that: the published values differ \
+         10 times (Enderle & Zhou 2010: 0.327 N s/m)",
+    ));
+    let k_g = t.add(par(
+        "K_g",
+        d.k_g,
+        "gf/deg",
+        Some(d.k_g / 100.0),
+        Some(d.k_g * 100.0),
+        "Globe elasticity K_g (Bahill 1980: 25 N/m; Enderle & Zhou 2010: 16.34 N/m). Bounds 1/100 to 100 times Bahill's",
+    ));
+    let f0 = t.add(par(
+        "F0",
+        m.f0,
+        "gf",
+        Some(m.f0 / 10.0),
+        Some(m.f0 * 10.0),
+        "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N). Bounds 1/10 to 10 times that \
+         (15-1500 gf; at 1/10 no innervation holds the eye 10 deg out)",
+    ));
+    let mass = t.add(par(
+        "M",
+        m.mass,
+        "g",
+        Some(m.mass / 10.0),
+        Some(m.mass * 10.0),
+        "Mass of each rectus M (density 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0). Bounds 1/10 to 10 times that \
+         (0.025-2.5 g; MRI volumes of the human horizontal recti, about 0.7 cm3 (Clark & Demer 2016), weigh 0.7 g); \
+         the muscle-mass mode's time constant is proportional to M, and below 1/10 the plant gets too stiff for the \
+         explicit integrator (initialization would end in its work budget)",
+    ));
+    let b_pm = t.add(par(
+        "B_pm",
+        m.b_pm,
+        "gf.s/deg",
+        Some(m.b_pm / 100.0),
+        Some(m.b_pm * 100.0),
+        "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m). Bounds 1/100 to 100 times that \
+         (Enderle's agonist viscosity, 5.6 N s/m, is 11 times it)",
+    ));
+    // Time constants: 1/10 to 10 times Enderle & Zhou's (2010) 9 ms activation and 5.4 ms
+    // deactivation (the default activation, 18 ms, is calibrated at twice theirs).
+    const ENDERLE_TAU_ACT: f64 = 9e-3;
+    let tau_act = t.add(par(
+        "tau_act",
+        d.tau_act,
+        "s",
+        Some(ENDERLE_TAU_ACT / 10.0),
+        Some(ENDERLE_TAU_ACT * 10.0),
+        "Activation time constant tau_1 (rising innervation; calibrated to the main sequence, twice Enderle & Zhou's \
+         2010 9 ms). Bounds 1/10 to 10 times theirs",
+    ));
+    let tau_deact = t.add(par(
+        "tau_deact",
+        d.tau_deact,
+        "s",
+        Some(d.tau_deact / 10.0),
+        Some(d.tau_deact * 10.0),
+        "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms). Bounds 1/10 to 10 times that",
+    ));
+    // Innervations are normalised firing rates, [0, 1] by definition (0 and 1 themselves are
+    // refused at initialization for the primary level: the eye could not be held).
+    let primary_innervation = t.add(par(
+        "primary_innervation",
+        d.primary_innervation,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Innervation of both recti at the primary position (chapter: 0.17; normalised, 0 < n < 1)",
+    ));
     let calc = |name, unit, desc| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc);
     let used_width = t.add(calc("pulse_width_used", "s", "Pulse width in use (from the rule, with its mismatch factor, or explicit)"));
     let used_height = t.add(calc("pulse_height_used", "1", "Agonist pulse height in use"));
@@ -176,9 +265,12 @@ pub struct OcularFmu {
 
 fn failure(e: OcularError) -> Failure {
     match e {
-        OcularError::InvalidParameter { .. } | OcularError::InvalidPulseStep { .. } | OcularError::Muscle(_) | OcularError::NoPulseWidth { .. } | OcularError::NoEquilibrium { .. } => {
-            Failure::Error(e.to_string())
-        }
+        OcularError::InvalidParameter { .. }
+        | OcularError::InvalidPulseStep { .. }
+        | OcularError::Muscle(_)
+        | OcularError::NoPulseWidth { .. }
+        | OcularError::NoEquilibrium { .. }
+        | OcularError::BudgetExceeded { .. } => Failure::Error(e.to_string()),
         _ => Failure::Discard(e.to_string()),
     }
 }
@@ -347,4 +439,7 @@ gram-force and mm. Muscle 1 is the lateral rectus (agonist of an abducting sacca
 After fmi2ExitInitializationMode the plant is in static equilibrium with the innervation before the pulse (or the start inputs). \
 With pulse_step = rule the pulse-step for the amplitude is derived, not tuned: the step levels hold the eye at the target \
 (a static-equilibrium solve), the burst height is fixed, and the width is solved so that the eye lands on the target; \
-pulse_width_factor and pulse_height_factor mismatch it (Figure 7). Parameter sources: biomech/src/ocular.</p>";
+pulse_width_factor and pulse_height_factor mismatch it (Figure 7). The width search has a fixed work budget \
+(integrator steps per trial width and in all, 20 and 15 times what the default plant needs): a plant too stiff for it \
+ends fmi2ExitInitializationMode in fmi2Error with a message naming the likely parameter. Every plant parameter is \
+bounded to a factor of its published value (see the variable descriptions). Parameter sources: biomech/src/ocular.</p>";

@@ -24,6 +24,10 @@ pub enum OcularError {
     NonFiniteState { why: String },
     /// The ODE solver failed.
     Integration { why: String },
+    /// A bounded computation (the pulse-width search of `OcularPlant::pulse_step_for`) used
+    /// up its fixed work budget: `what` says which budget, `likely_cause` which parameter
+    /// most probably made the plant that expensive (too stiff for the explicit integrator).
+    BudgetExceeded { what: String, likely_cause: String },
 }
 
 impl fmt::Display for OcularError {
@@ -48,6 +52,9 @@ impl fmt::Display for OcularError {
             ),
             OcularError::NonFiniteState { why } => write!(f, "invalid eye plant state: {why}"),
             OcularError::Integration { why } => write!(f, "eye plant ODE integration failed: {why}"),
+            OcularError::BudgetExceeded { what, likely_cause } => {
+                write!(f, "eye plant work budget exceeded: {what}; likely cause: {likely_cause}")
+            }
         }
     }
 }

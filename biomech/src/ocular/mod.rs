@@ -74,6 +74,10 @@
 //! innervation `n0 ± s` (floor 0), s by bisection. Pulse: agonist at the burst level,
 //! antagonist fully inhibited (Enderle). Width: bisection so that the largest excursion
 //! equals the target (longer overshoots, shorter stops short: both glissades).
+//! The search's work is bounded (`sim::PULSE_WIDTH_LANDING_STEP_BUDGET`,
+//! `sim::PULSE_WIDTH_STEP_BUDGET`, 22 and 15 times what the default plant needs): a plant
+//! too stiff for the explicit integrator ends it in [`OcularError::BudgetExceeded`], which
+//! names the parameter most likely at fault ([`OcularPlant::likely_stiffness_cause`]).
 //!
 //! # Integrator
 //!

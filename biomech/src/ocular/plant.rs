@@ -106,29 +106,41 @@ fn path_sign(i: usize) -> f64 {
 }
 
 /// Bisection on a bracketing interval (f(lo), f(hi) of opposite sign). Returns the root to
-/// `xtol` or after `max_iter` halvings; robust for the monotone residuals used here.
-pub(crate) fn bisect(mut f: impl FnMut(f64) -> f64, mut lo: f64, mut hi: f64, xtol: f64) -> Result<f64, String> {
+/// `xtol` or after 200 halvings; robust for the monotone residuals used here.
+pub(crate) fn bisect(f: impl FnMut(f64) -> f64, lo: f64, hi: f64, xtol: f64) -> Result<f64, String> {
+    bisect_limited(f, lo, hi, xtol, 200).map(|(x, _)| x)
+}
+
+/// As [`bisect`] with at most `max_iter` halvings: returns the root and whether it met
+/// `xtol` (false: the halvings ran out first, the root is the midpoint of the last bracket).
+pub(crate) fn bisect_limited(
+    mut f: impl FnMut(f64) -> f64,
+    mut lo: f64,
+    mut hi: f64,
+    xtol: f64,
+    max_iter: usize,
+) -> Result<(f64, bool), String> {
     let (mut flo, fhi) = (f(lo), f(hi));
     if !(flo.is_finite() && fhi.is_finite()) {
         return Err(format!("residual is not finite at the bracket ends ({flo}, {fhi})"));
     }
     if flo == 0.0 {
-        return Ok(lo);
+        return Ok((lo, true));
     }
     if fhi == 0.0 {
-        return Ok(hi);
+        return Ok((hi, true));
     }
     if flo.signum() == fhi.signum() {
         return Err(format!("no sign change on [{lo}, {hi}]: residuals {flo}, {fhi}"));
     }
-    for _ in 0..200 {
+    for _ in 0..max_iter {
         let mid = 0.5 * (lo + hi);
         let fm = f(mid);
         if !fm.is_finite() {
             return Err(format!("residual is not finite at {mid}"));
         }
         if fm == 0.0 {
-            return Ok(mid);
+            return Ok((mid, true));
         }
         if fm.signum() == flo.signum() {
             lo = mid;
@@ -137,10 +149,10 @@ pub(crate) fn bisect(mut f: impl FnMut(f64) -> f64, mut lo: f64, mut hi: f64, xt
             hi = mid;
         }
         if (hi - lo).abs() <= xtol {
-            break;
+            return Ok((0.5 * (lo + hi), true));
         }
     }
-    Ok(0.5 * (lo + hi))
+    Ok((0.5 * (lo + hi), (hi - lo).abs() <= xtol))
 }
 
 /// The horizontal eye plant: validated parameters and the curves fitted once from them.

@@ -4,11 +4,74 @@
 use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
-use crate::ode::{integrate, OdeOptions, OdeStats};
+use crate::ode::{integrate, is_step_limit, OdeOptions, OdeStats};
 
 use super::neural::{NeuralDrive, PulseStep};
-use super::plant::{bisect, OcularPlant, OcularState, N_STATES};
+use super::params::G_MM;
+use super::plant::{bisect_limited, OcularPlant, OcularState, N_STATES};
 use super::{OcularError, OcularParams};
+
+/// Work budget of the pulse-width search ([`OcularPlant::pulse_step_between`], run by the
+/// FMU's fmi2ExitInitializationMode with pulse_step = rule), in integrator steps (accepted +
+/// rejected): at most [`PULSE_WIDTH_LANDING_STEP_BUDGET`] in each of its landing simulations
+/// (the pulse and 150 ms after it, one per trial width) and [`PULSE_WIDTH_STEP_BUDGET`] in
+/// all. When either is used up the search stops with [`OcularError::BudgetExceeded`], naming
+/// the parameter that most likely made the plant too stiff, instead of running on (a muscle
+/// mass M = 6.5e-6 g once took 146 s here: its muscle mode is 4e4 times faster than the
+/// default's, and the explicit integrator's steps 4e4 times shorter).
+///
+/// Measured (`pulse_width_search_work_is_bounded` in the tests prints it): the default plant
+/// needs at most 2 746 steps in one landing simulation and 68 046 in all (30 deg, the largest
+/// amplitude the FMU accepts; 1 999 and 42 752 for the 10 deg saccade of Figures 6 and 7), in
+/// 22-27 landing simulations. The budgets are 21.8 and 14.7 times the 30 deg figures (30 and
+/// 23 times the 10 deg ones) and never bind for the default plant (the same pulse-step bit
+/// for bit as without them, tested). Inside the FMU's parameter bounds one parameter at its
+/// stiff end needs at most 11 482 steps per landing and 281 025 in all (M at 1/10 of its
+/// default, 30 deg), and the corner with M/10, F0 x10, B_pm x10, J_g/10 and the shortest time
+/// constants together 28 605 and 670 543; corners with B_g x100 on top of those (globe time
+/// constant 1000 times the default's) exceed the budget and end in the error. At 0.3-0.8 µs
+/// per step (release build; a stiff plant rejects more steps) a hopeless search stops within
+/// about 0.05 s (per landing simulation) to 0.8 s (in all).
+pub const PULSE_WIDTH_LANDING_STEP_BUDGET: usize = 60_000;
+
+/// See [`PULSE_WIDTH_LANDING_STEP_BUDGET`].
+pub const PULSE_WIDTH_STEP_BUDGET: usize = 1_000_000;
+
+/// What the default plant needs (see [`PULSE_WIDTH_LANDING_STEP_BUDGET`]), for the messages.
+const DEFAULT_LANDING_STEPS: usize = 2_746;
+const DEFAULT_SEARCH_STEPS: usize = 68_046;
+
+/// Limits of one pulse-width search, in integrator steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct SearchLimits {
+    pub per_landing: usize,
+    pub total: usize,
+}
+
+impl SearchLimits {
+    pub const DEFAULT: Self = Self { per_landing: PULSE_WIDTH_LANDING_STEP_BUDGET, total: PULSE_WIDTH_STEP_BUDGET };
+    #[cfg(test)]
+    pub const UNLIMITED: Self = Self { per_landing: usize::MAX, total: usize::MAX };
+}
+
+/// The work one pulse-width search did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(crate) struct SearchWork {
+    /// Integrator steps (accepted + rejected) in all.
+    pub steps: usize,
+    /// Landing simulations (trial widths).
+    pub landings: usize,
+    /// Most integrator steps of one landing simulation.
+    pub max_landing_steps: usize,
+}
+
+/// Most halvings of the pulse-width bisection. The bracket is at most 0.3 s wide and the
+/// tolerance 1e-7 s, so 22 halvings always reach it (the default plant: 18-19); the cap
+/// bounds the search independently of the tolerance, and running out of it is an error.
+pub const PULSE_WIDTH_MAX_BISECTIONS: usize = 40;
+
+/// Pulse-width tolerance of the bisection [s].
+const PULSE_WIDTH_TOL: f64 = 1e-7;
 
 /// The plant with innervations held constant over one integration segment.
 struct HeldOde<'a> {
@@ -164,10 +227,136 @@ impl Trajectory {
     }
 }
 
+/// A budget of integrator steps: `left` steps remain; [`Budget::unlimited`] never binds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Budget {
+    left: usize,
+    /// Steps used so far (for the report).
+    used: usize,
+}
+
+impl Budget {
+    fn unlimited() -> Self {
+        Self { left: usize::MAX, used: 0 }
+    }
+    fn of(steps: usize) -> Self {
+        Self { left: steps, used: 0 }
+    }
+}
+
+/// A parameter value for a message: plain in [1e-3, 1e4), in exponent form otherwise.
+fn num(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e4).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 impl OcularPlant {
-    fn integrate_held(&self, x: &mut [f64; N_STATES], t0: f64, t1: f64, n: [f64; 2], opts: &OdeOptions) -> Result<OdeStats, OcularError> {
+    /// Integrates one segment of constant innervation within the step budget: the
+    /// integrator's own step limit of the call is `min(ode.max_steps, budget.left)`, and an
+    /// integration stopped by the budget (not by `ode.max_steps`) is
+    /// [`OcularError::BudgetExceeded`].
+    fn integrate_held(
+        &self,
+        x: &mut [f64; N_STATES],
+        t0: f64,
+        t1: f64,
+        n: [f64; 2],
+        opts: &OdeOptions,
+        budget: &mut Budget,
+    ) -> Result<OdeStats, OcularError> {
         let ode = HeldOde { plant: self, n };
-        integrate(&ode, t0, t1, x, opts).map_err(|why| OcularError::Integration { why })
+        let binding = budget.left < opts.max_steps;
+        let exceeded = |used: usize| OcularError::BudgetExceeded {
+            what: format!("more than {used} integrator steps"),
+            likely_cause: self.likely_stiffness_cause(),
+        };
+        if budget.left == 0 {
+            return Err(exceeded(budget.used));
+        }
+        let limited = OdeOptions { max_steps: opts.max_steps.min(budget.left), ..*opts };
+        match integrate(&ode, t0, t1, x, &limited) {
+            Ok(st) => {
+                let steps = st.accepted + st.rejected;
+                budget.left = budget.left.saturating_sub(steps);
+                budget.used = budget.used.saturating_add(steps);
+                Ok(st)
+            }
+            Err(why) if binding && is_step_limit(&why) => {
+                budget.used = budget.used.saturating_add(budget.left);
+                budget.left = 0;
+                Err(exceeded(budget.used))
+            }
+            Err(why) => Err(OcularError::Integration { why }),
+        }
+    }
+
+    /// Time constants [s] of the plant's fast modes, from its linearisation:
+    /// `[muscle, globe, activation]`. Muscle: the muscle-mass mode of
+    /// `(M/g) l_m'' = −(F0 (1 + 1/A)/v0 + B_pm ρ) l_m' + …` (Hill's slope at v = 0 and full
+    /// activation plus the passive viscosity), `M/(g c)`, the shortest of the two muscles;
+    /// globe: `min(J_g/B_g, sqrt(J_g/(K_g + 2 k_s)))` (damping and the stiffest globe-tendon
+    /// oscillation); activation: `min(τ_act, τ_deact)`. The explicit integrator's step is of
+    /// the order of the shortest (default plant: 4.5e-5 s, the muscle mode).
+    pub fn fast_time_constants(params: &OcularParams) -> [f64; 3] {
+        let rho = super::params::deg_per_mm(params.radius);
+        let muscle = params
+            .muscles
+            .iter()
+            .map(|m| m.mass / (G_MM * (m.f0 * (1.0 + 1.0 / m.hill_a) / m.v0 + m.b_pm * rho)))
+            .fold(f64::INFINITY, f64::min);
+        let k_t: f64 = params.muscles.iter().map(|m| m.k_s).sum();
+        let damping = if params.b_g > 0.0 { params.j_g / params.b_g } else { f64::INFINITY };
+        let globe = damping.min((params.j_g / (params.k_g + k_t)).sqrt());
+        [muscle, globe, params.tau_act.min(params.tau_deact)]
+    }
+
+    /// Which parameter most likely makes this plant expensive to integrate: the fast mode
+    /// that is shortest relative to the default plant's, and in it the parameter that moved
+    /// furthest in the stiff direction (names as the FMU's variables).
+    pub fn likely_stiffness_cause(&self) -> String {
+        let (p, d) = (&self.params, OcularParams::default());
+        let (now, def) = (Self::fast_time_constants(p), Self::fast_time_constants(&d));
+        let ratio: Vec<f64> = (0..3).map(|k| def[k] / now[k]).collect();
+        let k = (0..3).fold(0, |best, k| if ratio[k] > ratio[best] { k } else { best });
+        if ratio[k].is_nan() || ratio[k] <= 1.0 {
+            return format!(
+                "no parameter makes the plant stiffer than the default (fastest time constant {:.3e} s, default {:.3e} s); \
+                 check the amplitude and the pulse-step rule",
+                now.iter().cloned().fold(f64::INFINITY, f64::min),
+                def.iter().cloned().fold(f64::INFINITY, f64::min)
+            );
+        }
+        let (m, md) = (&p.muscles[0], &d.muscles[0]);
+        let rho = self.rho;
+        // Each candidate: (how far it moved in the stiff direction, description).
+        let candidates: Vec<(f64, String)> = match k {
+            0 => vec![
+                (md.mass / m.mass, format!("muscle mass M = {} g (default {:.4} g)", num(m.mass), md.mass)),
+                (m.f0 / md.f0, format!("maximal active tension F0 = {} gf (default {:.1} gf)", num(m.f0), md.f0)),
+                (
+                    (m.b_pm * rho) / (md.f0 * (1.0 + 1.0 / md.hill_a) / md.v0 + md.b_pm * rho),
+                    format!("passive muscle viscosity B_pm = {} gf.s/deg (default {:.4} gf.s/deg)", num(m.b_pm), md.b_pm),
+                ),
+            ],
+            1 => vec![
+                (d.j_g / p.j_g, format!("globe inertia J_g = {} gf.s2/deg (default {:.3e})", num(p.j_g), d.j_g)),
+                (p.b_g / d.b_g, format!("globe viscosity B_g = {} gf.s/deg (default {:.4})", num(p.b_g), d.b_g)),
+            ],
+            _ => vec![
+                (d.tau_act / p.tau_act, format!("activation time constant tau_act = {} s (default {} s)", num(p.tau_act), d.tau_act)),
+                (d.tau_deact / p.tau_deact, format!("deactivation time constant tau_deact = {} s (default {} s)", num(p.tau_deact), d.tau_deact)),
+            ],
+        };
+        let which = candidates.iter().fold(&candidates[0], |best, c| if c.0 > best.0 { c } else { best });
+        let mode = ["the muscle-mass mode M/(g (F0 (1 + 1/A)/v0 + B_pm rho))", "the globe mode min(J_g/B_g, sqrt(J_g/(K_g + 2 k_s)))", "activation min(tau_act, tau_deact)"][k];
+        format!(
+            "{}: {mode} has time constant {:.3e} s against {:.3e} s in the default plant ({:.2e} times shorter), \
+             and the explicit integrator's steps must be of that order",
+            which.1, now[k], def[k], ratio[k]
+        )
     }
 
     /// Advances `state` from `t` to `t + h` (a co-simulation doStep). With
@@ -175,6 +364,11 @@ impl OcularPlant {
     /// inside the step; with [`NeuralDrive::Held`] the innervations are constant over the
     /// step. On error the state is left unchanged.
     pub fn advance(&self, state: &mut OcularState, t: f64, h: f64, drive: NeuralDrive<'_>) -> Result<OdeStats, OcularError> {
+        self.advance_within(state, t, h, drive, &mut Budget::unlimited())
+    }
+
+    /// [`OcularPlant::advance`] within a step budget.
+    fn advance_within(&self, state: &mut OcularState, t: f64, h: f64, drive: NeuralDrive<'_>, budget: &mut Budget) -> Result<OdeStats, OcularError> {
         if !t.is_finite() {
             return Err(OcularError::InvalidInput { name: "t", value: t, why: "time must be finite".into() });
         }
@@ -189,7 +383,7 @@ impl OcularPlant {
         let t1 = t + h;
         let mut seg = |x: &mut [f64; N_STATES], a: f64, b: f64, n: [f64; 2]| -> Result<(), OcularError> {
             if b > a {
-                let st = self.integrate_held(x, a, b, n, &opts)?;
+                let st = self.integrate_held(x, a, b, n, &opts, budget)?;
                 total.accepted += st.accepted;
                 total.rejected += st.rejected;
                 total.f_evals += st.f_evals;
@@ -216,6 +410,11 @@ impl OcularPlant {
     /// Simulates from `x0` at t = 0 to `t_end` under the pulse-step, sampling every
     /// `dt_out` (the last sample is at `t_end`).
     pub fn simulate_from(&self, x0: OcularState, pulse: &PulseStep, t_end: f64, dt_out: f64) -> Result<Trajectory, OcularError> {
+        self.simulate_within(x0, pulse, t_end, dt_out, &mut Budget::unlimited())
+    }
+
+    /// [`OcularPlant::simulate_from`] within a step budget.
+    fn simulate_within(&self, x0: OcularState, pulse: &PulseStep, t_end: f64, dt_out: f64, budget: &mut Budget) -> Result<Trajectory, OcularError> {
         pulse.validate()?;
         if !(t_end.is_finite() && t_end > 0.0) {
             return Err(OcularError::InvalidInput { name: "t_end", value: t_end, why: "end time must be positive and finite [s]".into() });
@@ -236,7 +435,7 @@ impl OcularPlant {
         let mut t = 0.0;
         for k in 1..=n_out {
             let tk = (k as f64 * dt_out).min(t_end);
-            self.advance(&mut s, t, tk - t, NeuralDrive::PulseStep(pulse))?;
+            self.advance_within(&mut s, t, tk - t, NeuralDrive::PulseStep(pulse), budget)?;
             t = tk;
             traj.t.push(t);
             traj.x.push(s);
@@ -267,7 +466,18 @@ impl OcularPlant {
     ///    equals the target: a longer pulse overshoots (the eye then drifts back, a
     ///    glissade), a shorter one stops short (and drifts on), so the root is the pulse
     ///    after which the eye stops on the target with neither.
+    ///
+    /// The search's work is bounded: at most [`PULSE_WIDTH_LANDING_STEP_BUDGET`] integrator
+    /// steps per trial width, [`PULSE_WIDTH_STEP_BUDGET`] in all and
+    /// [`PULSE_WIDTH_MAX_BISECTIONS`] halvings, beyond which it is
+    /// [`OcularError::BudgetExceeded`] (a plant too stiff for the explicit integrator).
     pub fn pulse_step_between(&self, from_deg: f64, to_deg: f64) -> Result<PulseStep, OcularError> {
+        self.pulse_step_counted(from_deg, to_deg, SearchLimits::DEFAULT).map(|(p, _)| p)
+    }
+
+    /// [`OcularPlant::pulse_step_between`] within the given limits; also returns the work
+    /// the search did.
+    pub(crate) fn pulse_step_counted(&self, from_deg: f64, to_deg: f64, limits: SearchLimits) -> Result<(PulseStep, SearchWork), OcularError> {
         let amp = to_deg - from_deg;
         if !(amp.is_finite() && from_deg.is_finite()) {
             return Err(OcularError::InvalidInput { name: "amplitude", value: amp, why: "amplitude must be finite [deg]".into() });
@@ -291,7 +501,38 @@ impl OcularPlant {
         }
         let x0 = self.state_at(from_deg, initial)?;
         let template = PulseStep::reciprocal(agonist, 0.0, 0.0, initial, rule.pulse_height, rule.antagonist_pulse, step)?;
-        let landing = |w: f64| -> Result<f64, OcularError> { self.landing_error(&x0, &template, w, to_deg) };
+        let work = std::cell::Cell::new(SearchWork::default());
+        let landing = |w: f64| -> Result<f64, OcularError> {
+            let mut wk = work.get();
+            let left = limits.total.saturating_sub(wk.steps);
+            let per = limits.per_landing.min(left);
+            let mut b = Budget::of(per);
+            wk.landings += 1;
+            let r = self.landing_error(&x0, &template, w, to_deg, &mut b);
+            wk.steps += b.used;
+            wk.max_landing_steps = wk.max_landing_steps.max(b.used);
+            work.set(wk);
+            r.map_err(|e| match e {
+                OcularError::BudgetExceeded { likely_cause, .. } => {
+                    let which = if per < limits.per_landing {
+                        format!("its budget of {} integrator steps in all", limits.total)
+                    } else {
+                        format!("its budget of {} integrator steps per landing simulation", limits.per_landing)
+                    };
+                    OcularError::BudgetExceeded {
+                        what: format!(
+                            "the pulse-width search for a {amp} deg saccade (fmi2ExitInitializationMode with pulse_step = rule) \
+                             needs more than {which} (stopped in landing simulation {} at pulse width {w} s after {} steps; \
+                             the default plant needs at most {DEFAULT_LANDING_STEPS} per landing simulation and \
+                             {DEFAULT_SEARCH_STEPS} in all)",
+                            wk.landings, wk.steps
+                        ),
+                        likely_cause,
+                    }
+                }
+                other => other,
+            })
+        };
         // Bracket: a short burst lands short; double the width until it lands long.
         let mut lo = 1e-3;
         let elo = landing(lo)?;
@@ -311,7 +552,7 @@ impl OcularPlant {
             }
         }
         let mut err = None;
-        let w = bisect(
+        let w = bisect_limited(
             |w| match landing(w) {
                 Ok(e) => e,
                 Err(e) => {
@@ -321,21 +562,32 @@ impl OcularPlant {
             },
             lo,
             hi,
-            1e-7,
+            PULSE_WIDTH_TOL,
+            PULSE_WIDTH_MAX_BISECTIONS,
         );
         if let Some(e) = err {
             return Err(e);
         }
-        let w = w.map_err(|why| OcularError::NoPulseWidth { amplitude: amp, why })?;
-        template.with_width(w)?.with_onset(rule.onset)
+        let (w, converged) = w.map_err(|why| OcularError::NoPulseWidth { amplitude: amp, why })?;
+        if !converged {
+            return Err(OcularError::BudgetExceeded {
+                what: format!(
+                    "the pulse-width bisection for a {amp} deg saccade did not reach {PULSE_WIDTH_TOL} s in \
+                     {PULSE_WIDTH_MAX_BISECTIONS} halvings of [{lo}, {hi}] s"
+                ),
+                likely_cause: "a landing error that is not monotone in the pulse width (check the pulse-step rule)".into(),
+            });
+        }
+        let ps = template.with_width(w)?.with_onset(rule.onset)?;
+        Ok((ps, work.get()))
     }
 
     /// Signed landing error [deg] for pulse width `w`: largest excursion in the saccade's
     /// direction minus the target (positive = overshoot) over the pulse and 150 ms after.
-    fn landing_error(&self, x0: &OcularState, template: &PulseStep, w: f64, target: f64) -> Result<f64, OcularError> {
+    fn landing_error(&self, x0: &OcularState, template: &PulseStep, w: f64, target: f64, budget: &mut Budget) -> Result<f64, OcularError> {
         let p = template.with_width(w)?;
         let dir = (target - x0.theta()).signum();
-        let traj = self.simulate_from(*x0, &p, w + 0.15, 1e-4)?;
+        let traj = self.simulate_within(*x0, &p, w + 0.15, 1e-4, budget)?;
         let max_exc = traj.x.iter().map(|x| dir * x.theta()).fold(f64::NEG_INFINITY, f64::max);
         Ok(max_exc - dir * target)
     }

@@ -385,3 +385,60 @@ fn bad_inputs_are_descriptive_errors() {
     assert!(OcularPlant::new(p).is_err());
     assert!(simulate(&OcularParams::default(), &ok, -1.0, 1e-3).is_err());
 }
+
+// ----------------------------------------------------------------------------------------
+// Bounded initialisation (issue 13)
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn pulse_width_search_work_is_bounded() {
+    // What the default plant needs, against the budgets: the margins the budgets document
+    // (20 and 14.7 times the worst amplitude the FMU accepts, 30 deg; asserted: 10 times).
+    use super::sim::{SearchLimits, PULSE_WIDTH_LANDING_STEP_BUDGET, PULSE_WIDTH_STEP_BUDGET};
+    let pl = plant();
+    for amp in [1.0, 2.0, 5.0, 10.0, 20.0, 30.0, -30.0] {
+        let (ps, w) = pl.pulse_step_counted(0.0, amp, SearchLimits::DEFAULT).unwrap();
+        eprintln!("{amp} deg: {} integrator steps in {} landing simulations, at most {} in one", w.steps, w.landings, w.max_landing_steps);
+        assert!(10 * w.steps < PULSE_WIDTH_STEP_BUDGET, "{amp} deg: {w:?}");
+        assert!(10 * w.max_landing_steps < PULSE_WIDTH_LANDING_STEP_BUDGET, "{amp} deg: {w:?}");
+        assert!(w.landings <= 30, "{amp} deg: {w:?}");
+        // A budget that does not bind gives the same pulse-step bit for bit.
+        let (free, _) = pl.pulse_step_counted(0.0, amp, SearchLimits::UNLIMITED).unwrap();
+        assert_eq!(ps, free);
+    }
+}
+
+#[test]
+fn a_tiny_muscle_mass_ends_the_pulse_width_search_in_a_budget_error() {
+    // The fuzz finding: M = 6.5e-6 g (1/40 000 of the default) made the plant ~4e4 times
+    // stiffer and the search ran for 146 s. Now it stops at the budget, naming M.
+    let mut p = OcularParams::default();
+    for m in &mut p.muscles {
+        m.mass = 6.5e-6;
+    }
+    let pl = OcularPlant::new(p).unwrap();
+    let t0 = std::time::Instant::now();
+    let e = pl.pulse_step_for(10.0).unwrap_err();
+    let dt = t0.elapsed().as_secs_f64();
+    let msg = e.to_string();
+    assert!(matches!(e, OcularError::BudgetExceeded { .. }), "{msg}");
+    assert!(msg.contains("muscle mass M = 6.5e-6 g"), "{msg}");
+    assert!(msg.contains("integrator steps"), "{msg}");
+    // It ends in its first landing simulation, at the per-landing budget: ~0.05 s in a
+    // release build; the bound leaves room for a loaded machine.
+    assert!(dt < 1.0, "{dt} s: {msg}");
+    eprintln!("{dt:.3} s: {msg}");
+    // The other stiff directions are named too.
+    let mut p = OcularParams::default();
+    p.j_g *= 1e-4;
+    let cause = OcularPlant::new(p).unwrap().likely_stiffness_cause();
+    assert!(cause.contains("J_g"), "{cause}");
+    let p = OcularParams { tau_deact: 1e-7, ..Default::default() };
+    let cause = OcularPlant::new(p).unwrap().likely_stiffness_cause();
+    assert!(cause.contains("tau_deact"), "{cause}");
+    let mut p = OcularParams::default();
+    p.muscles[0].f0 *= 1e3;
+    let cause = OcularPlant::new(p).unwrap().likely_stiffness_cause();
+    assert!(cause.contains("F0"), "{cause}");
+    assert!(plant().likely_stiffness_cause().contains("no parameter"));
+}
