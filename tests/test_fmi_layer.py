@@ -105,13 +105,33 @@ def test_exit_without_enter_is_refused(slave):
 
 def test_setting_what_is_not_settable(slave):
     slave.init()
+    slave.set(u=0.5)  # an input is fine
     with pytest.raises(FMICallException):
         slave.set(F_t=1.0)  # an output
     assert any("'F_t'" in m and "cannot be set" in m for m in slave.log.messages(ERROR))
+    slave.fmu.reset()
+    slave.init()
     with pytest.raises(FMICallException):
         slave.set(F0=2.0)  # a fixed parameter after initialization
     assert any("'F0'" in m and "stepComplete" in m for m in slave.log.messages(ERROR))
-    slave.set(u=0.5)  # an input is fine
+
+
+def test_an_error_ends_the_instance_until_reset(slave):
+    """FMI 2.0 section 2.1.3: after fmi2Error the simulation cannot go on with this instance (Reference-FMUs put
+    it into the error state likewise, an illegal call included); fmi2Reset starts it again."""
+    slave.init()
+    with pytest.raises(FMICallException):
+        slave.set(u=float("nan"))
+    with pytest.raises(FMICallException):
+        slave.set(u=0.5)  # legal before the error, not after it
+    with pytest.raises(FMICallException):
+        slave.step(1e-3)
+    assert any("must not be called in state error" in m for m in slave.log.messages(ERROR))
+    assert math.isfinite(slave["F_t"])  # the getters still answer
+    slave.fmu.reset()
+    slave.init()
+    slave.set(u=0.5)
+    slave.step(1e-3)  # FMPy raises on anything above a warning
 
 
 def test_nothing_is_read_before_initialization_mode(slave):
@@ -121,6 +141,7 @@ def test_nothing_is_read_before_initialization_mode(slave):
     for name in ("F_t", "F0"):
         with pytest.raises(FMICallException):
             slave.get(name)
+        slave.fmu.reset()  # an illegal call leaves the instance in the error state
     assert any("fmi2GetReal must not be called in state instantiated" in m for m in slave.log.messages(ERROR))
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
@@ -169,11 +190,11 @@ def test_non_finite_reals_are_refused_and_change_nothing(slave, bad):
 
 def test_range_with_rounding(slave):
     slave.init()
+    slave.set(u=1.0 + 1e-12)  # rounding: accepted, clamped
+    assert slave["u"] == 1.0
     with pytest.raises(FMICallException):
         slave.set(u=1.5)
     assert any("above its maximum" in m for m in slave.log.messages(ERROR))
-    slave.set(u=1.0 + 1e-12)  # rounding: accepted, clamped
-    assert slave["u"] == 1.0
 
 
 def test_bad_enumeration_value(slave):

@@ -9,7 +9,6 @@
 //! The crate's solvers allocate a few small buffers at construction (Jacobian, LU) but the
 //! state `[f64; N]` lives on the stack.
 
-use std::any::Any;
 use std::cell::{Cell, RefCell};
 
 use differential_equations::error::Error;
@@ -250,7 +249,7 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     // its tableau, ~1.5 kB), and at one solver per communication step those copies showed
     // up in callgrind as ~7% of the massless model's instructions.
     let stats = match opts.method {
-        OdeMethod::Dopri5 => with_cached(ExplicitRungeKutta::dopri5, |s| {
+        OdeMethod::Dopri5 => fresh(ExplicitRungeKutta::dopri5, |s| {
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
             let fsal = Fsal { ode, last: RefCell::new(None), reused: Cell::new(0) };
             let mut st = drive(s, &fsal, t0, t1, y, n, stretch, &mut h_next);
@@ -259,7 +258,7 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
             }
             st
         }),
-        OdeMethod::Dop853 => with_cached(ExplicitRungeKutta::dop853, |s| {
+        OdeMethod::Dop853 => fresh(ExplicitRungeKutta::dop853, |s| {
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, usize::MAX);
             drive(s, ode, t0, t1, y, n, stretch, &mut h_next)
         }),
@@ -276,34 +275,15 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     Ok(stats)
 }
 
-// Explicit solvers kept per thread and per type between calls. Why: building a
-// Dormand-Prince solver (tableau, dense-output coefficients) cost ~1.4k instructions, ~15% of
-// a whole massless communication step, against a step of ~7k. Reuse is sound because the
-// crate's explicit `init` resets everything a step reads (t, y, h, stages, dense output,
-// stiffness counter) except its running step count; that count only feeds the crate's own
-// `max_steps` check, which is therefore disabled (usize::MAX) and enforced by `drive`
-// per call instead. While the cache is borrowed (a right-hand side that itself integrates something), a
-// nested call gets a fresh solver instead.
-thread_local! {
-    static CACHE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
-}
-
-/// Runs `f` on this thread's cached solver of type `S` (made by `make` the first time), or
-/// on a fresh one if the cache is in use further up the stack.
-fn with_cached<S: Any, R>(make: fn() -> S, f: impl FnOnce(&mut S) -> R) -> R {
-    CACHE.with(|c| match c.try_borrow_mut() {
-        Ok(mut c) => {
-            let i = match c.iter().position(|b| b.is::<S>()) {
-                Some(i) => i,
-                None => {
-                    c.push(Box::new(make()));
-                    c.len() - 1
-                }
-            };
-            f(c[i].downcast_mut::<S>().expect("type checked above"))
-        }
-        Err(_) => f(&mut make()),
-    })
+// A fresh explicit solver for every call. A per-thread cache of solvers (it saved ~1.4k
+// instructions, ~15% of a massless muscle step) was removed: (1) the crate's `init` does not
+// reset everything, so one instance's failed integration changed the next instance's first
+// step ("step size became too small" after a 1e300 s step); (2) a thread-local with a
+// destructor makes glibc keep the FMU's library loaded until the thread exits, so `dlclose`
+// never unloaded it. A solver owned by the caller's model would give the speed back without
+// either (issue 11).
+fn fresh<S, R>(make: fn() -> S, f: impl FnOnce(&mut S) -> R) -> R {
+    f(&mut make())
 }
 
 #[cfg(test)]

@@ -83,7 +83,8 @@ impl Context<'_> {
 /// What a model provides. The export layer owns the variable values, the call-state rules, the
 /// logging and the FMU state; the model only computes.
 pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
-    /// The static interface (build it once, e.g. in a `OnceLock`).
+    /// The static interface (build it once, in a [`crate::statics::UnloadCell`] so that it is
+    /// freed when the library is unloaded).
     fn description() -> &'static Description;
     /// A model in its just-instantiated state.
     fn new() -> Self;
@@ -266,6 +267,17 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The first computed Real (output, calculated parameter, local) that is not finite, if any:
+    /// a model's NaN is an error, never a value passed on.
+    fn non_finite(&self) -> Option<Failure> {
+        let d = M::description();
+        d.variables
+            .iter()
+            .filter(|v| v.ty == Type::Real && matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local))
+            .find(|v| !self.core.values.reals[v.vr as usize].is_finite())
+            .map(|v| Failure::Error(format!("the model computed {} = {} (not a finite number)", v.name, self.core.values.reals[v.vr as usize])))
+    }
+
     /// Make the outputs current with the values (lazy: only when an output is read); `what`
     /// names the call in a failure's message.
     fn refresh(&mut self, what: &str) -> Result<(), fmi2Status> {
@@ -279,9 +291,9 @@ impl<M: Model> Instance<M> {
             State::StepComplete => core.model.update_outputs(&mut core.values, &ctx),
             _ => Ok(()),
         };
-        match r {
+        match r.and_then(|()| self.non_finite().map_or(Ok(()), Err)) {
             Ok(()) => {
-                core.dirty = false;
+                self.core.dirty = false;
                 Ok(())
             }
             Err(f) => Err(self.failure(f, what)),
@@ -326,6 +338,13 @@ pub unsafe fn call<M: Model>(c: fmi2Component, fname: &str, legal: Mask, body: i
         body(inst)
     }));
     match r {
+        // The one rule for errors (FMI 2.0 section 2.1.3; Reference-FMUs likewise, an illegal
+        // call included): after fmi2Error the instance cannot go on; only fmi2Reset,
+        // fmi2SetFMUstate (to a state saved before), fmi2FreeInstance and the getters remain.
+        Ok(s) if s == fmi2Error => {
+            (*p).core.state = State::Error;
+            s
+        }
         Ok(s) => s,
         Err(e) => {
             let inst = &mut *p;
@@ -928,7 +947,10 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
         }
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
         let core = &mut inst.core;
-        match core.model.do_step(&mut core.values, t, h, &ctx) {
+        let r = core.model.do_step(&mut core.values, t, h, &ctx);
+        let r = r.and_then(|()| inst.non_finite().map_or(Ok(()), Err));
+        let core = &mut inst.core;
+        match r {
             Ok(()) => {
                 core.time = t_end;
                 core.last_successful_time = core.time;

@@ -262,7 +262,9 @@ unsafe fn call_named(function: &str, c: fmi2Component, t: f64) -> fmi2Status {
             if !s.is_null() {
                 drop(Box::from_raw(s as *mut Core<Toy>));
             }
-            assert_eq!(inst.core.state, state_now, "{function} must not change the state");
+            if status != fmi2Error {
+                assert_eq!(inst.core.state, state_now, "{function} must not change the state");
+            }
             status
         }
         "fmi2GetDirectionalDerivative" => get_directional_derivative::<Toy>(c),
@@ -305,7 +307,7 @@ fn every_function_in_every_state_follows_the_reference_rules() {
             } else {
                 assert_eq!(status, fmi2Error, "{f} is illegal in {} but returned {status}", s.name());
                 assert!(refused, "{f} in {}: no message naming the state: {:?}", s.name(), h.log());
-                assert_eq!(h.state(), s, "{f}: a refused call must not change the state");
+                assert_eq!(h.state(), State::Error, "{f}: after fmi2Error the instance is in the error state");
             }
         }
     }
@@ -458,4 +460,28 @@ fn computed_integers_lie_in_their_range_before_they_are_computed() {
     };
     assert_eq!(d.variables[2].start, Start::Integer(4));
     assert_eq!(Values::from_start(&d).integers, vec![1, 2, 4]);
+}
+
+#[test]
+fn every_error_leaves_the_instance_in_the_error_state_until_reset() {
+    let h = Harness::in_state(State::StepComplete);
+    // an out-of-range value: refused, nothing changed, and the instance cannot go on
+    assert_eq!(h.set(U, f64::NAN), fmi2Error);
+    assert_eq!(h.state(), State::Error);
+    assert_eq!(h.set(U, 1.0), fmi2Error);
+    assert_eq!(h.step(0.1), fmi2Error);
+    // the getters still answer, reset starts again
+    assert_eq!(h.get(Y), (fmi2OK, 0.0));
+    assert_eq!(unsafe { reset::<Toy>(h.c) }, fmi2OK);
+    assert_eq!(h.state(), State::Instantiated);
+}
+
+#[test]
+fn a_non_finite_output_is_an_error_not_a_value() {
+    let h = Harness::in_state(State::StepComplete);
+    // k u h overflows to inf
+    assert_eq!(h.set(U, 1e308), fmi2OK);
+    assert_eq!(h.step(1e300), fmi2Error);
+    assert!(h.log().iter().any(|(s, m)| *s == fmi2Error && m.contains("y = inf")), "{:?}", h.log());
+    assert_eq!(h.state(), State::Error);
 }

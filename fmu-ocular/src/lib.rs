@@ -9,7 +9,7 @@ use fmi2_export::{
     Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use fmi2_export::statics::UnloadCell;
 
 const E_NEURAL: usize = 0;
 const E_SOURCE: usize = 1;
@@ -251,7 +251,7 @@ fn build() -> (Description, Vrs) {
 }
 
 fn table() -> &'static (Description, Vrs) {
-    static T: OnceLock<(Description, Vrs)> = OnceLock::new();
+    static T: UnloadCell<(Description, Vrs)> = UnloadCell::new();
     T.get_or_init(build)
 }
 
