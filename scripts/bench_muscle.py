@@ -26,9 +26,7 @@ Usage:
 """
 from __future__ import annotations
 
-import argparse
 import json
-import math
 import os
 import statistics
 import subprocess

@@ -41,7 +41,6 @@ Importable: run_millard(activation, ...) -> (dict of numpy arrays, wall seconds)
 """
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import os

@@ -1,13 +1,24 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh machine with only Rust and python3 on it:
 #   bash scripts/test.sh
-# 1. the Python environment (pinned, into .venv), 2. Rust unit tests, 3. every FMU packaged,
-# 4. the pytest suite that drives the packaged .fmu files through FMPy and libcosim.
+# 1. the Python environment (pinned, into .venv), 2. style (rustfmt, clippy, ruff), 3. Rust unit tests,
+# 4. every FMU packaged, 5. the pytest suite that drives the packaged .fmu files through FMPy and libcosim.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-command -v nm >/dev/null || { export DEBIAN_FRONTEND=noninteractive; apt-get update -qq && apt-get install -y -qq binutils; }
+# Debian tools the tests use: nm (the exported symbols), cc and valgrind (the C master under valgrind).
+if ! command -v nm >/dev/null || ! command -v cc >/dev/null || ! command -v valgrind >/dev/null; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq && apt-get install -y -qq binutils gcc libc6-dev valgrind
+fi
 bash scripts/setup_venv.sh
+# Style first (fast): rustfmt (rustfmt.toml), clippy with warnings as errors (lints in Cargo.toml), ruff (ruff.toml).
+if ! cargo clippy --version >/dev/null 2>&1 || ! cargo fmt --version >/dev/null 2>&1; then
+    rustup component add clippy rustfmt
+fi
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --release --quiet -- -D warnings
+.venv/bin/ruff check movesim scripts tests
 # One release build serves the Rust tests and the packaged FMUs.
 cargo test --workspace --release --quiet
 cargo xtask fmu

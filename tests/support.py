@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import re
-import shutil
 import tempfile
 from ctypes import byref
 from pathlib import Path
@@ -129,7 +128,8 @@ class Slave:
 
     def raw_do_step(self, h: float) -> int:
         """fmi2DoStep through ctypes, returning the status instead of raising (for discards)."""
-        import ctypes, os
+        import ctypes
+        import os
 
         lib = ctypes.CDLL(os.path.join(self.unzipdir, "binaries", "linux64", f"{self.md.coSimulation.modelIdentifier}.so"))
         lib.fmi2DoStep.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]

@@ -12,7 +12,7 @@ import subprocess
 import sys
 import threading
 import zipfile
-from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p, POINTER
+from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +21,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Terminated, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
 
-from support import FMU_DIR, ROOT, Log, Slave, callbacks, fmu_path, millard_path, run_millard
+from support import ROOT, Log, Slave, callbacks, fmu_path, millard_path
 
 NAME = "Musculotendon"
 FMI2_FUNCTIONS = sorted(

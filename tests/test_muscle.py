@@ -16,7 +16,7 @@ from fmpy.fmi2 import fmi2Terminated
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
-from support import ALPHA0, DATA, F0, L0, LTS, Slave, millard_path, run_millard, steady_excitation
+from support import ALPHA0, DATA, F0, L0, LTS, Slave, run_millard, steady_excitation
 
 NAME = "Musculotendon"
 TAU_C = 0.1

@@ -29,7 +29,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 
-from support import ROOT, Slave, fmu_path
+from support import Slave, fmu_path
 
 NAME = "OcularPlant"
 H = 1e-4  # communication step [s]

@@ -63,7 +63,6 @@ def test_pure_sagittal_bending(fmu):
     assert np.abs(s["medial"]).max() < 1e-9 * np.abs(s["anterior"]).max()
     assert np.all(np.sign(s["anterior"]) == -np.sign(s["posterior"]))
     # The load does not change along the bone, so the stress varies only with the section.
-    area = sections(fmu, 51, "A")
     assert np.argmax(np.abs(s["anterior"])) == np.argmin(sections(fmu, 51, "I_xi"))
 
 

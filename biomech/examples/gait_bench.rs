@@ -30,7 +30,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use biomech::gait::model::{GaitModel, N_MUSCLES, NXM};
+use biomech::gait::model::{GaitModel, NXM, N_MUSCLES};
 use biomech::gait::skeleton::{initial_state_14pct, SkeletonOde, NQ, NX};
 use biomech::ode::{integrate_hinted, OdeMethod};
 
@@ -123,7 +123,8 @@ fn main() {
 
     // --- simulations at fixed communication steps ------------------------------------------------
     // A failure stops the run; the simulated time reached is reported (`t_reached`, `error`).
-    let sim = |name: &str, extra: String, step: &dyn Fn(usize, &mut Vec<f64>) -> Result<(), String>, start: &[f64]| {
+    type StepFn<'a> = dyn Fn(usize, &mut Vec<f64>) -> Result<(), String> + 'a;
+    let sim = |name: &str, extra: String, step: &StepFn, start: &[f64]| {
         if skip(name) {
             return;
         }

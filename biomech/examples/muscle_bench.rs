@@ -65,9 +65,7 @@ fn parse_args() -> Args {
                     o => panic!("unknown method {o}"),
                 }
             }
-            "--activations" => {
-                a.activations = val().split(',').map(|s| s.trim().parse().expect("--activations")).collect()
-            }
+            "--activations" => a.activations = val().split(',').map(|s| s.trim().parse().expect("--activations")).collect(),
             "--repeats" => a.repeats = val().parse().expect("--repeats"),
             "--rtol" => a.rtol = Some(val().parse().expect("--rtol")),
             "--accuracy" => a.accuracy = true,
@@ -121,10 +119,7 @@ fn simulate(m: &Muscle, a: f64, h: f64) -> Run {
 
 fn main() {
     let args = parse_args();
-    println!(
-        "communication step h = {} s; 1 s of the benchmark per run; median of {} runs",
-        args.h, args.repeats
-    );
+    println!("communication step h = {} s; 1 s of the benchmark per run; median of {} runs", args.h, args.repeats);
     for &contraction in &args.contractions {
         let mut params = MuscleParams { contraction, method: args.method, ..MuscleParams::default() };
         if let Some(r) = args.rtol {
@@ -161,12 +156,7 @@ fn main() {
                 let reference = Muscle::new(MuscleParams { rtol: 1e-10, ..params.clone() }).unwrap();
                 let k = 10;
                 let fine = simulate(&reference, a, args.h / k as f64);
-                let err = run
-                    .forces
-                    .iter()
-                    .enumerate()
-                    .map(|(i, f)| (f - fine.forces[(i + 1) * k - 1]).abs())
-                    .fold(0.0, f64::max);
+                let err = run.forces.iter().enumerate().map(|(i, f)| (f - fine.forces[(i + 1) * k - 1]).abs()).fold(0.0, f64::max);
                 line += &format!(", max |F_t error| = {err:.2e} N");
             }
             println!("{line}");

@@ -46,9 +46,7 @@ fn main() {
         let mut sink = 0.0; // read the output every step, as a master does
         let start = Instant::now();
         for i in 0..n {
-            let st = plant
-                .advance(&mut s, i as f64 * h, h, NeuralDrive::PulseStep(&pulse))
-                .unwrap_or_else(|e| die(&e.to_string()));
+            let st = plant.advance(&mut s, i as f64 * h, h, NeuralDrive::PulseStep(&pulse)).unwrap_or_else(|e| die(&e.to_string()));
             sink += s.theta();
             if r == 0 {
                 acc += st.accepted;

@@ -83,9 +83,12 @@ fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
 /// nothing. This wrapper returns the stage's value for that call when `t` is the same and `y`
 /// agrees to rounding (a few ulps per component: the two sums of the same terms), as Hairer's
 /// DOPRI5, which uses the one vector for both, does.
+/// The last evaluation: (t, y, f(t, y)).
+type LastEval<const N: usize> = Option<(f64, [f64; N], [f64; N])>;
+
 struct Fsal<'a, F, const N: usize> {
     ode: &'a F,
-    last: RefCell<Option<(f64, [f64; N], [f64; N])>>,
+    last: RefCell<LastEval<N>>,
     reused: Cell<usize>,
 }
 
@@ -174,10 +177,7 @@ where
             }
         }
         if stats.accepted + stats.rejected > max_steps {
-            return Err(format!(
-                "{STEP_LIMIT} {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})",
-                solver.t()
-            ));
+            return Err(format!("{STEP_LIMIT} {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})", solver.t()));
         }
         if !solver.h().is_finite() || solver.h() <= 0.0 {
             return Err(format!("step size became {} at t = {}", solver.h(), solver.t()));

@@ -86,9 +86,7 @@ impl Variable {
             (Causality::Input, _) => None,
             (Causality::Parameter, _) => Some(Initial::Exact),
             (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
-            (Causality::Output, Variability::Constant) | (Causality::Local, Variability::Constant) => {
-                Some(Initial::Exact)
-            }
+            (Causality::Output, Variability::Constant) | (Causality::Local, Variability::Constant) => Some(Initial::Exact),
             (Causality::Output, _) | (Causality::Local, _) => Some(Initial::Calculated),
         }
     }
@@ -231,15 +229,10 @@ impl Description {
             if !v.unit.is_empty() && v.ty != Type::Real {
                 return Err(format!("variable '{}': only Real variables carry a unit", v.name));
             }
-            let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter)
-                || v.variability == Variability::Constant;
+            let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter) || v.variability == Variability::Constant;
             let has_start = v.start != Start::None;
             if needs_start != has_start {
-                return Err(format!(
-                    "variable '{}': {} start value",
-                    v.name,
-                    if needs_start { "needs a" } else { "must not have a" }
-                ));
+                return Err(format!("variable '{}': {} start value", v.name, if needs_start { "needs a" } else { "must not have a" }));
             }
             let start_ok = matches!(
                 (v.ty, v.start),
@@ -276,10 +269,7 @@ impl Description {
                 return Err(format!("variable '{}': Real inputs are continuous", v.name));
             }
             for &d in v.depends_on.iter() {
-                let ok = self
-                    .variables
-                    .iter()
-                    .any(|w| w.space() == Space::Real && w.vr == d && w.causality == Causality::Input);
+                let ok = self.variables.iter().any(|w| w.space() == Space::Real && w.vr == d && w.causality == Causality::Input);
                 if !ok || v.causality != Causality::Output {
                     return Err(format!("variable '{}': depends_on {} is not a Real input of an output", v.name, d));
                 }
@@ -329,7 +319,14 @@ impl Description {
 
 impl Variable {
     /// A Real variable; `start` is required for inputs and parameters, absent otherwise.
-    pub fn real(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: impl Into<Text>) -> Variable {
+    pub fn real(
+        name: impl Into<Text>,
+        causality: Causality,
+        variability: Variability,
+        start: Option<f64>,
+        unit: &'static str,
+        description: impl Into<Text>,
+    ) -> Variable {
         Variable {
             name: name.into(),
             vr: 0,
@@ -346,17 +343,44 @@ impl Variable {
         }
     }
 
-    pub fn integer(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<i32>, description: impl Into<Text>) -> Variable {
-        Variable { ty: Type::Integer, start: start.map(Start::Integer).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
+    pub fn integer(
+        name: impl Into<Text>,
+        causality: Causality,
+        variability: Variability,
+        start: Option<i32>,
+        description: impl Into<Text>,
+    ) -> Variable {
+        Variable {
+            ty: Type::Integer,
+            start: start.map(Start::Integer).unwrap_or(Start::None),
+            ..Variable::real(name, causality, variability, None, "", description)
+        }
     }
 
     /// An enumeration of [`Description::enumerations`]`[e]`; items count from 1.
-    pub fn enumeration(name: impl Into<Text>, e: usize, causality: Causality, variability: Variability, start: Option<i32>, description: impl Into<Text>) -> Variable {
+    pub fn enumeration(
+        name: impl Into<Text>,
+        e: usize,
+        causality: Causality,
+        variability: Variability,
+        start: Option<i32>,
+        description: impl Into<Text>,
+    ) -> Variable {
         Variable { ty: Type::Enumeration(e), ..Variable::integer(name, causality, variability, start, description) }
     }
 
-    pub fn boolean(name: impl Into<Text>, causality: Causality, variability: Variability, start: Option<bool>, description: impl Into<Text>) -> Variable {
-        Variable { ty: Type::Boolean, start: start.map(Start::Boolean).unwrap_or(Start::None), ..Variable::real(name, causality, variability, None, "", description) }
+    pub fn boolean(
+        name: impl Into<Text>,
+        causality: Causality,
+        variability: Variability,
+        start: Option<bool>,
+        description: impl Into<Text>,
+    ) -> Variable {
+        Variable {
+            ty: Type::Boolean,
+            start: start.map(Start::Boolean).unwrap_or(Start::None),
+            ..Variable::real(name, causality, variability, None, "", description)
+        }
     }
 
     pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Variable {

@@ -275,7 +275,9 @@ impl<M: Model> Instance<M> {
             .iter()
             .filter(|v| v.ty == Type::Real && matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local))
             .find(|v| !self.core.values.reals[v.vr as usize].is_finite())
-            .map(|v| Failure::Error(format!("the model computed {} = {} (not a finite number)", v.name, self.core.values.reals[v.vr as usize])))
+            .map(|v| {
+                Failure::Error(format!("the model computed {} = {} (not a finite number)", v.name, self.core.values.reals[v.vr as usize]))
+            })
     }
 
     /// Make the outputs current with the values (lazy: only when an output is read); `what`
@@ -305,12 +307,10 @@ impl<M: Model> Instance<M> {
         match self.core.state {
             // initial = exact or approx: parameters and inputs (inputs have a start value).
             State::Instantiated | State::InitializationMode => {
-                variability != Variability::Constant
-                    && matches!(causality, Causality::Parameter | Causality::Input)
+                variability != Variability::Constant && matches!(causality, Causality::Parameter | Causality::Input)
             }
             State::StepComplete => {
-                causality == Causality::Input
-                    || (causality == Causality::Parameter && variability == Variability::Tunable)
+                causality == Causality::Input || (causality == Causality::Parameter && variability == Variability::Tunable)
             }
             _ => false,
         }
@@ -416,7 +416,13 @@ pub unsafe fn instantiate<M: Model>(
         match cstr(fmu_guid) {
             Some(g) if g == guid => {}
             Some(g) => {
-                logger.status(fmi2Error, &format!("fmi2Instantiate: GUID '{}' does not match this binary's '{}' (modelDescription.xml and binary out of step?)", g, guid));
+                logger.status(
+                    fmi2Error,
+                    &format!(
+                        "fmi2Instantiate: GUID '{}' does not match this binary's '{}' (modelDescription.xml and binary out of step?)",
+                        g, guid
+                    ),
+                );
                 return None;
             }
             None => {
@@ -488,7 +494,14 @@ pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: 
 
 /// # Safety
 /// FMI contract of `fmi2SetupExperiment`.
-pub unsafe fn setup_experiment<M: Model>(c: fmi2Component, tol_defined: fmi2Boolean, tol: f64, start: f64, stop_defined: fmi2Boolean, stop: f64) -> fmi2Status {
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tol_defined: fmi2Boolean,
+    tol: f64,
+    start: f64,
+    stop_defined: fmi2Boolean,
+    stop: f64,
+) -> fmi2Status {
     call::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |inst| {
         if !start.is_finite() {
             return inst.error(&format!("fmi2SetupExperiment: startTime {} is not finite", start));
@@ -879,7 +892,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
 
 /// # Safety
 /// FMI contract.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     call::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
         if bytes.is_null() || state.is_null() {
             return inst.error("fmi2DeSerializeFMUstate: byte array or FMUstate pointer is NULL");
@@ -927,14 +945,20 @@ pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Sta
 pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
     call::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return inst.error(&format!("fmi2DoStep: currentCommunicationPoint {} and communicationStepSize {} must be finite, the step > 0", t, h));
+            return inst.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint {} and communicationStepSize {} must be finite, the step > 0",
+                t, h
+            ));
         }
         let t_end = t + h;
         if !t_end.is_finite() {
             return inst.error(&format!("fmi2DoStep: the step from {} by {} ends at {}, not a finite time", t, h, t_end));
         }
         if t_end <= t {
-            return inst.error(&format!("fmi2DoStep: communicationStepSize {} is below the resolution of the time {} (t + h == t): time would not advance", h, t));
+            return inst.error(&format!(
+                "fmi2DoStep: communicationStepSize {} is below the resolution of the time {} (t + h == t): time would not advance",
+                h, t
+            ));
         }
         let tol = 1e-9 * inst.core.time.abs().max(1.0);
         if (t - inst.core.time).abs() > tol {

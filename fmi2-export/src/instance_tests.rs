@@ -29,7 +29,10 @@ impl Model for Toy {
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
             enumerations: vec![],
             variables: vec![
-                Variable { vr: K, ..Variable::real("k", Causality::Parameter, Variability::Fixed, Some(1.0), "", "gain").range(Some(0.0), Some(10.0)) },
+                Variable {
+                    vr: K,
+                    ..Variable::real("k", Causality::Parameter, Variability::Fixed, Some(1.0), "", "gain").range(Some(0.0), Some(10.0))
+                },
                 Variable { vr: U, ..Variable::real("u", Causality::Input, Variability::Continuous, Some(0.0), "", "input") },
                 Variable { vr: Y, ..Variable::real("y", Causality::Output, Variability::Continuous, None, "", "output").depends(&[]) },
             ],
@@ -71,7 +74,14 @@ type Sink = Mutex<Vec<(fmi2Status, String)>>;
 // The master's logger is variadic; Rust cannot define a variadic function on stable, so the test
 // logger takes the fixed arguments plus the one "%s" argument we always pass, which is how the
 // x86-64 and AArch64 (non-Apple) C calling conventions deliver it.
-unsafe extern "C" fn log6(env: fmi2ComponentEnvironment, _n: fmi2String, status: fmi2Status, _c: fmi2String, _fmt: fmi2String, msg: *const c_char) {
+unsafe extern "C" fn log6(
+    env: fmi2ComponentEnvironment,
+    _n: fmi2String,
+    status: fmi2Status,
+    _c: fmi2String,
+    _fmt: fmi2String,
+    msg: *const c_char,
+) {
     let sink = &*(env as *const Sink);
     let m = CStr::from_ptr(msg).to_string_lossy().into_owned();
     sink.lock().unwrap().push((status, m));
@@ -86,7 +96,9 @@ struct Harness {
 fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
     type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
     let logger = unsafe {
-        std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(log6)
+        std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
+            log6,
+        )
     };
     fmi2CallbackFunctions {
         logger: Some(logger),
@@ -190,8 +202,12 @@ fn reference_mask(function: &str) -> &'static [State] {
         "fmi2Reset" => FREE_INSTANCE,
         "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" => GET_REAL,
         "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => SET_REAL,
-        "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize"
-        | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => FREE_INSTANCE,
+        "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => FREE_INSTANCE,
         "fmi2GetDirectionalDerivative" => GET_REAL,
         "fmi2SetRealInputDerivatives" => &[Instantiated, InitializationMode, StepComplete],
         "fmi2GetRealOutputDerivatives" => &[StepComplete, StepFailed, Terminated, Error],
@@ -224,7 +240,12 @@ unsafe fn call_named(function: &str, c: fmi2Component, t: f64) -> fmi2Status {
         "fmi2SetInteger" => set_integer::<Toy>(c, vr.as_ptr(), 0, i.as_ptr()),
         "fmi2SetBoolean" => set_boolean::<Toy>(c, vr.as_ptr(), 0, i.as_ptr()),
         "fmi2SetString" => set_string::<Toy>(c, vr.as_ptr(), 0, [std::ptr::null()].as_ptr()),
-        "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => {
+        "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => {
             // Each of these needs a state; take one with the call itself when it is the one under
             // test, so its own rule decides.
             let mut s: fmi2FMUstate = std::ptr::null_mut();
@@ -284,12 +305,36 @@ unsafe fn call_named(function: &str, c: fmi2Component, t: f64) -> fmi2Status {
 /// The functions that take an instance (fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion and
 /// fmi2GetTypesPlatform have no state to check).
 const WITH_INSTANCE: [&str; 30] = [
-    "fmi2SetDebugLogging", "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
-    "fmi2Reset", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
-    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2SetDebugLogging",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 #[test]

@@ -28,10 +28,7 @@ fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
 
 /// The local directory named by a file URI.
 pub fn uri_to_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file:")
-        .or_else(|| uri.strip_prefix("FILE:"))
-        .ok_or_else(|| format!("'{}' is not a file: URI", uri))?;
+    let rest = uri.strip_prefix("file:").or_else(|| uri.strip_prefix("FILE:")).ok_or_else(|| format!("'{}' is not a file: URI", uri))?;
     let path = if let Some(auth_and_path) = rest.strip_prefix("//") {
         // file://host/path: only an empty host or localhost is this machine.
         let slash = auth_and_path.find('/').unwrap_or(auth_and_path.len());

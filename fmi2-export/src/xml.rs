@@ -74,10 +74,7 @@ pub fn model_description(d: &Description, guid: &str) -> String {
     );
 
     // Units actually used, in the order of UNITS.
-    let used: Vec<_> = UNITS
-        .iter()
-        .filter(|u| d.variables.iter().any(|v| v.unit == u.name))
-        .collect();
+    let used: Vec<_> = UNITS.iter().filter(|u| d.variables.iter().any(|v| v.unit == u.name)).collect();
     if !used.is_empty() {
         let _ = writeln!(w, "  <UnitDefinitions>");
         for u in used {
@@ -189,28 +186,13 @@ pub fn model_description(d: &Description, guid: &str) -> String {
     let _ = writeln!(w, "  </ModelVariables>");
 
     // ModelStructure. Indices are 1-based positions in ModelVariables.
-    let index_of_real_vr = |vr: u32| {
-        d.variables
-            .iter()
-            .position(|v| v.space() == Space::Real && v.vr == vr)
-            .map(|p| p + 1)
-    };
+    let index_of_real_vr = |vr: u32| d.variables.iter().position(|v| v.space() == Space::Real && v.vr == vr).map(|p| p + 1);
     let _ = writeln!(w, "  <ModelStructure>");
-    let outputs: Vec<_> = d
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
+    let outputs: Vec<_> = d.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
         for (i, v) in &outputs {
-            let deps: Vec<String> = v
-                .depends_on
-                .iter()
-                .filter_map(|&vr| index_of_real_vr(vr))
-                .map(|p| p.to_string())
-                .collect();
+            let deps: Vec<String> = v.depends_on.iter().filter_map(|&vr| index_of_real_vr(vr)).map(|p| p.to_string()).collect();
             let _ = writeln!(w, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "));
         }
         let _ = writeln!(w, "    </Outputs>");

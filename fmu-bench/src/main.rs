@@ -41,8 +41,7 @@ const FMI2_FALSE: c_int = 0;
 
 /// `fmi2CallbackLogger`: `void (*)(fmi2ComponentEnvironment, fmi2String instanceName,
 /// fmi2Status, fmi2String category, fmi2String message, ...)` — variadic in C.
-type Fmi2Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, ...);
+type Fmi2Logger = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, ...);
 
 #[repr(C)]
 struct Fmi2CallbackFunctions {
@@ -59,23 +58,20 @@ extern "C" {
 }
 
 type Instantiate = unsafe extern "C" fn(
-    *const c_char,                 // instanceName
-    c_int,                         // fmuType
-    *const c_char,                 // fmuGUID
-    *const c_char,                 // fmuResourceLocation
-    *const Fmi2CallbackFunctions,  // functions
-    c_int,                         // visible
-    c_int,                         // loggingOn
+    *const c_char,                // instanceName
+    c_int,                        // fmuType
+    *const c_char,                // fmuGUID
+    *const c_char,                // fmuResourceLocation
+    *const Fmi2CallbackFunctions, // functions
+    c_int,                        // visible
+    c_int,                        // loggingOn
 ) -> Fmi2Component;
 type SetupExperiment = unsafe extern "C" fn(Fmi2Component, c_int, f64, f64, c_int, f64) -> Fmi2Status;
 type NoArg = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
 type FreeInstance = unsafe extern "C" fn(Fmi2Component);
-type SetReal =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const f64) -> Fmi2Status;
-type GetReal =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut f64) -> Fmi2Status;
-type SetInteger =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const c_int) -> Fmi2Status;
+type SetReal = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const f64) -> Fmi2Status;
+type GetReal = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut f64) -> Fmi2Status;
+type SetInteger = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const c_int) -> Fmi2Status;
 type DoStep = unsafe extern "C" fn(Fmi2Component, f64, f64, c_int) -> Fmi2Status;
 
 /// Messages the FMU logged with status >= Warning, counted over the whole process.
@@ -111,10 +107,7 @@ extern "C" fn logger(
         WARNINGS.fetch_add(1, Ordering::Relaxed);
     }
     if status >= FMI2_WARNING || VERBOSE.load(Ordering::Relaxed) > 0 {
-        let st = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-            .get(status as usize)
-            .copied()
-            .unwrap_or("?");
+        let st = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"].get(status as usize).copied().unwrap_or("?");
         let text = if s(format) == "%s" { s(arg) } else { s(format) };
         eprintln!("[fmu {} {} {}] {}", s(name), st, s(category), text);
     }
@@ -264,10 +257,7 @@ impl Drop for TempDir {
 }
 
 fn unpack(fmu: &Path) -> TempDir {
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map(|d| d.subsec_nanos())
-        .unwrap_or(0);
+    let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.subsec_nanos()).unwrap_or(0);
     let dir = std::env::temp_dir().join(format!("fmu-bench-{}-{}", std::process::id(), nanos));
     let tmp = TempDir(dir);
     let file = std::fs::File::open(fmu).unwrap_or_else(|e| die(format!("cannot open {}: {}", fmu.display(), e)));
@@ -342,11 +332,7 @@ fn read_model_description(dir: &Path) -> ModelDescription {
 
 impl ModelDescription {
     fn var(&self, name: &str) -> &Var {
-        self.vars
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, v)| v)
-            .unwrap_or_else(|| die(format!("the FMU has no variable {:?}", name)))
+        self.vars.iter().find(|(n, _)| n == name).map(|(_, v)| v).unwrap_or_else(|| die(format!("the FMU has no variable {:?}", name)))
     }
     fn real_vr(&self, name: &str) -> u32 {
         let v = self.var(name);
@@ -384,8 +370,7 @@ struct Api {
 fn load(dir: &Path, md: &ModelDescription) -> Api {
     let so = dir.join("binaries/linux64").join(format!("{}.so", md.model_identifier));
     // SAFETY: loading the FMU runs its initialisers; that is what importing an FMU means.
-    let lib = unsafe { libloading::Library::new(&so) }
-        .unwrap_or_else(|e| die(format!("cannot load {}: {}", so.display(), e)));
+    let lib = unsafe { libloading::Library::new(&so) }.unwrap_or_else(|e| die(format!("cannot load {}: {}", so.display(), e)));
     macro_rules! sym {
         ($name:literal, $ty:ty) => {
             // SAFETY: the signature is FMI 2.0's for this symbol (fmi2FunctionTypes.h).
@@ -467,8 +452,16 @@ struct Vrs {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run_one(api: &Api, md: &ModelDescription, vrs: &Vrs, cb: &Fmi2CallbackFunctions, resources: &CStr,
-           a: f64, contraction: &str, args: &Args) -> Run {
+fn run_one(
+    api: &Api,
+    md: &ModelDescription,
+    vrs: &Vrs,
+    cb: &Fmi2CallbackFunctions,
+    resources: &CStr,
+    a: f64,
+    contraction: &str,
+    args: &Args,
+) -> Run {
     let name = CString::new("bench").unwrap();
     let guid = CString::new(md.guid.as_str()).unwrap_or_else(|_| die("GUID contains NUL"));
     let logging = if args.verbose { FMI2_TRUE } else { FMI2_FALSE };
@@ -608,10 +601,7 @@ fn main() {
                 let before = WARNINGS.load(Ordering::Relaxed);
                 let run = run_one(&api, &md, &vrs, &cb, &resources, a, contraction, &args);
                 let warnings = WARNINGS.load(Ordering::Relaxed) - before;
-                let (f_min, f_max) = run
-                    .trace
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, f)| (lo.min(f), hi.max(f)));
+                let (f_min, f_max) = run.trace.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, f)| (lo.min(f), hi.max(f)));
                 println!(
                     "{{\"activation\": {}, \"contraction\": \"{}\", \"repeat\": {}, \"wall_s\": {:e}, \"steps\": {}, \
                      \"step\": {:e}, \"rtol\": {:e}, \"F_t_final\": {:e}, \"F_t_min\": {:e}, \"F_t_max\": {:e}, \"max_step_s\": {:e}, \"t_max_step\": {}, \"warnings\": {}}}",

@@ -10,19 +10,35 @@ use biomech::gait::model::{GaitModel, ModelError, Report, NXM, N_MUSCLES, N_TIBI
 use biomech::gait::reference;
 use biomech::gait::skeleton::{NQ, NX};
 use biomech::muscle::{MuscleInputs, MuscleState};
+use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
-    Values, Variability as V, Variable,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use fmi2_export::statics::UnloadCell;
 use std::sync::Arc;
 
 /// Short names of the ten actuators, in the model's order.
-pub const MUSCLES: [&str; N_MUSCLES] =
-    ["st_soleus", "st_gastrocnemius", "st_vasti", "st_gluteus", "st_iliopsoas", "sw_dorsiflexors", "sw_hamstrings", "sw_vasti", "sw_gluteus", "sw_iliopsoas"];
-const JOINTS: [&str; 7] =
-    ["ankle_dorsiflexion_st", "knee_flexion_st", "hip_flexion_st", "hip_abduction_st", "hip_flexion_sw", "knee_flexion_sw", "ankle_dorsiflexion_sw"];
+pub const MUSCLES: [&str; N_MUSCLES] = [
+    "st_soleus",
+    "st_gastrocnemius",
+    "st_vasti",
+    "st_gluteus",
+    "st_iliopsoas",
+    "sw_dorsiflexors",
+    "sw_hamstrings",
+    "sw_vasti",
+    "sw_gluteus",
+    "sw_iliopsoas",
+];
+const JOINTS: [&str; 7] = [
+    "ankle_dorsiflexion_st",
+    "knee_flexion_st",
+    "hip_flexion_st",
+    "hip_abduction_st",
+    "hip_flexion_sw",
+    "knee_flexion_sw",
+    "ankle_dorsiflexion_sw",
+];
 const AXES: [&str; 3] = ["zeta", "eta", "xi"];
 const E_MUSCLES: usize = 0;
 
@@ -67,10 +83,27 @@ fn build() -> (Description, Vrs) {
     let x0 = reference::start_state();
     let mut t = TableBuilder::default();
     let f_t = MUSCLES.map(|m| {
-        t.add(Variable::real(format!("F_t_{m}"), C::Input, V::Continuous, Some(0.0), "N", format!("Tendon force of {m} (muscles = external): finite and >= 0")))
+        t.add(Variable::real(
+            format!("F_t_{m}"),
+            C::Input,
+            V::Continuous,
+            Some(0.0),
+            "N",
+            format!("Tendon force of {m} (muscles = external): finite and >= 0"),
+        ))
     });
     let excitation = MUSCLES.map(|m| {
-        t.add(Variable::real(format!("u_{m}"), C::Input, V::Continuous, Some(0.0), "1", format!("Neural excitation of {m} (muscles = internal)")).range(Some(0.0), Some(1.0)))
+        t.add(
+            Variable::real(
+                format!("u_{m}"),
+                C::Input,
+                V::Continuous,
+                Some(0.0),
+                "1",
+                format!("Neural excitation of {m} (muscles = internal)"),
+            )
+            .range(Some(0.0), Some(1.0)),
+        )
     });
     let all_f_t = f_t.to_vec();
     let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
@@ -90,10 +123,19 @@ fn build() -> (Description, Vrs) {
         t.add(Variable::real(format!("q_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[i]), "rad", format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1)))
     });
     let u_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(format!("qd_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[NQ + i]), "rad/s", format!("Generalized speed dq{}/dt at the start", i + 1)))
+        t.add(Variable::real(
+            format!("qd_start[{}]", i + 1),
+            C::Parameter,
+            V::Fixed,
+            Some(x0[NQ + i]),
+            "rad/s",
+            format!("Generalized speed dq{}/dt at the start", i + 1),
+        ))
     });
     let out = |name: String, unit: &'static str, d: String| Variable::real(name, C::Output, V::Continuous, None, unit, d);
-    let q: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1))));
+    let q: [u32; NQ] = std::array::from_fn(|i| {
+        t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1)))
+    });
     let u: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
     let joint = JOINTS.map(|j| t.add(out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))));
     let z_heel = [
@@ -101,34 +143,81 @@ fn build() -> (Description, Vrs) {
         t.add(out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into())),
     ];
     let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [u32; 3] {
-        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&all_f_t)))
+        ["x", "y", "z"]
+            .map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&all_f_t)))
     };
     let grf_st = grf(&mut t, "st", "Ground reaction force on the stance foot (toe pin and heel spring)");
     let grf_sw = grf(&mut t, "sw", "Ground reaction force on the swing foot (heel spring and friction)");
     let l_mt = MUSCLES.map(|m| t.add(out(format!("l_mt_{m}"), "m", format!("Musculotendon path length of {m}"))));
     let v_mt = MUSCLES.map(|m| t.add(out(format!("v_mt_{m}"), "m/s", format!("Musculotendon path speed of {m} (lengthening positive)"))));
-    let f_t_norm = MUSCLES.enumerate_map(|k, m| t.add(out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0)).depends(&all_f_t)));
+    let f_t_norm = MUSCLES.enumerate_map(|k, m| {
+        t.add(
+            out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0))
+                .depends(&all_f_t),
+        )
+    });
     let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
         AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(&all_f_t)))
     };
     let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
-    let tibia_m_knee = tib(&mut t, "M_knee", "N.m", "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)");
+    let tibia_m_knee = tib(
+        &mut t,
+        "M_knee",
+        "N.m",
+        "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)",
+    );
     let tibia_f_ankle = tib(&mut t, "F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre");
-    let tibia_m_ankle = tib(&mut t, "M_ankle", "N.m", "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)");
+    let tibia_m_ankle = tib(
+        &mut t,
+        "M_ankle",
+        "N.m",
+        "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)",
+    );
     let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
     let mut tibia_muscle_f = [[0; 3]; N_TIBIA_MUSCLES];
     let mut tibia_muscle_r = [[0; 3]; N_TIBIA_MUSCLES];
     for k in 0..N_TIBIA_MUSCLES {
         let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
-        tibia_muscle_f[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].F_{ax}", k + 1), "N", format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1)).depends(&all_f_t)));
-        tibia_muscle_r[k] = AXES.map(|ax| t.add(out(format!("tibia_muscle[{}].r_{ax}", k + 1), "m", format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1))));
+        tibia_muscle_f[k] = AXES.map(|ax| {
+            t.add(
+                out(
+                    format!("tibia_muscle[{}].F_{ax}", k + 1),
+                    "N",
+                    format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1),
+                )
+                .depends(&all_f_t),
+            )
+        });
+        tibia_muscle_r[k] = AXES.map(|ax| {
+            t.add(out(
+                format!("tibia_muscle[{}].r_{ax}", k + 1),
+                "m",
+                format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1),
+            ))
+        });
     }
     let tibia_r: [[u32; 3]; 3] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| t.add(out(format!("tibia_R[{},{}]", i + 1, j + 1), "1", format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]))))
+        std::array::from_fn(|j| {
+            t.add(out(
+                format!("tibia_R[{},{}]", i + 1, j + 1),
+                "1",
+                format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]),
+            ))
+        })
     });
     // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
-    let q_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("q_ref[{}]", i + 1), "rad", format!("Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)", i + 1))));
-    let u_ref: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
+    let q_ref: [u32; NQ] = std::array::from_fn(|i| {
+        t.add(out(
+            format!("q_ref[{}]", i + 1),
+            "rad",
+            format!(
+                "Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)",
+                i + 1
+            ),
+        ))
+    });
+    let u_ref: [u32; NQ] =
+        std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
     let cycle_percent = t.add(out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()));
     let z_heel_ref = [
         t.add(out("z_heel_st_ref".into(), "m", "Height of the stance heel above the ground in the reference pose q_ref (this model's segments)".into())),
@@ -141,7 +230,8 @@ fn build() -> (Description, Vrs) {
     let d = Description {
         model_name: "GaitSkeleton",
         model_identifier: "GaitSkeleton",
-        description: "8-DOF 3-D gait skeleton (Martin & Schovanec, section 4; Yamaguchi & Zajac 1990): seven segments, stance toe pinned, soft \
+        description:
+            "8-DOF 3-D gait skeleton (Martin & Schovanec, section 4; Yamaguchi & Zajac 1990): seven segments, stance toe pinned, soft \
                       heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the \
                       ten musculotendons integrated inside",
         author: "biomech FMU project",
@@ -313,7 +403,13 @@ impl GaitFmu {
             for k in 0..N_TIBIA_MUSCLES {
                 put(v, o.tibia_muscle_f[k][i], r.tibia.muscle_force[k][i]);
                 // unused slots: a point on the axis inside the bone (a valid input for TibiaStress)
-                let p = if k < m.tibia_attachments.len() { r.tibia.muscle_point[k][i] } else if i == 0 { 0.1 * (k + 1) as f64 } else { 0.0 };
+                let p = if k < m.tibia_attachments.len() {
+                    r.tibia.muscle_point[k][i]
+                } else if i == 0 {
+                    0.1 * (k + 1) as f64
+                } else {
+                    0.0
+                };
                 put(v, o.tibia_muscle_r[k][i], p);
             }
             for j in 0..3 {

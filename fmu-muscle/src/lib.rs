@@ -2,16 +2,12 @@
 //! FMU: the variable table and the glue from FMI variables to [`biomech::muscle`].
 //! No physics here.
 
-use biomech::muscle::{
-    ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs,
-    MuscleParams, MuscleState,
-};
+use biomech::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
+use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Values,
-    Variability as V, Variable,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use fmi2_export::statics::UnloadCell;
 
 /// Real value references, in table order.
 #[allow(non_camel_case_types)]
@@ -95,21 +91,99 @@ fn build_description() -> Description {
     let l_mt0 = p.l0 * p.alpha0.cos() + p.l_ts;
     let variables = vec![
         real(R::u, "u", C::Input, V::Continuous, Some(0.0), "1", Some(0.0), Some(1.0), "Neural excitation u (chapter 2.1), in [0, 1]", &[]),
-        real(R::l_mt, "l_mt", C::Input, V::Continuous, Some(l_mt0), "m", Some(0.0), None, "Musculotendon path length l_mt; held over a step, extrapolated with v_mt", &[]),
-        real(R::v_mt, "v_mt", C::Input, V::Continuous, Some(0.0), "m/s", None, None, "Musculotendon path speed dl_mt/dt, lengthening positive", &[]),
+        real(
+            R::l_mt,
+            "l_mt",
+            C::Input,
+            V::Continuous,
+            Some(l_mt0),
+            "m",
+            Some(0.0),
+            None,
+            "Musculotendon path length l_mt; held over a step, extrapolated with v_mt",
+            &[],
+        ),
+        real(
+            R::v_mt,
+            "v_mt",
+            C::Input,
+            V::Continuous,
+            Some(0.0),
+            "m/s",
+            None,
+            None,
+            "Musculotendon path speed dl_mt/dt, lengthening positive",
+            &[],
+        ),
         par(R::F0, "F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"),
         par(R::l0, "l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"),
         par(R::alpha0, "alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"),
         par(R::l_ts, "l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"),
         par(R::tau_c, "tau_c", p.tau_c, "s", Some(0.0), None, "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s)"),
         par(R::tau_act, "tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1)"),
-        par(R::beta, "beta", p.beta, "1", Some(0.0), Some(1.0), "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1)"),
-        par(R::mass, "mass", p.mass, "kg", Some(0.0), None, "Muscle mass M_m (contraction = with_mass only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0"),
-        par(R::B_m, "B_m", p.b_m, "N.s/m", Some(0.0), None, "Passive fibre viscosity B_m (contraction = with_mass only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)"),
-        par(R::a_min, "a_min", p.a_min, "1", Some(0.0), Some(0.5), "Activation floor that keeps f_v^-1 of the massless model finite (OpenSim Thelen2003Muscle: 0.01)"),
-        par(R::a_start, "a_start", 0.0, "1", Some(0.0), Some(1.0), "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs"),
-        par(R::hill_A, "hill_A", 0.25, "1", Some(1e-3), Some(10.0), "Hill's a/F0 of the hyperbola (force_velocity = hill; Hill 1938, Zajac 1989: 0.25)"),
-        par(R::f_v_max, "f_v_max", 1.8, "1", Some(1.0), Some(3.0), "Eccentric force limit over F0 (force_velocity = hill; chapter: about 1.8)"),
+        par(
+            R::beta,
+            "beta",
+            p.beta,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1)",
+        ),
+        par(
+            R::mass,
+            "mass",
+            p.mass,
+            "kg",
+            Some(0.0),
+            None,
+            "Muscle mass M_m (contraction = with_mass only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0",
+        ),
+        par(
+            R::B_m,
+            "B_m",
+            p.b_m,
+            "N.s/m",
+            Some(0.0),
+            None,
+            "Passive fibre viscosity B_m (contraction = with_mass only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)",
+        ),
+        par(
+            R::a_min,
+            "a_min",
+            p.a_min,
+            "1",
+            Some(0.0),
+            Some(0.5),
+            "Activation floor that keeps f_v^-1 of the massless model finite (OpenSim Thelen2003Muscle: 0.01)",
+        ),
+        par(
+            R::a_start,
+            "a_start",
+            0.0,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs",
+        ),
+        par(
+            R::hill_A,
+            "hill_A",
+            0.25,
+            "1",
+            Some(1e-3),
+            Some(10.0),
+            "Hill's a/F0 of the hyperbola (force_velocity = hill; Hill 1938, Zajac 1989: 0.25)",
+        ),
+        par(
+            R::f_v_max,
+            "f_v_max",
+            1.8,
+            "1",
+            Some(1.0),
+            Some(3.0),
+            "Eccentric force limit over F0 (force_velocity = hill; chapter: about 1.8)",
+        ),
         par(R::rtol, "rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"),
         out(R::F_t, "F_t", "N", "Tendon force F_t", ON_L_MT),
         out(R::a, "a", "1", "Activation a", &[]),

@@ -4,12 +4,11 @@
 //! Units are the chapter's (degrees, gram-force, mm, g), declared with their SI factors.
 
 use biomech::ocular::{NeuralDrive, OcularError, OcularParams, OcularPlant, OcularState, PulseStep};
+use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values,
-    Variability as V, Variable,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use fmi2_export::statics::UnloadCell;
 
 const E_NEURAL: usize = 0;
 const E_SOURCE: usize = 1;
@@ -54,13 +53,42 @@ fn build() -> (Description, Vrs) {
     let d = OcularParams::default();
     let m = &d.muscles[0];
     let mut t = TableBuilder::default();
-    let par = |name, start: f64, unit, min, max, desc| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
+    let par =
+        |name, start: f64, unit, min, max, desc| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
     let n = [
-        t.add(Variable::real("n1", C::Input, V::Continuous, Some(d.primary_innervation), "1", "Innervation of the lateral rectus (agonist of an abducting saccade), used when neural_input = inputs").range(Some(0.0), Some(1.0))),
-        t.add(Variable::real("n2", C::Input, V::Continuous, Some(d.primary_innervation), "1", "Innervation of the medial rectus (antagonist), used when neural_input = inputs").range(Some(0.0), Some(1.0))),
+        t.add(
+            Variable::real(
+                "n1",
+                C::Input,
+                V::Continuous,
+                Some(d.primary_innervation),
+                "1",
+                "Innervation of the lateral rectus (agonist of an abducting saccade), used when neural_input = inputs",
+            )
+            .range(Some(0.0), Some(1.0)),
+        ),
+        t.add(
+            Variable::real(
+                "n2",
+                C::Input,
+                V::Continuous,
+                Some(d.primary_innervation),
+                "1",
+                "Innervation of the medial rectus (antagonist), used when neural_input = inputs",
+            )
+            .range(Some(0.0), Some(1.0)),
+        ),
     ];
-    let neural_input = t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
-    let pulse_step = t.add(Variable::enumeration("pulse_step", E_SOURCE, C::Parameter, V::Fixed, Some(1), "How the internal pulse-step is set (neural_input = pulse_step)"));
+    let neural_input =
+        t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
+    let pulse_step = t.add(Variable::enumeration(
+        "pulse_step",
+        E_SOURCE,
+        C::Parameter,
+        V::Fixed,
+        Some(1),
+        "How the internal pulse-step is set (neural_input = pulse_step)",
+    ));
     // Pulse-step parameters: innervations are normalised to [0, 1]; a pulse is at most
     // biomech's MAX_PULSE_WIDTH = 0.5 s (the longest saccades last ~150 ms); the amplitude is
     // where the main sequence and the rule hold (|A| <= 30 deg); the mismatch factors go to 5
@@ -68,15 +96,57 @@ fn build() -> (Description, Vrs) {
     // onset is simulation time, bounded only so that a mistyped value is caught.
     let amplitude = t.add(par("amplitude", 10.0, "deg", Some(-30.0), Some(30.0), "Saccade amplitude A from the primary position (pulse_step = rule; 0.5 <= |A|; the main sequence holds to about 20 deg); positive abducts"));
     let onset = t.add(par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"));
-    let pulse_width_factor = t.add(par("pulse_width_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)"));
-    let pulse_height_factor = t.add(par("pulse_height_factor", 1.0, "1", Some(0.0), Some(5.0), "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)"));
+    let pulse_width_factor = t.add(par(
+        "pulse_width_factor",
+        1.0,
+        "1",
+        Some(0.0),
+        Some(5.0),
+        "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)",
+    ));
+    let pulse_height_factor = t.add(par(
+        "pulse_height_factor",
+        1.0,
+        "1",
+        Some(0.0),
+        Some(5.0),
+        "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)",
+    ));
     let pulse_width = t.add(par("pulse_width", 0.018, "s", Some(0.0), Some(0.5), "Pulse width (pulse_step = explicit)"));
-    let pulse_height = t.add(par("pulse_height", d.rule.pulse_height, "1", Some(0.0), Some(1.0), "Agonist innervation during the pulse (pulse_step = explicit)"));
+    let pulse_height = t.add(par(
+        "pulse_height",
+        d.rule.pulse_height,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Agonist innervation during the pulse (pulse_step = explicit)",
+    ));
     let step = [
-        t.add(par("step1", d.primary_innervation, "1", Some(0.0), Some(1.0), "Lateral rectus innervation after the pulse (pulse_step = explicit)")),
-        t.add(par("step2", d.primary_innervation, "1", Some(0.0), Some(1.0), "Medial rectus innervation after the pulse (pulse_step = explicit)")),
+        t.add(par(
+            "step1",
+            d.primary_innervation,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Lateral rectus innervation after the pulse (pulse_step = explicit)",
+        )),
+        t.add(par(
+            "step2",
+            d.primary_innervation,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Medial rectus innervation after the pulse (pulse_step = explicit)",
+        )),
     ];
-    let antagonist_pulse = t.add(par("antagonist_pulse", d.rule.antagonist_pulse, "1", Some(0.0), Some(1.0), "Antagonist innervation during the pulse (0: inhibited, Enderle & Zhou 2010)"));
+    let antagonist_pulse = t.add(par(
+        "antagonist_pulse",
+        d.rule.antagonist_pulse,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Antagonist innervation during the pulse (0: inhibited, Enderle & Zhou 2010)",
+    ));
     // Bounds of the plant parameters: every one is a factor of its published value, wide
     // enough for every published set and for parameter studies, narrow enough that the plant
     // stays a human eye (and the pulse-width search of the initialization within its budget,
@@ -183,7 +253,8 @@ fn build() -> (Description, Vrs) {
     let f_t = [t.add(out("F_t1", "gf", "Lateral rectus tendon force")), t.add(out("F_t2", "gf", "Medial rectus tendon force"))];
     let a = [t.add(out("a1", "1", "Lateral rectus activation")), t.add(out("a2", "1", "Medial rectus activation"))];
     let l_m = [t.add(out("l_m1", "mm", "Lateral rectus muscle length")), t.add(out("l_m2", "mm", "Medial rectus muscle length"))];
-    let v_m = [t.add(out("v_m1", "mm/s", "Lateral rectus lengthening speed")), t.add(out("v_m2", "mm/s", "Medial rectus lengthening speed"))];
+    let v_m =
+        [t.add(out("v_m1", "mm/s", "Lateral rectus lengthening speed")), t.add(out("v_m2", "mm/s", "Medial rectus lengthening speed"))];
     let n_applied = [
         t.add(out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[0])),
         t.add(out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[1])),
@@ -278,13 +349,15 @@ fn failure(e: OcularError) -> Failure {
 fn params_from(v: &Values) -> OcularParams {
     let r = &table().1;
     let x = |k: u32| v.reals[k as usize];
-    let mut p = OcularParams::default();
-    p.j_g = x(r.j_g);
-    p.b_g = x(r.b_g);
-    p.k_g = x(r.k_g);
-    p.tau_act = x(r.tau_act);
-    p.tau_deact = x(r.tau_deact);
-    p.primary_innervation = x(r.primary_innervation);
+    let mut p = OcularParams {
+        j_g: x(r.j_g),
+        b_g: x(r.b_g),
+        k_g: x(r.k_g),
+        tau_act: x(r.tau_act),
+        tau_deact: x(r.tau_deact),
+        primary_innervation: x(r.primary_innervation),
+        ..OcularParams::default()
+    };
     p.rule.onset = x(r.onset);
     p.rule.antagonist_pulse = x(r.antagonist_pulse);
     for m in &mut p.muscles {
@@ -302,15 +375,25 @@ fn pulse_from(plant: &OcularPlant, v: &Values) -> Result<PulseStep, Failure> {
     let primary = plant.tonic_innervation(0.0).map_err(failure)?;
     let ps = if v.integers[r.pulse_step as usize] == 2 {
         let agonist = if x(r.step[0]) >= x(r.step[1]) { 0 } else { 1 };
-        PulseStep::reciprocal(agonist, x(r.onset), x(r.pulse_width), primary, x(r.pulse_height), x(r.antagonist_pulse), [x(r.step[0]), x(r.step[1])])
-            .map_err(failure)?
+        PulseStep::reciprocal(
+            agonist,
+            x(r.onset),
+            x(r.pulse_width),
+            primary,
+            x(r.pulse_height),
+            x(r.antagonist_pulse),
+            [x(r.step[0]), x(r.step[1])],
+        )
+        .map_err(failure)?
     } else {
         let matched = plant.pulse_step_for(x(r.amplitude)).map_err(failure)?;
         let agonist = if x(r.amplitude) > 0.0 { 0 } else { 1 };
         let mut ps = matched.with_onset(x(r.onset)).map_err(failure)?;
         ps = ps.with_width(matched.width * x(r.pulse_width_factor)).map_err(failure)?;
         ps.pulse[agonist] *= x(r.pulse_height_factor);
-        ps.validate().map_err(|e| Failure::Error(format!("{} (pulse_height_factor {} makes the pulse {})", e, x(r.pulse_height_factor), ps.pulse[agonist])))?;
+        ps.validate().map_err(|e| {
+            Failure::Error(format!("{} (pulse_height_factor {} makes the pulse {})", e, x(r.pulse_height_factor), ps.pulse[agonist]))
+        })?;
         ps
     };
     Ok(ps)
@@ -434,7 +517,8 @@ impl OcularFmu {
 fmi2_export::export_fmi2!(OcularFmu);
 
 /// Extra HTML for the FMU's documentation page.
-pub const DOCUMENTATION: &str = "<p>The chapter's 10-state plant x = [theta, theta', l_m1, l_m1', l_m2, l_m2', F_t1, F_t2, a1, a2] in degrees, \
+pub const DOCUMENTATION: &str =
+    "<p>The chapter's 10-state plant x = [theta, theta', l_m1, l_m1', l_m2, l_m2', F_t1, F_t2, a1, a2] in degrees, \
 gram-force and mm. Muscle 1 is the lateral rectus (agonist of an abducting saccade, theta increasing), muscle 2 the medial rectus. \
 After fmi2ExitInitializationMode the plant is in static equilibrium with the innervation before the pulse (or the start inputs). \
 With pulse_step = rule the pulse-step for the amplitude is derived, not tuned: the step levels hold the eye at the target \

@@ -5,15 +5,14 @@
 //! inputs at that instant (direct feedthrough), the chapter's "frozen" gait model.
 
 use biomech::stress::{
-    Cortex, MuscleLoad, MuscleReactions, PreparedTibia, ResidualPolicy, Side, StressError, StressOptions, StressResult,
-    TibiaGeometry, TibiaLoads, Vec3,
+    Cortex, MuscleLoad, MuscleReactions, PreparedTibia, ResidualPolicy, Side, StressError, StressOptions, StressResult, TibiaGeometry,
+    TibiaLoads, Vec3,
 };
+use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder,
-    Values, Variability as V, Variable,
+    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
-use fmi2_export::statics::UnloadCell;
 
 /// Output slots for sections; `n_sections` may be at most this (FMI 2.0 has no arrays whose size
 /// is a parameter, so the table holds the most and slots past `n_sections` repeat the last section).
@@ -69,12 +68,14 @@ fn build() -> (Description, Vrs) {
     };
     let knee_force = vec_inputs(&mut t, "F_knee", "N", "Knee joint reaction force on the tibia at the knee centre C_1 (the chapter's F_b)");
     let knee_moment = vec_inputs(&mut t, "M_knee", "N.m", "Knee joint reaction moment on the tibia");
-    let ankle_force = vec_inputs(&mut t, "F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)");
+    let ankle_force =
+        vec_inputs(&mut t, "F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)");
     let ankle_moment = vec_inputs(&mut t, "M_ankle", "N.m", "Ankle joint reaction moment on the tibia");
     let mut muscle_force = [[0; 3]; N_MUSCLES];
     let mut muscle_point = [[0; 3]; N_MUSCLES];
     for k in 0..N_MUSCLES {
-        muscle_force[k] = vec_inputs(&mut t, &format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)");
+        muscle_force[k] =
+            vec_inputs(&mut t, &format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)");
         // A default attachment on the axis, inside the bone, so an unused slot is valid.
         let z0 = 0.1 * (k + 1) as f64;
         for (a, ax) in AXES.iter().enumerate() {
@@ -90,20 +91,71 @@ fn build() -> (Description, Vrs) {
         }
     }
     let par = |name, start, unit, min, max, d| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max);
-    let length = t.add(par("length", biomech::stress::tibia::DEFAULT_LENGTH, "m", Some(0.0), None, "Tibia length L, knee centre C_1 to ankle centre C_n (default: the shank of the 76 kg model, REFERENCE-DATA.md section 3)"));
-    let knee_couple_fraction = t.add(par("knee_couple_fraction", 1.0, "1", Some(0.0), Some(1.0), "Share of each muscle's balancing couple R_k2 taken at the knee (the rest at the ankle); reactions = chapter only"));
-    let attachment_tolerance = t.add(par("attachment_tolerance", 0.03, "m", Some(0.0), Some(0.1), "How far an attachment may lie outside the bone's outer contour (2-D gait models put origins on the line of action)"));
-    let residual_force_tol = t.add(par("residual_force_tol", 1.0, "N", Some(0.0), None, "Net force on the bone accepted by residual = reject"));
-    let residual_moment_tol = t.add(par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"));
-    let n_sections = t.add(Variable::integer("n_sections", C::Parameter, V::Fixed, Some(51), "Number N of cross sections, evenly spaced from the knee to the ankle centre").range(Some(2.0), Some(N_MAX as f64)));
-    let side = t.add(Variable::enumeration("side", E_SIDE, C::Parameter, V::Fixed, Some(1), "Which tibia (names the medial and lateral cortex)"));
-    let reactions = t.add(Variable::enumeration("reactions", E_REACTIONS, C::Parameter, V::Fixed, Some(1), "How the joint loads relate to the muscle forces"));
-    let residual = t.add(Variable::enumeration("residual", E_RESIDUAL, C::Parameter, V::Fixed, Some(1), "What to do with a net force/moment left on the bone (its weight and inertia)"));
+    let length = t.add(par(
+        "length",
+        biomech::stress::tibia::DEFAULT_LENGTH,
+        "m",
+        Some(0.0),
+        None,
+        "Tibia length L, knee centre C_1 to ankle centre C_n (default: the shank of the 76 kg model, REFERENCE-DATA.md section 3)",
+    ));
+    let knee_couple_fraction = t.add(par(
+        "knee_couple_fraction",
+        1.0,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Share of each muscle's balancing couple R_k2 taken at the knee (the rest at the ankle); reactions = chapter only",
+    ));
+    let attachment_tolerance = t.add(par(
+        "attachment_tolerance",
+        0.03,
+        "m",
+        Some(0.0),
+        Some(0.1),
+        "How far an attachment may lie outside the bone's outer contour (2-D gait models put origins on the line of action)",
+    ));
+    let residual_force_tol =
+        t.add(par("residual_force_tol", 1.0, "N", Some(0.0), None, "Net force on the bone accepted by residual = reject"));
+    let residual_moment_tol =
+        t.add(par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"));
+    let n_sections = t.add(
+        Variable::integer(
+            "n_sections",
+            C::Parameter,
+            V::Fixed,
+            Some(51),
+            "Number N of cross sections, evenly spaced from the knee to the ankle centre",
+        )
+        .range(Some(2.0), Some(N_MAX as f64)),
+    );
+    let side =
+        t.add(Variable::enumeration("side", E_SIDE, C::Parameter, V::Fixed, Some(1), "Which tibia (names the medial and lateral cortex)"));
+    let reactions = t.add(Variable::enumeration(
+        "reactions",
+        E_REACTIONS,
+        C::Parameter,
+        V::Fixed,
+        Some(1),
+        "How the joint loads relate to the muscle forces",
+    ));
+    let residual = t.add(Variable::enumeration(
+        "residual",
+        E_RESIDUAL,
+        C::Parameter,
+        V::Fixed,
+        Some(1),
+        "What to do with a net force/moment left on the bone (its weight and inertia)",
+    ));
 
     let calc = |name: String, unit, d: String| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
     let (mut zeta, mut area, mut i_eta, mut i_xi, mut i_eta_xi) = (vec![], vec![], vec![], vec![], vec![]);
     for k in 1..=N_MAX {
-        zeta.push(t.add(calc(format!("zeta[{k}]"), "m", format!("Position of section {k} from the knee centre (slots past n_sections repeat the last)"))));
+        zeta.push(t.add(calc(
+            format!("zeta[{k}]"),
+            "m",
+            format!("Position of section {k} from the knee centre (slots past n_sections repeat the last)"),
+        )));
         area.push(t.add(calc(format!("A[{k}]"), "m2", format!("Cortical area A of section {k}"))));
         i_eta.push(t.add(calc(format!("I_eta[{k}]"), "m4", format!("Second moment I_eta of section {k} about its centroidal eta axis"))));
         i_xi.push(t.add(calc(format!("I_xi[{k}]"), "m4", format!("Second moment I_xi of section {k} about its centroidal xi axis"))));
@@ -124,7 +176,10 @@ fn build() -> (Description, Vrs) {
     let peak = |t: &mut TableBuilder, name: &str, d: &str| {
         let s = t.add(out(name.to_string(), "MPa", d.to_string()));
         let z = t.add(out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}")));
-        let c = t.add(Variable::enumeration(format!("site_{name}"), E_CORTEX, C::Output, V::Discrete, None, format!("Where: cortex of {name}")).depends(&deps));
+        let c = t.add(
+            Variable::enumeration(format!("site_{name}"), E_CORTEX, C::Output, V::Discrete, None, format!("Where: cortex of {name}"))
+                .depends(&deps),
+        );
         (s, z, c)
     };
     let peaks = [
@@ -222,7 +277,11 @@ fn vec3(v: &Values, vr: &[u32; 3]) -> Vec3 {
 fn loads_from(v: &Values) -> TibiaLoads {
     let r = vrs();
     let muscles = (0..N_MUSCLES)
-        .map(|k| MuscleLoad { name: format!("muscle[{}]", k + 1), attachment: vec3(v, &r.muscle_point[k]), force: vec3(v, &r.muscle_force[k]) })
+        .map(|k| MuscleLoad {
+            name: format!("muscle[{}]", k + 1),
+            attachment: vec3(v, &r.muscle_point[k]),
+            force: vec3(v, &r.muscle_force[k]),
+        })
         .filter(|m| m.force != Vec3::default())
         .collect();
     TibiaLoads {
@@ -238,7 +297,9 @@ fn loads_from(v: &Values) -> TibiaLoads {
 /// bone, unbalanced loads under `reject`) are discards of that step.
 fn failure(e: StressError) -> Failure {
     match e {
-        StressError::AttachmentOutsideBone { .. } | StressError::Unbalanced { .. } | StressError::NonFinite(_) => Failure::Discard(e.to_string()),
+        StressError::AttachmentOutsideBone { .. } | StressError::Unbalanced { .. } | StressError::NonFinite(_) => {
+            Failure::Discard(e.to_string())
+        }
         _ => Failure::Error(e.to_string()),
     }
 }

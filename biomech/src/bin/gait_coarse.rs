@@ -14,8 +14,8 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
-use biomech::gait::model::{GaitModel, N_MUSCLES};
 use biomech::gait::eom_generated as eom;
+use biomech::gait::model::{GaitModel, N_MUSCLES};
 use biomech::gait::reference;
 use biomech::gait::skeleton::{split, NQ};
 use biomech::muscle::{excitation_for_activation_rate, MuscleInputs};

@@ -15,13 +15,13 @@
 //! with their attachment points.
 
 use super::eom_generated as eom;
+use super::muscles::{fit_to_reference, gait_muscles, GaitMuscle, Leg, LengthFit};
 use super::muscles::{Frame, SegmentLengths, SegmentPoses};
-use super::muscles::{fit_to_reference, gait_muscles, GaitMuscle, LengthFit, Leg};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
-use crate::ode::{integrate_hinted, OdeMethod, OdeOptions};
 #[cfg(test)]
 use crate::ode::integrate;
+use crate::ode::{integrate_hinted, OdeMethod, OdeOptions};
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::fmt;
@@ -45,9 +45,15 @@ pub const N_TIBIA_MUSCLES: usize = 4;
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
     Skeleton(GaitError),
-    Muscle { muscle: &'static str, error: MuscleError },
+    Muscle {
+        muscle: &'static str,
+        error: MuscleError,
+    },
     /// A tendon force input that is not a force a tendon can pull with.
-    BadTendonForce { muscle: &'static str, value: f64 },
+    BadTendonForce {
+        muscle: &'static str,
+        value: f64,
+    },
     Integration(String),
 }
 
@@ -267,7 +273,14 @@ impl GaitModel {
 
     /// As [`GaitModel::advance_skeleton`] with the integrator's step-size hint `h_hint`
     /// ([`crate::ode::integrate_hinted`]): part of the simulation's state, updated on success.
-    pub fn advance_skeleton_hinted(&self, x: &mut [f64; NX], t: f64, h: f64, f_t: &[f64; N_MUSCLES], h_hint: &mut f64) -> Result<(), ModelError> {
+    pub fn advance_skeleton_hinted(
+        &self,
+        x: &mut [f64; NX],
+        t: f64,
+        h: f64,
+        f_t: &[f64; N_MUSCLES],
+        h_hint: &mut f64,
+    ) -> Result<(), ModelError> {
         self.check_tendon_forces(f_t)?;
         struct Ode<'a> {
             m: &'a GaitModel,
@@ -331,9 +344,7 @@ impl GaitModel {
             let v: f64 = g[k].iter().zip(&u).map(|(a, b)| a * b).sum();
             let inputs = MuscleInputs { u: excitation[k], l_mt: l[k], v_mt: v };
             let d = if checked {
-                self.actuators[k]
-                    .derivatives(&s, &inputs)
-                    .map_err(|error| ModelError::Muscle { muscle: self.geometry[k].name, error })?
+                self.actuators[k].derivatives(&s, &inputs).map_err(|error| ModelError::Muscle { muscle: self.geometry[k].name, error })?
             } else {
                 self.actuators[k].derivatives_total(&s, &inputs)
             };
@@ -685,7 +696,13 @@ mod tests {
             );
             assert!(seen[k].0 >= 0.6 && seen[k].1 <= 1.4, "{}: l_m/l0 {:?}", g.name, seen[k]);
             // the fit's own account of the range agrees with the muscle module's
-            assert!((seen[k].0 - f.fibre_range.0).abs() < 2e-3 && (seen[k].1 - f.fibre_range.1).abs() < 2e-3, "{}: {:?} vs {:?}", g.name, seen[k], f.fibre_range);
+            assert!(
+                (seen[k].0 - f.fibre_range.0).abs() < 2e-3 && (seen[k].1 - f.fibre_range.1).abs() < 2e-3,
+                "{}: {:?} vs {:?}",
+                g.name,
+                seen[k],
+                f.fibre_range
+            );
             // centred: at 0.25 F0 the mean of the shortest and longest fibre is l0 (over 0 to
             // 0.5 F0 the range is wider on the long side: the tendon's strain is 1.35 % at 0.25 F0,
             // 2.03 % at 0.5 F0)

@@ -64,12 +64,10 @@ mod table;
 #[cfg(test)]
 mod tests;
 
-pub use kinematics::{
-    q_from_joint_angles, rot1, rot2, Frame, Joint, SegmentLengths, SegmentPoses, M3, N1, N2, N3, V3,
-};
+pub use kinematics::{q_from_joint_angles, rot1, rot2, Frame, Joint, SegmentLengths, SegmentPoses, M3, N1, N2, N3, V3};
 pub use table::{
-    centred_tendon_slack_length, fibre_range, fit_lengths, fit_to_reference, gait_muscles, LengthFit, FIBRE_BAND,
-    FIT_FORCE, FIT_FORCES, FIT_SAMPLES,
+    centred_tendon_slack_length, fibre_range, fit_lengths, fit_to_reference, gait_muscles, LengthFit, FIBRE_BAND, FIT_FORCE, FIT_FORCES,
+    FIT_SAMPLES,
 };
 
 use kinematics::{add, cross, dot, norm, scale, sub};
@@ -141,11 +139,7 @@ impl KneeMomentArm {
 
     /// `K(θ_f)` by Simpson's rule on every piece from 0 to `θ_f`.
     pub fn integral_from_zero(&self, theta_f: f64) -> f64 {
-        let (a, b, sign) = if theta_f >= 0.0 {
-            (0.0, theta_f, 1.0)
-        } else {
-            (theta_f, 0.0, -1.0)
-        };
+        let (a, b, sign) = if theta_f >= 0.0 { (0.0, theta_f, 1.0) } else { (theta_f, 0.0, -1.0) };
         // Simpson's rule on each piece between a, the knots inside (a, b), and b; no
         // allocation (this runs in every right-hand side of the monolithic model).
         let piece = |x0: f64, x1: f64| self.simpson(x0, x1);
@@ -231,10 +225,7 @@ impl GaitMuscle {
 
     /// Path points in N.
     pub fn points(&self, poses: &SegmentPoses) -> Vec<V3> {
-        self.path
-            .iter()
-            .map(|p| poses.point(p.frame, p.local))
-            .collect()
+        self.path.iter().map(|p| poses.point(p.frame, p.local)).collect()
     }
 
     /// The straight pieces `(k, k+1)` of the path, without the knee break.
@@ -255,10 +246,7 @@ impl GaitMuscle {
 
     /// Musculotendon length `l_mt`, m (knee part in closed form).
     pub fn length(&self, poses: &SegmentPoses) -> f64 {
-        let knee = self
-            .knee
-            .as_ref()
-            .map_or(0.0, |k| k.integral(k.joint.angle(&poses.q)));
+        let knee = self.knee.as_ref().map_or(0.0, |k| k.integral(k.joint.angle(&poses.q)));
         self.vector_length(poses) + knee
     }
 
@@ -283,10 +271,7 @@ impl GaitMuscle {
             let (a, b) = (&self.path[k], &self.path[k + 1]);
             let d = sub(x[k + 1], x[k]);
             let u = scale(1.0 / norm(d), d);
-            let rel = sub(
-                poses.point_velocity(b.frame, x[k + 1], qdot),
-                poses.point_velocity(a.frame, x[k], qdot),
-            );
+            let rel = sub(poses.point_velocity(b.frame, x[k + 1], qdot), poses.point_velocity(a.frame, x[k], qdot));
             v += dot(u, rel);
         }
         v += self.knee_state_derivative(&poses.q, qdot).unwrap_or(0.0);
@@ -363,29 +348,18 @@ impl GaitMuscle {
             if fa.same_body(fb) {
                 continue;
             }
-            let joint = Joint::between(fa, fb)
-                .unwrap_or_else(|| panic!("{}: piece {k} spans no single joint", self.name));
-            let (a, b) = if joint.frames().0.same_body(fa) {
-                (x[k], x[k + 1])
-            } else {
-                (x[k + 1], x[k])
-            };
+            let joint = Joint::between(fa, fb).unwrap_or_else(|| panic!("{}: piece {k} spans no single joint", self.name));
+            let (a, b) = if joint.frames().0.same_body(fa) { (x[k], x[k + 1]) } else { (x[k + 1], x[k]) };
             let d = sub(b, a);
             let u = scale(1.0 / norm(d), d);
             let p = sub(a, joint.centre(poses));
             let m_prox = scale(f_t, cross(p, u));
-            out.push(JointMoment {
-                joint,
-                moment_on_distal: scale(-1.0, m_prox),
-            });
+            out.push(JointMoment { joint, moment_on_distal: scale(-1.0, m_prox) });
         }
         if let Some(k) = &self.knee {
             let axis = k.joint.sagittal_axis(poses);
             let m = -f_t * k.arm(k.joint.angle(&poses.q));
-            out.push(JointMoment {
-                joint: k.joint,
-                moment_on_distal: scale(m, axis),
-            });
+            out.push(JointMoment { joint: k.joint, moment_on_distal: scale(m, axis) });
         }
         out
     }
@@ -397,10 +371,7 @@ impl GaitMuscle {
         for jm in self.joint_moments(poses, f_t) {
             let (p, d) = jm.joint.frames();
             for (i, qi) in q.iter_mut().enumerate() {
-                let rel = sub(
-                    poses.omega_partial[d as usize][i],
-                    poses.omega_partial[p as usize][i],
-                );
+                let rel = sub(poses.omega_partial[d as usize][i], poses.omega_partial[p as usize][i]);
                 *qi += dot(jm.moment_on_distal, rel);
             }
         }
@@ -417,11 +388,7 @@ impl GaitMuscle {
 
 /// Sum of the generalized forces of all actuators, `f_t[k]` being the tendon force (N) of
 /// `muscles[k]`: what the skeleton adds to the right-hand side of its Kane equations.
-pub fn total_generalized_forces(
-    muscles: &[GaitMuscle],
-    poses: &SegmentPoses,
-    f_t: &[f64],
-) -> [f64; 8] {
+pub fn total_generalized_forces(muscles: &[GaitMuscle], poses: &SegmentPoses, f_t: &[f64]) -> [f64; 8] {
     assert_eq!(muscles.len(), f_t.len(), "one tendon force per actuator");
     let mut q = [0.0; 8];
     for (m, &f) in muscles.iter().zip(f_t) {
@@ -433,13 +400,6 @@ pub fn total_generalized_forces(
 }
 
 /// `(l_mt, v_mt)` of every actuator, the inputs of the musculotendon dynamics (2.2.8).
-pub fn lengths_and_speeds(
-    muscles: &[GaitMuscle],
-    poses: &SegmentPoses,
-    qdot: &[f64; 8],
-) -> Vec<(f64, f64)> {
-    muscles
-        .iter()
-        .map(|m| m.length_and_speed(poses, qdot))
-        .collect()
+pub fn lengths_and_speeds(muscles: &[GaitMuscle], poses: &SegmentPoses, qdot: &[f64; 8]) -> Vec<(f64, f64)> {
+    muscles.iter().map(|m| m.length_and_speed(poses, qdot)).collect()
 }

@@ -517,15 +517,8 @@ impl Skeleton {
         // reactions from the COM accelerations a = J du/dt + (dJ/dt) u
         let jac = eom::point_jacobians_trig(&self.p, &t);
         let bias = eom::point_accel_bias_trig(&self.p, &t, &u);
-        let masses = [
-            self.p.st_foot_m,
-            self.p.st_shank_m,
-            self.p.st_thigh_m,
-            self.p.hat_m,
-            self.p.sw_thigh_m,
-            self.p.sw_shank_m,
-            self.p.sw_foot_m,
-        ];
+        let masses =
+            [self.p.st_foot_m, self.p.st_shank_m, self.p.st_thigh_m, self.p.hat_m, self.p.sw_thigh_m, self.p.sw_shank_m, self.p.sw_foot_m];
         // m (a + g n3) of each segment: the net force on it other than gravity
         let mut net = [[0.0; 3]; eom::N_SEGMENTS];
         for (s, &m) in masses.iter().enumerate() {

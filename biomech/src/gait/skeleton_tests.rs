@@ -128,11 +128,7 @@ fn kane_agrees_with_a_numerical_lagrangian() {
         for i in 0..NQ {
             for j in 0..NQ {
                 let eij = plus(&unit(i, 1.0), &unit(j, 1.0), 1.0);
-                m[i][j] = if i == j {
-                    2.0 * t(q, &unit(i, 1.0))
-                } else {
-                    t(q, &eij) - t(q, &unit(i, 1.0)) - t(q, &unit(j, 1.0))
-                };
+                m[i][j] = if i == j { 2.0 * t(q, &unit(i, 1.0)) } else { t(q, &eij) - t(q, &unit(i, 1.0)) - t(q, &unit(j, 1.0)) };
             }
         }
         m
@@ -186,8 +182,17 @@ fn stance_double_pendulum_matches_the_textbook_equations() {
         *m = 0.0;
     }
     for i in [
-        &mut p.hat_ixx, &mut p.hat_iyy, &mut p.hat_izz, &mut p.sw_thigh_ixx, &mut p.sw_thigh_iyy, &mut p.sw_thigh_izz,
-        &mut p.sw_shank_ixx, &mut p.sw_shank_iyy, &mut p.sw_shank_izz, &mut p.sw_foot_ixx, &mut p.sw_foot_iyy,
+        &mut p.hat_ixx,
+        &mut p.hat_iyy,
+        &mut p.hat_izz,
+        &mut p.sw_thigh_ixx,
+        &mut p.sw_thigh_iyy,
+        &mut p.sw_thigh_izz,
+        &mut p.sw_shank_ixx,
+        &mut p.sw_shank_iyy,
+        &mut p.sw_shank_izz,
+        &mut p.sw_foot_ixx,
+        &mut p.sw_foot_iyy,
         &mut p.sw_foot_izz,
     ] {
         *i = 0.0;
@@ -314,7 +319,8 @@ fn swing_sole_angle_gradient() {
         let len = ((0..3).map(|i| (toe[i] - heel[i]).powi(2)).sum::<f64>()).sqrt();
         assert!((d.sin() - (toe[2] - heel[2]) / len).abs() < 1e-12);
         for j in 0..NQ {
-            let fd = (eom::swing_sole_angle(&plus(&q, &unit(j, h), 1.0)).0 - eom::swing_sole_angle(&plus(&q, &unit(j, h), -1.0)).0) / (2.0 * h);
+            let fd =
+                (eom::swing_sole_angle(&plus(&q, &unit(j, h), 1.0)).0 - eom::swing_sole_angle(&plus(&q, &unit(j, h), -1.0)).0) / (2.0 * h);
             assert!((g[j] - fd).abs() < 1e-8);
         }
     }
@@ -620,7 +626,8 @@ fn passive_model_runs_from_14_percent_with_contact() {
         let mut steps = 0;
         let started = std::time::Instant::now();
         while t < 0.3 - 1e-12 {
-            let st = integrate(&ode, t, t + 0.01, &mut x, &opts).unwrap_or_else(|e| panic!("{method:?} at t = {t}: {e} / {:?}", ode.error.borrow()));
+            let st = integrate(&ode, t, t + 0.01, &mut x, &opts)
+                .unwrap_or_else(|e| panic!("{method:?} at t = {t}: {e} / {:?}", ode.error.borrow()));
             steps += st.accepted + st.rejected;
             t += 0.01;
             let (a, b) = s.heel_heights(&split(&x).0);

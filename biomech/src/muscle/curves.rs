@@ -69,11 +69,7 @@ impl ExpLinearSpring {
         let e = (k_e * (x_c - x_s)).exp();
         let (k_lin, f_c) = (k_l * e, k_l / k_e * (e - 1.0));
         if !(k_lin.is_finite() && f_c.is_finite()) {
-            return Err(MuscleError::InvalidParameter {
-                name: "x_c",
-                value: x_c,
-                why: "exp(k_e (x_c - x_s)) overflows".into(),
-            });
+            return Err(MuscleError::InvalidParameter { name: "x_c", value: x_c, why: "exp(k_e (x_c - x_s)) overflows".into() });
         }
         Ok(Self { k_e, k_l, x_s, x_c, k_lin, f_c })
     }
@@ -164,8 +160,7 @@ pub fn generic_tendon() -> ExpLinearSpring {
     const K_E: f64 = 91.0;
     const C: f64 = 0.10377;
     const K_LIN: f64 = 37.526;
-    ExpLinearSpring::from_linear_stiffness(K_E, K_E * C, 0.0, K_LIN)
-        .expect("generic tendon constants are valid")
+    ExpLinearSpring::from_linear_stiffness(K_E, K_E * C, 0.0, K_LIN).expect("generic tendon constants are valid")
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -181,8 +176,7 @@ pub fn generic_tendon() -> ExpLinearSpring {
 /// slack 1.1345 l0, k_e = 7.1384, k_l = 0.21585 F0/l0, transition 1.6461 l0, which gives a
 /// linear stiffness 8.32 F0/l0 (the data's slope between 1.65 and 1.75 is 8.3).
 pub fn generic_passive_force_length() -> ExpLinearSpring {
-    ExpLinearSpring::from_transition_length(7.1384, 0.21585, 1.1345, 1.6461)
-        .expect("passive force-length constants are valid")
+    ExpLinearSpring::from_transition_length(7.1384, 0.21585, 1.1345, 1.6461).expect("passive force-length constants are valid")
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -190,25 +184,18 @@ pub fn generic_passive_force_length() -> ExpLinearSpring {
 // data/simm_generic_muscle_curves.json)
 // ---------------------------------------------------------------------------------------------
 
-const SIMM_FL_X: [f64; 17] = [
-    -35.0, 0.0, 0.401, 0.402, 0.4035, 0.52725, 0.62875, 0.71875, 0.86125, 1.045, 1.2175, 1.43875,
-    1.61875, 1.62, 1.621, 2.2, 35.0,
-];
-const SIMM_FL_Y: [f64; 17] = [
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.226667, 0.636667, 0.856667, 0.95, 0.993333, 0.77, 0.246667, 0.0,
-    0.0, 0.0, 0.0, 0.0,
-];
+const SIMM_FL_X: [f64; 17] =
+    [-35.0, 0.0, 0.401, 0.402, 0.4035, 0.52725, 0.62875, 0.71875, 0.86125, 1.045, 1.2175, 1.43875, 1.61875, 1.62, 1.621, 2.2, 35.0];
+const SIMM_FL_Y: [f64; 17] =
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.226667, 0.636667, 0.856667, 0.95, 0.993333, 0.77, 0.246667, 0.0, 0.0, 0.0, 0.0, 0.0];
 const SIMM_FV_X: [f64; 41] = [
-    -1.0, -0.95, -0.9, -0.85, -0.8, -0.75, -0.7, -0.65, -0.6, -0.55, -0.5, -0.45, -0.4, -0.35,
-    -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
-    0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1.0,
+    -1.0, -0.95, -0.9, -0.85, -0.8, -0.75, -0.7, -0.65, -0.6, -0.55, -0.5, -0.45, -0.4, -0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0,
+    0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1.0,
 ];
 const SIMM_FV_Y: [f64; 41] = [
-    0.0, 0.010417, 0.021739, 0.034091, 0.047619, 0.0625, 0.078947, 0.097222, 0.117647, 0.140625,
-    0.166667, 0.196429, 0.230769, 0.270833, 0.318182, 0.375, 0.444444, 0.53125, 0.642857,
-    0.791667, 1.0, 1.482014, 1.601571, 1.655791, 1.686739, 1.706751, 1.720753, 1.731099,
-    1.739055, 1.745365, 1.75049, 1.754736, 1.758312, 1.761364, 1.763999, 1.766298, 1.768321,
-    1.770115, 1.771717, 1.773155, 1.774455,
+    0.0, 0.010417, 0.021739, 0.034091, 0.047619, 0.0625, 0.078947, 0.097222, 0.117647, 0.140625, 0.166667, 0.196429, 0.230769, 0.270833,
+    0.318182, 0.375, 0.444444, 0.53125, 0.642857, 0.791667, 1.0, 1.482014, 1.601571, 1.655791, 1.686739, 1.706751, 1.720753, 1.731099,
+    1.739055, 1.745365, 1.75049, 1.754736, 1.758312, 1.761364, 1.763999, 1.766298, 1.768321, 1.770115, 1.771717, 1.773155, 1.774455,
 ];
 
 // ---------------------------------------------------------------------------------------------
@@ -234,11 +221,9 @@ pub enum ActiveForceLengthCurve {
 impl ActiveForceLengthCurve {
     pub fn new(kind: ActiveForceLength) -> Result<Self, MuscleError> {
         Ok(match kind {
-            ActiveForceLength::Spline => ActiveForceLengthCurve::Spline(NaturalCubicSpline::new(
-                "SIMM active force-length",
-                &SIMM_FL_X,
-                &SIMM_FL_Y,
-            )?),
+            ActiveForceLength::Spline => {
+                ActiveForceLengthCurve::Spline(NaturalCubicSpline::new("SIMM active force-length", &SIMM_FL_X, &SIMM_FL_Y)?)
+            }
             ActiveForceLength::Parabola => ActiveForceLengthCurve::Parabola,
         })
     }
@@ -378,10 +363,7 @@ impl ForceVelocityCurve {
                 // right) does not make it overshoot. Its inverse is then unique. Were it not,
                 // construction fails rather than giving an ambiguous inverse.
                 let n = SIMM_FV_X.len();
-                if !s.is_monotone_increasing(true)
-                    || s.derivative(SIMM_FV_X[0]) <= 0.0
-                    || s.derivative(SIMM_FV_X[n - 1]) <= 0.0
-                {
+                if !s.is_monotone_increasing(true) || s.derivative(SIMM_FV_X[0]) <= 0.0 || s.derivative(SIMM_FV_X[n - 1]) <= 0.0 {
                     return Err(MuscleError::InvalidCurve {
                         curve: "SIMM force-velocity".into(),
                         why: "the natural cubic spline is not strictly increasing, so f_v^-1 \
@@ -391,9 +373,7 @@ impl ForceVelocityCurve {
                 }
                 Ok(ForceVelocityCurve::Spline(s))
             }
-            ForceVelocity::Hill { a, f_max } => {
-                Ok(ForceVelocityCurve::Hill(HillForceVelocity::new(a, f_max)?))
-            }
+            ForceVelocity::Hill { a, f_max } => Ok(ForceVelocityCurve::Hill(HillForceVelocity::new(a, f_max)?)),
         }
     }
 
@@ -519,7 +499,7 @@ mod tests {
         for i in 0..=400 {
             let l = -1.0 + 4.0 * i as f64 / 400.0;
             let v = sp.eval(l);
-            assert!(v >= 0.0 && v <= 1.01, "f_l({l}) = {v}");
+            assert!((0.0..=1.01).contains(&v), "f_l({l}) = {v}");
         }
     }
 

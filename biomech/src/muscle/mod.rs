@@ -22,11 +22,10 @@ mod model;
 pub mod spline;
 
 pub use curves::{
-    ActiveForceLength, ActiveForceLengthCurve, ExpLinearSpring, ForceVelocity, ForceVelocityCurve,
-    HillForceVelocity, TENDON_RUPTURE_STRAIN,
+    ActiveForceLength, ActiveForceLengthCurve, ExpLinearSpring, ForceVelocity, ForceVelocityCurve, HillForceVelocity, TENDON_RUPTURE_STRAIN,
 };
 pub use error::MuscleError;
 pub use model::{
-    activation_rate, excitation_for_activation, excitation_for_activation_rate, InverseSample, Contraction, Muscle, MuscleDerivatives,
+    activation_rate, excitation_for_activation, excitation_for_activation_rate, Contraction, InverseSample, Muscle, MuscleDerivatives,
     MuscleInputs, MuscleOutputs, MuscleParams, MuscleState,
 };

@@ -7,8 +7,8 @@ use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
 use super::curves::{
-    generic_passive_force_length, generic_tendon, ActiveForceLength, ActiveForceLengthCurve,
-    ExpLinearSpring, ForceVelocity, ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
+    generic_passive_force_length, generic_tendon, ActiveForceLength, ActiveForceLengthCurve, ExpLinearSpring, ForceVelocity,
+    ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
 use super::MuscleError;
 use crate::ode::{integrate, OdeMethod, OdeOptions, OdeStats};
@@ -312,10 +312,18 @@ impl Muscle {
         )?;
         let massless = p.contraction == Contraction::Massless;
         if massless {
-            param("a_min", p.a_min, p.a_min > 0.0 && p.a_min < 1.0,
-                "the massless model divides by activation: the activation floor must be in (0, 1)")?;
-            param("fl_min", p.fl_min, p.fl_min > 0.0 && p.fl_min <= 1.0,
-                "the massless model divides by f_l: the force-length floor must be in (0, 1]")?;
+            param(
+                "a_min",
+                p.a_min,
+                p.a_min > 0.0 && p.a_min < 1.0,
+                "the massless model divides by activation: the activation floor must be in (0, 1)",
+            )?;
+            param(
+                "fl_min",
+                p.fl_min,
+                p.fl_min > 0.0 && p.fl_min <= 1.0,
+                "the massless model divides by f_l: the force-length floor must be in (0, 1]",
+            )?;
         } else {
             param("a_min", p.a_min, (0.0..1.0).contains(&p.a_min), "activation floor must be in [0, 1)")?;
             param("fl_min", p.fl_min, (0.0..=1.0).contains(&p.fl_min), "force-length floor must be in [0, 1]")?;
@@ -543,11 +551,7 @@ impl Muscle {
     fn check_inputs(&self, inputs: &MuscleInputs) -> Result<f64, MuscleError> {
         let MuscleInputs { u, l_mt, v_mt } = *inputs;
         if !u.is_finite() || !(-U_TOL..=1.0 + U_TOL).contains(&u) {
-            return Err(MuscleError::InvalidInput {
-                name: "u",
-                value: u,
-                why: "excitation must be a finite number in [0, 1]".into(),
-            });
+            return Err(MuscleError::InvalidInput { name: "u", value: u, why: "excitation must be a finite number in [0, 1]".into() });
         }
         if !l_mt.is_finite() {
             return Err(MuscleError::InvalidInput { name: "l_mt", value: l_mt, why: "path length must be finite [m]".into() });
@@ -593,7 +597,11 @@ impl Muscle {
             }
             Contraction::WithMass => {
                 if !(s.l_m.is_finite() && s.l_m > 0.0) {
-                    return Err(MuscleError::InvalidInput { name: "l_m", value: s.l_m, why: "fibre length must be finite and positive [m]".into() });
+                    return Err(MuscleError::InvalidInput {
+                        name: "l_m",
+                        value: s.l_m,
+                        why: "fibre length must be finite and positive [m]".into(),
+                    });
                 }
                 if !s.v_m.is_finite() {
                     return Err(MuscleError::InvalidInput { name: "v_m", value: s.v_m, why: "fibre velocity must be finite [m/s]".into() });
@@ -641,10 +649,7 @@ impl Muscle {
                 let l_m = y[1] * p.l0;
                 if l_m < self.l_m_min * (1.0 - 1e-9) {
                     return Err(MuscleError::NonFiniteState {
-                        why: format!(
-                            "fibre length {l_m} m fell below its minimum {} m (maximum pennation)",
-                            self.l_m_min
-                        ),
+                        why: format!("fibre length {l_m} m fell below its minimum {} m (maximum pennation)", self.l_m_min),
                     });
                 }
                 Ok(MuscleState { a, f_t: e.ft * p.f0, l_m, v_m: y[2] * self.v0, l_mt })
@@ -845,9 +850,7 @@ impl Muscle {
                 }
                 Ok(MuscleState { a, f_t: ft * p.f0, l_m: e.l_m, v_m: e.v_m, l_mt })
             }
-            Contraction::WithMass => {
-                Ok(MuscleState { a, f_t: ft * p.f0, l_m, v_m, l_mt })
-            }
+            Contraction::WithMass => Ok(MuscleState { a, f_t: ft * p.f0, l_m, v_m, l_mt }),
         }
     }
 
@@ -931,7 +934,7 @@ fn solve_bracketed(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, 
             break;
         }
         let mut c = (a * fb - b * fa) / (fb - fa);
-        if !(c > a && c < b) || !c.is_finite() {
+        if !(c > a && c < b && c.is_finite()) {
             c = 0.5 * (a + b);
         }
         let fc = f(c);
@@ -954,7 +957,11 @@ fn solve_bracketed(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, 
             side = 1;
         }
     }
-    if fa.abs() < fb.abs() { a } else { b }
+    if fa.abs() < fb.abs() {
+        a
+    } else {
+        b
+    }
 }
 
 /// The right-hand side an integrator evaluated last: (path length, state, evaluation).

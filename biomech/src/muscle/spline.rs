@@ -75,13 +75,7 @@ impl NaturalCubicSpline {
             return Err(bad(format!("point {i} is not finite ({}, {})", x[i], y[i])));
         }
         if let Some(i) = (1..n).find(|&i| x[i] <= x[i - 1]) {
-            return Err(bad(format!(
-                "abscissae must be strictly increasing, but x[{}] = {} <= x[{}] = {}",
-                i,
-                x[i],
-                i - 1,
-                x[i - 1]
-            )));
+            return Err(bad(format!("abscissae must be strictly increasing, but x[{}] = {} <= x[{}] = {}", i, x[i], i - 1, x[i - 1])));
         }
         // Interior equations (i = 1..n-2):
         //   h_{i-1} m_{i-1} + 2 (h_{i-1} + h_i) m_i + h_i m_{i+1}
@@ -315,7 +309,7 @@ impl NaturalCubicSpline {
                 lo = t;
             }
             let mut next = t - r / d;
-            if !(next > lo && next < hi) || !next.is_finite() {
+            if !(next > lo && next < hi && next.is_finite()) {
                 next = 0.5 * (lo + hi);
             } else if (next - t).abs() <= done {
                 return next;

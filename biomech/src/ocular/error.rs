@@ -46,10 +46,7 @@ impl fmt::Display for OcularError {
             OcularError::NoEquilibrium { why } => {
                 write!(f, "no static equilibrium of the eye plant: {why}")
             }
-            OcularError::NoPulseWidth { amplitude, why } => write!(
-                f,
-                "no pulse width lands a {amplitude} deg saccade on target: {why}"
-            ),
+            OcularError::NoPulseWidth { amplitude, why } => write!(f, "no pulse width lands a {amplitude} deg saccade on target: {why}"),
             OcularError::NonFiniteState { why } => write!(f, "invalid eye plant state: {why}"),
             OcularError::Integration { why } => write!(f, "eye plant ODE integration failed: {why}"),
             OcularError::BudgetExceeded { what, likely_cause } => {

@@ -94,11 +94,7 @@ impl PulseStep {
             return Err(bad("width", self.width, "pulse width cannot be negative"));
         }
         if self.width > MAX_PULSE_WIDTH {
-            return Err(bad(
-                "width",
-                self.width,
-                "a saccadic pulse longer than 0.5 s is absurd (the longest saccades last about 150 ms)",
-            ));
+            return Err(bad("width", self.width, "a saccadic pulse longer than 0.5 s is absurd (the longest saccades last about 150 ms)"));
         }
         for i in 0..2 {
             check_level(if i == 0 { "initial[0]" } else { "initial[1]" }, self.initial[i])?;

@@ -318,7 +318,12 @@ impl OcularParams {
             )?;
         }
         let r = &self.rule;
-        check("rule.pulse_height", r.pulse_height, r.pulse_height > 0.0 && r.pulse_height <= 1.0, "agonist pulse height must be in (0, 1]")?;
+        check(
+            "rule.pulse_height",
+            r.pulse_height,
+            r.pulse_height > 0.0 && r.pulse_height <= 1.0,
+            "agonist pulse height must be in (0, 1]",
+        )?;
         check(
             "rule.antagonist_pulse",
             r.antagonist_pulse,

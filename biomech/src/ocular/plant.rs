@@ -348,12 +348,9 @@ impl OcularPlant {
                 ),
             });
         }
-        let g = |l: f64| {
-            self.tendon_force_at_stretch(i, path - l) - self.passive_force(i, l) - self.active_force(i, l, 0.0, a)
-        };
-        let l = bisect(g, lo, path, 1e-13 * path).map_err(|e| OcularError::NoEquilibrium {
-            why: format!("muscle {} at θ = {theta} deg, a = {a}: {e}", i + 1),
-        })?;
+        let g = |l: f64| self.tendon_force_at_stretch(i, path - l) - self.passive_force(i, l) - self.active_force(i, l, 0.0, a);
+        let l = bisect(g, lo, path, 1e-13 * path)
+            .map_err(|e| OcularError::NoEquilibrium { why: format!("muscle {} at θ = {theta} deg, a = {a}: {e}", i + 1) })?;
         Ok((l, self.tendon_force_at_stretch(i, path - l)))
     }
 
@@ -401,9 +398,8 @@ impl OcularPlant {
         if let Some(e) = err {
             return Err(e);
         }
-        let theta = theta.map_err(|e| OcularError::NoEquilibrium {
-            why: format!("no rotation in ±60° balances the muscles at n = {n:?}: {e}"),
-        })?;
+        let theta = theta
+            .map_err(|e| OcularError::NoEquilibrium { why: format!("no rotation in ±60° balances the muscles at n = {n:?}: {e}") })?;
         self.state_at(theta, n)
     }
 
@@ -446,9 +442,8 @@ impl OcularPlant {
         if let Some(e) = err {
             return Err(e);
         }
-        let s = s.map_err(|e| OcularError::NoEquilibrium {
-            why: format!("no tonic innervation in [0, 1] holds the eye at {theta} deg: {e}"),
-        })?;
+        let s =
+            s.map_err(|e| OcularError::NoEquilibrium { why: format!("no tonic innervation in [0, 1] holds the eye at {theta} deg: {e}") })?;
         Ok(levels(s))
     }
 }

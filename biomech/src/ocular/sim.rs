@@ -175,7 +175,11 @@ impl Trajectory {
     /// Error if the speed never exceeds the threshold or does not fall below it again.
     pub fn saccade_metrics(&self, threshold: f64) -> Result<SaccadeMetrics, OcularError> {
         if !(threshold.is_finite() && threshold > 0.0) {
-            return Err(OcularError::InvalidInput { name: "threshold", value: threshold, why: "velocity threshold must be positive".into() });
+            return Err(OcularError::InvalidInput {
+                name: "threshold",
+                value: threshold,
+                why: "velocity threshold must be positive".into(),
+            });
         }
         let nsamp = self.len();
         if nsamp < 2 {
@@ -347,11 +351,18 @@ impl OcularPlant {
             ],
             _ => vec![
                 (d.tau_act / p.tau_act, format!("activation time constant tau_act = {} s (default {} s)", num(p.tau_act), d.tau_act)),
-                (d.tau_deact / p.tau_deact, format!("deactivation time constant tau_deact = {} s (default {} s)", num(p.tau_deact), d.tau_deact)),
+                (
+                    d.tau_deact / p.tau_deact,
+                    format!("deactivation time constant tau_deact = {} s (default {} s)", num(p.tau_deact), d.tau_deact),
+                ),
             ],
         };
         let which = candidates.iter().fold(&candidates[0], |best, c| if c.0 > best.0 { c } else { best });
-        let mode = ["the muscle-mass mode M/(g (F0 (1 + 1/A)/v0 + B_pm rho))", "the globe mode min(J_g/B_g, sqrt(J_g/(K_g + 2 k_s)))", "activation min(tau_act, tau_deact)"][k];
+        let mode = [
+            "the muscle-mass mode M/(g (F0 (1 + 1/A)/v0 + B_pm rho))",
+            "the globe mode min(J_g/B_g, sqrt(J_g/(K_g + 2 k_s)))",
+            "activation min(tau_act, tau_deact)",
+        ][k];
         format!(
             "{}: {mode} has time constant {:.3e} s against {:.3e} s in the default plant ({:.2e} times shorter), \
              and the explicit integrator's steps must be of that order",
@@ -368,7 +379,14 @@ impl OcularPlant {
     }
 
     /// [`OcularPlant::advance`] within a step budget.
-    fn advance_within(&self, state: &mut OcularState, t: f64, h: f64, drive: NeuralDrive<'_>, budget: &mut Budget) -> Result<OdeStats, OcularError> {
+    fn advance_within(
+        &self,
+        state: &mut OcularState,
+        t: f64,
+        h: f64,
+        drive: NeuralDrive<'_>,
+        budget: &mut Budget,
+    ) -> Result<OdeStats, OcularError> {
         if !t.is_finite() {
             return Err(OcularError::InvalidInput { name: "t", value: t, why: "time must be finite".into() });
         }
@@ -414,13 +432,24 @@ impl OcularPlant {
     }
 
     /// [`OcularPlant::simulate_from`] within a step budget.
-    fn simulate_within(&self, x0: OcularState, pulse: &PulseStep, t_end: f64, dt_out: f64, budget: &mut Budget) -> Result<Trajectory, OcularError> {
+    fn simulate_within(
+        &self,
+        x0: OcularState,
+        pulse: &PulseStep,
+        t_end: f64,
+        dt_out: f64,
+        budget: &mut Budget,
+    ) -> Result<Trajectory, OcularError> {
         pulse.validate()?;
         if !(t_end.is_finite() && t_end > 0.0) {
             return Err(OcularError::InvalidInput { name: "t_end", value: t_end, why: "end time must be positive and finite [s]".into() });
         }
         if !(dt_out.is_finite() && dt_out > 0.0 && dt_out <= t_end) {
-            return Err(OcularError::InvalidInput { name: "dt_out", value: dt_out, why: "output interval must be positive and <= t_end".into() });
+            return Err(OcularError::InvalidInput {
+                name: "dt_out",
+                value: dt_out,
+                why: "output interval must be positive and <= t_end".into(),
+            });
         }
         let n_out = (t_end / dt_out).ceil() as usize;
         if n_out > 10_000_000 {
@@ -477,7 +506,12 @@ impl OcularPlant {
 
     /// [`OcularPlant::pulse_step_between`] within the given limits; also returns the work
     /// the search did.
-    pub(crate) fn pulse_step_counted(&self, from_deg: f64, to_deg: f64, limits: SearchLimits) -> Result<(PulseStep, SearchWork), OcularError> {
+    pub(crate) fn pulse_step_counted(
+        &self,
+        from_deg: f64,
+        to_deg: f64,
+        limits: SearchLimits,
+    ) -> Result<(PulseStep, SearchWork), OcularError> {
         let amp = to_deg - from_deg;
         if !(amp.is_finite() && from_deg.is_finite()) {
             return Err(OcularError::InvalidInput { name: "amplitude", value: amp, why: "amplitude must be finite [deg]".into() });
@@ -537,7 +571,10 @@ impl OcularPlant {
         let mut lo = 1e-3;
         let elo = landing(lo)?;
         if elo >= 0.0 {
-            return Err(OcularError::NoPulseWidth { amplitude: amp, why: format!("a 1 ms pulse already reaches the target (error {elo} deg)") });
+            return Err(OcularError::NoPulseWidth {
+                amplitude: amp,
+                why: format!("a 1 ms pulse already reaches the target (error {elo} deg)"),
+            });
         }
         let mut hi = 0.02;
         loop {

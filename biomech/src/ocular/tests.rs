@@ -1,5 +1,5 @@
-use super::*;
 use super::plant::bisect;
+use super::*;
 
 fn plant() -> OcularPlant {
     OcularPlant::new(OcularParams::default()).unwrap()

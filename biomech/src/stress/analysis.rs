@@ -1,9 +1,9 @@
 //! The post-processor: sections along the tibia, internal loads, stresses at the four cortex points.
 
+use super::geometry;
 use super::loads::{AppliedLoads, MuscleReactions, ResidualPolicy, TibiaLoads};
 use super::section::{ChordProperties, PointStress, SectionProperties, SectionResultants};
 use super::tibia::{Side, TibiaGeometry};
-use super::geometry;
 use super::StressError;
 use serde::{Deserialize, Serialize};
 
@@ -267,12 +267,25 @@ impl PreparedTibia {
             });
         }
         let all = sections.iter().flat_map(|s| s.cortex.iter().map(move |c| (s, c)));
-        let mk = |(s, c): (&SectionResult, &CortexStress)| Extreme { sigma_mpa: c.sigma_mpa, section_index: s.index, zeta: s.zeta, site: c.site };
+        let mk = |(s, c): (&SectionResult, &CortexStress)| Extreme {
+            sigma_mpa: c.sigma_mpa,
+            section_index: s.index,
+            zeta: s.zeta,
+            site: c.site,
+        };
         // n >= 2 sections of 4 points each, so the iterators are not empty; fall back to zeros anyway.
         let zero = Extreme { sigma_mpa: 0.0, section_index: 0, zeta: 0.0, site: Cortex::Anterior };
         let peak_tension = all.clone().max_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
         let peak_compression = all.min_by(|a, b| a.1.sigma_mpa.total_cmp(&b.1.sigma_mpa)).map(mk).unwrap_or(zero);
-        Ok(StressResult { length: l, side: geometry.side, include_muscles: opts.include_muscles, sections, peak_tension, peak_compression, applied })
+        Ok(StressResult {
+            length: l,
+            side: geometry.side,
+            include_muscles: opts.include_muscles,
+            sections,
+            peak_tension,
+            peak_compression,
+            applied,
+        })
     }
 }
 

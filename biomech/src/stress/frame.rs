@@ -136,7 +136,13 @@ mod tests {
         assert!((f.vector(f.to_global(v)) - v).norm() < 1e-12);
         // A sagittal moment about +z is M_ξ.
         assert!((f.vector([0.0, 0.0, 5.0]).xi - 5.0).abs() < 1e-12);
-        let loads = f.loads([0.0, -750.0, 0.0], [0.0; 3], [0.0, 750.0, 0.0], [0.0; 3], &[("soleus".into(), [knee[0], knee[1] - 0.1, 0.0], [0.0, -2000.0, 0.0])]);
+        let loads = f.loads(
+            [0.0, -750.0, 0.0],
+            [0.0; 3],
+            [0.0, 750.0, 0.0],
+            [0.0; 3],
+            &[("soleus".into(), [knee[0], knee[1] - 0.1, 0.0], [0.0, -2000.0, 0.0])],
+        );
         assert!((loads.knee_force - w).norm() < 1e-9 && (loads.muscles[0].attachment.zeta - 0.1 * th.cos()).abs() < 1e-12);
     }
 
@@ -144,9 +150,6 @@ mod tests {
     fn stress_frame_bad_input_is_error() {
         assert!(matches!(TibiaFrame::sagittal([0.0, 0.0], [0.0, 0.0]), Err(StressError::BadLength(_))));
         assert!(matches!(TibiaFrame::sagittal([f64::NAN, 0.0], [0.0, -0.4]), Err(StressError::NonFinite(_))));
-        assert!(matches!(
-            TibiaFrame::from_joint_centres([0.0; 3], [0.0, -0.4, 0.0], [0.0, 1.0, 0.0]),
-            Err(StressError::BadOption(_))
-        ));
+        assert!(matches!(TibiaFrame::from_joint_centres([0.0; 3], [0.0, -0.4, 0.0], [0.0, 1.0, 0.0]), Err(StressError::BadOption(_))));
     }
 }

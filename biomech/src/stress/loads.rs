@@ -43,9 +43,9 @@
 //! Sign conventions: every load here is the force/moment exerted ON the tibia, in the tibia frame,
 //! N and N m, points in m.
 
+use super::section::SectionResultants;
 use super::vec3::Vec3;
 use super::StressError;
-use super::section::SectionResultants;
 use serde::{Deserialize, Serialize};
 
 /// A muscle (or tendon/ligament) force on the tibia.

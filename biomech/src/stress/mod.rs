@@ -53,7 +53,10 @@ pub mod vec3;
 #[cfg(test)]
 mod tests;
 
-pub use analysis::{analyse, analyse_with_and_without_muscles, PreparedTibia, Cortex, CortexStress, Extreme, SectionResult, StressOptions, StressResult, PA_PER_MPA};
+pub use analysis::{
+    analyse, analyse_with_and_without_muscles, Cortex, CortexStress, Extreme, PreparedTibia, SectionResult, StressOptions, StressResult,
+    PA_PER_MPA,
+};
 pub use frame::TibiaFrame;
 pub use loads::{AppliedLoads, MuscleLoad, MuscleReactions, ResidualPolicy, TibiaLoads};
 pub use section::{CrossSection, PointStress, SectionProperties, SectionResultants};
@@ -94,10 +97,9 @@ impl fmt::Display for StressError {
             }
             StressError::DegenerateSection(why) => write!(f, "tibia stress: degenerate cross-section: {why}"),
             StressError::BadGeometry(why) => write!(f, "tibia stress: bad tibia geometry: {why}"),
-            StressError::Unbalanced { force, moment } => write!(
-                f,
-                "tibia stress: loads are not in equilibrium (net force {force:.3} N, net moment {moment:.3} N m)"
-            ),
+            StressError::Unbalanced { force, moment } => {
+                write!(f, "tibia stress: loads are not in equilibrium (net force {force:.3} N, net moment {moment:.3} N m)")
+            }
             StressError::BadOption(why) => write!(f, "tibia stress: bad option: {why}"),
         }
     }

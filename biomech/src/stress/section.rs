@@ -149,9 +149,8 @@ impl CrossSection {
         let holes: Vec<Vec<P2>> = holes.into_iter().map(geometry::make_ccw).collect();
         let scale = outer.iter().fold(0.0_f64, |m, p| m.max(p[0].abs()).max(p[1].abs()));
         for h in &holes {
-            if let Some(p) = h
-                .iter()
-                .find(|p| !geometry::point_in_ring(&outer, **p) || geometry::distance_to_ring(&outer, **p) <= 1e-9 * scale)
+            if let Some(p) =
+                h.iter().find(|p| !geometry::point_in_ring(&outer, **p) || geometry::distance_to_ring(&outer, **p) <= 1e-9 * scale)
             {
                 return Err(StressError::DegenerateSection(format!(
                     "hole vertex ({:.6}, {:.6}) m is not strictly inside the outer contour (no wall left)",
@@ -235,12 +234,7 @@ impl CrossSection {
         }
         // Stored centred, but subtract the (round-off sized) residual first moments anyway.
         let (ce, cx) = (m.s_eta / m.a, m.s_xi / m.a);
-        SectionProperties {
-            area: m.a,
-            i_eta: m.xx - m.a * cx * cx,
-            i_xi: m.ee - m.a * ce * ce,
-            i_eta_xi: m.ex - m.a * ce * cx,
-        }
+        SectionProperties { area: m.a, i_eta: m.xx - m.a * cx * cx, i_xi: m.ee - m.a * ce * ce, i_eta_xi: m.ex - m.a * ce * cx }
     }
 
     /// Chord widths and first moments of the cut-off parts at point `p` (see module docs).
@@ -361,7 +355,8 @@ mod tests {
         let (a2, c2): (f64, [f64; 2]) = (175.0, [2.5, 22.5]);
         let a = a1 + a2;
         let c = [(a1 * c1[0] + a2 * c2[0]) / a, (a1 * c1[1] + a2 * c2[1]) / a];
-        let ee: f64 = 40.0_f64.powi(3) * 5.0 / 12.0 + a1 * (c1[0] - c[0]).powi(2) + 5.0_f64.powi(3) * 35.0 / 12.0 + a2 * (c2[0] - c[0]).powi(2);
+        let ee: f64 =
+            40.0_f64.powi(3) * 5.0 / 12.0 + a1 * (c1[0] - c[0]).powi(2) + 5.0_f64.powi(3) * 35.0 / 12.0 + a2 * (c2[0] - c[0]).powi(2);
         let xx = 40.0 * 5.0_f64.powi(3) / 12.0 + a1 * (c1[1] - c[1]).powi(2) + 5.0 * 35.0_f64.powi(3) / 12.0 + a2 * (c2[1] - c[1]).powi(2);
         let ex = a1 * (c1[0] - c[0]) * (c1[1] - c[1]) + a2 * (c2[0] - c[0]) * (c2[1] - c[1]);
         let m4 = mm.powi(4);

@@ -59,7 +59,7 @@ fn stress_closed_form_bending_about_each_axis_is_mc_over_i() {
     let p = s.properties();
     let i_eta = PI / 4.0 * (a * b.powi(3) - ai * bi.powi(3)); // ∫ξ²
     let i_xi = PI / 4.0 * (a.powi(3) * b - ai.powi(3) * bi); // ∫η²
-    // M_η = 40 N m: σ = M_η ξ / I_η, tension on +ξ.
+                                                             // M_η = 40 N m: σ = M_η ξ / I_η, tension on +ξ.
     let st = s.stress_at(&p, &res(Vec3::ZERO, Vec3::new(0.0, 40.0, 0.0)), [0.0, b]);
     assert!(rel(st.sigma, 40.0 * b / i_eta) < 1e-5, "{} vs {}", st.sigma, 40.0 * b / i_eta);
     let st = s.stress_at(&p, &res(Vec3::ZERO, Vec3::new(0.0, 40.0, 0.0)), [0.0, -b]);
@@ -307,7 +307,14 @@ fn stress_equilibrium_balanced_inputs_match_hand_free_bodies() {
         loads.ankle_force = -sum_f;
         let sum_m = loads.muscles.iter().fold(loads.knee_moment, |s, m| s + m.attachment.cross(m.force));
         loads.ankle_moment = -(sum_m + cn.cross(loads.ankle_force));
-        let ap = AppliedLoads::assemble(l, &loads, true, MuscleReactions::Included, ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 }).unwrap();
+        let ap = AppliedLoads::assemble(
+            l,
+            &loads,
+            true,
+            MuscleReactions::Included,
+            ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 },
+        )
+        .unwrap();
         assert!(ap.distributed_force.norm() < 1e-9 && ap.distributed_moment.norm() < 1e-9);
         let cut = rng.uniform(0.0, l);
         let c = Vec3::ZETA * cut;
@@ -342,8 +349,11 @@ fn stress_equilibrium_reproduces_the_chapter_formulas() {
     }
     let a_k = Vec3::new(0.15, -0.02, 0.005);
     let f_k = Vec3::new(1800.0, -300.0, 100.0);
-    let loads = TibiaLoads::chapter(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO, vec![MuscleLoad { name: "soleus".into(), attachment: a_k, force: f_k }]);
-    let ap = AppliedLoads::assemble(l, &loads, true, MuscleReactions::default(), ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 }).unwrap();
+    let loads =
+        TibiaLoads::chapter(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO, vec![MuscleLoad { name: "soleus".into(), attachment: a_k, force: f_k }]);
+    let ap =
+        AppliedLoads::assemble(l, &loads, true, MuscleReactions::default(), ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 })
+            .unwrap();
     let c1 = Vec3::ZERO;
     let cn = Vec3::ZETA * l;
     let r_k1 = f_k * -0.5;
@@ -383,7 +393,11 @@ fn stance_case() -> TibiaLoads {
             // Patellar ligament (vasti) at the tibial tuberosity, pulling proximally and a little anteriorly.
             MuscleLoad { name: "patellar ligament".into(), attachment: Vec3::new(0.04, 0.022, 0.0), force: dir(-1.0, 0.15, 0.0) * 1500.0 },
             // Tibialis anterior origin on the lateral tibia.
-            MuscleLoad { name: "tibialis anterior".into(), attachment: Vec3::new(0.15, 0.006, 0.012), force: dir(1.0, 0.05, -0.05) * 1000.0 },
+            MuscleLoad {
+                name: "tibialis anterior".into(),
+                attachment: Vec3::new(0.15, 0.006, 0.012),
+                force: dir(1.0, 0.05, -0.05) * 1000.0,
+            },
         ],
     )
 }
@@ -404,13 +418,21 @@ fn stress_analysis_nm_versus_muscles_stance_case() {
     );
     println!(
         "  with muscles: max tension {:.2} MPa ({:?}, ζ = {:.3} m), max compression {:.2} MPa ({:?}, ζ = {:.3} m)",
-        with.peak_tension.sigma_mpa, with.peak_tension.site, with.peak_tension.zeta,
-        with.peak_compression.sigma_mpa, with.peak_compression.site, with.peak_compression.zeta
+        with.peak_tension.sigma_mpa,
+        with.peak_tension.site,
+        with.peak_tension.zeta,
+        with.peak_compression.sigma_mpa,
+        with.peak_compression.site,
+        with.peak_compression.zeta
     );
     println!(
         "  NM:           max tension {:.2} MPa ({:?}, ζ = {:.3} m), max compression {:.2} MPa ({:?}, ζ = {:.3} m)",
-        nm.peak_tension.sigma_mpa, nm.peak_tension.site, nm.peak_tension.zeta,
-        nm.peak_compression.sigma_mpa, nm.peak_compression.site, nm.peak_compression.zeta
+        nm.peak_tension.sigma_mpa,
+        nm.peak_tension.site,
+        nm.peak_tension.zeta,
+        nm.peak_compression.sigma_mpa,
+        nm.peak_compression.site,
+        nm.peak_compression.zeta
     );
     let mid = &with.sections[25];
     println!("  midshaft (ζ = {:.3} m) with muscles: {}", mid.zeta, fmt_cortex(mid));
@@ -463,7 +485,8 @@ fn stress_analysis_axial_only_gives_p_over_a_everywhere() {
     // A pure axial compression through both joint centres: σ = P/A at every cortex point.
     let g = TibiaGeometry::default();
     let loads = TibiaLoads::chapter(Vec3::new(1000.0, 0.0, 0.0), Vec3::ZERO, Vec3::ZERO, vec![]);
-    let opts = StressOptions { n_sections: 12, residual: ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 }, ..Default::default() };
+    let opts =
+        StressOptions { n_sections: 12, residual: ResidualPolicy::Reject { force_tol: 1e-9, moment_tol: 1e-9 }, ..Default::default() };
     let r = analyse(&g, &loads, &opts).unwrap();
     for s in &r.sections {
         for c in &s.cortex {

@@ -157,9 +157,7 @@ impl TibiaGeometry {
                 return Err(StressError::NonFinite(format!("shape station {i}")));
             }
             if !(s.ap > 0.0 && s.ml > 0.0 && s.cortex > 0.0 && (0.0..0.5).contains(&s.triangularity)) {
-                return Err(StressError::BadGeometry(format!(
-                    "shape station {i}: need D_ap, D_ml, t_c > 0 and 0 <= e < 0.5, got {s:?}"
-                )));
+                return Err(StressError::BadGeometry(format!("shape station {i}: need D_ap, D_ml, t_c > 0 and 0 <= e < 0.5, got {s:?}")));
             }
             if 2.0 * s.cortex >= s.ap.min(s.ml) {
                 return Err(StressError::DegenerateSection(format!(

@@ -26,11 +26,7 @@ pub(crate) fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 pub(crate) fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 pub(crate) fn norm(a: V3) -> f64 {
     dot(a, a).sqrt()
@@ -131,22 +127,12 @@ impl SegmentLengths {
     /// toe 0.15 m ahead of and 0.07 m below the ankle, shank 0.4428, thigh 0.441; pelvis width
     /// 0.167 m = the hip-centre separation of `opensim_gait10dof18musc.osim` (2 x 0.0835).
     pub const fn winter() -> Self {
-        Self {
-            toe: [0.15, -0.07],
-            shank: 0.4428,
-            thigh: 0.441,
-            pelvis_width: 0.167,
-        }
+        Self { toe: [0.15, -0.07], shank: 0.4428, thigh: 0.441, pelvis_width: 0.167 }
     }
     /// The unscaled gait10dof18musc dimensions (femur 0.396 hip to knee at full extension,
     /// tibia 0.43 knee to ankle), for comparison with OpenSim.
     pub const fn gait10() -> Self {
-        Self {
-            toe: [0.15, -0.07],
-            shank: GAIT10_SHANK,
-            thigh: GAIT10_THIGH,
-            pelvis_width: 0.167,
-        }
+        Self { toe: [0.15, -0.07], shank: GAIT10_SHANK, thigh: GAIT10_THIGH, pelvis_width: 0.167 }
     }
 }
 
@@ -215,9 +201,7 @@ impl SegmentPoses {
         // Partial velocities: v_next = v_prev + ω_link × (next - prev), the link being the
         // segment that carries both points.
         let mut v = [[[0.0; 3]; 8]; 8];
-        let link = |v_prev: [V3; 8], w_link: [V3; 8], r: V3| -> [V3; 8] {
-            std::array::from_fn(|i| add(v_prev[i], cross(w_link[i], r)))
-        };
+        let link = |v_prev: [V3; 8], w_link: [V3; 8], r: V3| -> [V3; 8] { std::array::from_fn(|i| add(v_prev[i], cross(w_link[i], r))) };
         v[0] = link([[0.0; 3]; 8], w[0], ankle); // toe fixed at the origin
         v[1] = link(v[0], w[1], sub(knee, ankle));
         v[2] = link(v[1], w[2], sub(hip, knee));
@@ -226,13 +210,7 @@ impl SegmentPoses {
         v[5] = v[4];
         v[6] = link(v[5], w[5], sub(sw_knee, sw_hip));
         v[7] = link(v[6], w[6], sub(sw_ankle, sw_knee));
-        Self {
-            q: *q,
-            origin,
-            rot,
-            omega_partial: w,
-            origin_partial: v,
-        }
+        Self { q: *q, origin, rot, omega_partial: w, origin_partial: v }
     }
 
     /// Position in N of the point fixed at local `p` in frame `f`.
@@ -244,28 +222,19 @@ impl SegmentPoses {
     pub fn point_partial(&self, f: Frame, pos: V3) -> [V3; 8] {
         let k = f as usize;
         let r = sub(pos, self.origin[k]);
-        std::array::from_fn(|i| {
-            add(
-                self.origin_partial[k][i],
-                cross(self.omega_partial[k][i], r),
-            )
-        })
+        std::array::from_fn(|i| add(self.origin_partial[k][i], cross(self.omega_partial[k][i], r)))
     }
 
     /// Velocity in N of a point at `pos` (in N) fixed in frame `f`.
     pub fn point_velocity(&self, f: Frame, pos: V3, qdot: &[f64; 8]) -> V3 {
         let jac = self.point_partial(f, pos);
-        jac.iter()
-            .zip(qdot)
-            .fold([0.0; 3], |v, (j, &qd)| add(v, scale(qd, *j)))
+        jac.iter().zip(qdot).fold([0.0; 3], |v, (j, &qd)| add(v, scale(qd, *j)))
     }
 
     /// Angular velocity of frame `f` in N.
     pub fn angular_velocity(&self, f: Frame, qdot: &[f64; 8]) -> V3 {
         let w = &self.omega_partial[f as usize];
-        w.iter()
-            .zip(qdot)
-            .fold([0.0; 3], |acc, (wi, &qd)| add(acc, scale(qd, *wi)))
+        w.iter().zip(qdot).fold([0.0; 3], |acc, (wi, &qd)| add(acc, scale(qd, *wi)))
     }
 }
 
@@ -306,19 +275,12 @@ impl Joint {
 
     /// The joint spanned between two adjacent frames (either order), if any.
     pub fn between(a: Frame, b: Frame) -> Option<Joint> {
-        [
-            Joint::StanceAnkle,
-            Joint::StanceKnee,
-            Joint::StanceHip,
-            Joint::SwingHip,
-            Joint::SwingKnee,
-            Joint::SwingAnkle,
-        ]
-        .into_iter()
-        .find(|j| {
-            let (p, d) = j.frames();
-            (p == a && d == b) || (p == b && d == a)
-        })
+        [Joint::StanceAnkle, Joint::StanceKnee, Joint::StanceHip, Joint::SwingHip, Joint::SwingKnee, Joint::SwingAnkle].into_iter().find(
+            |j| {
+                let (p, d) = j.frames();
+                (p == a && d == b) || (p == b && d == a)
+            },
+        )
     }
 
     /// Joint centre in N.

@@ -78,68 +78,19 @@ fn knee_curve(name: &str, leg: Leg, mm: &[f64; 8]) -> KneeMomentArm {
 /// coordinates (`gait2392_thelen2003muscle.osim`, see the module header).
 type GluteusPart = (&'static str, f64, f64, f64, f64, V3, V3);
 const GLUTEI: [GluteusPart; 6] = [
-    (
-        "glut_med1",
-        819.0,
-        0.0535,
-        0.078,
-        8.0,
-        [-0.0408, 0.0304, 0.1209],
-        [-0.0218, -0.0117, 0.0555],
-    ),
-    (
-        "glut_med2",
-        573.0,
-        0.0845,
-        0.053,
-        0.0,
-        [-0.0855, 0.0445, 0.0766],
-        [-0.0258, -0.0058, 0.0527],
-    ),
-    (
-        "glut_med3",
-        653.0,
-        0.0646,
-        0.053,
-        19.0,
-        [-0.1223, 0.0105, 0.0648],
-        [-0.0309, -0.0047, 0.0518],
-    ),
-    (
-        "glut_min1",
-        270.0,
-        0.0680,
-        0.016,
-        10.0,
-        [-0.0467, -0.008, 0.1056],
-        [-0.0072, -0.0104, 0.056],
-    ),
-    (
-        "glut_min2",
-        285.0,
-        0.0560,
-        0.026,
-        0.0,
-        [-0.0633, -0.0065, 0.0991],
-        [-0.0096, -0.0104, 0.056],
-    ),
-    (
-        "glut_min3",
-        323.0,
-        0.0380,
-        0.051,
-        1.0,
-        [-0.0834, -0.0063, 0.0856],
-        [-0.0135, -0.0083, 0.055],
-    ),
+    ("glut_med1", 819.0, 0.0535, 0.078, 8.0, [-0.0408, 0.0304, 0.1209], [-0.0218, -0.0117, 0.0555]),
+    ("glut_med2", 573.0, 0.0845, 0.053, 0.0, [-0.0855, 0.0445, 0.0766], [-0.0258, -0.0058, 0.0527]),
+    ("glut_med3", 653.0, 0.0646, 0.053, 19.0, [-0.1223, 0.0105, 0.0648], [-0.0309, -0.0047, 0.0518]),
+    ("glut_min1", 270.0, 0.0680, 0.016, 10.0, [-0.0467, -0.008, 0.1056], [-0.0072, -0.0104, 0.056]),
+    ("glut_min2", 285.0, 0.0560, 0.026, 0.0, [-0.0633, -0.0065, 0.0991], [-0.0096, -0.0104, 0.056]),
+    ("glut_min3", 323.0, 0.0380, 0.051, 1.0, [-0.0834, -0.0063, 0.0856], [-0.0135, -0.0083, 0.055]),
 ];
 
 /// The gluteus medius/minimus group: F0 = sum of the six parts (2923 N); l0, l_ts, pennation,
 /// origin and insertion = F0-weighted means of the parts (the group acts like its strong parts).
 pub(crate) fn gluteus_group() -> (f64, f64, f64, f64, V3, V3) {
     let f0: f64 = GLUTEI.iter().map(|g| g.1).sum();
-    let mean =
-        |f: &dyn Fn(&GluteusPart) -> f64| GLUTEI.iter().map(|g| g.1 * f(g)).sum::<f64>() / f0;
+    let mean = |f: &dyn Fn(&GluteusPart) -> f64| GLUTEI.iter().map(|g| g.1 * f(g)).sum::<f64>() / f0;
     let l0 = mean(&|g| g.2);
     let lts = mean(&|g| g.3);
     let pen = mean(&|g| g.4) * PI / 180.0;
@@ -177,10 +128,7 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
                 l0: 0.05,
                 l_ts: 0.25,
                 pennation: 25.0 * deg,
-                path: vec![
-                    pt(sha, tibia([-0.0024, -0.1533, 0.0071], len)),
-                    pt(ft, calcn([0.0, 0.031, -0.0053])),
-                ],
+                path: vec![pt(sha, tibia([-0.0024, -0.1533, 0.0071], len)), pt(ft, calcn([0.0, 0.031, -0.0053]))],
                 knee: None,
                 knee_break: None,
                 source: "gait10dof18musc soleus_r: F0/l0/l_ts/pennation and path points P1 (tibia), P2 (calcn)",
@@ -239,7 +187,8 @@ pub fn gait_muscles(len: &SegmentLengths) -> Vec<GaitMuscle> {
                 ],
                 knee: Some(knee_curve("hamstrings knee moment arm", leg, &HAMSTRINGS_ARM_MM)),
                 knee_break: Some(1),
-                source: "gait10dof18musc hamstrings_r (bifemlh path: P1 pelvis, P2, P3 tibia); knee part by the REFERENCE-DATA moment-arm table",
+                source:
+                    "gait10dof18musc hamstrings_r (bifemlh path: P1 pelvis, P2, P3 tibia); knee part by the REFERENCE-DATA moment-arm table",
             });
         }
         // Vasti: femur P1, P2 -> tibia P4 (moving point, at knee angle 0: 0.0554632,

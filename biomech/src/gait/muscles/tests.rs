@@ -18,9 +18,7 @@ impl Rng {
 }
 
 fn upright() -> [f64; 8] {
-    [
-        0.0, FRAC_PI_2, FRAC_PI_2, 0.0, FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, 0.0,
-    ]
+    [0.0, FRAC_PI_2, FRAC_PI_2, 0.0, FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, 0.0]
 }
 
 /// A random posture within the gait range of every joint, with list up to ±10 deg.
@@ -33,11 +31,7 @@ fn random_q(rng: &mut Rng) -> [f64; 8] {
         rng.uniform(0.0, 80.0) * DEG,
         rng.uniform(-20.0, 20.0) * DEG,
     ];
-    q_from_joint_angles(
-        rng.uniform(-10.0, 10.0) * DEG,
-        FRAC_PI_2 + rng.uniform(-10.0, 10.0) * DEG,
-        a,
-    )
+    q_from_joint_angles(rng.uniform(-10.0, 10.0) * DEG, FRAC_PI_2 + rng.uniform(-10.0, 10.0) * DEG, a)
 }
 
 fn random_qdot(rng: &mut Rng) -> [f64; 8] {
@@ -70,10 +64,7 @@ fn rotations_are_proper_and_upright_posture_is_upright() {
     let hip = p.origin[Frame::StanceThigh as usize];
     assert!(norm(sub(hip, [-0.15, 0.0, 0.07 + len.shank + len.thigh])) < 1e-12);
     let sw_ankle = p.origin[Frame::SwingFoot as usize];
-    assert!(
-        norm(sub(sw_ankle, [-0.15, len.pelvis_width, 0.07])) < 1e-12,
-        "{sw_ankle:?}"
-    );
+    assert!(norm(sub(sw_ankle, [-0.15, len.pelvis_width, 0.07])) < 1e-12, "{sw_ankle:?}");
     // Positive list raises the swing (left) side.
     let mut q = upright();
     q[3] = 0.1;
@@ -88,11 +79,7 @@ fn partial_velocities_match_finite_differences() {
     for _ in 0..20 {
         let q = random_q(&mut rng);
         let p = SegmentPoses::from_q(&q, &len);
-        let local = [
-            rng.uniform(-0.1, 0.1),
-            rng.uniform(-0.1, 0.1),
-            rng.uniform(-0.1, 0.1),
-        ];
+        let local = [rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)];
         for f in Frame::ALL {
             let jac = p.point_partial(f, p.point(f, local));
             for i in 0..8 {
@@ -102,17 +89,9 @@ fn partial_velocities_match_finite_differences() {
                 qm[i] -= h;
                 let fd = kinematics::scale(
                     0.5 / h,
-                    sub(
-                        SegmentPoses::from_q(&qp, &len).point(f, local),
-                        SegmentPoses::from_q(&qm, &len).point(f, local),
-                    ),
+                    sub(SegmentPoses::from_q(&qp, &len).point(f, local), SegmentPoses::from_q(&qm, &len).point(f, local)),
                 );
-                assert!(
-                    norm(sub(fd, jac[i])) < 1e-8,
-                    "{f:?} q{}: {fd:?} vs {:?}",
-                    i + 1,
-                    jac[i]
-                );
+                assert!(norm(sub(fd, jac[i])) < 1e-8, "{f:?} q{}: {fd:?} vs {:?}", i + 1, jac[i]);
             }
         }
     }
@@ -142,8 +121,7 @@ fn moment_arm_fd(m: &GaitMuscle, len: &SegmentLengths, q: [f64; 8], i: usize, dq
     let (mut qp, mut qm) = (q, q);
     qp[i] += dq * h;
     qm[i] -= dq * h;
-    -(m.length(&SegmentPoses::from_q(&qp, len)) - m.length(&SegmentPoses::from_q(&qm, len)))
-        / (2.0 * h)
+    -(m.length(&SegmentPoses::from_q(&qp, len)) - m.length(&SegmentPoses::from_q(&qm, len))) / (2.0 * h)
 }
 
 #[test]
@@ -184,14 +162,8 @@ fn knee_moment_arm_is_the_derivative_of_the_knee_length() {
     let (len, ms) = muscles();
     let table = [
         ("vasti", [48.7, 44.9, 45.8, 44.7, 41.5, 37.3, 32.1, 27.7]),
-        (
-            "hamstrings",
-            [-27.5, -31.5, -34.0, -34.8, -33.9, -30.6, -25.1, -17.4],
-        ),
-        (
-            "gastrocnemius",
-            [-21.4, -22.5, -23.2, -20.9, -18.1, -17.8, -16.2, -14.1],
-        ),
+        ("hamstrings", [-27.5, -31.5, -34.0, -34.8, -33.9, -30.6, -25.1, -17.4]),
+        ("gastrocnemius", [-21.4, -22.5, -23.2, -20.9, -18.1, -17.8, -16.2, -14.1]),
     ];
     let flex = [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0];
     for m in ms.iter().filter(|m| m.knee.is_some()) {
@@ -213,16 +185,8 @@ fn knee_moment_arm_is_the_derivative_of_the_knee_length() {
                 let foot = if m.leg == Leg::Stance { 0 } else { 7 };
                 qq[foot] += s;
             }
-            let dl = (m.length(&SegmentPoses::from_q(&qp, &len))
-                - m.length(&SegmentPoses::from_q(&qm, &len)))
-                / (2.0 * h);
-            assert!(
-                (1e3 * dl - want).abs() < 1e-5,
-                "{:?} {} at {f} deg: {} mm vs {want}",
-                m.leg,
-                m.name,
-                1e3 * dl
-            );
+            let dl = (m.length(&SegmentPoses::from_q(&qp, &len)) - m.length(&SegmentPoses::from_q(&qm, &len))) / (2.0 * h);
+            assert!((1e3 * dl - want).abs() < 1e-5, "{:?} {} at {f} deg: {} mm vs {want}", m.leg, m.name, 1e3 * dl);
         }
     }
 }
@@ -247,11 +211,7 @@ fn knee_state_integrates_to_the_closed_form() {
         }
         let q = traj(t_end);
         let closed = k.integral(m.knee_flexion(&q).unwrap());
-        assert!(
-            (x - closed).abs() < 1e-9,
-            "{}: state {x} vs closed form {closed}",
-            m.name
-        );
+        assert!((x - closed).abs() < 1e-9, "{}: state {x} vs closed form {closed}", m.name);
         let p = SegmentPoses::from_q(&q, &len);
         assert!((m.length_with_knee_state(&p, x) - m.length(&p)).abs() < 1e-9);
     }
@@ -264,10 +224,8 @@ fn speed_is_the_time_derivative_of_length_along_a_trajectory() {
     for _ in 0..5 {
         let (q0, w) = (random_q(&mut rng), random_qdot(&mut rng));
         let amp: [f64; 8] = std::array::from_fn(|_| rng.uniform(0.05, 0.3));
-        let traj =
-            |t: f64| -> [f64; 8] { std::array::from_fn(|i| q0[i] + amp[i] * (w[i] * t).sin()) };
-        let trajd =
-            |t: f64| -> [f64; 8] { std::array::from_fn(|i| amp[i] * w[i] * (w[i] * t).cos()) };
+        let traj = |t: f64| -> [f64; 8] { std::array::from_fn(|i| q0[i] + amp[i] * (w[i] * t).sin()) };
+        let trajd = |t: f64| -> [f64; 8] { std::array::from_fn(|i| amp[i] * w[i] * (w[i] * t).cos()) };
         for s in 0..10 {
             let t = 0.1 * s as f64;
             let h = 1e-6;
@@ -276,12 +234,7 @@ fn speed_is_the_time_derivative_of_length_along_a_trajectory() {
                 let lp = m.length(&SegmentPoses::from_q(&traj(t + h), &len));
                 let lm = m.length(&SegmentPoses::from_q(&traj(t - h), &len));
                 let fd = (lp - lm) / (2.0 * h);
-                assert!(
-                    (v - fd).abs() < 1e-7 * (1.0 + fd.abs()),
-                    "{:?} {} t={t}: v {v} vs fd {fd}",
-                    m.leg,
-                    m.name
-                );
+                assert!((v - fd).abs() < 1e-7 * (1.0 + fd.abs()), "{:?} {} t={t}: v {v} vs fd {fd}", m.leg, m.name);
             }
         }
     }
@@ -302,22 +255,11 @@ fn generalized_forces_satisfy_the_power_balance() {
             let qf = m.generalized_forces(&p, f_t);
             let power: f64 = (0..8).map(|i| qf[i] * qd[i]).sum();
             let (_, v) = m.length_and_speed(&p, &qd);
-            assert!(
-                (power + f_t * v).abs() < 1e-9 * f_t,
-                "{:?} {}: {power} vs {}",
-                m.leg,
-                m.name,
-                -f_t * v
-            );
+            assert!((power + f_t * v).abs() < 1e-9 * f_t, "{:?} {}: {power} vs {}", m.leg, m.name, -f_t * v);
             // And component-wise: Q = −F_t ∂l/∂q.
             let g = m.length_gradient(&p);
             for i in 0..8 {
-                assert!(
-                    (qf[i] + f_t * g[i]).abs() < 1e-9 * f_t,
-                    "{} Q{}",
-                    m.name,
-                    i + 1
-                );
+                assert!((qf[i] + f_t * g[i]).abs() < 1e-9 * f_t, "{} Q{}", m.name, i + 1);
             }
         }
     }
@@ -351,15 +293,7 @@ fn planar_joint_torques_reproduce_the_generalized_forces() {
             if planar {
                 let want = m.generalized_forces(&p, 100.0);
                 for i in 0..8 {
-                    assert!(
-                        (qf[i] - want[i]).abs() < 1e-9,
-                        "{:?} {} Q{}: {} vs {}",
-                        m.leg,
-                        m.name,
-                        i + 1,
-                        qf[i],
-                        want[i]
-                    );
+                    assert!((qf[i] - want[i]).abs() < 1e-9, "{:?} {} Q{}: {} vs {}", m.leg, m.name, i + 1, qf[i], want[i]);
                 }
             }
         }
@@ -374,25 +308,14 @@ fn swing_gluteus_does_no_work_on_the_list() {
     let q = by_name(&ms, Leg::Swing, "gluteus medius/minimus").generalized_forces(&p, 1000.0);
     assert!(q[3].abs() < 1e-9);
     let q = by_name(&ms, Leg::Stance, "gluteus medius/minimus").generalized_forces(&p, 1000.0);
-    assert!(
-        q[3] > 10.0,
-        "the stance abductors pull the swing side of the pelvis up: Q4 = {}",
-        q[3]
-    );
+    assert!(q[3] > 10.0, "the stance abductors pull the swing side of the pelvis up: Q4 = {}", q[3]);
 }
 
 /// Joint angles at 14 % of the cycle (REFERENCE-DATA §3; swing = the right-leg data at 64 %,
 /// interpolated between 62 and 70 %), trunk upright, no list.
 fn posture_14_percent() -> [f64; 8] {
     let lerp = |a: f64, b: f64| a + 0.25 * (b - a);
-    let a = [
-        1.5,
-        22.2,
-        14.3,
-        lerp(-21.9, -1.3),
-        lerp(35.1, 64.7),
-        lerp(1.3, -5.0),
-    ];
+    let a = [1.5, 22.2, 14.3, lerp(-21.9, -1.3), lerp(35.1, 64.7), lerp(1.3, -5.0)];
     q_from_joint_angles(0.0, FRAC_PI_2, a.map(|x| x * DEG))
 }
 

@@ -64,10 +64,7 @@ fn activation_matches_closed_form_for_constant_excitation() {
 
 #[test]
 fn massless_equilibrium_balances_forces() {
-    for (fl, fv) in [
-        (ActiveForceLength::Spline, ForceVelocity::Spline),
-        (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT),
-    ] {
+    for (fl, fv) in [(ActiveForceLength::Spline, ForceVelocity::Spline), (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT)] {
         let p = MuscleParams { active_fl: fl, force_velocity: fv, ..params(Contraction::Massless) };
         let m = Muscle::new(p.clone()).unwrap();
         for a in [0.0, 0.05, 0.5, 1.0] {
@@ -162,21 +159,12 @@ fn run_benchmark(m: &Muscle, a: f64, h: f64) -> Vec<f64> {
 
 #[test]
 fn benchmark_path_massless_and_with_mass_agree() {
-    for (fl, fv) in [
-        (ActiveForceLength::Spline, ForceVelocity::Spline),
-        (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT),
-    ] {
+    for (fl, fv) in [(ActiveForceLength::Spline, ForceVelocity::Spline), (ActiveForceLength::Parabola, ForceVelocity::HILL_DEFAULT)] {
         let base = MuscleParams { active_fl: fl, force_velocity: fv, ..MuscleParams::default() };
         let ml = Muscle::new(MuscleParams { contraction: Contraction::Massless, ..base.clone() }).unwrap();
         // The massless model neglects B_m; compare with an undamped with-mass muscle whose
         // mass is 1/10 of the default, so inertia is negligible.
-        let wm = Muscle::new(MuscleParams {
-            contraction: Contraction::WithMass,
-            b_m: 0.0,
-            mass: base.mass * 0.1,
-            ..base.clone()
-        })
-        .unwrap();
+        let wm = Muscle::new(MuscleParams { contraction: Contraction::WithMass, b_m: 0.0, mass: base.mass * 0.1, ..base.clone() }).unwrap();
         // Communication step 1 ms: within a step l_mt is extrapolated linearly, and the jump
         // back onto the true path at the next step (O(h^2)) goes into the fibre in the
         // massless model but into the tendon in the with-mass one; this input error, not
@@ -249,9 +237,7 @@ fn bad_inputs_are_reported_not_panicked() {
         assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
         assert!(e.to_string().contains("shorter"));
         let mut s2 = s;
-        let e = m
-            .advance(&mut s2, 0.0, 1.0, &MuscleInputs { v_mt: -(ok.l_mt - p.l_ts), ..ok })
-            .unwrap_err();
+        let e = m.advance(&mut s2, 0.0, 1.0, &MuscleInputs { v_mt: -(ok.l_mt - p.l_ts), ..ok }).unwrap_err();
         assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
         // bad step and time
         let mut s2 = s;
