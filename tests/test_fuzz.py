@@ -4,7 +4,8 @@ docstring; any failure fails the test, with the seeds and calls to replay
 (`python tests/fmi_fuzz.py --fmu NAME --replay SEED`).
 
 The counts keep the file near a minute on two cores: a sequence costs about 1 ms of Musculotendon,
-20 ms of OcularPlant and 150 ms of TibiaStress (their initializations), a few ms of GaitSkeleton.
+20 ms of OcularPlant (its pulse-width search), a few ms of GaitSkeleton and of TibiaStress (whose prepared
+sections, 0.2 s to build, are kept while the library stays loaded).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import pytest
 import fmi_fuzz
 from support import fmu_path
 
-SEQUENCES = {"Musculotendon": 2000, "OcularPlant": 600, "GaitSkeleton": 1000, "TibiaStress": 120}
+SEQUENCES = {"Musculotendon": 2000, "OcularPlant": 600, "GaitSkeleton": 1000, "TibiaStress": 2000}
 SEED = 1
 
 

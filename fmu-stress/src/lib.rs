@@ -13,6 +13,7 @@ use fmi2_export::{
     Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values, Variability as V, Variable,
 };
 use serde::{Deserialize, Serialize};
+use std::sync::Mutex;
 
 /// Output slots for sections; `n_sections` may be at most this (FMI 2.0 has no arrays whose size
 /// is a parameter, so the table holds the most and slots past `n_sections` repeat the last section).
@@ -263,6 +264,31 @@ pub fn vrs() -> &'static Vrs {
     &table().1
 }
 
+/// How many prepared geometries are kept (a sweep over lengths or section counts evicts the oldest).
+const PREPARED_KEPT: usize = 4;
+
+/// The prepared sections for `geometry` and `n` sections, built once per process and copied out.
+/// Why: building them takes about 0.2 s (the canal search of every section), 99 % of an
+/// initialisation, and masters instantiate the same tibia again and again (one instance per run
+/// of a sweep or a co-simulation). The copy is the same value a fresh build gives (the build is
+/// deterministic), so results do not depend on the cache; it is freed with the library.
+fn prepared_tibia(geometry: &TibiaGeometry, n: usize) -> Result<PreparedTibia, StressError> {
+    type Kept = Mutex<Vec<(TibiaGeometry, usize, PreparedTibia)>>;
+    static KEPT: UnloadCell<Kept> = UnloadCell::new();
+    let kept = KEPT.get_or_init(|| Mutex::new(Vec::new()));
+    let lock = || kept.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, _, p)) = lock().iter().find(|(g, k, _)| g == geometry && *k == n) {
+        return Ok(p.clone());
+    }
+    let p = PreparedTibia::new(geometry, n)?;
+    let mut k = lock();
+    if k.len() >= PREPARED_KEPT {
+        k.remove(0);
+    }
+    k.push((geometry.clone(), n, p.clone()));
+    Ok(p)
+}
+
 /// The FMU's model: the tibia's prepared sections and the analysis options.
 #[derive(Clone, Serialize, Deserialize, Default)]
 pub struct StressFmu {
@@ -389,7 +415,7 @@ impl Model for StressFmu {
             },
             attachment_tolerance: real(r.attachment_tolerance),
         };
-        let prepared = PreparedTibia::new(&geometry, n).map_err(failure)?;
+        let prepared = prepared_tibia(&geometry, n).map_err(failure)?;
         // The geometry outputs (calculated parameters) from an unloaded analysis.
         let unloaded = prepared.analyse(&TibiaLoads::default(), &options).map_err(failure)?;
         let fresh = StressFmu { prepared: Some(prepared), options: Some(options) };
