@@ -126,15 +126,16 @@ def unload_cycles(name: str, on_thread: bool) -> dict:
     path = fmu_path(name)
     md = read_model_description(str(path))
     mi = md.coSimulation.modelIdentifier
-    d = Path(tempfile.mkdtemp(prefix=f"unload-{name}-"))
-    with zipfile.ZipFile(path) as z:
-        z.extractall(d)
-    so = d / "binaries" / "linux64" / f"{mi}.so"
     step = md.defaultExperiment.stepSize if md.defaultExperiment and md.defaultExperiment.stepSize else 1e-3
     last = LAST.get(name, 200) if on_thread else MAIN_CYCLES
     first = FIRST if on_thread else 1
-    r = subprocess.run([sys.executable, "-c", CHILD, str(so), md.guid, (d / "resources").as_uri(), str(step), str(first), str(last),
-                        "thread" if on_thread else "main"], capture_output=True, text=True, timeout=600)
+    with tempfile.TemporaryDirectory(prefix=f"unload-{name}-") as tmp:  # removed whatever happens
+        d = Path(tmp)
+        with zipfile.ZipFile(path) as z:
+            z.extractall(d)
+        so = d / "binaries" / "linux64" / f"{mi}.so"
+        r = subprocess.run([sys.executable, "-c", CHILD, str(so), md.guid, (d / "resources").as_uri(), str(step), str(first), str(last),
+                            "thread" if on_thread else "main"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, f"the unload child failed ({r.returncode}):\n{r.stderr[-3000:]}"
     out = json.loads(r.stdout.strip().splitlines()[-1])
     out["heap"] = {int(k): v for k, v in out["heap"].items()}
