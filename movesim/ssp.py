@@ -1,0 +1,269 @@
+"""The gait co-simulation system as SSP 1.0 (System Structure and Parameterization, Modelica Association).
+
+One place describes the system that scripts/gait_cosim.py wires by hand: GaitSkeleton with muscles = external
+("skeleton"), one Musculotendon per muscle of movesim.gait.names.MUSCLES (named by the muscle, e.g.
+"st_soleus") and TibiaStress ("tibia"):
+
+* skeleton l_mt_<m>, v_mt_<m> -> <m> l_mt, v_mt; <m> F_t -> skeleton F_t_<m>;
+* skeleton tibia_<x> -> tibia <x> for the tibia loads (TIBIA_LINKS, derived as gait_cosim.py derives them);
+* parameter values (inline ssv:ParameterSet per component): skeleton muscles = external; tibia reactions =
+  chapter; every muscle F0, l0, alpha0, l_ts = the skeleton's calculated parameters F0_<m>, l0_<m>,
+  alpha0_<m>, l_ts_<m>, its excitation u, a_start = the steady activation of u (with the muscle FMU's own beta),
+  and start l_mt / v_mt = the skeleton's outputs after its initialization, as gait_cosim.py configures them.
+
+The calculated parameters have no start values in modelDescription.xml: skeleton_values() instantiates the
+GaitSkeleton FMU through FMPy, initializes it with muscles = external and reads them.
+
+build_ssd() returns the SystemStructure.ssd as an lxml element, write_ssp() packages target/ssp/Gait.ssp (a zip:
+SystemStructure.ssd at the root, the FMUs under resources/). The schemas are data/ssp-1.0-schema/.
+"""
+
+from __future__ import annotations
+
+import re
+import tempfile
+import zipfile
+from pathlib import Path
+
+from lxml import etree
+
+from movesim.gait.names import MUSCLES
+
+ROOT = Path(__file__).resolve().parents[1]
+FMU_DIR = ROOT / "target" / "fmu"
+SSP_PATH = ROOT / "target" / "ssp" / "Gait.ssp"
+SCHEMA_DIR = ROOT / "data" / "ssp-1.0-schema"
+
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+NSMAP = {"ssd": SSD_NS, "ssc": SSC_NS, "ssv": SSV_NS}
+SSD_NAME = "SystemStructure.ssd"
+
+SKELETON, TIBIA = "skeleton", "tibia"
+MUSCLE_PARAMETERS = ("F0", "l0", "alpha0", "l_ts")  # Musculotendon p <- GaitSkeleton calculated p_<m>
+DEFAULT_EXCITATION = 0.1  # scripts/gait_cosim.py's --excitation default
+COMP = ("zeta", "eta", "xi")
+# TibiaStress input <- GaitSkeleton output, the same derivation as scripts/gait_cosim.py's TIBIA_LINKS
+TIBIA_LINKS = ([(f"{q}_{j}_{c}", f"tibia_{q}_{j}_{c}") for q in ("F", "M") for j in ("knee", "ankle") for c in COMP]
+               + [(f"muscle[{k}].{q}_{c}", f"tibia_muscle[{k}].{q}_{c}") for k in range(1, 5) for q in ("F", "r")
+                  for c in COMP])
+BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
+
+
+def ssd(tag: str) -> str:
+    return f"{{{SSD_NS}}}{tag}"
+
+
+def ssc(tag: str) -> str:
+    return f"{{{SSC_NS}}}{tag}"
+
+
+def ssv(tag: str) -> str:
+    return f"{{{SSV_NS}}}{tag}"
+
+
+def components() -> list[tuple[str, str]]:
+    """(instance name, FMU name) of every component, in the order of the .ssd."""
+    return [(SKELETON, "GaitSkeleton"), *[(m, "Musculotendon") for m in MUSCLES], (TIBIA, "TibiaStress")]
+
+
+def connections() -> list[tuple[str, str, str, str]]:
+    """(start element, start connector, end element, end connector), output -> input: the pairs
+    scripts/gait_cosim.py passes between the FMUs at every communication step."""
+    links = []
+    for m in MUSCLES:
+        links += [(SKELETON, f"l_mt_{m}", m, "l_mt"), (SKELETON, f"v_mt_{m}", m, "v_mt"), (m, "F_t", SKELETON, f"F_t_{m}")]
+    links += [(SKELETON, src, TIBIA, dst) for dst, src in TIBIA_LINKS]
+    return links
+
+
+def item(var, name: str) -> int:
+    """The integer of item `name` of an enumeration-like Integer variable, whose description ends
+    "(1 = a, 2 = b)" (the FMUs' mode parameters)."""
+    items = {k: int(v) for v, k in re.findall(r"(\d+) = (\w+)", var.description or "")}
+    if name not in items:
+        raise ValueError(f"{var.name} has no item {name!r} (items: {items})")
+    return items[name]
+
+
+def steady_activation(u: float, beta: float) -> float:
+    """Activation a in equilibrium with a constant excitation u: da/dt = 0 for a = u / (beta + (1 - beta) u)."""
+    return u / (beta + (1.0 - beta) * u)
+
+
+def model_descriptions(fmu_dir: Path = FMU_DIR) -> dict:
+    from fmpy import read_model_description
+
+    out = {}
+    for _, name in components():
+        if name not in out:
+            path = Path(fmu_dir) / f"{name}.fmu"
+            if not path.exists():
+                raise FileNotFoundError(f"{path} is missing: run `cargo xtask fmu` first")
+            out[name] = read_model_description(str(path))
+    return out
+
+
+def variables(md) -> dict:
+    return {v.name: v for v in md.modelVariables}
+
+
+def skeleton_values(fmu_dir: Path = FMU_DIR) -> dict[str, float]:
+    """The GaitSkeleton's calculated parameters F0_<m>, l0_<m>, alpha0_<m>, l_ts_<m> and its path outputs
+    l_mt_<m>, v_mt_<m> at t = 0, read through FMPy after its initialization with muscles = external (as
+    scripts/gait_cosim.py reads them)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    path = Path(fmu_dir) / "GaitSkeleton.fmu"
+    md = read_model_description(str(path))
+    var = variables(md)
+    names = [f"{p}_{m}" for m in MUSCLES for p in (*MUSCLE_PARAMETERS, "l_mt", "v_mt")]
+    with tempfile.TemporaryDirectory(prefix="GaitSkeleton-ssp-") as tmp:
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path), unzipdir=tmp),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=SKELETON)
+        fmu.instantiate()
+        try:
+            stop = md.defaultExperiment.stopTime if md.defaultExperiment else None
+            fmu.setupExperiment(startTime=0.0, stopTime=None if stop is None else float(stop))
+            fmu.setInteger([var["muscles"].valueReference], [item(var["muscles"], "external")])
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+            values = fmu.getReal([var[n].valueReference for n in names])
+            fmu.terminate()
+        finally:
+            fmu.freeInstance()
+    return dict(zip(names, values))
+
+
+def parameter_values(mds: dict, skeleton: dict[str, float], excitation: float = DEFAULT_EXCITATION) -> dict:
+    """{component: {variable: value}} set before initialization: what scripts/gait_cosim.py sets."""
+    sk = variables(mds["GaitSkeleton"])
+    mt = variables(mds["Musculotendon"])
+    ts = variables(mds["TibiaStress"])
+    beta = float(mt["beta"].start)  # the muscle FMU's own default, as gait_cosim.py uses it
+    out = {SKELETON: {"muscles": item(sk["muscles"], "external")}}
+    for m in MUSCLES:
+        p = {q: skeleton[f"{q}_{m}"] for q in MUSCLE_PARAMETERS}
+        p.update(u=float(excitation), a_start=steady_activation(float(excitation), beta),
+                 l_mt=skeleton[f"l_mt_{m}"], v_mt=skeleton[f"v_mt_{m}"])
+        out[m] = p
+    out[TIBIA] = {"reactions": item(ts["reactions"], "chapter")}
+    return out
+
+
+def _type_element(parent, ns, var, **extra):
+    if var.type == "Real":
+        e = etree.SubElement(parent, ns("Real"), **extra)
+        if var.unit:
+            e.set("unit", var.unit)
+        return e
+    if var.type in ("Integer", "Boolean", "String"):
+        return etree.SubElement(parent, ns(var.type), **extra)
+    raise ValueError(f"{var.name}: type {var.type} is not described here")
+
+
+def _units(mds: dict, used: set[str]):
+    """ssc:Units with the FMUs' definitions of the units used (the same name must mean the same unit)."""
+    units = {}
+    for name, md in mds.items():
+        for u in md.unitDefinitions:
+            b = u.baseUnit
+            dims = tuple((k, int(getattr(b, k, 0) or 0)) for k in BASE_UNITS) + (
+                ("factor", float(getattr(b, "factor", 1.0) or 1.0)), ("offset", float(getattr(b, "offset", 0.0) or 0.0)))
+            if u.name in units and units[u.name] != dims:
+                raise ValueError(f"unit {u.name!r} has different definitions in the FMUs ({name})")
+            units[u.name] = dims
+    missing = used - set(units)
+    if missing:
+        raise ValueError(f"units without a definition in the FMUs: {sorted(missing)}")
+    el = etree.Element(ssd("Units"))
+    for name in sorted(used):
+        u = etree.SubElement(el, ssc("Unit"), name=name)
+        b = etree.SubElement(u, ssc("BaseUnit"))
+        for k, v in units[name]:
+            if k in BASE_UNITS and v:
+                b.set(k, str(v))
+            elif k == "factor" and v != 1.0:
+                b.set(k, repr(v))
+            elif k == "offset" and v != 0.0:
+                b.set(k, repr(v))
+    return el
+
+
+def build_ssd(fmu_dir: Path = FMU_DIR, excitation: float = DEFAULT_EXCITATION, skeleton: dict | None = None):
+    """The gait system's SystemStructure.ssd as an lxml element (root ssd:SystemStructureDescription).
+    `skeleton`: the values of skeleton_values() (read from the FMU when not given)."""
+    mds = model_descriptions(fmu_dir)
+    if skeleton is None:
+        skeleton = skeleton_values(fmu_dir)
+    values = parameter_values(mds, skeleton, excitation)
+    links = connections()
+    needed: dict[str, set[str]] = {c: set(values.get(c, {})) for c, _ in components()}
+    for a, ac, b, bc in links:
+        needed[a].add(ac)
+        needed[b].add(bc)
+
+    root = etree.Element(ssd("SystemStructureDescription"), nsmap=NSMAP, version="1.0", name="Gait",
+                         generationTool="movesim.ssp (scripts/make_ssp.py)")
+    system = etree.SubElement(root, ssd("System"), name="Gait")
+    elements = etree.SubElement(system, ssd("Elements"))
+    used_units = set()
+    for comp, fmu in components():
+        var = variables(mds[fmu])
+        unknown = needed[comp] - set(var)
+        if unknown:
+            raise ValueError(f"component {comp}: {fmu}.fmu has no variables {sorted(unknown)}")
+        el = etree.SubElement(elements, ssd("Component"), name=comp, type="application/x-fmu-sharedlibrary",
+                              source=f"resources/{fmu}.fmu", implementation="CoSimulation")
+        conns = etree.SubElement(el, ssd("Connectors"))
+        for v in mds[fmu].modelVariables:  # the FMU's order
+            if v.name in needed[comp]:
+                c = etree.SubElement(conns, ssd("Connector"), name=v.name, kind=v.causality)
+                _type_element(c, ssc, v)
+                if v.type == "Real" and v.unit:
+                    used_units.add(v.unit)
+        if values.get(comp):
+            binding = etree.SubElement(etree.SubElement(el, ssd("ParameterBindings")), ssd("ParameterBinding"))
+            pset = etree.SubElement(etree.SubElement(binding, ssd("ParameterValues")), ssv("ParameterSet"),
+                                    version="1.0", name=comp)
+            params = etree.SubElement(pset, ssv("Parameters"))
+            for name, x in values[comp].items():
+                p = etree.SubElement(params, ssv("Parameter"), name=name)
+                v = var[name]
+                if v.type == "Real":
+                    _type_element(p, ssv, v, value=repr(float(x)))
+                else:
+                    _type_element(p, ssv, v, value=str(int(x)))
+
+    cons = etree.SubElement(system, ssd("Connections"))
+    for a, ac, b, bc in links:
+        etree.SubElement(cons, ssd("Connection"), startElement=a, startConnector=ac, endElement=b, endConnector=bc)
+    root.append(_units(mds, used_units))
+    de = mds["GaitSkeleton"].defaultExperiment
+    if de is not None and de.stopTime is not None:
+        etree.SubElement(root, ssd("DefaultExperiment"), startTime=repr(float(de.startTime or 0.0)),
+                         stopTime=repr(float(de.stopTime)))
+    return root
+
+
+def ssd_bytes(root) -> bytes:
+    return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def write_ssp(out: Path = SSP_PATH, fmu_dir: Path = FMU_DIR, excitation: float = DEFAULT_EXCITATION,
+              root=None) -> Path:
+    """Gait.ssp: SystemStructure.ssd at the root and every FMU a component references under resources/."""
+    if root is None:
+        root = build_ssd(fmu_dir, excitation)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    sources = sorted({c.get("source") for c in root.iter(ssd("Component"))})
+    tmp = out.with_name(out.name + ".tmp")
+    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
+        z.writestr(SSD_NAME, ssd_bytes(root))
+        for src in sources:
+            z.write(Path(fmu_dir) / Path(src).name, arcname=src)
+    tmp.replace(out)
+    return out

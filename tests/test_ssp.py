@@ -1,0 +1,238 @@
+"""The gait system as SSP 1.0 (movesim/ssp.py, scripts/make_ssp.py): schema, endpoints, wiring, parameter values,
+the package, and (in a child process) libcosim reading it.
+
+The wiring exists only inside scripts/gait_cosim.py (its loop over MUSCLES and its TIBIA_LINKS), so the connection
+set is compared with an explicit derivation from the variable names written out here, and with the script's
+TIBIA_LINKS imported from the script (as tests/test_gait_cosim.py imports it).
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+from support import ROOT, Slave, fmu_path
+
+from movesim import ssp
+from movesim.gait.names import MUSCLES
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import gait_cosim as gc  # noqa: E402
+
+SCHEMAS = ROOT / "data" / "ssp-1.0-schema"
+FMUS = {"GaitSkeleton", "Musculotendon", "TibiaStress"}
+
+
+@pytest.fixture(scope="module")
+def skeleton():
+    """The GaitSkeleton's calculated parameters and start path, read as scripts/gait_cosim.py reads them."""
+    sk = Slave("GaitSkeleton", "skeleton")
+    try:
+        sk.init(stop=0.55, muscles="external")
+        out = {}
+        for m in MUSCLES:
+            names = [f"F0_{m}", f"l0_{m}", f"alpha0_{m}", f"l_ts_{m}", f"l_mt_{m}", f"v_mt_{m}"]
+            out.update(zip(names, sk.get(*names)))
+        return out
+    finally:
+        sk.close()
+
+
+@pytest.fixture(scope="module")
+def root():
+    return ssp.build_ssd()  # reads the skeleton's values itself, through FMPy
+
+
+@pytest.fixture(scope="module")
+def package(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ssp") / "Gait.ssp"
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "make_ssp.py"), "--out", str(out)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"make_ssp: wrote {out}") and "12 components" in r.stdout, r.stdout
+    return out
+
+
+def mds():
+    from fmpy import read_model_description
+
+    return {n: {v.name: v for v in read_model_description(str(fmu_path(n))).modelVariables} for n in FMUS}
+
+
+def components(root) -> dict:
+    """{name: (FMU name, {connector: (kind, type tag, unit)})}"""
+    out = {}
+    for c in root.iter(ssp.ssd("Component")):
+        conns = {}
+        for k in c.iter(ssp.ssd("Connector")):
+            t = k[0]
+            conns[k.get("name")] = (k.get("kind"), etree.QName(t).localname, t.get("unit"))
+        out[c.get("name")] = (Path(c.get("source")).stem, conns)
+    return out
+
+
+def links(root) -> set:
+    return {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+            for c in root.iter(ssp.ssd("Connection"))}
+
+
+def bound(root) -> dict:
+    """{component: {parameter: (type tag, value, unit)}} from the inline ssv:ParameterSets."""
+    out = {}
+    for c in root.iter(ssp.ssd("Component")):
+        vals = {}
+        for p in c.iter(ssp.ssv("Parameter")):
+            t = p[0]
+            vals[p.get("name")] = (etree.QName(t).localname, t.get("value"), t.get("unit"))
+        out[c.get("name")] = vals
+    return out
+
+
+# (a) ---------------------------------------------------------------------------------------------------------
+def test_ssd_is_valid_ssp_1_0(root):
+    schema = etree.XMLSchema(etree.parse(str(SCHEMAS / "SystemStructureDescription.xsd")))
+    assert schema.validate(root), schema.error_log
+    # the inline parameter sets are lax in the SSD schema: check them against their own
+    values = etree.XMLSchema(etree.parse(str(SCHEMAS / "SystemStructureParameterValues.xsd")))
+    sets = list(root.iter(ssp.ssv("ParameterSet")))
+    assert len(sets) == 12
+    for s in sets:
+        assert values.validate(etree.fromstring(etree.tostring(s))), values.error_log
+    assert root.nsmap == {"ssd": ssp.SSD_NS, "ssc": ssp.SSC_NS, "ssv": ssp.SSV_NS}
+    assert ssp.SSD_NS == "http://ssp-standard.org/SSP1/SystemStructureDescription"
+    assert root.get("version") == "1.0"
+    # every unit a connector or value names is defined in ssd:Units
+    units = {u.get("name") for u in root.iter(ssp.ssc("Unit"))}
+    used = {e.get("unit") for e in root.iter(ssp.ssc("Real"), ssp.ssv("Real")) if e.get("unit")}
+    assert used and used <= units
+
+
+def test_schemas_are_vendored():  # (tests/test_self_contained.py checks that nothing reads outside the repository)
+    assert ssp.SCHEMA_DIR == SCHEMAS and SCHEMAS.is_relative_to(ROOT)
+    assert sorted(p.name for p in SCHEMAS.glob("*.xsd")) == [
+        "SystemStructureCommon.xsd", "SystemStructureDescription.xsd", "SystemStructureParameterMapping.xsd",
+        "SystemStructureParameterValues.xsd", "SystemStructureSignalDictionary.xsd"]
+
+
+# (b) ---------------------------------------------------------------------------------------------------------
+def test_endpoints_exist_with_matching_causality_and_unit(root):
+    comps = components(root)
+    var = mds()
+    assert {fmu for fmu, _ in comps.values()} == FMUS
+    kinds = {"input", "output", "parameter", "calculatedParameter"}
+    for name, (fmu, conns) in comps.items():
+        for c, (kind, tag, unit) in conns.items():
+            v = var[fmu][c]  # a connector is a variable of its FMU
+            assert kind in kinds and kind == v.causality, (name, c)
+            assert tag == v.type and unit == (v.unit or None), (name, c)
+    ls = links(root)
+    assert len(ls) == len(list(root.iter(ssp.ssd("Connection"))))  # no duplicate
+    inputs = [(b, bc) for _, _, b, bc in ls]
+    assert len(inputs) == len(set(inputs))  # each input fed once
+    for a, ac, b, bc in ls:
+        fa, ca = comps[a]
+        fb, cb = comps[b]
+        assert ca[ac][0] == "output" and var[fa][ac].causality == "output", (a, ac)
+        assert cb[bc][0] == "input" and var[fb][bc].causality == "input", (b, bc)
+        assert ca[ac][1:] == cb[bc][1:] == ("Real", var[fa][ac].unit), (a, ac, b, bc)
+    # nothing more than what is connected or bound
+    par = bound(root)
+    for name, (_, conns) in comps.items():
+        used = {ac for a, ac, _, _ in ls if a == name} | {bc for _, _, b, bc in ls if b == name} | set(par[name])
+        assert set(conns) == used, name
+
+
+# (c) ---------------------------------------------------------------------------------------------------------
+def test_connections_are_those_of_gait_cosim(root):
+    comp = ("zeta", "eta", "xi")
+    expected = set()
+    for m in MUSCLES:  # gait_cosim.cosimulate: path -> muscle, muscle F_t -> skeleton F_t_<m>
+        expected |= {("skeleton", f"l_mt_{m}", m, "l_mt"), ("skeleton", f"v_mt_{m}", m, "v_mt"),
+                     (m, "F_t", "skeleton", f"F_t_{m}")}
+    for j in ("knee", "ankle"):  # the skeleton's tibia_* outputs -> TibiaStress's inputs of the same name
+        for q in ("F", "M"):
+            expected |= {("skeleton", f"tibia_{q}_{j}_{c}", "tibia", f"{q}_{j}_{c}") for c in comp}
+    for k in range(1, 5):
+        for q in ("F", "r"):
+            expected |= {("skeleton", f"tibia_muscle[{k}].{q}_{c}", "tibia", f"muscle[{k}].{q}_{c}") for c in comp}
+    assert len(expected) == 3 * 10 + 12 + 24
+    assert links(root) == expected
+    # and the script's own table of tibia links
+    assert {("skeleton", b, "tibia", a) for a, b in gc.TIBIA_LINKS} == {x for x in expected if x[2] == "tibia"}
+    assert {c.get("name") for c in root.iter(ssp.ssd("Component"))} == {"skeleton", "tibia", *MUSCLES}
+
+
+# (d) ---------------------------------------------------------------------------------------------------------
+def test_muscle_parameters_are_the_skeletons(root, skeleton):
+    var = mds()
+    beta = float(var["Musculotendon"]["beta"].start)
+    par = bound(root)
+    for m in MUSCLES:
+        p = par[m]
+        assert set(p) == {"F0", "l0", "alpha0", "l_ts", "u", "a_start", "l_mt", "v_mt"}, m
+        for q in ("F0", "l0", "alpha0", "l_ts", "l_mt", "v_mt"):
+            tag, value, unit = p[q]
+            assert tag == "Real" and float(value) == skeleton[f"{q}_{m}"], (m, q)  # exactly (repr round-trips)
+            assert unit == var["Musculotendon"][q].unit
+        u = float(p["u"][1])
+        assert u == gc.unit("0.1")  # gait_cosim's default --excitation
+        assert float(p["a_start"][1]) == gc.steady_activation(u, beta)
+    muscles = var["GaitSkeleton"]["muscles"]
+    assert re.search(r"(\d+) = external", muscles.description).group(1) == par["skeleton"]["muscles"][1]
+    reactions = var["TibiaStress"]["reactions"]
+    assert re.search(r"(\d+) = chapter", reactions.description).group(1) == par["tibia"]["reactions"][1]
+    assert par["skeleton"]["muscles"][0] == par["tibia"]["reactions"][0] == "Integer"
+
+
+# (e) ---------------------------------------------------------------------------------------------------------
+def test_package(package, root):
+    with zipfile.ZipFile(package) as z:
+        names = set(z.namelist())
+        assert names == {"SystemStructure.ssd", *(f"resources/{n}.fmu" for n in FMUS)}
+        for n in FMUS:
+            assert z.read(f"resources/{n}.fmu") == fmu_path(n).read_bytes()
+        text = z.read("SystemStructure.ssd")
+    assert text == ssp.ssd_bytes(root)  # the same document the tests check
+    ssd = etree.fromstring(text)
+    assert {c.get("source") for c in ssd.iter(ssp.ssd("Component"))} == {f"resources/{n}.fmu" for n in FMUS}
+
+
+# (f) libcosim, in a child process (it can abort the process) -------------------------------------------------
+LIBCOSIM = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy._internal import get_last_error_message
+log_output_level(CosimLogLevel.WARNING)
+ex = CosimExecution.from_ssp_file(ssp_path=sys.argv[1], step_size=1_000_000)  # 1 ms; without it: segfault
+print("slaves", ex.num_slaves(), flush=True)
+if sys.argv[2] == "step":
+    ok = ex.step(step_count=10)
+    print("stepped", ok, get_last_error_message(), flush=True)
+"""
+
+
+def libcosim(package, what: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", LIBCOSIM, str(package), what], capture_output=True, text=True,
+                          timeout=120)
+
+
+def test_libcosim_loads_the_ssp(package):
+    r = libcosim(package, "load")
+    assert r.returncode == 0, r.stderr
+    assert "slaves 12" in r.stdout
+
+
+@pytest.mark.xfail(strict=True, reason="libcosim reads outputs in Initialization Mode before it applies the start "
+                   "values: observed `terminate called after throwing an instance of 'cosim::error' ... fmi2GetReal: "
+                   "no static musculotendon equilibrium ... at l_mt = 0.21732050807568878 m` (the XML start l_mt, not "
+                   "the bound one) and the process aborts at the first step; loading works (issue 9)")
+def test_libcosim_steps_the_ssp(package):
+    r = libcosim(package, "step")
+    assert r.returncode == 0 and "stepped True" in r.stdout, r.stderr[-2000:]
