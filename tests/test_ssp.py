@@ -8,6 +8,8 @@ TIBIA_LINKS imported from the script (as tests/test_gait_cosim.py imports it).
 
 from __future__ import annotations
 
+import json
+import math
 import re
 import subprocess
 import sys
@@ -205,21 +207,32 @@ def test_package(package, root):
 
 # (f) libcosim, in a child process (it can abort the process) -------------------------------------------------
 LIBCOSIM = """
-import sys
+import json, sys
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy._internal import get_last_error_message
-log_output_level(CosimLogLevel.WARNING)
+log_output_level(CosimLogLevel.ERROR)
 ex = CosimExecution.from_ssp_file(ssp_path=sys.argv[1], step_size=1_000_000)  # 1 ms; without it: segfault
 print("slaves", ex.num_slaves(), flush=True)
 if sys.argv[2] == "step":
-    ok = ex.step(step_count=10)
-    print("stepped", ok, get_last_error_message(), flush=True)
+    last = CosimObserver.create_last_value()
+    ex.add_observer(observer=last)
+    ok = ex.step(step_count=int(sys.argv[3]))
+    index = {i.name.decode(): i.index for i in ex.slave_infos()}
+    def read(instance, names):
+        vr = {v.name.decode(): v.reference for v in ex.slave_variables(index[instance])}
+        return dict(zip(names, last.last_real_values(index[instance], [vr[n] for n in names])))
+    muscles = sys.argv[4].split(",")
+    out = {"ok": ok, "error": get_last_error_message(), "time_ns": ex.status().current_time,
+           "skeleton": read("skeleton", [f"q[{i}]" for i in range(1, 9)] + [f"F_t_{m}" for m in muscles]),
+           "F_t": {m: read(m, ["F_t"])["F_t"] for m in muscles}}
+    print("result", json.dumps(out), flush=True)
 """
 
 
-def libcosim(package, what: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", LIBCOSIM, str(package), what], capture_output=True, text=True,
+def libcosim(package, what: str, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", LIBCOSIM, str(package), what, *args], capture_output=True, text=True,
                           timeout=120)
 
 
@@ -229,10 +242,38 @@ def test_libcosim_loads_the_ssp(package):
     assert "slaves 12" in r.stdout
 
 
-@pytest.mark.xfail(strict=True, reason="libcosim reads outputs in Initialization Mode before it applies the start "
-                   "values: observed `terminate called after throwing an instance of 'cosim::error' ... fmi2GetReal: "
-                   "no static musculotendon equilibrium ... at l_mt = 0.21732050807568878 m` (the XML start l_mt, not "
-                   "the bound one) and the process aborts at the first step; loading works (issue 9)")
-def test_libcosim_steps_the_ssp(package):
-    r = libcosim(package, "step")
-    assert r.returncode == 0 and "stepped True" in r.stdout, r.stderr[-2000:]
+LIBCOSIM_STEPS = 10  # of 1 ms
+# libcosim's fixed-step algorithm hands each output to its input between steps (the skeleton sees the muscles'
+# forces a step late: after 10 ms its F_t inputs differ from the muscles' outputs by 0.4 % (st_soleus) to 39 %
+# (sw_dorsiflexors, whose force moves fastest)). Measured here after 10 ms at 1 ms: the generalized coordinates
+# within 0.43 deg (the light swing foot, q8) of the monolithic GaitSkeleton (muscles inside, the same
+# excitation). A missing connection leaves an F_t input at its start value 0.
+Q_DEV_DEG = 1.0
+
+
+def test_libcosim_steps_the_ssp_like_the_monolithic_model(package):
+    """The .ssd is all libcosim needs: it loads, initialises (the muscles' outputs read in initialization mode
+    before the bound start values are applied are a warning, see the export layer) and steps the twelve FMUs,
+    and the result follows the monolithic model."""
+    r = libcosim(package, "step", str(LIBCOSIM_STEPS), ",".join(MUSCLES))
+    assert r.returncode == 0, r.stderr[-2000:]
+    res = json.loads(next(line for line in r.stdout.splitlines() if line.startswith("result "))[7:])
+    assert res["ok"], res["error"]
+    assert res["time_ns"] == LIBCOSIM_STEPS * 1_000_000
+    sk = res["skeleton"]
+    for m in MUSCLES:
+        ft = res["F_t"][m]
+        assert math.isfinite(ft) and ft > 0.0, m
+        assert sk[f"F_t_{m}"] > 0.0, f"skeleton input F_t_{m} was never fed"
+    mono = Slave("GaitSkeleton", "monolithic")
+    try:
+        internal = int(re.search(r"(\d+) = internal", mono.vars["muscles"].description).group(1))
+        mono.init(muscles=internal, **{f"u_{m}": gc.unit("0.1") for m in MUSCLES})
+        for _ in range(LIBCOSIM_STEPS):
+            mono.step(1e-3)
+        q_mono = [mono[f"q[{i}]"] for i in range(1, 9)]
+    finally:
+        mono.close()
+    dev = max(abs(sk[f"q[{i}]"] - q_mono[i - 1]) for i in range(1, 9))
+    print(f"\nlibcosim vs monolithic after {LIBCOSIM_STEPS} ms: max |dq| = {math.degrees(dev):.3f} deg")
+    assert math.degrees(dev) <= Q_DEV_DEG

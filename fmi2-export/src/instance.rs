@@ -267,39 +267,24 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The first computed Real (output, calculated parameter, local) that is not finite, if any:
-    /// a model's NaN is an error, never a value passed on.
-    fn non_finite(&self) -> Option<Failure> {
-        let d = M::description();
-        d.variables
-            .iter()
-            .filter(|v| v.ty == Type::Real && matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local))
-            .find(|v| !self.core.values.reals[v.vr as usize].is_finite())
-            .map(|v| {
-                Failure::Error(format!("the model computed {} = {} (not a finite number)", v.name, self.core.values.reals[v.vr as usize]))
-            })
-    }
-
-    /// Make the outputs current with the values (lazy: only when an output is read); `what`
-    /// names the call in a failure's message.
-    fn refresh(&mut self, what: &str) -> Result<(), fmi2Status> {
+    /// Make the outputs current with the values (lazy: only when an output is read). Computed into
+    /// a copy of the values, committed on success: a failure leaves them as they were.
+    fn refresh(&mut self) -> Result<(), Failure> {
         if !self.core.dirty {
             return Ok(());
         }
         let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.core.time };
         let core = &mut self.core;
-        let r = match core.state {
-            State::InitializationMode => core.model.initialize(&mut core.values, &ctx),
-            State::StepComplete => core.model.update_outputs(&mut core.values, &ctx),
-            _ => Ok(()),
-        };
-        match r.and_then(|()| self.non_finite().map_or(Ok(()), Err)) {
-            Ok(()) => {
-                self.core.dirty = false;
-                Ok(())
-            }
-            Err(f) => Err(self.failure(f, what)),
+        let mut v = core.values.clone();
+        match core.state {
+            State::InitializationMode => core.model.initialize(&mut v, &ctx)?,
+            State::StepComplete => core.model.update_outputs(&mut v, &ctx)?,
+            _ => {}
         }
+        non_finite::<M>(&v)?;
+        core.values = v;
+        core.dirty = false;
+        Ok(())
     }
 
     /// May this variable be set in the current state? (FMI 2.0 section 2.2.7, "fmi2SetXXX".)
@@ -314,6 +299,21 @@ impl<M: Model> Instance<M> {
             }
             _ => false,
         }
+    }
+}
+
+/// A model's NaN is an error, never a value passed on: the first computed Real (output,
+/// calculated parameter, local) of `v` that is not finite.
+fn non_finite<M: Model>(v: &Values) -> Result<(), Failure> {
+    let d = M::description();
+    match d
+        .variables
+        .iter()
+        .filter(|x| x.ty == Type::Real && matches!(x.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local))
+        .find(|x| !v.reals[x.vr as usize].is_finite())
+    {
+        Some(x) => Err(Failure::Error(format!("the model computed {} = {} (not a finite number)", x.name, v.reals[x.vr as usize]))),
+        None => Ok(()),
     }
 }
 
@@ -536,12 +536,13 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
     call::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INIT, |inst| {
         // Always solve afresh here, so the initial state is exactly that of the final values.
         inst.core.dirty = true;
-        match inst.refresh("fmi2ExitInitializationMode") {
+        match inst.refresh() {
             Ok(()) => {
                 inst.core.state = State::StepComplete;
                 fmi2OK
             }
-            Err(s) => {
+            Err(f) => {
+                let s = inst.failure(f, "fmi2ExitInitializationMode");
                 // The model cannot start from these values: they can be corrected in
                 // initialization mode (a discard) or not at all (an error).
                 if s == fmi2Error {
@@ -606,15 +607,28 @@ unsafe fn get<M: Model, T: Copy>(
                 needs_outputs = true;
             }
         }
+        let mut status = fmi2OK;
         if needs_outputs {
-            if let Err(s) = inst.refresh(fname) {
-                return s;
+            if let Err(f) = inst.refresh() {
+                if inst.core.state != State::InitializationMode {
+                    return inst.failure(f, fname);
+                }
+                // In initialization mode the values may be half set (libcosim reads outputs before it
+                // applies the start values): not an initial state yet is a warning here, the outputs
+                // keep their previous values, and fmi2ExitInitializationMode refuses the values if they
+                // stay so. (fmi2Discard is not a status fmi2GetReal may return in co-simulation.)
+                let (Failure::Discard(m) | Failure::Error(m)) = f;
+                inst.logger.status(
+                    fmi2Warning,
+                    &format!("{}: no initial state from the values set so far ({}); the outputs keep their previous values", fname, m),
+                );
+                status = fmi2Warning;
             }
         }
         for k in 0..nvr {
             *out.add(k) = read(&inst.core.values, *vr.add(k) as usize);
         }
-        fmi2OK
+        status
     })
 }
 
@@ -972,7 +986,7 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
         let core = &mut inst.core;
         let r = core.model.do_step(&mut core.values, t, h, &ctx);
-        let r = r.and_then(|()| inst.non_finite().map_or(Ok(()), Err));
+        let r = r.and_then(|()| non_finite::<M>(&inst.core.values));
         let core = &mut inst.core;
         match r {
             Ok(()) => {

@@ -530,3 +530,25 @@ fn a_non_finite_output_is_an_error_not_a_value() {
     assert!(h.log().iter().any(|(s, m)| *s == fmi2Error && m.contains("y = inf")), "{:?}", h.log());
     assert_eq!(h.state(), State::Error);
 }
+
+#[test]
+fn outputs_read_in_initialization_mode_before_the_values_allow_an_initial_state() {
+    // libcosim reads outputs in initialization mode before it applies the start values: a value set
+    // that has no initial state yet is a warning there, and an error only at exit.
+    let h = Harness::new();
+    assert_eq!(h.set(K, 0.0), fmi2OK);
+    assert_eq!(unsafe { enter_initialization_mode::<Toy>(h.c) }, fmi2OK);
+    assert_eq!(h.get(Y), (fmi2Warning, 0.0));
+    assert_eq!(h.state(), State::InitializationMode);
+    assert!(h.log().iter().any(|(s, m)| *s == fmi2Warning && m.contains("no initial state") && m.contains("k = 0")), "{:?}", h.log());
+    assert_eq!(h.set(K, 2.0), fmi2OK);
+    assert_eq!(h.get(Y), (fmi2OK, 0.0));
+    assert_eq!(unsafe { exit_initialization_mode::<Toy>(h.c) }, fmi2OK);
+    // ... and kept so, exit refuses it
+    let h = Harness::new();
+    assert_eq!(h.set(K, 0.0), fmi2OK);
+    assert_eq!(unsafe { enter_initialization_mode::<Toy>(h.c) }, fmi2OK);
+    assert_eq!(h.get(Y).0, fmi2Warning);
+    assert_eq!(unsafe { exit_initialization_mode::<Toy>(h.c) }, fmi2Error);
+    assert_eq!(h.state(), State::Error);
+}
