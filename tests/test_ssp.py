@@ -242,12 +242,11 @@ def test_libcosim_loads_the_ssp(package):
     assert "slaves 12" in r.stdout
 
 
-LIBCOSIM_STEPS = 10  # of 1 ms
+LIBCOSIM_STEPS = 100  # of 1 ms
 # libcosim's fixed-step algorithm hands each output to its input between steps (the skeleton sees the muscles'
-# forces a step late: after 10 ms its F_t inputs differ from the muscles' outputs by 0.4 % (st_soleus) to 39 %
-# (sw_dorsiflexors, whose force moves fastest)). Measured here after 10 ms at 1 ms: the generalized coordinates
-# within 0.43 deg (the light swing foot, q8) of the monolithic GaitSkeleton (muscles inside, the same
-# excitation). A missing connection leaves an F_t input at its start value 0.
+# forces a step late). Measured here after 100 ms at 1 ms: the generalized coordinates within 0.46 deg of the
+# monolithic GaitSkeleton (muscles inside, the same excitation); with the soleus and vasti forces crossed in the
+# .ssd, 12 deg. A missing connection leaves an F_t input at its start value 0.
 Q_DEV_DEG = 1.0
 
 
