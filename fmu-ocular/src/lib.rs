@@ -147,6 +147,10 @@ fn build() -> (Description, Vrs) {
         Some(1.0),
         "Antagonist innervation during the pulse (0: inhibited, Enderle & Zhou 2010)",
     ));
+    // A parameter whose bounds are `factor` below and above its published value.
+    let scaled = |name, start: f64, unit, published: f64, factor: f64, desc| {
+        par(name, start, unit, Some(published / factor), Some(published * factor), desc)
+    };
     // Bounds of the plant parameters: every one is a factor of its published value, wide
     // enough for every published set and for parameter studies, narrow enough that the plant
     // stays a human eye (and the pulse-width search of the initialization within its budget,
@@ -155,79 +159,79 @@ fn build() -> (Description, Vrs) {
     // M/(g (F0 (1 + 1/A)/v0 + B_pm rho)) = 4.5e-5 s by default: M/10, F0 x10 and B_pm x10 at
     // once (with J_g/10 and the shortest time constants) need 10 times the default's work, and
     // M = 6.5e-6 g (4e4 times shorter, the fuzz finding of issue 13) is refused here.
-    let j_g = t.add(par(
+    let j_g = t.add(scaled(
         "J_g",
         d.j_g,
         "gf.s2/deg",
-        Some(d.j_g / 10.0),
-        Some(d.j_g * 10.0),
+        d.j_g,
+        10.0,
         "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm). Bounds 1/10 to 10 times that: \
          a 7.5 g globe of 12 mm radius (2/5 m r^2) is within a factor 2 of it",
     ));
-    let b_g = t.add(par(
+    let b_g = t.add(scaled(
         "B_g",
         d.b_g,
         "gf.s/deg",
-        Some(d.b_g / 100.0),
-        Some(d.b_g * 100.0),
+        d.b_g,
+        100.0,
         "Globe viscosity B_g (Bahill 1980: 3.1 N s/m). Bounds 1/100 to 100 times that: the published values differ \
          10 times (Enderle & Zhou 2010: 0.327 N s/m)",
     ));
-    let k_g = t.add(par(
+    let k_g = t.add(scaled(
         "K_g",
         d.k_g,
         "gf/deg",
-        Some(d.k_g / 100.0),
-        Some(d.k_g * 100.0),
+        d.k_g,
+        100.0,
         "Globe elasticity K_g (Bahill 1980: 25 N/m; Enderle & Zhou 2010: 16.34 N/m). Bounds 1/100 to 100 times Bahill's",
     ));
-    let f0 = t.add(par(
+    let f0 = t.add(scaled(
         "F0",
         m.f0,
         "gf",
-        Some(m.f0 / 10.0),
-        Some(m.f0 * 10.0),
+        m.f0,
+        10.0,
         "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N). Bounds 1/10 to 10 times that \
          (15-1500 gf; at 1/10 no innervation holds the eye 10 deg out)",
     ));
-    let mass = t.add(par(
+    let mass = t.add(scaled(
         "M",
         m.mass,
         "g",
-        Some(m.mass / 10.0),
-        Some(m.mass * 10.0),
+        m.mass,
+        10.0,
         "Mass of each rectus M (density 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0). Bounds 1/10 to 10 times that \
          (0.025-2.5 g; MRI volumes of the human horizontal recti, about 0.7 cm3 (Clark & Demer 2016), weigh 0.7 g); \
          the muscle-mass mode's time constant is proportional to M, and below 1/10 the plant gets too stiff for the \
          explicit integrator (initialization would end in its work budget)",
     ));
-    let b_pm = t.add(par(
+    let b_pm = t.add(scaled(
         "B_pm",
         m.b_pm,
         "gf.s/deg",
-        Some(m.b_pm / 100.0),
-        Some(m.b_pm * 100.0),
+        m.b_pm,
+        100.0,
         "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m). Bounds 1/100 to 100 times that \
          (Enderle's agonist viscosity, 5.6 N s/m, is 11 times it)",
     ));
     // Time constants: 1/10 to 10 times Enderle & Zhou's (2010) 9 ms activation and 5.4 ms
     // deactivation (the default activation, 18 ms, is calibrated at twice theirs).
     const ENDERLE_TAU_ACT: f64 = 9e-3;
-    let tau_act = t.add(par(
+    let tau_act = t.add(scaled(
         "tau_act",
         d.tau_act,
         "s",
-        Some(ENDERLE_TAU_ACT / 10.0),
-        Some(ENDERLE_TAU_ACT * 10.0),
+        ENDERLE_TAU_ACT,
+        10.0,
         "Activation time constant tau_1 (rising innervation; calibrated to the main sequence, twice Enderle & Zhou's \
          2010 9 ms). Bounds 1/10 to 10 times theirs",
     ));
-    let tau_deact = t.add(par(
+    let tau_deact = t.add(scaled(
         "tau_deact",
         d.tau_deact,
         "s",
-        Some(d.tau_deact / 10.0),
-        Some(d.tau_deact * 10.0),
+        d.tau_deact,
+        10.0,
         "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms). Bounds 1/10 to 10 times that",
     ));
     // Innervations are normalised firing rates, [0, 1] by definition (0 and 1 themselves are
