@@ -6,10 +6,15 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-# Debian tools the tests use: nm (the exported symbols), cc and valgrind (the C master under valgrind).
+# Debian tools the tests use: nm (the exported symbols; required), cc and valgrind (the C master under
+# valgrind; tests/test_valgrind.py skips without them). Installed where missing when we may (CI runs as root).
 if ! command -v nm >/dev/null || ! command -v cc >/dev/null || ! command -v valgrind >/dev/null; then
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq && apt-get install -y -qq binutils gcc libc6-dev valgrind
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -qq && apt-get install -y -qq binutils gcc libc6-dev valgrind
+    else
+        echo "test.sh: nm, cc or valgrind is missing and cannot be installed here (not root); the valgrind test will skip" >&2
+    fi
 fi
 bash scripts/setup_venv.sh
 # Style first (fast): rustfmt (rustfmt.toml), clippy with warnings as errors (lints in Cargo.toml), ruff (ruff.toml).

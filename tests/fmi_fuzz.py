@@ -620,7 +620,7 @@ class Fuzzer:
         on, cats, v = R.choice([0, 1]), [c.encode() for c in self.b.categories], R.random()
         bad, names, n, arr_null = None, [], 0, False
         if v < 0.35:
-            pass
+            pass  # no categories: debug logging on or off as a whole
         elif v < 0.8:
             names = R.sample(cats, R.randint(1, len(cats)))
         elif v < 0.88:

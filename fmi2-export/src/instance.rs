@@ -305,6 +305,11 @@ impl<M: Model> Instance<M> {
 /// A model's NaN is an error, never a value passed on: the first computed Real (output,
 /// calculated parameter, local) of `v` that is not finite.
 fn non_finite<M: Model>(v: &Values) -> Result<(), Failure> {
+    // Runs after every step: one pass over the values; the table is read only to name the culprit
+    // (parameters and inputs are finite, fmi2SetReal refuses anything else).
+    if v.reals.iter().all(|x| x.is_finite()) {
+        return Ok(());
+    }
     let d = M::description();
     match d
         .variables
@@ -541,15 +546,9 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
                 inst.core.state = State::StepComplete;
                 fmi2OK
             }
-            Err(f) => {
-                let s = inst.failure(f, "fmi2ExitInitializationMode");
-                // The model cannot start from these values: they can be corrected in
-                // initialization mode (a discard) or not at all (an error).
-                if s == fmi2Error {
-                    inst.core.state = State::Error;
-                }
-                s
-            }
+            // The model cannot start from these values: they can be corrected in initialization
+            // mode (a discard) or not at all (an error, which `call` turns into the error state).
+            Err(f) => inst.failure(f, "fmi2ExitInitializationMode"),
         }
     })
 }
@@ -996,15 +995,12 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
                 fmi2OK
             }
             Err(f) => {
-                let discard = matches!(f, Failure::Discard(_));
-                let s = inst.failure(f, &format!("fmi2DoStep at t = {}", t));
-                if discard {
+                // A discard ends the run here (stepFailed); an error `call` turns into the error state.
+                if matches!(f, Failure::Discard(_)) {
                     inst.core.state = State::StepFailed;
                     inst.core.terminated = true;
-                } else {
-                    inst.core.state = State::Error;
                 }
-                s
+                inst.failure(f, &format!("fmi2DoStep at t = {}", t))
             }
         }
     })

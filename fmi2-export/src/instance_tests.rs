@@ -302,46 +302,15 @@ unsafe fn call_named(function: &str, c: fmi2Component, t: f64) -> fmi2Status {
     }
 }
 
-/// The functions that take an instance (fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion and
-/// fmi2GetTypesPlatform have no state to check).
-const WITH_INSTANCE: [&str; 30] = [
-    "fmi2SetDebugLogging",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+/// The functions without an instance state to check; every other one of [`crate::FMI2_FUNCTIONS`]
+/// is called in every state.
+const WITHOUT_STATE: [&str; 4] = ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate", "fmi2FreeInstance"];
 
 #[test]
 fn every_function_in_every_state_follows_the_reference_rules() {
-    assert_eq!(WITH_INSTANCE.len() + 4, crate::FMI2_FUNCTIONS.len());
-    for &f in &WITH_INSTANCE {
-        assert!(crate::FMI2_FUNCTIONS.contains(&f));
+    let with_state: Vec<&str> = crate::FMI2_FUNCTIONS.iter().copied().filter(|f| !WITHOUT_STATE.contains(f)).collect();
+    assert_eq!(with_state.len(), 30);
+    for f in with_state {
         let legal = reference_mask(f);
         for s in State::ALL {
             let h = Harness::in_state(s);
