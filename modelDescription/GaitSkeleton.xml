@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{750c7118-8abe-5a6f-924e-6a3fea02f510}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="GaitSkeleton" guid="{8b320d06-cbf4-57ce-b8a5-09c92e1e985d}" description="8-DOF 3-D gait skeleton (Martin &amp; Schovanec, section 4; Yamaguchi &amp; Zajac 1990): seven segments, stance toe pinned, soft heel contact and flat-foot spring, passive joint moments, ten musculotendon paths; tendon forces as inputs or the ten musculotendons integrated inside" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="GaitSkeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -588,15 +588,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="tibia_M_knee_zeta" valueReference="141" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), zeta component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_zeta" valueReference="141" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, zeta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="tibia_M_knee_eta" valueReference="142" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), eta component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_eta" valueReference="142" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, eta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="tibia_M_knee_xi" valueReference="143" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), xi component in the tibia frame">
+    <ScalarVariable name="tibia_M_knee_xi" valueReference="143" causality="output" variability="continuous" description="Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, xi component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 146 -->
@@ -612,15 +612,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="147" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), zeta component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_zeta" valueReference="147" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, zeta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="tibia_M_ankle_eta" valueReference="148" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), eta component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_eta" valueReference="148" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, eta component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="tibia_M_ankle_xi" valueReference="149" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces), xi component in the tibia frame">
+    <ScalarVariable name="tibia_M_ankle_xi" valueReference="149" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter&apos;s reading, xi component in the tibia frame">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 152 -->
@@ -756,199 +756,271 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="q_ref[1]" valueReference="183" causality="output" variability="continuous" description="Reference q1 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_F_knee_zeta" valueReference="183" causality="output" variability="continuous" description="Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on the foot, zeta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="q_ref[2]" valueReference="184" causality="output" variability="continuous" description="Reference q2 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_F_knee_eta" valueReference="184" causality="output" variability="continuous" description="Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on the foot, eta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="q_ref[3]" valueReference="185" causality="output" variability="continuous" description="Reference q3 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_F_knee_xi" valueReference="185" causality="output" variability="continuous" description="Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on the foot, xi component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="q_ref[4]" valueReference="186" causality="output" variability="continuous" description="Reference q4 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_M_knee_zeta" valueReference="186" causality="output" variability="continuous" description="Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model&apos;s couple beyond the muscle forces, the hinge&apos;s off-axis moment, zeta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="q_ref[5]" valueReference="187" causality="output" variability="continuous" description="Reference q5 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_M_knee_eta" valueReference="187" causality="output" variability="continuous" description="Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model&apos;s couple beyond the muscle forces, the hinge&apos;s off-axis moment, eta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="q_ref[6]" valueReference="188" causality="output" variability="continuous" description="Reference q6 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_M_knee_xi" valueReference="188" causality="output" variability="continuous" description="Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model&apos;s couple beyond the muscle forces, the hinge&apos;s off-axis moment, xi component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="q_ref[7]" valueReference="189" causality="output" variability="continuous" description="Reference q7 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_F_ankle_zeta" valueReference="189" causality="output" variability="continuous" description="Ankle joint contact force on the stance tibia: the reaction force plus the muscles&apos; pull on the foot, zeta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="q_ref[8]" valueReference="190" causality="output" variability="continuous" description="Reference q8 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
-      <Real unit="rad"/>
+    <ScalarVariable name="tibia_contact_F_ankle_eta" valueReference="190" causality="output" variability="continuous" description="Ankle joint contact force on the stance tibia: the reaction force plus the muscles&apos; pull on the foot, eta component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="qd_ref[1]" valueReference="191" causality="output" variability="continuous" description="Reference dq1/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_contact_F_ankle_xi" valueReference="191" causality="output" variability="continuous" description="Ankle joint contact force on the stance tibia: the reaction force plus the muscles&apos; pull on the foot, xi component in the tibia frame">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="qd_ref[2]" valueReference="192" causality="output" variability="continuous" description="Reference dq2/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_contact_M_ankle_zeta" valueReference="192" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge&apos;s off-axis moment, zeta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="qd_ref[3]" valueReference="193" causality="output" variability="continuous" description="Reference dq3/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_contact_M_ankle_eta" valueReference="193" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge&apos;s off-axis moment, eta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="qd_ref[4]" valueReference="194" causality="output" variability="continuous" description="Reference dq4/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_contact_M_ankle_xi" valueReference="194" causality="output" variability="continuous" description="Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge&apos;s off-axis moment, xi component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="qd_ref[5]" valueReference="195" causality="output" variability="continuous" description="Reference dq5/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_net_M_knee_zeta" valueReference="195" causality="output" variability="continuous" description="Knee net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_knee), zeta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="qd_ref[6]" valueReference="196" causality="output" variability="continuous" description="Reference dq6/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_net_M_knee_eta" valueReference="196" causality="output" variability="continuous" description="Knee net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_knee), eta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="qd_ref[7]" valueReference="197" causality="output" variability="continuous" description="Reference dq7/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_net_M_knee_xi" valueReference="197" causality="output" variability="continuous" description="Knee net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_knee), xi component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="qd_ref[8]" valueReference="198" causality="output" variability="continuous" description="Reference dq8/dt at this time">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tibia_net_M_ankle_zeta" valueReference="198" causality="output" variability="continuous" description="Ankle net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_ankle), zeta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="cycle_percent" valueReference="199" causality="output" variability="continuous" description="Percent of the right leg&apos;s gait cycle at this time (14 at t = 0)">
-      <Real unit="1"/>
+    <ScalarVariable name="tibia_net_M_ankle_eta" valueReference="199" causality="output" variability="continuous" description="Ankle net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_ankle), eta component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="z_heel_st_ref" valueReference="200" causality="output" variability="continuous" description="Height of the stance heel above the ground in the reference pose q_ref (this model&apos;s segments)">
-      <Real unit="m"/>
+    <ScalarVariable name="tibia_net_M_ankle_xi" valueReference="200" causality="output" variability="continuous" description="Ankle net joint moment on the stance tibia: passive, the muscles&apos; torques and the hinge&apos;s off-axis moment (with tibia_F_ankle), xi component in the tibia frame">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="z_heel_sw_ref" valueReference="201" causality="output" variability="continuous" description="Height of the swing heel above the ground in the reference pose q_ref (this model&apos;s segments; below 0 where the subject&apos;s longer double-support loop does not close on them)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[1]" valueReference="201" causality="output" variability="continuous" description="Reference q1 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="l_m_st_soleus" valueReference="202" causality="output" variability="continuous" description="Fibre length of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[2]" valueReference="202" causality="output" variability="continuous" description="Reference q2 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="l_m_st_gastrocnemius" valueReference="203" causality="output" variability="continuous" description="Fibre length of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[3]" valueReference="203" causality="output" variability="continuous" description="Reference q3 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="l_m_st_vasti" valueReference="204" causality="output" variability="continuous" description="Fibre length of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[4]" valueReference="204" causality="output" variability="continuous" description="Reference q4 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="l_m_st_gluteus" valueReference="205" causality="output" variability="continuous" description="Fibre length of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[5]" valueReference="205" causality="output" variability="continuous" description="Reference q5 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="l_m_st_iliopsoas" valueReference="206" causality="output" variability="continuous" description="Fibre length of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[6]" valueReference="206" causality="output" variability="continuous" description="Reference q6 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="l_m_sw_dorsiflexors" valueReference="207" causality="output" variability="continuous" description="Fibre length of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[7]" valueReference="207" causality="output" variability="continuous" description="Reference q7 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="l_m_sw_hamstrings" valueReference="208" causality="output" variability="continuous" description="Fibre length of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="q_ref[8]" valueReference="208" causality="output" variability="continuous" description="Reference q8 at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="l_m_sw_vasti" valueReference="209" causality="output" variability="continuous" description="Fibre length of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_ref[1]" valueReference="209" causality="output" variability="continuous" description="Reference dq1/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="l_m_sw_gluteus" valueReference="210" causality="output" variability="continuous" description="Fibre length of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_ref[2]" valueReference="210" causality="output" variability="continuous" description="Reference dq2/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="l_m_sw_iliopsoas" valueReference="211" causality="output" variability="continuous" description="Fibre length of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="m"/>
+    <ScalarVariable name="qd_ref[3]" valueReference="211" causality="output" variability="continuous" description="Reference dq3/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="l_m_norm_st_soleus" valueReference="212" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd_ref[4]" valueReference="212" causality="output" variability="continuous" description="Reference dq4/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="l_m_norm_st_gastrocnemius" valueReference="213" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd_ref[5]" valueReference="213" causality="output" variability="continuous" description="Reference dq5/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="l_m_norm_st_vasti" valueReference="214" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd_ref[6]" valueReference="214" causality="output" variability="continuous" description="Reference dq6/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="l_m_norm_st_gluteus" valueReference="215" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd_ref[7]" valueReference="215" causality="output" variability="continuous" description="Reference dq7/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="l_m_norm_st_iliopsoas" valueReference="216" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="qd_ref[8]" valueReference="216" causality="output" variability="continuous" description="Reference dq8/dt at this time">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="l_m_norm_sw_dorsiflexors" valueReference="217" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="cycle_percent" valueReference="217" causality="output" variability="continuous" description="Percent of the right leg&apos;s gait cycle at this time (14 at t = 0)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="l_m_norm_sw_hamstrings" valueReference="218" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="z_heel_st_ref" valueReference="218" causality="output" variability="continuous" description="Height of the stance heel above the ground in the reference pose q_ref (this model&apos;s segments)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="l_m_norm_sw_vasti" valueReference="219" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="z_heel_sw_ref" valueReference="219" causality="output" variability="continuous" description="Height of the swing heel above the ground in the reference pose q_ref (this model&apos;s segments; below 0 where the subject&apos;s longer double-support loop does not close on them)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="l_m_norm_sw_gluteus" valueReference="220" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_st_soleus" valueReference="220" causality="output" variability="continuous" description="Fibre length of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="l_m_norm_sw_iliopsoas" valueReference="221" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_st_gastrocnemius" valueReference="221" causality="output" variability="continuous" description="Fibre length of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="a_st_soleus" valueReference="222" causality="output" variability="continuous" description="Activation of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_st_vasti" valueReference="222" causality="output" variability="continuous" description="Fibre length of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="a_st_gastrocnemius" valueReference="223" causality="output" variability="continuous" description="Activation of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_st_gluteus" valueReference="223" causality="output" variability="continuous" description="Fibre length of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="a_st_vasti" valueReference="224" causality="output" variability="continuous" description="Activation of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_st_iliopsoas" valueReference="224" causality="output" variability="continuous" description="Fibre length of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="a_st_gluteus" valueReference="225" causality="output" variability="continuous" description="Activation of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_dorsiflexors" valueReference="225" causality="output" variability="continuous" description="Fibre length of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="a_st_iliopsoas" valueReference="226" causality="output" variability="continuous" description="Activation of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_hamstrings" valueReference="226" causality="output" variability="continuous" description="Fibre length of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="a_sw_dorsiflexors" valueReference="227" causality="output" variability="continuous" description="Activation of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_vasti" valueReference="227" causality="output" variability="continuous" description="Fibre length of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="a_sw_hamstrings" valueReference="228" causality="output" variability="continuous" description="Activation of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_gluteus" valueReference="228" causality="output" variability="continuous" description="Fibre length of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="a_sw_vasti" valueReference="229" causality="output" variability="continuous" description="Activation of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
-      <Real unit="1"/>
+    <ScalarVariable name="l_m_sw_iliopsoas" valueReference="229" causality="output" variability="continuous" description="Fibre length of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="a_sw_gluteus" valueReference="230" causality="output" variability="continuous" description="Activation of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_soleus" valueReference="230" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="a_sw_iliopsoas" valueReference="231" causality="output" variability="continuous" description="Activation of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+    <ScalarVariable name="l_m_norm_st_gastrocnemius" valueReference="231" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="l_m_norm_st_vasti" valueReference="232" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="l_m_norm_st_gluteus" valueReference="233" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 236 -->
+    <ScalarVariable name="l_m_norm_st_iliopsoas" valueReference="234" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="l_m_norm_sw_dorsiflexors" valueReference="235" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="l_m_norm_sw_hamstrings" valueReference="236" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 239 -->
+    <ScalarVariable name="l_m_norm_sw_vasti" valueReference="237" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="l_m_norm_sw_gluteus" valueReference="238" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="l_m_norm_sw_iliopsoas" valueReference="239" causality="output" variability="continuous" description="Normalised fibre length l_m/l0 of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="a_st_soleus" valueReference="240" causality="output" variability="continuous" description="Activation of st_soleus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="a_st_gastrocnemius" valueReference="241" causality="output" variability="continuous" description="Activation of st_gastrocnemius (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="a_st_vasti" valueReference="242" causality="output" variability="continuous" description="Activation of st_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 245 -->
+    <ScalarVariable name="a_st_gluteus" valueReference="243" causality="output" variability="continuous" description="Activation of st_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="a_st_iliopsoas" valueReference="244" causality="output" variability="continuous" description="Activation of st_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="a_sw_dorsiflexors" valueReference="245" causality="output" variability="continuous" description="Activation of sw_dorsiflexors (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="a_sw_hamstrings" valueReference="246" causality="output" variability="continuous" description="Activation of sw_hamstrings (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="a_sw_vasti" valueReference="247" causality="output" variability="continuous" description="Activation of sw_vasti (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="a_sw_gluteus" valueReference="248" causality="output" variability="continuous" description="Activation of sw_gluteus (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 251 -->
+    <ScalarVariable name="a_sw_iliopsoas" valueReference="249" causality="output" variability="continuous" description="Activation of sw_iliopsoas (muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs)">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1060,24 +1132,24 @@
       <Unknown index="182" dependencies=""/>
       <Unknown index="183" dependencies=""/>
       <Unknown index="184" dependencies=""/>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10"/>
       <Unknown index="203" dependencies=""/>
       <Unknown index="204" dependencies=""/>
       <Unknown index="205" dependencies=""/>
@@ -1109,6 +1181,24 @@
       <Unknown index="231" dependencies=""/>
       <Unknown index="232" dependencies=""/>
       <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
@@ -1306,6 +1396,24 @@
       <Unknown index="231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
       <Unknown index="233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="235" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="237" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="238" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="239" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="240" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="241" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="242" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="243" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="244" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="245" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="246" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="247" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="248" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="249" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="250" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
+      <Unknown index="251" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

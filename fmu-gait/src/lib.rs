@@ -69,6 +69,10 @@ pub struct Vrs {
     pub tibia_muscle_f: [[u32; 3]; N_TIBIA_MUSCLES],
     pub tibia_muscle_r: [[u32; 3]; N_TIBIA_MUSCLES],
     pub tibia_r: [[u32; 3]; 3],
+    /// The tibia's joint loads as contact (muscles as forces) and as net joint moments
+    /// (biomech::gait::model::TibiaLoads): F_knee, M_knee, F_ankle, M_ankle; the net forces are tibia_F_*.
+    pub tibia_contact: [[u32; 3]; 4],
+    pub tibia_net_m: [[u32; 3]; 2],
     pub q_ref: [u32; NQ],
     pub u_ref: [u32; NQ],
     pub cycle_percent: u32,
@@ -169,14 +173,14 @@ fn build() -> (Description, Vrs) {
         &mut t,
         "M_knee",
         "N.m",
-        "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)",
+        "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
     );
     let tibia_f_ankle = tib(&mut t, "F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre");
     let tibia_m_ankle = tib(
         &mut t,
         "M_ankle",
         "N.m",
-        "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces)",
+        "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
     );
     let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
     let mut tibia_muscle_f = [[0; 3]; N_TIBIA_MUSCLES];
@@ -210,6 +214,18 @@ fn build() -> (Description, Vrs) {
             ))
         })
     });
+    let tibia_contact = [
+        ("contact_F_knee", "N", "Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on the foot"),
+        ("contact_M_knee", "N.m", "Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model's couple beyond the muscle forces, the hinge's off-axis moment"),
+        ("contact_F_ankle", "N", "Ankle joint contact force on the stance tibia: the reaction force plus the muscles' pull on the foot"),
+        ("contact_M_ankle", "N.m", "Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge's off-axis moment"),
+    ]
+    .map(|(w, u, d)| tib(&mut t, w, u, d));
+    let tibia_net_m = [
+        ("net_M_knee", "Knee net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with tibia_F_knee)"),
+        ("net_M_ankle", "Ankle net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with tibia_F_ankle)"),
+    ]
+    .map(|(w, d)| tib(&mut t, w, "N.m", d));
     // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
     let q_ref: [u32; NQ] = std::array::from_fn(|i| {
         t.add(out(
@@ -279,6 +295,8 @@ fn build() -> (Description, Vrs) {
         tibia_muscle_f,
         tibia_muscle_r,
         tibia_r,
+        tibia_contact,
+        tibia_net_m,
         q_ref,
         u_ref,
         cycle_percent,
@@ -475,6 +493,12 @@ fn outputs_at(m: &GaitModel, internal: bool, time: f64, state: &[f64], inputs: &
         for j in 0..3 {
             put(v, o.tibia_r[i][j], r.tibia.orientation[i][j]);
         }
+        let c = &r.tibia.contact;
+        for (vr, x) in o.tibia_contact.iter().zip([c.knee_force, c.knee_moment, c.ankle_force, c.ankle_moment]) {
+            put(v, vr[i], x[i]);
+        }
+        put(v, o.tibia_net_m[0][i], r.tibia.net.knee_moment[i]);
+        put(v, o.tibia_net_m[1][i], r.tibia.net.ankle_moment[i]);
     }
     for k in 0..N_MUSCLES {
         let g = &m.geometry[k];

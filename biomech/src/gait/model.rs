@@ -16,13 +16,13 @@
 
 use super::eom_generated as eom;
 use super::muscles::{fit_to_reference, gait_muscles, GaitMuscle, Leg, LengthFit};
-use super::muscles::{Frame, SegmentLengths, SegmentPoses};
+use super::muscles::{Frame, Joint, SegmentLengths, SegmentPoses};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
 #[cfg(test)]
 use crate::ode::integrate;
 use crate::ode::{integrate_hinted, Fallible, OdeMethod, OdeOptions};
-use crate::v3::{norm, sub};
+use crate::v3::{add, cross, norm, scale, sub};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -94,13 +94,39 @@ pub struct TibiaAttachment {
 /// point 26 mm above the knee centre that stands in for the patella; that point is not on the bone.
 pub const TIBIAL_TUBEROSITY: [f64; 3] = [0.03, 0.0, 0.025];
 
-/// Loads on the stance tibia, in the tibia frame (SI): what `fmu-stress` takes as inputs.
+/// Joint loads on the stance tibia: the forces at the knee and the ankle centre and the couples there,
+/// in the tibia frame (SI).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointLoads {
+    pub knee_force: [f64; 3],
+    pub knee_moment: [f64; 3],
+    pub ankle_force: [f64; 3],
+    pub ankle_moment: [f64; 3],
+}
+
+/// Loads on the stance tibia, in the tibia frame (SI): what `fmu-stress` takes as inputs, in three
+/// readings of the joints (the muscle forces are the same in all three).
+///
+/// * The top-level fields, the chapter's: the skeleton's joint reaction forces, in which the muscles
+///   act as joint torques, and the passive joint moments. They do not balance the bone: the muscles'
+///   torques on the shank are missing (the chapter's stress analysis adds its own reactions R_k1, R_k2
+///   to each muscle force, which balance that force alone).
+/// * [`TibiaLoads::contact`]: the joint contact forces with the muscles as forces. Each muscle that
+///   pulls on the stance foot pushes it into the tibia (the foot's free body: the ankle force on the
+///   tibia gains the muscle's pull on the foot), and the knee force follows from the shank's free body
+///   with the attached muscles' forces on it; what the chapter's knee model (an effective moment arm,
+///   a pulley at the knee) carries beyond these forces is a couple at the knee. With the attached
+///   muscles these balance the shank up to its own weight and inertia (tested).
+/// * [`TibiaLoads::net`]: the joint reaction forces with the net joint moments (passive plus the
+///   muscles' torques): the loads of a torque-driven inverse dynamics, balanced without any muscle force.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TibiaLoads {
     pub knee_force: [f64; 3],
     pub knee_moment: [f64; 3],
     pub ankle_force: [f64; 3],
     pub ankle_moment: [f64; 3],
+    pub contact: JointLoads,
+    pub net: JointLoads,
     /// Force on the tibia and attachment point of each attached muscle (slot order of
     /// [`GaitModel::tibia_attachments`]; unused slots are zero force).
     pub muscle_force: [[f64; 3]; N_TIBIA_MUSCLES],
@@ -461,8 +487,22 @@ impl GaitModel {
         let poses = self.poses(&q);
         let evaluation = self.skeleton.evaluate(x, &self.muscle_q(&poses, f_t))?;
         let (l_mt, v_mt) = self.paths(&poses, &u);
-        let tibia = self.tibia_loads(&q, &poses, &evaluation, f_t);
+        let tibia = self.tibia_loads(&q, &u, &poses, &evaluation, f_t);
         Ok(Report { evaluation, joint_angles: joint_angles(&q), l_mt, v_mt, tendon_force: *f_t, tibia })
+    }
+
+    /// The net force on the stance foot other than its weight, m (a + g n3), N (as the skeleton's
+    /// reaction forces are computed).
+    fn foot_net_force(&self, q: &[f64; NQ], u: &[f64; NQ], e: &Evaluation) -> [f64; 3] {
+        let p = &self.skeleton.p;
+        let t = eom::trig(q);
+        let k = eom::SEGMENT_COM[eom::ST_FOOT];
+        let jac = eom::point_jacobians_trig(p, &t);
+        let bias = eom::point_accel_bias_trig(p, &t, u);
+        std::array::from_fn(|i| {
+            let a: f64 = (0..NQ).map(|j| jac[k][i][j] * e.udot[j]).sum::<f64>() + bias[k][i];
+            p.st_foot_m * (a + if i == 2 { p.g } else { 0.0 })
+        })
     }
 
     /// The stance tibia's loads in the tibia frame (see the module docs): the skeleton's joint
@@ -472,7 +512,7 @@ impl GaitModel {
     /// (the gastrocnemius) are not loads of the bone in the chapter's analysis; their torques on the
     /// shank segment are left to the stress analysis' residual (its distributed load), so that the
     /// NM case (muscles left out) holds no muscle effect at all.
-    fn tibia_loads(&self, q: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
+    fn tibia_loads(&self, q: &[f64; NQ], u: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
         let p = &self.skeleton.p;
         let pos = eom::point_positions(p, q);
         let r = eom::segment_rotations(q)[eom::ST_SHANK]; // columns s1 (knee→ankle), s2 (= n2, medial), s3 (anterior)
@@ -508,6 +548,104 @@ impl GaitModel {
             t.muscle_force[slot] = to_tibia([f * d[0] / n, f * d[1] / n, f * d[2] / n]);
             t.muscle_point[slot] = point(pa);
         }
+        // Per stance muscle: its torques on the shank in the skeleton (couples at the knee and the
+        // ankle), its force on the tibia where attached, and its pull on the stance foot.
+        let ankle = pos[eom::STANCE_ANKLE];
+        let (mut knee_torque, mut ankle_torque) = ([0.0; 3], [0.0; 3]);
+        let (mut on_foot, mut on_tibia, mut knee_couple) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        // moments of the muscles' pulls on the foot about the ankle, of their forces on the tibia about the shank's COM
+        let (mut foot_muscle_moment, mut tibia_about_com) = ([0.0; 3], [0.0; 3]);
+        let com_shank = pos[eom::SEGMENT_COM[eom::ST_SHANK]];
+        for (k, m) in self.geometry.iter().enumerate() {
+            if m.leg != Leg::Stance || f_t[k] == 0.0 {
+                continue;
+            }
+            let mut torque = [0.0; 3]; // moment about the knee centre of the muscle's couples on the shank
+            for jm in m.joint_moments(poses, f_t[k]) {
+                match jm.joint {
+                    Joint::StanceKnee => {
+                        knee_torque = add(knee_torque, jm.moment_on_distal);
+                        torque = add(torque, jm.moment_on_distal);
+                    }
+                    Joint::StanceAnkle => {
+                        ankle_torque = sub(ankle_torque, jm.moment_on_distal);
+                        torque = sub(torque, jm.moment_on_distal);
+                    }
+                    _ => {}
+                }
+            }
+            let x = m.points(poses);
+            let mut foot = [0.0; 3];
+            for j in (0..x.len() - 1).filter(|&j| Some(j) != m.knee_break) {
+                let (fa, fb) = (m.path[j].frame, m.path[j + 1].frame);
+                let (at, to) = match (fa == Frame::StanceFoot, fb == Frame::StanceFoot) {
+                    (true, false) => (x[j], x[j + 1]),
+                    (false, true) => (x[j + 1], x[j]),
+                    _ => continue,
+                };
+                let d = sub(to, at);
+                let f = scale(f_t[k] / norm(d), d);
+                foot = add(foot, f);
+                foot_muscle_moment = add(foot_muscle_moment, cross(sub(at, ankle), f));
+            }
+            // the force on the tibia at its attachment and the moment about the knee it gives
+            let mut tibia = [0.0; 3];
+            let mut tibia_moment = [0.0; 3];
+            if let Some(a) = self.tibia_attachments.iter().find(|a| a.muscle == k) {
+                let pa = poses.point(Frame::StanceShank, a.at);
+                let pb = poses.point(m.path[a.toward].frame, m.path[a.toward].local);
+                let d = sub(pb, pa);
+                tibia = scale(f_t[k] / norm(d).max(1e-12), d);
+                tibia_moment = cross(sub(pa, knee), tibia);
+                tibia_about_com = add(tibia_about_com, cross(sub(pa, com_shank), tibia));
+            }
+            // the couple at the knee that makes this muscle's loads on the shank (its force, the foot's
+            // push at the ankle, the knee's at the knee) have the moment of its skeleton torques
+            let explicit = add(tibia_moment, cross(sub(ankle, knee), foot));
+            knee_couple = add(knee_couple, sub(torque, explicit));
+            on_foot = add(on_foot, foot);
+            on_tibia = add(on_tibia, tibia);
+        }
+        // The hinges carry what is off their axis n2: the stance foot's free body about the ankle gives
+        // the ankle's constraint moment (for the muscles as forces on the foot, or as couples), the
+        // shank's free body the knee's.
+        let perp = |v: [f64; 3]| sub(v, scale(v[1], n2));
+        let foot_net = self.foot_net_force(q, u, e);
+        let com_f = pos[eom::SEGMENT_COM[eom::ST_FOOT]];
+        let about_ankle = |x: [f64; 3], f: [f64; 3]| cross(sub(x, ankle), f);
+        let ground = add(about_ankle(pos[eom::STANCE_HEEL], e.loads.stance_heel_force), about_ankle(pos[eom::STANCE_TOE], e.toe_force));
+        // on the foot: its net force's moment = ground + muscles + constraint (+ I α n2, on the axis)
+        let ankle_hinge_on_foot = |muscles: [f64; 3]| perp(sub(about_ankle(com_f, foot_net), add(ground, muscles)));
+        let contact_ankle_moment = sub(m_ankle, ankle_hinge_on_foot(foot_muscle_moment));
+        let net_ankle_moment = sub(add(m_ankle, ankle_torque), ankle_hinge_on_foot(scale(-1.0, ankle_torque)));
+        let about_com = |x: [f64; 3], f: [f64; 3]| cross(sub(x, com_shank), f);
+        let knee_hinge = |knee_f: [f64; 3], ankle_f: [f64; 3], couples: [f64; 3], attached: [f64; 3]| {
+            scale(-1.0, perp(add(add(about_com(knee, knee_f), about_com(ankle, ankle_f)), add(couples, attached))))
+        };
+        let contact_knee_force = sub(e.knee_force_on_shank, add(on_tibia, on_foot));
+        let contact_ankle_force = add(e.ankle_force_on_shank, on_foot);
+        let contact_knee_couple = add(m_knee, knee_couple);
+        let contact_knee_moment = add(
+            contact_knee_couple,
+            knee_hinge(contact_knee_force, contact_ankle_force, add(contact_knee_couple, contact_ankle_moment), tibia_about_com),
+        );
+        let net_knee_couple = add(m_knee, knee_torque);
+        let net_knee_moment = add(
+            net_knee_couple,
+            knee_hinge(e.knee_force_on_shank, e.ankle_force_on_shank, add(net_knee_couple, net_ankle_moment), [0.0; 3]),
+        );
+        t.contact = JointLoads {
+            knee_force: to_tibia(contact_knee_force),
+            knee_moment: to_tibia(contact_knee_moment),
+            ankle_force: to_tibia(contact_ankle_force),
+            ankle_moment: to_tibia(contact_ankle_moment),
+        };
+        t.net = JointLoads {
+            knee_force: t.knee_force,
+            knee_moment: to_tibia(net_knee_moment),
+            ankle_force: t.ankle_force,
+            ankle_moment: to_tibia(net_ankle_moment),
+        };
         t
     }
 }
@@ -590,6 +728,72 @@ mod tests {
         // The joint forces carry about body weight through the stance tibia.
         let axial = r.tibia.knee_force[0];
         assert!(axial > 300.0 && axial < 1500.0, "axial knee force on the tibia {axial} N");
+    }
+
+    /// The shank's free body under each reading of the joint loads (tibia frame): the net force and the net
+    /// moment about its centre of mass of the loads and its weight, less m a and I_yy α (the stance shank
+    /// turns about n2 only, a principal axis), i.e. what is left unbalanced.
+    fn shank_imbalance(m: &GaitModel, x: &[f64; NX], r: &Report, joints: &JointLoads, muscles: bool) -> ([f64; 3], [f64; 3]) {
+        let p = &m.skeleton.p;
+        let (q, u) = split(x);
+        let t = eom::trig(&q);
+        let k = eom::SEGMENT_COM[eom::ST_SHANK];
+        let jac = eom::point_jacobians_trig(p, &t);
+        let bias = eom::point_accel_bias_trig(p, &t, &u);
+        let pos = eom::point_positions(p, &q);
+        let acc: [f64; 3] = std::array::from_fn(|i| (0..NQ).map(|j| jac[k][i][j] * r.evaluation.udot[j]).sum::<f64>() + bias[k][i]);
+        let o = r.tibia.orientation;
+        let to_tibia = |v: [f64; 3]| -> [f64; 3] { std::array::from_fn(|c| (0..3).map(|i| o[i][c] * v[i]).sum()) };
+        let com = to_tibia(sub(pos[k], pos[eom::STANCE_KNEE]));
+        let ankle = to_tibia(sub(pos[eom::STANCE_ANKLE], pos[eom::STANCE_KNEE]));
+        let weight = to_tibia([0.0, 0.0, -p.st_shank_m * p.g]);
+        let mut f = add(add(joints.knee_force, joints.ankle_force), weight);
+        let mut mo = add(joints.knee_moment, joints.ankle_moment);
+        mo = add(mo, add(cross(sub([0.0; 3], com), joints.knee_force), cross(sub(ankle, com), joints.ankle_force)));
+        if muscles {
+            for s in 0..N_TIBIA_MUSCLES {
+                f = add(f, r.tibia.muscle_force[s]);
+                mo = add(mo, cross(sub(r.tibia.muscle_point[s], com), r.tibia.muscle_force[s]));
+            }
+        }
+        let alpha = to_tibia([0.0, r.evaluation.udot[1], 0.0]); // ω of the stance shank = q2' n2
+        (sub(f, scale(p.st_shank_m, to_tibia(acc))), sub(mo, scale(p.st_shank_iyy, alpha)))
+    }
+
+    #[test]
+    fn contact_and_net_joint_loads_balance_the_shank() {
+        let m = GaitModel::new().unwrap();
+        let x0 = initial_state_14pct();
+        let mut worst_chapter: f64 = 0.0;
+        for (s, level) in [(0.0, 1.0), (0.1, 0.5), (-0.15, 2.0), (0.05, 0.2)] {
+            let mut x = x0;
+            for i in 0..NQ {
+                x[i] += s * (i as f64 - 3.5) / 10.0;
+                x[NQ + i] += s * (1.0 + i as f64);
+            }
+            // every stance muscle pulling, soleus and vasti (attached), gastrocnemius (not) among them
+            let f_t: [f64; N_MUSCLES] = std::array::from_fn(|k| level * 150.0 * (k + 2) as f64);
+            let r = m.report(&x, &f_t).unwrap();
+            let scale_f = f_t.iter().sum::<f64>();
+            // muscles as forces at contact, and muscles as net joint moments: both balance (round-off). The
+            // checks that can fail are the force and the sagittal moment (about n2): the off-axis moment is the
+            // knee hinge's by construction
+            for (what, joints, muscles) in [("contact", r.tibia.contact, true), ("net", r.tibia.net, false)] {
+                let (df, dm) = shank_imbalance(&m, &x, &r, &joints, muscles);
+                assert!(norm(df) < 1e-9 * scale_f && norm(dm) < 1e-9 * scale_f, "{what} at s = {s}: {df:?} N, {dm:?} N m");
+            }
+            // the forces balance in the chapter's reading too, its moments do not: the muscles' torques are missing
+            let chapter = JointLoads {
+                knee_force: r.tibia.knee_force,
+                knee_moment: r.tibia.knee_moment,
+                ankle_force: r.tibia.ankle_force,
+                ankle_moment: r.tibia.ankle_moment,
+            };
+            let (df, dm) = shank_imbalance(&m, &x, &r, &chapter, false);
+            assert!(norm(df) < 1e-9 * scale_f, "chapter forces at s = {s}: {df:?}");
+            worst_chapter = worst_chapter.max(norm(dm));
+        }
+        assert!(worst_chapter > 10.0, "the chapter's reading unbalanced by {worst_chapter} N m only");
     }
 
     #[test]
