@@ -42,17 +42,19 @@ def report(res, timing, controls_path) -> list[str]:
                  f"{ev['flat_foot_time']:.3f} s = {ev['flat_foot_percent']:.1f} % ({ev['flat_foot_rule']})")
     lines.append(f"mean total vertical ground reaction over the half cycle: {s['grf_mean_bw']:.3f} body weights "
                  f"(76 kg)")
-    for k, (w, nm) in s["peak_abs_MPa"].items():
-        lines.append(f"tibia at {k.replace('_', ' ')}: peak |sigma| {w:.1f} MPa with muscles, {nm:.1f} MPa NM "
-                     f"(ratio {s['stress_ratio'][k]:.2f})")
-    tm, tn = s["tension_MPa"], s["tension_nm_MPa"]
-    lines.append(f"peak tensile stress with muscles: flat foot {tm['flat_foot']:.1f} vs heel strike "
-                 f"{tm['heel_strike']:.1f} MPa (ratio {tm['flat_foot'] / tm['heel_strike']:.2f}); NM "
-                 f"{tn['flat_foot']:.1f} vs {tn['heel_strike']:.1f} MPa")
+    for k, pk in s["peak_abs_MPa"].items():
+        lines.append(f"tibia at {k.replace('_', ' ')}: peak |sigma| {pk['with']:.1f} MPa with muscles, {pk['nm']:.1f} MPa NM "
+                     f"(ratio {s['stress_ratio'][k]:.2f}); net joint moments {pk['net']:.1f} MPa (with muscles / net "
+                     f"{s['stress_ratio_vs_net'][k]:.2f}); the chapter's reactions {pk['chapter']:.1f} MPa (over NM "
+                     f"{s['stress_ratio_chapter_reading'][k]:.2f})")
+    tm = s["tension_MPa"]
+    lines.append(f"peak tensile stress with muscles: flat foot {tm['with']['flat_foot']:.1f} vs heel strike "
+                 f"{tm['with']['heel_strike']:.1f} MPa (ratio {tm['with']['flat_foot'] / tm['with']['heel_strike']:.2f}); "
+                 f"NM {tm['nm']['flat_foot']:.1f} vs {tm['nm']['heel_strike']:.1f} MPa")
     ss = res.stress_series
-    lines.append(f"over the half cycle (every 5 ms): tension {ss['sigma_max'].max():.1f} MPa with muscles, "
-                 f"{ss['sigma_nm_max'].max():.1f} NM; compression {ss['sigma_min'].min():.1f} / "
-                 f"{ss['sigma_nm_min'].min():.1f} MPa")
+    lines.append(f"over the half cycle (every 5 ms): tension {ss['contact_max'].max():.1f} MPa with muscles, "
+                 f"{ss['sigma_nm_max'].max():.1f} NM, {ss['net_max'].max():.1f} net joint moments; compression "
+                 f"{ss['contact_min'].min():.1f} / {ss['sigma_nm_min'].min():.1f} / {ss['net_min'].min():.1f} MPa")
     lines.append("fibre length l_m/l0 (min..max): " + ", ".join(f"{m} {lo:.2f}..{hi:.2f}"
                                                                for m, (lo, hi) in s["fibres"].items()))
     lines.append("EMG timing, mean u while the EMG is on / off (agreement of on/off): " + ", ".join(
@@ -93,8 +95,10 @@ def summary_json(res, timing) -> dict:
     s = res.summary()
     s["events"] = res.events
     s["emg_timing"] = timing
-    s["stress_series_max"] = {k: float(res.stress_series[k].max()) for k in ("sigma_max", "sigma_nm_max")}
-    s["stress_series_min"] = {k: float(res.stress_series[k].min()) for k in ("sigma_min", "sigma_nm_min")}
+    s["stress_series_max"] = {k: float(res.stress_series[k].max())
+                              for k in ("contact_max", "sigma_nm_max", "net_max", "sigma_max")}
+    s["stress_series_min"] = {k: float(res.stress_series[k].min())
+                              for k in ("contact_min", "sigma_nm_min", "net_min", "sigma_min")}
     if res.cosim:
         s["cosim"] = {f"{h:g}": {"max_angle_deg": v[0], "worst_angle": v[1], "max_F_norm": v[2], "worst_muscle": v[3]}
                       for h, v in s["cosim"].items()}

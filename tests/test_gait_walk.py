@@ -62,6 +62,10 @@ GRF_TOL = 0.10
 FIBRE_RANGE = (0.5, 1.5)
 STRESS_CEILING_MPA = 100.0
 IN_VIVO_MPA = (5.0, 15.0)
+# What the shank's own weight and inertia can leave on the tibia (the balanced readings' bound): 3.53 kg under g and
+# accelerations up to about 1.5 g give well under 100 N; that force at the shank's centre of mass, 0.19 m below the
+# knee, and I alpha (0.063 kg m^2 at up to ~50 rad/s^2) well under 25 N m about the knee.
+SHANK_INERTIAL_N, SHANK_INERTIAL_NM = 100.0, 25.0
 COSIM_FULL_DEG = 1.5  # the whole half cycle, every step (measured 0.30, 0.69, 0.074 deg at 2, 1, 0.5 ms)
 # measured on data/gait_controls.json (2026-12-15), input order 1, worst angle the stance knee, worst force the
 # stance soleus
@@ -169,25 +173,64 @@ def test_fibres_stay_within_half_and_one_and_a_half_l0(res):
 @pytest.mark.parametrize("instant", ["heel_strike", "flat_foot"])
 def test_muscles_raise_the_peak_stress(res, instant):
     p = res.instants[instant]
-    w, nm = walk.peak_abs(p, nm=False), walk.peak_abs(p, nm=True)
-    print(f"\n{instant}: peak |sigma| {w:.1f} MPa with muscles, {nm:.1f} MPa NM, ratio {w / nm:.2f} "
-          f"(the chapter: NM underestimates by about an order of magnitude)")
-    assert w > nm
+    pk = {c: walk.peak_abs(p, c) for c in walk.CASES}
+    print(f"\n{instant}: peak |sigma| {pk['with']:.1f} MPa with muscles, {pk['nm']:.1f} MPa NM, ratio "
+          f"{pk['with'] / pk['nm']:.2f} (the chapter: NM underestimates by about an order of magnitude); net joint "
+          f"moments {pk['net']:.1f} MPa (with muscles / net {pk['with'] / pk['net']:.2f}); the chapter's reactions "
+          f"{pk['chapter']:.1f} MPa (over NM {pk['chapter'] / pk['nm']:.2f})")
+    assert pk["with"] > pk["nm"]
     # the two cases differ along the bone, not just at one section
-    assert max(np.abs(p[f"sigma_{c}"] - p[f"sigma_nm_{c}"]).max() for c in walk.CORTICES) > 1.0
+    assert max(np.abs(p[f"contact_{c}"] - p[f"sigma_nm_{c}"]).max() for c in walk.CORTICES) > 1.0
+
+
+def _net_loads_on_tibia(rec: dict, force: str, moment: str, muscles: bool) -> tuple[np.ndarray, np.ndarray]:
+    """|net force| (N) and |net moment about the knee centre| (N m) of a reading's recorded loads on the stance tibia,
+    summed here from the GaitSkeleton's outputs (independently of the Rust that built them and of TibiaStress)."""
+    comp = ("zeta", "eta", "xi")
+    vec = lambda name: np.stack([rec[f"{name}_{c}"] for c in comp], axis=1)  # noqa: E731
+    from fmpy import read_model_description
+
+    from movesim.slave import fmu_path
+
+    length = next(v for v in read_model_description(str(fmu_path("TibiaStress"))).modelVariables if v.name == "length")
+    ankle = np.array([float(length.start), 0.0, 0.0])  # the ankle centre on the zeta axis (the tibia frame)
+    a = vec(f"{force}F_ankle")
+    f = vec(f"{force}F_knee") + a
+    m = vec(f"{moment}M_knee") + vec(f"{moment}M_ankle") + np.cross(ankle, a)
+    if muscles:
+        for k in range(1, 5):
+            fk, rk = vec(f"tibia_muscle[{k}].F"), vec(f"tibia_muscle[{k}].r")
+            f, m = f + fk, m + np.cross(rk, fk)
+    return np.linalg.norm(f, axis=1), np.linalg.norm(m, axis=1)
+
+
+def test_contact_and_net_loads_balance_the_tibia(res):
+    """The two balanced readings leave on the bone only its own weight and inertia, over the whole walk; the chapter's
+    reading (reaction forces and passive moments) lacks the muscles' torques on the shank."""
+    out = {}
+    for name, force, moment, muscles in (("contact", "tibia_contact_", "tibia_contact_", True),
+                                         ("net", "tibia_", "tibia_net_", False), ("chapter", "tibia_", "tibia_", False)):
+        out[name] = _net_loads_on_tibia(res.rec, force, moment, muscles)
+        print(f"\n{name}: net force on the tibia up to {out[name][0].max():.1f} N, net moment about the knee up to "
+              f"{out[name][1].max():.1f} N m (median {np.median(out[name][1]):.1f})", end="")
+    for name in ("contact", "net"):
+        f, m = out[name]
+        assert f.max() < SHANK_INERTIAL_N and m.max() < SHANK_INERTIAL_NM, name
+    assert np.median(out["chapter"][1]) > 2 * SHANK_INERTIAL_NM
 
 
 def test_stress_magnitudes_are_bone_like(res):
     s = res.stress_series
-    peak = max(float(np.abs(s[k]).max()) for k in walk.STRESS_PEAKS)
-    inst = {k: walk.peak_abs(p, nm=False) for k, p in res.instants.items()}
-    tm = {k: walk.peak_tension(p, nm=False) for k, p in res.instants.items()}
+    peak = max(float(np.abs(s[k]).max()) for k in (*walk.STRESS_PEAKS, "contact_max", "contact_min", "net_max", "net_min"))
+    inst = {k: walk.peak_abs(p) for k, p in res.instants.items()}
+    tm = {k: walk.peak_tension(p) for k, p in res.instants.items()}
     print(f"\npeak |sigma| over the half cycle {peak:.1f} MPa; heel strike {inst['heel_strike']:.1f}, flat foot "
           f"{inst['flat_foot']:.1f} MPa; tension at flat foot {tm['flat_foot']:.1f} vs heel strike "
           f"{tm['heel_strike']:.1f} MPa; in vivo (REFERENCE-DATA 4): {IN_VIVO_MPA[0]:g}-{IN_VIVO_MPA[1]:g} MPa "
           f"typical, tens of MPa at most")
     assert np.all(np.isfinite([s[k] for k in walk.STRESS_PEAKS]))
-    assert np.all(s["sigma_max"] >= s["sigma_min"]) and np.all(s["sigma_nm_max"] >= s["sigma_nm_min"])
+    for pre in ("sigma_", "sigma_nm_", "contact_", "net_"):
+        assert np.all(s[pre + "max"] >= s[pre + "min"]), pre
     assert peak < STRESS_CEILING_MPA
     # loaded bone: well above zero somewhere (a load that never reached the FMU would leave about 0)
     assert max(inst.values()) > 1.0
@@ -196,6 +239,7 @@ def test_stress_magnitudes_are_bone_like(res):
         k = int(np.argmin(np.abs(s["time"] - p["time"])))
         assert s["time"][k] == pytest.approx(p["time"], abs=1e-12)
         assert s["sigma_max"][k] == pytest.approx(max(p[f"sigma_{c}"].max() for c in walk.CORTICES), abs=1e-9)
+        assert s["contact_min"][k] == pytest.approx(min(p[f"contact_{c}"].min() for c in walk.CORTICES), abs=1e-9)
 
 
 def test_cosim_agrees_with_monolithic(res):
@@ -257,7 +301,7 @@ def test_script_writes_figures_and_csvs(tmp_path):
         assert len(rows) > 2 and all(len(x) == len(rows[0]) for x in rows), stem
     with open(tmp_path / "gait_fig15_tibia_stress_heel_strike.csv") as f:
         rows = list(csv.reader(f))
-    assert rows[0][:2] == ["zeta_m", "sigma_medial_MPa"] and len(rows) == 1 + 51
+    assert rows[0][:2] == ["zeta_m", "with_medial_MPa"] and len(rows) == 1 + 51
 
 
 def test_script_errors_are_one_line(tmp_path):

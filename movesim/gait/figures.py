@@ -21,7 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from movesim.gait.names import EXCITATIONS, F_T_NORM, JOINTS, L_M_NORM, MUSCLES
-from movesim.gait.walk import ANGLES6, CORTICES, CYCLE, END_PERCENT, START_PERCENT, peak_abs, reference_angles
+from movesim.gait.walk import (ANGLES6, CASE_LABELS, CASES, CORTICES, CYCLE, END_PERCENT, START_PERCENT, peak_abs,
+                               reference_angles)
 
 ROOT = Path(__file__).resolve().parents[2]
 EMG_FILE = ROOT / "data" / "emg_onoff_perry_burnfield.csv"
@@ -226,26 +227,28 @@ def figure_stress(res, out: Path, instant: str, number: int) -> None:
     z = p["zeta"]
     what = "heel strike" if instant == "heel_strike" else "flat foot"
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True, layout="constrained")
+    styles = {"with": dict(color="k", lw=1.6), "nm": dict(color="k", lw=1.2, ls="--"),
+              "net": dict(color="tab:blue", lw=1.0, ls=":"), "chapter": dict(color="0.55", lw=1.0)}
     for ax, c in zip(axes.flat, CORTICES):
-        ax.plot(z, p[f"sigma_{c}"], color="k", lw=1.5, label="with muscles")
-        ax.plot(z, p[f"sigma_nm_{c}"], color="k", lw=1.2, ls="--", label="NM (no muscle forces)")
+        for case, st in styles.items():
+            ax.plot(z, p[CASES[case] + c], label=CASE_LABELS[case], **st)
         ax.axhline(0, color="0.7", lw=0.6)
         ax.set_title(f"{c} cortex", fontsize=10)
         ax.set_ylabel("sigma_zeta (MPa, tension +)")
         ax.grid(alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel("distance from the knee centre along the tibia (m), proximal to distal")
-    axes[0, 0].legend(fontsize=8)
+    axes[0, 0].legend(fontsize=7)
     fig.suptitle(f"Figure {number}: axial normal stress along the stance tibia at {what} "
                  f"(t = {p['time']:.3f} s, {p['percent']:.1f} % of the cycle)\n"
-                 f"peak |sigma| {peak_abs(p, False):.1f} MPa with muscles, {peak_abs(p, True):.1f} MPa NM",
-                 fontsize=10.5)
+                 f"peak |sigma| {peak_abs(p, 'with'):.1f} MPa with muscles, {peak_abs(p, 'nm'):.1f} MPa NM, "
+                 f"{peak_abs(p, 'net'):.1f} MPa net joint moments, {peak_abs(p, 'chapter'):.1f} MPa chapter's reactions",
+                 fontsize=10)
     stem = f"gait_fig{number}_tibia_stress_{instant}"
     fig.savefig(out / f"{stem}.png", dpi=110)
     plt.close(fig)
-    _write_csv(out / f"{stem}.csv", ["zeta_m", *[f"sigma_{c}_MPa" for c in CORTICES],
-                                     *[f"sigma_nm_{c}_MPa" for c in CORTICES]],
-               [z, *[p[f"sigma_{c}"] for c in CORTICES], *[p[f"sigma_nm_{c}"] for c in CORTICES]])
+    cols = [(f"{case}_{c}_MPa", p[CASES[case] + c]) for case in CASES for c in CORTICES]
+    _write_csv(out / f"{stem}.csv", ["zeta_m", *[n for n, _ in cols]], [z, *[v for _, v in cols]])
 
 
 def figure_peak_stress(res, out: Path) -> None:
@@ -253,16 +256,17 @@ def figure_peak_stress(res, out: Path) -> None:
     s = res.stress_series
     pct = s["cycle_percent"]
     fig, ax = plt.subplots(figsize=(10, 5), layout="constrained")
-    ax.plot(pct, s["sigma_max"], color="tab:red", lw=1.5, label="peak tension, with muscles")
-    ax.plot(pct, s["sigma_nm_max"], color="tab:red", lw=1.2, ls="--", label="peak tension, NM")
-    ax.plot(pct, s["sigma_min"], color="tab:blue", lw=1.5, label="peak compression, with muscles")
-    ax.plot(pct, s["sigma_nm_min"], color="tab:blue", lw=1.2, ls="--", label="peak compression, NM")
+    series = {"with": "contact_", "nm": "sigma_nm_", "net": "net_"}
+    styles = {"with": dict(lw=1.5), "nm": dict(lw=1.2, ls="--"), "net": dict(lw=1.0, ls=":")}
+    for case, pre in series.items():
+        ax.plot(pct, s[pre + "max"], color="tab:red", label=f"peak tension, {CASE_LABELS[case]}", **styles[case])
+        ax.plot(pct, s[pre + "min"], color="tab:blue", label=f"peak compression, {CASE_LABELS[case]}", **styles[case])
     ax.axhline(0, color="0.6", lw=0.6)
     for ev, ls, lab in (("heel_strike_percent", ":", "swing heel strike"), ("flat_foot_percent", "-.", "flat foot")):
         ax.axvline(res.events[ev], color="0.3", lw=0.9, ls=ls, label=lab)
     ax.set_ylabel("sigma_zeta (MPa)")
     ax.set_title("Stance tibia: largest tensile and compressive axial stress over the sections and the four "
-                 "cortices, every 5 ms (TibiaStress, reactions = chapter)", fontsize=10)
+                 "cortices, every 5 ms (TibiaStress)", fontsize=10)
     _xaxis(ax)
     ax.legend(fontsize=8, ncol=2)
     fig.savefig(out / "gait_tibia_peak_stress.png", dpi=110)

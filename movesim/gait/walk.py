@@ -12,10 +12,12 @@ analyse(controls) does, in order:
     heel has been above the ground, and the flat-foot instant, the first point at or after heel strike where the
     swing sole is flat (its angle with the ground delta = asin(-sin q8 cos q4), toe up positive, reaches 0) --
     or, if the sole never gets flat, the end of the run (62 %); `flat_foot_rule` says which one was used;
-(c) a TibiaStress instance (reactions = chapter) fed the recorded tibia loads (TIBIA_LINKS: TibiaStress input <-
-    GaitSkeleton output) at the two instants, giving sigma_zeta at the four cortices along the bone with the
-    muscles and without them (sigma_nm_*, the chapter's NM case), and every STRESS_EVERY (5 ms) the largest
-    tensile and compressive stress of both cases over the half cycle;
+(c) three TibiaStress instances, one per reading of the stance tibia's joint loads (READINGS: contact, net,
+    chapter; TIBIA_LINKS and _reading_links: TibiaStress input <- GaitSkeleton output), at the two instants, giving
+    sigma_zeta at the four cortices along the bone in the CASES with muscles (joint contact forces and muscle
+    forces), NM (the joint reaction forces alone, the chapter's) and, for comparison, net joint moments and the
+    chapter's own reading with muscles; and every STRESS_EVERY (5 ms) the largest tensile and compressive stress of
+    each case over the half cycle;
 (d) the co-simulation of the same controls (movesim.gait.cosim: the SSP gait system, ten Musculotendon FMUs +
     GaitSkeleton with external muscles + TibiaStress, Gauss-Seidel, input order 1) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
     monolithic FMU run at the same step (the same excitation samples), so that the differences are the
@@ -93,7 +95,8 @@ TIBIA_R = [f"tibia_R[{i},{j}]" for i in range(1, 4) for j in range(1, 4)]
 def record_names() -> list[str]:
     """Every output the monolithic run records."""
     return [*Q, *QD, *Q_REF, *QD_REF, *JOINTS, "z_heel_st", "z_heel_sw", "z_heel_st_ref", "z_heel_sw_ref", *GRF,
-            *F_T_NORM, *L_M_NORM, *ACTIVATIONS, "cycle_percent", *[b for _, b in tibia_links()], *TIBIA_R]
+            *F_T_NORM, *L_M_NORM, *ACTIVATIONS, "cycle_percent",
+            *dict.fromkeys(b for r in READINGS for _, b in _reading_links(r)), *TIBIA_R]
 
 
 # (a) the monolithic run ---------------------------------------------------------------------------------------
@@ -183,22 +186,54 @@ def fibre_ranges(rec: dict) -> dict:
 
 
 # (c) the tibia stresses -----------------------------------------------------------------------------------------
-class _Tibia:
-    """One TibiaStress instance (reactions = chapter, residual = uniform), moved from recorded instant to recorded instant: it has
-    no state, so each fmi2DoStep to the next instant only moves its clock and its outputs follow the inputs."""
+# The three readings of the stance tibia's joint loads (biomech::gait::model::TibiaLoads, the GaitSkeleton's tibia_*
+# outputs), each a TibiaStress set-up:
+# * contact: the joint contact forces with the muscles as forces on the bone and the foot (reactions = included);
+#   with the attached muscles they balance the shank but for its own weight and inertia, which residual = distribute
+#   spreads by the bone's mass. The with-muscles case of Figures 15 and 16.
+# * net: the joint reaction forces with the net joint moments (the muscles as joint torques), no muscle force: the
+#   loads of a torque-driven inverse dynamics, balanced in the same way. The NM case of Figures 15 and 16.
+# * chapter: the reaction forces and the passive moments only, the chapter's R_k1, R_k2 for each attached muscle
+#   (reactions = chapter). These leave the muscles' torques on the shank unbalanced (54-63 N m in the walk), so the
+#   residual is spread as a force and a couple per length (residual = uniform, the rule of before issue 14); its
+#   with-muscles and NM cases are the sigma_* and sigma_nm_* of the figures' CSVs, for comparison.
+READINGS = ("contact", "net", "chapter")
 
-    def __init__(self, rec: dict, t0: float, i0: int):
+
+def _reading_links(reading: str) -> list[tuple[str, str]]:
+    """(TibiaStress input, GaitSkeleton output) pairs of a reading; net sets no muscle force (see _Tibia)."""
+    links = tibia_links()
+    if reading == "chapter":
+        return links
+    out = []
+    for a, b in links:
+        if reading == "contact" and b.startswith(("tibia_F_", "tibia_M_")):
+            b = "tibia_contact_" + b[len("tibia_"):]
+        elif reading == "net" and b.startswith("tibia_M_"):
+            b = "tibia_net_" + b[len("tibia_"):]
+        elif reading == "net" and ".F_" in a:
+            continue
+        out.append((a, b))
+    return out
+
+
+class _Tibia:
+    """One TibiaStress instance for one reading of the joint loads (READINGS), moved from recorded instant to recorded
+    instant: it has no state, so each fmi2DoStep to the next instant only moves its clock and its outputs follow the
+    inputs."""
+
+    def __init__(self, rec: dict, t0: float, i0: int, reading: str = "chapter"):
         from movesim.slave import Slave
 
         self.rec = rec
-        self.links = tibia_links()
-        self.s = Slave("TibiaStress", "walk-tibia")
+        self.links = _reading_links(reading)
+        self.s = Slave("TibiaStress", f"walk-tibia-{reading}")
         self.n = int(self.s.vars["n_sections"].start)
         self.s.fmu.setupExperiment(startTime=t0, stopTime=float(rec["time"][-1]) + 1.0)
-        # residual = uniform (the distribute of before issue 14): the walk's loads leave a net moment of 54-63 N m
-        # on the shank, which the mass-weighted distribute turns into bending even without muscles (README, "The
-        # TibiaStress FMU"); until the loads the skeleton passes are put right, the figures keep the old rule.
-        self.s.set(reactions="chapter", residual="uniform")
+        if reading == "chapter":
+            self.s.set(reactions="chapter", residual="uniform")
+        else:  # muscle forces left at their zero start values in net
+            self.s.set(reactions="included", residual="distribute")
         self.vin = [self.s.vr(a) for a, _ in self.links]
         self._set(i0)
         self.s.fmu.enterInitializationMode()
@@ -239,41 +274,58 @@ class _Tibia:
 
 def tibia_stress(rec: dict, instants: dict, every: float = STRESS_EVERY) -> tuple[dict, dict]:
     """Profiles at the named instants {name: index} and the peak series every `every` seconds (plus the
-    instants). Returns (instants: {name: {time, percent, zeta, sigma_<c>, sigma_nm_<c>, peaks...}},
-    series: {time, cycle_percent, sigma_max, ..., zeta_*, site_*})."""
+    instants), in the three readings (READINGS). Returns (instants: {name: {time, percent, zeta, sigma_<c>,
+    sigma_nm_<c> (chapter), contact_<c>, net_<c>, peaks...}}, series: {time, cycle_percent, sigma_max, ...,
+    zeta_*, site_* (chapter), contact_max, contact_min, net_max, net_min})."""
     t = rec["time"]
     grid = set(int(i) for i in np.unique(np.searchsorted(t, np.arange(0.0, t[-1] + 1e-12, every) - 1e-9)))
     grid |= {len(t) - 1, *instants.values()}
     order = sorted(grid)
-    tib = _Tibia(rec, float(t[order[0]]), order[0])
+    tibs: dict = {}
     rows, prof = [], {}
     try:
+        for r in READINGS:
+            tibs[r] = _Tibia(rec, float(t[order[0]]), order[0], r)
         for i in order:
-            tib.goto(i)
-            rows.append([float(t[i]), float(rec["cycle_percent"][i]), *tib.peaks()])
+            for tib in tibs.values():
+                tib.goto(i)
+            balanced = [x for r in ("contact", "net") for x in tibs[r].peaks()[:2]]
+            rows.append([float(t[i]), float(rec["cycle_percent"][i]), *tibs["chapter"].peaks(), *balanced])
             for name, j in instants.items():
                 if j == i:
-                    p = tib.profiles()
+                    p = tibs["chapter"].profiles()
+                    for r in ("contact", "net"):
+                        p.update({f"{r}_{c}": v for c, v in ((c, tibs[r].profiles()[f"sigma_{c}"]) for c in CORTICES)})
                     pk = dict(zip(STRESS_PEAKS + STRESS_WHERE + STRESS_SITES, rows[-1][2:]))
                     prof[name] = {"time": float(t[i]), "percent": float(rec["cycle_percent"][i]), "index": i,
-                                  "zeta": tib.zeta.copy(), **p, **pk}
+                                  "zeta": tibs["chapter"].zeta.copy(), **p, **pk}
     finally:
-        tib.close()
+        for tib in tibs.values():
+            tib.close()
     arr = np.array(rows)
-    keys = ["time", "cycle_percent", *STRESS_PEAKS, *STRESS_WHERE, *STRESS_SITES]
+    keys = ["time", "cycle_percent", *STRESS_PEAKS, *STRESS_WHERE, *STRESS_SITES,
+            "contact_max", "contact_min", "net_max", "net_min"]
     series = {k: arr[:, j] for j, k in enumerate(keys)}
     return prof, series
 
 
-def peak_abs(profile: dict, nm: bool) -> float:
-    """Largest |sigma_zeta| over the sections and the four cortices (MPa)."""
-    pre = "sigma_nm_" if nm else "sigma_"
-    return float(max(np.abs(profile[pre + c]).max() for c in CORTICES))
+# The stress cases at an instant (profile keys <prefix><cortex>): with muscles, the contact reading; NM, the chapter's
+# (the joint reaction forces alone); and, for comparison, the net joint moments (NM balanced by the muscles' torques
+# as couples) and the chapter's reading with its muscle reactions.
+CASES = {"with": "contact_", "nm": "sigma_nm_", "net": "net_", "chapter": "sigma_"}
+CASE_LABELS = {"with": "with muscles (joint contact forces and muscle forces)",
+               "nm": "NM (joint reaction forces only, the chapter's)",
+               "net": "net joint moments (muscles as joint torques)",
+               "chapter": "with muscles, the chapter's reactions R_k1, R_k2"}
 
 
-def peak_tension(profile: dict, nm: bool) -> float:
-    pre = "sigma_nm_" if nm else "sigma_"
-    return float(max(profile[pre + c].max() for c in CORTICES))
+def peak_abs(profile: dict, case: str = "with") -> float:
+    """Largest |sigma_zeta| over the sections and the four cortices (MPa) of one of CASES."""
+    return float(max(np.abs(profile[CASES[case] + c]).max() for c in CORTICES))
+
+
+def peak_tension(profile: dict, case: str = "with") -> float:
+    return float(max(profile[CASES[case] + c].max() for c in CORTICES))
 
 
 # (d) the co-simulation -------------------------------------------------------------------------------------------
@@ -368,19 +420,19 @@ class WalkResult:
     angle_formula_dev: float = 0.0
     mono_vs_simulate: float = float("nan")
 
-    def stress_ratios(self) -> dict:
-        """With-muscle over NM peak |sigma| at each instant."""
-        return {k: peak_abs(p, False) / peak_abs(p, True) for k, p in self.instants.items()}
+    def stress_ratios(self, against: str = "nm", case: str = "with") -> dict:
+        """Peak |sigma| of `case` over that of `against` at each instant (default: with muscles over NM)."""
+        return {k: peak_abs(p, case) / peak_abs(p, against) for k, p in self.instants.items()}
 
     def summary(self) -> dict:
         """The numbers the main job prints and the README quotes."""
-        hs, ff = self.instants["heel_strike"], self.instants["flat_foot"]
         s = {"rms_deg": self.rms_deg, "heel_strike_percent": self.events["heel_strike_percent"],
              "flat_foot_percent": self.events["flat_foot_percent"], "flat_foot_rule": self.events["flat_foot_rule"],
              "grf_mean_bw": self.grf_mean_bw, "stress_ratio": self.stress_ratios(),
-             "peak_abs_MPa": {k: (peak_abs(p, False), peak_abs(p, True)) for k, p in self.instants.items()},
-             "tension_MPa": {"heel_strike": peak_tension(hs, False), "flat_foot": peak_tension(ff, False)},
-             "tension_nm_MPa": {"heel_strike": peak_tension(hs, True), "flat_foot": peak_tension(ff, True)},
+             "stress_ratio_vs_net": self.stress_ratios("net"),
+             "stress_ratio_chapter_reading": self.stress_ratios("nm", "chapter"),
+             "peak_abs_MPa": {k: {c: peak_abs(p, c) for c in CASES} for k, p in self.instants.items()},
+             "tension_MPa": {c: {k: peak_tension(p, c) for k, p in self.instants.items()} for c in CASES},
              "fibres": self.fibres}
         if self.cosim:
             s["cosim"] = {h: (v["max_angle_deg"], v["worst_angle"], v["max_F_norm"], v["worst_muscle"])
