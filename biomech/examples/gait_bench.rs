@@ -214,7 +214,7 @@ fn main() {
         &|i, s| {
             let mut x: [f64; NX] = std::array::from_fn(|k| s[k]);
             let mut hint = s[NX];
-            integrate_hinted(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode, &mut hint)?;
+            integrate_hinted(&ode, i as f64 * h, (i + 1) as f64 * h, &mut x, &m.ode, &mut hint).map_err(|e| e.to_string())?;
             if let Some(err) = ode.take_error() {
                 return Err(err.to_string());
             }

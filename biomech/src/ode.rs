@@ -111,20 +111,63 @@ impl<R: TryRhs<N>, const N: usize> ODE<f64, [f64; N]> for Fallible<R, N> {
     }
 }
 
-fn describe<const N: usize>(e: &Error<f64, [f64; N]>) -> String {
-    match e {
-        Error::BadInput { msg } => format!("bad input: {msg}"),
-        Error::MaxSteps { t, y } => format!("{CRATE_STEP_LIMIT} at t = {t}, y = {y:?}"),
-        Error::StepSize { t, y } => format!("step size became too small at t = {t}, y = {y:?}"),
-        Error::Stiffness { t, y } => {
-            format!("stiffness detected at t = {t}, y = {y:?}: use an implicit method")
+/// Why an integration failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OdeError {
+    /// The interval is not `t0 < t1`, both finite.
+    BadInterval { t0: f64, t1: f64 },
+    /// A tolerance is not positive and finite.
+    BadTolerances { rtol: f64, atol: f64 },
+    /// The call was stopped by its step limit `OdeOptions::max_steps` (the limit of this wrapper's loop, or the
+    /// crate's own, which Radau5 keeps), not by a failure of the method: callers that pass a remaining work budget as
+    /// the step limit tell the two apart with [`OdeError::is_step_limit`].
+    StepLimit { max_steps: usize, t0: f64, t1: f64, t: f64 },
+    /// The step size became too small (`h` None, the crate's test) or zero or not finite (`h`) at `t`.
+    StepSize { t: f64, h: Option<f64> },
+    /// An explicit method detected stiffness at `t`.
+    Stiffness { t: f64 },
+    /// A linear-algebra failure of the implicit method at `t` (the crate's message).
+    LinearAlgebra { t: f64, msg: String },
+    /// Anything else the crate reports (its own description).
+    Method(String),
+}
+
+impl OdeError {
+    /// Whether the integration was stopped by its step limit (see [`OdeError::StepLimit`]).
+    pub fn is_step_limit(&self) -> bool {
+        matches!(self, OdeError::StepLimit { .. })
+    }
+
+    fn from_crate<const N: usize>(e: &Error<f64, [f64; N]>, max_steps: usize, t0: f64, t1: f64) -> Self {
+        match e {
+            Error::BadInput { msg } => OdeError::Method(format!("bad input: {msg}")),
+            Error::MaxSteps { t, .. } => OdeError::StepLimit { max_steps, t0, t1, t: *t },
+            Error::StepSize { t, .. } => OdeError::StepSize { t: *t, h: None },
+            Error::Stiffness { t, .. } => OdeError::Stiffness { t: *t },
+            Error::LinearAlgebra { t, msg, .. } => OdeError::LinearAlgebra { t: *t, msg: msg.clone() },
+            other => OdeError::Method(format!("{other:?}")),
         }
-        Error::LinearAlgebra { t, y, msg } => {
-            format!("linear algebra failure at t = {t}, y = {y:?}: {msg}")
-        }
-        other => format!("{other:?}"),
     }
 }
+
+impl std::fmt::Display for OdeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OdeError::BadInterval { t0, t1 } => write!(f, "need finite t0 < t1, got t0 = {t0}, t1 = {t1}"),
+            OdeError::BadTolerances { rtol, atol } => write!(f, "tolerances must be positive, got rtol = {rtol}, atol = {atol}"),
+            OdeError::StepLimit { max_steps, t0, t1, t } => {
+                write!(f, "more than {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {t})")
+            }
+            OdeError::StepSize { t, h: Some(h) } => write!(f, "step size became {h} at t = {t}"),
+            OdeError::StepSize { t, h: None } => write!(f, "step size became too small at t = {t}"),
+            OdeError::Stiffness { t } => write!(f, "stiffness detected at t = {t}: use an implicit method"),
+            OdeError::LinearAlgebra { t, msg } => write!(f, "linear algebra failure at t = {t}: {msg}"),
+            OdeError::Method(msg) => f.write_str(msg),
+        }
+    }
+}
+
+impl std::error::Error for OdeError {}
 
 /// Dormand-Prince 5(4) is "first same as last": its seventh stage is the right-hand side at
 /// the new point, the next step's first. The crate (0.7) evaluates it as a stage and then once
@@ -164,18 +207,6 @@ impl<F: ODE<f64, [f64; N]>, const N: usize> ODE<f64, [f64; N]> for Fsal<'_, F, N
 /// common on the monolithic gait model) costs a second, nearly empty, step.
 const STRETCH: f64 = 1.0 / 0.9;
 
-/// How the message of an integration stopped by `OdeOptions::max_steps` begins (see
-/// [`is_step_limit`]): the limit enforced by `drive`, and the crate's own (Radau5 keeps it).
-const STEP_LIMIT: &str = "more than";
-const CRATE_STEP_LIMIT: &str = "maximum step count reached";
-
-/// Whether an error message of [`integrate`] / [`integrate_hinted`] says that the call was
-/// stopped by its step limit `OdeOptions::max_steps` (and not by a failure of the method):
-/// callers that pass a remaining work budget as the step limit tell the two apart with it.
-pub fn is_step_limit(message: &str) -> bool {
-    (message.starts_with(STEP_LIMIT) && message.contains(" steps between t = ")) || message.starts_with(CRATE_STEP_LIMIT)
-}
-
 fn drive<const N: usize, S, F>(
     solver: &mut S,
     ode: &F,
@@ -185,13 +216,13 @@ fn drive<const N: usize, S, F>(
     max_steps: usize,
     stretch: f64,
     h_next: &mut f64,
-) -> Result<OdeStats, String>
+) -> Result<OdeStats, OdeError>
 where
     S: OrdinaryNumericalMethod<f64, [f64; N]>,
     F: ODE<f64, [f64; N]>,
 {
     let mut stats = OdeStats::default();
-    let ev = solver.init(ode, t0, t1, y).map_err(|e| describe(&e))?;
+    let ev = solver.init(ode, t0, t1, y).map_err(|e| OdeError::from_crate(&e, max_steps, t0, t1))?;
     stats.f_evals += ev.function;
     solver.set_status(Status::Solving);
     let tiny = 10.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(1.0);
@@ -212,7 +243,7 @@ where
         } else {
             h_free = solver.h();
         }
-        let ev = solver.step(ode).map_err(|e| describe(&e))?;
+        let ev = solver.step(ode).map_err(|e| OdeError::from_crate(&e, max_steps, t0, t1))?;
         stats.f_evals += ev.function;
         stats.jacobians += ev.jacobian;
         if let Status::RejectedStep = solver.status() {
@@ -226,10 +257,10 @@ where
             }
         }
         if stats.accepted + stats.rejected > max_steps {
-            return Err(format!("{STEP_LIMIT} {max_steps} steps between t = {t0} and t = {t1} (stopped at t = {})", solver.t()));
+            return Err(OdeError::StepLimit { max_steps, t0, t1, t: solver.t() });
         }
         if !solver.h().is_finite() || solver.h() <= 0.0 {
-            return Err(format!("step size became {} at t = {}", solver.h(), solver.t()));
+            return Err(OdeError::StepSize { t: solver.t(), h: Some(solver.h()) });
         }
     }
     *y = *solver.y();
@@ -237,7 +268,7 @@ where
 }
 
 /// Integrates `ode` from `t0` to `t1 > t0`, overwriting `y` with the state at `t1`.
-/// On error `y` is left unchanged and the message says why.
+/// On error `y` is left unchanged and the error says why.
 /// The first trial step is the whole interval; see [`integrate_hinted`] to carry the step
 /// size over from the previous interval. (Bit for bit the integration of before the hint.)
 pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
@@ -246,7 +277,7 @@ pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     t1: f64,
     y: &mut [f64; N],
     opts: &OdeOptions,
-) -> Result<OdeStats, String> {
+) -> Result<OdeStats, OdeError> {
     integrate_with(ode, t0, t1, y, opts, &mut 0.0, 1.0)
 }
 
@@ -267,7 +298,7 @@ pub fn integrate_hinted<const N: usize, F: ODE<f64, [f64; N]>>(
     y: &mut [f64; N],
     opts: &OdeOptions,
     h_hint: &mut f64,
-) -> Result<OdeStats, String> {
+) -> Result<OdeStats, OdeError> {
     integrate_with(ode, t0, t1, y, opts, h_hint, STRETCH)
 }
 
@@ -279,12 +310,12 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     opts: &OdeOptions,
     h_hint: &mut f64,
     stretch: f64,
-) -> Result<OdeStats, String> {
+) -> Result<OdeStats, OdeError> {
     if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
-        return Err(format!("need finite t0 < t1, got t0 = {t0}, t1 = {t1}"));
+        return Err(OdeError::BadInterval { t0, t1 });
     }
     if !(opts.rtol.is_finite() && opts.rtol > 0.0 && opts.atol.is_finite() && opts.atol > 0.0) {
-        return Err(format!("tolerances must be positive, got rtol = {}, atol = {}", opts.rtol, opts.atol));
+        return Err(OdeError::BadTolerances { rtol: opts.rtol, atol: opts.atol });
     }
     let (r, a, n) = (opts.rtol, opts.atol, opts.max_steps);
     let h_max = t1 - t0;
@@ -386,10 +417,11 @@ mod tests {
             let mut y = [1.0, 0.0];
             let opts = OdeOptions { method, rtol: 1e-10, atol: 1e-12, max_steps: 3 };
             let e = integrate(&Decay(50.0), 0.0, 10.0, &mut y, &opts).unwrap_err();
-            assert!(is_step_limit(&e), "{method:?}: {e}");
+            assert!(e.is_step_limit(), "{method:?}: {e}");
         }
         let e = integrate(&Decay(1.0), 1.0, 1.0, &mut [1.0, 0.0], &OdeOptions::default()).unwrap_err();
-        assert!(!is_step_limit(&e), "{e}");
+        assert!(!e.is_step_limit(), "{e}");
+        assert_eq!(e, OdeError::BadInterval { t0: 1.0, t1: 1.0 });
     }
 
     /// A failing evaluation: a rejected trial step if a shorter one succeeds, the kept first error if none does.

@@ -54,7 +54,7 @@ pub enum ModelError {
         muscle: &'static str,
         value: f64,
     },
-    Integration(String),
+    Integration(crate::ode::OdeError),
 }
 
 impl fmt::Display for ModelError {

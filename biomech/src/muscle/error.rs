@@ -27,7 +27,7 @@ pub enum MuscleError {
     /// The integrated state became non-finite or left its physical range.
     NonFiniteState { why: String },
     /// The ODE solver failed.
-    Integration { why: String },
+    Integration { why: crate::ode::OdeError },
 }
 
 impl fmt::Display for MuscleError {

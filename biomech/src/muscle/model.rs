@@ -11,7 +11,7 @@ use super::curves::{
     ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
 use super::MuscleError;
-use crate::ode::{integrate, OdeMethod, OdeOptions, OdeStats};
+use crate::ode::{integrate, OdeError, OdeMethod, OdeOptions, OdeStats};
 
 /// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.
 const U_TOL: f64 = 1e-9;
@@ -960,7 +960,7 @@ impl Muscle {
         // whose curvature jumps there, in an undamped light fibre) is cured by that, and an
         // explicit method that met unexpected stiffness is replaced by the implicit one.
         let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
-        let fail = |why: String| MuscleError::Integration { why };
+        let fail = |why: OdeError| MuscleError::Integration { why };
         let (y_end, used, stats, last) = match p.contraction {
             Contraction::Massless => {
                 let y0 = [y[0], y[1]];

@@ -23,7 +23,7 @@ pub enum OcularError {
     /// The integrated state became non-finite or left its physical range.
     NonFiniteState { why: String },
     /// The ODE solver failed.
-    Integration { why: String },
+    Integration { why: crate::ode::OdeError },
     /// A bounded computation (the pulse-width search of `OcularPlant::pulse_step_for`) used
     /// up its fixed work budget: `what` says which budget, `likely_cause` which parameter
     /// most probably made the plant that expensive (too stiff for the explicit integrator).

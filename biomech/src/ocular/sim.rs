@@ -4,7 +4,7 @@
 use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
-use crate::ode::{integrate, is_step_limit, OdeOptions, OdeStats};
+use crate::ode::{integrate, OdeOptions, OdeStats};
 
 use super::count;
 use super::landing::{Landings, Steps};
@@ -454,7 +454,7 @@ impl OcularPlant {
                 budget.used = budget.used.saturating_add(steps);
                 Ok(st)
             }
-            Err(why) if binding && is_step_limit(&why) => {
+            Err(why) if binding && why.is_step_limit() => {
                 budget.used = budget.used.saturating_add(budget.left);
                 budget.left = 0;
                 Err(exceeded(budget.used))
