@@ -6,7 +6,9 @@
 //! posterior, medial and lateral cortex follow from beam theory (axial + unsymmetric bending,
 //! torsion, transverse shear by chord averages), with section properties computed numerically from a
 //! parametric cross-section ([`tibia`]), or from one polygon given as data all along the bone
-//! ([`tibia::SectionShape::Polygon`], e.g. an unsymmetric closed-form section whose I_ηξ is not zero).
+//! ([`tibia::SectionShape::Polygon`], e.g. an unsymmetric closed-form section whose I_ηξ is not zero), or
+//! from published adult tibia data ([`published`], `SectionShape::Published`: principal axes that turn along
+//! the shaft, I_ηξ ≠ 0).
 //!
 //! # The tibia frame (all inputs and outputs)
 //!
@@ -17,8 +19,8 @@
 //!   section i and C_1, C_n are the joints).
 //! * **η anterior** (perpendicular to ζ, towards the front of the shank).
 //! * **ξ = ζ × η**, so (ζ, η, ξ) is right-handed. For a RIGHT tibia ξ points LATERAL; for a left
-//!   tibia it points medial ([`tibia::Side`] only relabels the medial/lateral cortex points; the
-//!   shape is symmetric about η).
+//!   tibia it points medial ([`tibia::Side`] relabels the medial/lateral cortex points; the parametric
+//!   shape is symmetric about η, and the published one is mirrored, I_ηξ → −I_ηξ).
 //!   In the ISB shank convention (x anterior, y superior, z to the right):
 //!   ζ = −y, η = x, ξ = z. For a sagittal-plane gait model (x forward, y up), a shank load
 //!   (F_x, F_y) in the shank's own frame becomes (F_ζ, F_η, F_ξ) = (−F_y, F_x, 0), and a sagittal moment
@@ -48,6 +50,7 @@ pub mod count;
 pub mod frame;
 pub mod geometry;
 pub mod loads;
+pub mod published;
 pub mod section;
 pub mod tibia;
 pub mod vec3;

@@ -126,6 +126,11 @@ pub enum SectionShape {
     /// e.g. the closed-form unsymmetric sections of the tests; checked by [`CrossSection::checked_built`]
     /// (a simple polygon with a positive area, holes inside).
     Polygon { outer: Vec<P2>, holes: Vec<Vec<P2>> },
+    /// The published adult tibia of [`super::published`]: at 20–80 % of the length an elliptical annulus with the
+    /// published mean area and principal second moments, its principal axes at the angle the published I_x, I_y
+    /// give (I_ηξ ≠ 0, its size varying along the shaft), interpolated between the stations; the nearest
+    /// station's section beyond them.
+    Published,
 }
 
 /// The tibia: its length, side and cross-sections.
@@ -179,6 +184,19 @@ impl TibiaGeometry {
         }
         if let SectionShape::Polygon { outer, holes } = &self.shape {
             return polygon_section(outer, holes).map(|_| ());
+        }
+        if self.shape == SectionShape::Published {
+            if self.n_outer < 8 {
+                return Err(StressError::BadGeometry(format!(
+                    "polygon resolution {} vertices is too coarse (need at least 8)",
+                    self.n_outer
+                )));
+            }
+            // the embedded data and every station's equivalent section
+            for p in super::published::stations()? {
+                super::published::Equivalent::of(p)?.semi_axes()?;
+            }
+            return Ok(());
         }
         if self.n_outer < 8 || self.n_inner < 8 {
             return Err(StressError::BadGeometry(format!(
@@ -310,6 +328,18 @@ impl TibiaGeometry {
             return polygon_section(outer, holes);
         }
         self.validate()?;
+        if self.shape == SectionShape::Published {
+            super::count::add(&super::count::SECTIONS, 1);
+            let e = super::published::equivalent_at(zeta / self.length)?;
+            let (outer, hole) = e.rings(self.side, self.n_outer)?;
+            // a similar hole (k < 1) inside the outer ellipse: nested by construction
+            return CrossSection::nested_built(outer, vec![hole]).map_err(|e| match e {
+                StressError::DegenerateSection(m) => {
+                    StressError::DegenerateSection(format!("published tibia section at ζ = {zeta:.4} m: {m}"))
+                }
+                other => other,
+            });
+        }
         let p = self.station_at(zeta);
         super::count::add(&super::count::SECTIONS, 1);
         let (outer, inner) = self.contours_with(&p, tables);
