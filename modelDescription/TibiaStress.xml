@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TibiaStress" guid="{b00b9272-8657-57dd-a854-4c254356c807}" description="Tibia stress post-processor (Martin &amp; Schovanec, section 4.1): internal forces and moments at N sections from joint reactions and muscle forces, normal stress of biaxial bending and shear at the four cortices, with and without muscles" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="TibiaStress" guid="{665cc5a6-928e-59dc-87f1-ee97bf04f2cf}" description="Tibia stress post-processor (Martin &amp; Schovanec, section 4.1): internal forces and moments at N sections from joint reactions and muscle forces, normal stress of biaxial bending and shear at the four cortices, with and without muscles" author="biomech FMU project" version="0.1.0" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TibiaStress" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -200,8 +200,8 @@
       <Integer start="1" min="1" max="4"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="section" valueReference="4" causality="parameter" variability="fixed" description="The cross-sections: the parametric tibia, or one polygon all along the bone (1 = parametric, 2 = polygon)">
-      <Integer start="1" min="1" max="2"/>
+    <ScalarVariable name="section" valueReference="4" causality="parameter" variability="fixed" description="The cross-sections: the parametric tibia, one polygon all along the bone, or the published adult tibia (1 = parametric, 2 = polygon, 3 = published)">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="polygon_n" valueReference="5" causality="parameter" variability="fixed" description="Vertices of the section = polygon outer contour (the first polygon_n of polygon[k])">
@@ -472,7 +472,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="A[1]" valueReference="106" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[1]" valueReference="106" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 115 -->
@@ -492,7 +492,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="A[2]" valueReference="111" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[2]" valueReference="111" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 120 -->
@@ -512,7 +512,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="A[3]" valueReference="116" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[3]" valueReference="116" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 125 -->
@@ -532,7 +532,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="A[4]" valueReference="121" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[4]" valueReference="121" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 130 -->
@@ -552,7 +552,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="A[5]" valueReference="126" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[5]" valueReference="126" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 135 -->
@@ -572,7 +572,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="A[6]" valueReference="131" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[6]" valueReference="131" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 140 -->
@@ -592,7 +592,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="A[7]" valueReference="136" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[7]" valueReference="136" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 145 -->
@@ -612,7 +612,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="A[8]" valueReference="141" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[8]" valueReference="141" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 150 -->
@@ -632,7 +632,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="A[9]" valueReference="146" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[9]" valueReference="146" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 155 -->
@@ -652,7 +652,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="A[10]" valueReference="151" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[10]" valueReference="151" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 160 -->
@@ -672,7 +672,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="A[11]" valueReference="156" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[11]" valueReference="156" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 165 -->
@@ -692,7 +692,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="A[12]" valueReference="161" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[12]" valueReference="161" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 170 -->
@@ -712,7 +712,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="A[13]" valueReference="166" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[13]" valueReference="166" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 175 -->
@@ -732,7 +732,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="A[14]" valueReference="171" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[14]" valueReference="171" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 180 -->
@@ -752,7 +752,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="A[15]" valueReference="176" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[15]" valueReference="176" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 185 -->
@@ -772,7 +772,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="A[16]" valueReference="181" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[16]" valueReference="181" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 190 -->
@@ -792,7 +792,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="A[17]" valueReference="186" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[17]" valueReference="186" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 195 -->
@@ -812,7 +812,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="A[18]" valueReference="191" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[18]" valueReference="191" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 200 -->
@@ -832,7 +832,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="A[19]" valueReference="196" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[19]" valueReference="196" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 205 -->
@@ -852,7 +852,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="A[20]" valueReference="201" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[20]" valueReference="201" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 210 -->
@@ -872,7 +872,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="A[21]" valueReference="206" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[21]" valueReference="206" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 215 -->
@@ -892,7 +892,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="A[22]" valueReference="211" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[22]" valueReference="211" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 220 -->
@@ -912,7 +912,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="A[23]" valueReference="216" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[23]" valueReference="216" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 225 -->
@@ -932,7 +932,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="A[24]" valueReference="221" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[24]" valueReference="221" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 230 -->
@@ -952,7 +952,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="A[25]" valueReference="226" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[25]" valueReference="226" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 235 -->
@@ -972,7 +972,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="A[26]" valueReference="231" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[26]" valueReference="231" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 240 -->
@@ -992,7 +992,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="A[27]" valueReference="236" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[27]" valueReference="236" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 245 -->
@@ -1012,7 +1012,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="A[28]" valueReference="241" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[28]" valueReference="241" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 250 -->
@@ -1032,7 +1032,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="A[29]" valueReference="246" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[29]" valueReference="246" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 255 -->
@@ -1052,7 +1052,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="A[30]" valueReference="251" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[30]" valueReference="251" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 260 -->
@@ -1072,7 +1072,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="A[31]" valueReference="256" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[31]" valueReference="256" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 265 -->
@@ -1092,7 +1092,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="A[32]" valueReference="261" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[32]" valueReference="261" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 270 -->
@@ -1112,7 +1112,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="A[33]" valueReference="266" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[33]" valueReference="266" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 275 -->
@@ -1132,7 +1132,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="A[34]" valueReference="271" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[34]" valueReference="271" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 280 -->
@@ -1152,7 +1152,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="A[35]" valueReference="276" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[35]" valueReference="276" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 285 -->
@@ -1172,7 +1172,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="A[36]" valueReference="281" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[36]" valueReference="281" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 290 -->
@@ -1192,7 +1192,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="A[37]" valueReference="286" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[37]" valueReference="286" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 295 -->
@@ -1212,7 +1212,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="A[38]" valueReference="291" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[38]" valueReference="291" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 300 -->
@@ -1232,7 +1232,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="A[39]" valueReference="296" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[39]" valueReference="296" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 305 -->
@@ -1252,7 +1252,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="A[40]" valueReference="301" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[40]" valueReference="301" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 310 -->
@@ -1272,7 +1272,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="A[41]" valueReference="306" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[41]" valueReference="306" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 315 -->
@@ -1292,7 +1292,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="A[42]" valueReference="311" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[42]" valueReference="311" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 320 -->
@@ -1312,7 +1312,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="A[43]" valueReference="316" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[43]" valueReference="316" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 325 -->
@@ -1332,7 +1332,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="A[44]" valueReference="321" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[44]" valueReference="321" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 330 -->
@@ -1352,7 +1352,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="A[45]" valueReference="326" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[45]" valueReference="326" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 335 -->
@@ -1372,7 +1372,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="A[46]" valueReference="331" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[46]" valueReference="331" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 340 -->
@@ -1392,7 +1392,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="A[47]" valueReference="336" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[47]" valueReference="336" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 345 -->
@@ -1412,7 +1412,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="A[48]" valueReference="341" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[48]" valueReference="341" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 350 -->
@@ -1432,7 +1432,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="A[49]" valueReference="346" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[49]" valueReference="346" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 355 -->
@@ -1452,7 +1452,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="A[50]" valueReference="351" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[50]" valueReference="351" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 360 -->
@@ -1472,7 +1472,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="A[51]" valueReference="356" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[51]" valueReference="356" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 365 -->
@@ -1492,7 +1492,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="A[52]" valueReference="361" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[52]" valueReference="361" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 370 -->
@@ -1512,7 +1512,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="A[53]" valueReference="366" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[53]" valueReference="366" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 375 -->
@@ -1532,7 +1532,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="A[54]" valueReference="371" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[54]" valueReference="371" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 380 -->
@@ -1552,7 +1552,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="A[55]" valueReference="376" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[55]" valueReference="376" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 385 -->
@@ -1572,7 +1572,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="A[56]" valueReference="381" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[56]" valueReference="381" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 390 -->
@@ -1592,7 +1592,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="A[57]" valueReference="386" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[57]" valueReference="386" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 395 -->
@@ -1612,7 +1612,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="A[58]" valueReference="391" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[58]" valueReference="391" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 400 -->
@@ -1632,7 +1632,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="A[59]" valueReference="396" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[59]" valueReference="396" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 405 -->
@@ -1652,7 +1652,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="A[60]" valueReference="401" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[60]" valueReference="401" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 410 -->
@@ -1672,7 +1672,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 414 -->
-    <ScalarVariable name="A[61]" valueReference="406" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[61]" valueReference="406" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 415 -->
@@ -1692,7 +1692,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="A[62]" valueReference="411" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[62]" valueReference="411" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 420 -->
@@ -1712,7 +1712,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="A[63]" valueReference="416" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[63]" valueReference="416" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 425 -->
@@ -1732,7 +1732,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 429 -->
-    <ScalarVariable name="A[64]" valueReference="421" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[64]" valueReference="421" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 430 -->
@@ -1752,7 +1752,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="A[65]" valueReference="426" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[65]" valueReference="426" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 435 -->
@@ -1772,7 +1772,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="A[66]" valueReference="431" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[66]" valueReference="431" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 440 -->
@@ -1792,7 +1792,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 444 -->
-    <ScalarVariable name="A[67]" valueReference="436" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[67]" valueReference="436" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 445 -->
@@ -1812,7 +1812,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="A[68]" valueReference="441" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[68]" valueReference="441" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 450 -->
@@ -1832,7 +1832,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="A[69]" valueReference="446" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[69]" valueReference="446" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 455 -->
@@ -1852,7 +1852,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 459 -->
-    <ScalarVariable name="A[70]" valueReference="451" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[70]" valueReference="451" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 460 -->
@@ -1872,7 +1872,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="A[71]" valueReference="456" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[71]" valueReference="456" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 465 -->
@@ -1892,7 +1892,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="A[72]" valueReference="461" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[72]" valueReference="461" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 470 -->
@@ -1912,7 +1912,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="A[73]" valueReference="466" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[73]" valueReference="466" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 475 -->
@@ -1932,7 +1932,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="A[74]" valueReference="471" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[74]" valueReference="471" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 480 -->
@@ -1952,7 +1952,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="A[75]" valueReference="476" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[75]" valueReference="476" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 485 -->
@@ -1972,7 +1972,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="A[76]" valueReference="481" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[76]" valueReference="481" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 490 -->
@@ -1992,7 +1992,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="A[77]" valueReference="486" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[77]" valueReference="486" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 495 -->
@@ -2012,7 +2012,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="A[78]" valueReference="491" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[78]" valueReference="491" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 500 -->
@@ -2032,7 +2032,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="A[79]" valueReference="496" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[79]" valueReference="496" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 505 -->
@@ -2052,7 +2052,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="A[80]" valueReference="501" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[80]" valueReference="501" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 510 -->
@@ -2072,7 +2072,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="A[81]" valueReference="506" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[81]" valueReference="506" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 515 -->
@@ -2092,7 +2092,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="A[82]" valueReference="511" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[82]" valueReference="511" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 520 -->
@@ -2112,7 +2112,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="A[83]" valueReference="516" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[83]" valueReference="516" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 525 -->
@@ -2132,7 +2132,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="A[84]" valueReference="521" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[84]" valueReference="521" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 530 -->
@@ -2152,7 +2152,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="A[85]" valueReference="526" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[85]" valueReference="526" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 535 -->
@@ -2172,7 +2172,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="A[86]" valueReference="531" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[86]" valueReference="531" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 540 -->
@@ -2192,7 +2192,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="A[87]" valueReference="536" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[87]" valueReference="536" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 545 -->
@@ -2212,7 +2212,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="A[88]" valueReference="541" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[88]" valueReference="541" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 550 -->
@@ -2232,7 +2232,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="A[89]" valueReference="546" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[89]" valueReference="546" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 555 -->
@@ -2252,7 +2252,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="A[90]" valueReference="551" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[90]" valueReference="551" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 560 -->
@@ -2272,7 +2272,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="A[91]" valueReference="556" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[91]" valueReference="556" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 565 -->
@@ -2292,7 +2292,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="A[92]" valueReference="561" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[92]" valueReference="561" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 570 -->
@@ -2312,7 +2312,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="A[93]" valueReference="566" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[93]" valueReference="566" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 575 -->
@@ -2332,7 +2332,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="A[94]" valueReference="571" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[94]" valueReference="571" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 580 -->
@@ -2352,7 +2352,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="A[95]" valueReference="576" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[95]" valueReference="576" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 585 -->
@@ -2372,7 +2372,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="A[96]" valueReference="581" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[96]" valueReference="581" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 590 -->
@@ -2392,7 +2392,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="A[97]" valueReference="586" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[97]" valueReference="586" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 595 -->
@@ -2412,7 +2412,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="A[98]" valueReference="591" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[98]" valueReference="591" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 600 -->
@@ -2432,7 +2432,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 604 -->
-    <ScalarVariable name="A[99]" valueReference="596" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[99]" valueReference="596" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 605 -->
@@ -2452,7 +2452,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 609 -->
-    <ScalarVariable name="A[100]" valueReference="601" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[100]" valueReference="601" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 610 -->
@@ -2472,7 +2472,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 614 -->
-    <ScalarVariable name="A[101]" valueReference="606" causality="calculatedParameter" variability="fixed" description="Cortical area A of the section">
+    <ScalarVariable name="A[101]" valueReference="606" causality="calculatedParameter" variability="fixed" description="Area A of the section (the cortex; the whole equivalent section with section = published)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 615 -->

@@ -193,7 +193,7 @@ fn build() -> (Description, Vrs) {
         C::Parameter,
         V::Fixed,
         Some(1),
-        "The cross-sections: the parametric tibia, or one polygon all along the bone",
+        "The cross-sections: the parametric tibia, one polygon all along the bone, or the published adult tibia",
     ));
     let polygon_n = t.add(
         Variable::integer(
@@ -246,7 +246,11 @@ fn build() -> (Description, Vrs) {
             "m",
             "Position of the section from the knee centre (sections past n_sections repeat the last)",
         )));
-        area.push(t.add(calc(cat(&["A[", k, "]"]), "m2", "Cortical area A of the section")));
+        area.push(t.add(calc(
+            cat(&["A[", k, "]"]),
+            "m2",
+            "Area A of the section (the cortex; the whole equivalent section with section = published)",
+        )));
         i_eta.push(t.add(calc(cat(&["I_eta[", k, "]"]), "m4", "Second moment I_eta of the section about its centroidal eta axis")));
         i_xi.push(t.add(calc(cat(&["I_xi[", k, "]"]), "m4", "Second moment I_xi of the section about its centroidal xi axis")));
         i_eta_xi.push(t.add(calc(cat(&["I_eta_xi[", k, "]"]), "m4", "Product of inertia I_eta_xi of the section")));
@@ -335,6 +339,7 @@ fn build() -> (Description, Vrs) {
                 items: &[
                     ("parametric", "The parametric tibia: a hollow rounded triangle varying along the bone, symmetric about eta (I_eta_xi = 0)"),
                     ("polygon", "One polygon (polygon[k], and hole[k] if hole_n > 0) all along the bone, e.g. an unsymmetric closed-form section"),
+                    ("published", "Published adult tibiae (Bertsatos, csg-toolkit 1.4.2): an elliptical annulus with the mean area and principal second moments at 20-80 % of the length, principal axes turning along the shaft (I_eta_xi not 0; its sign is not in the data)"),
                 ],
             },
         ],
@@ -532,11 +537,13 @@ impl Model for StressFmu {
         let ring = |n: u32, vr: &[[u32; 2]; N_POLYGON]| -> Vec<[f64; 2]> {
             vr[..(int(n).clamp(0, N_POLYGON as i32) as usize)].iter().map(|p| [real(p[0]), real(p[1])]).collect()
         };
-        let shape = if int(r.section) == 2 {
-            let holes = if int(r.hole_n) > 0 { vec![ring(r.hole_n, &r.hole)] } else { vec![] };
-            SectionShape::Polygon { outer: ring(r.polygon_n, &r.polygon), holes }
-        } else {
-            SectionShape::Parametric
+        let shape = match int(r.section) {
+            2 => {
+                let holes = if int(r.hole_n) > 0 { vec![ring(r.hole_n, &r.hole)] } else { vec![] };
+                SectionShape::Polygon { outer: ring(r.polygon_n, &r.polygon), holes }
+            }
+            3 => SectionShape::Published,
+            _ => SectionShape::Parametric,
         };
         let geometry = TibiaGeometry {
             length: real(r.length),
