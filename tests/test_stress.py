@@ -7,7 +7,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from support import Slave, fmu_path
+from support import DATA, Slave, fmu_path
 
 NAME = "TibiaStress"
 CORTICES = ("anterior", "posterior", "medial", "lateral")
@@ -394,3 +394,117 @@ def test_uniform_residual_is_linear_along_the_bone(fmu):
     n = 51
     z, area = sections(fmu, n, "zeta"), sections(fmu, n, "A")
     assert cortex(fmu, n)["anterior"] * area * 1e6 == pytest.approx(-f * (1 - z / z[-1]), rel=1e-9, abs=1e-9 * f)
+
+
+# --- section = published: adult tibiae at 20-80 % of the length (data/tibia_csg_bertsatos2025.csv) ---
+
+PUBLISHED = DATA / "tibia_csg_bertsatos2025.csv"
+STATIONS = (0.20, 0.35, 0.50, 0.65, 0.80)
+N21 = 21  # sections every 5 % of L: the stations are sections 5, 8, 11, 14, 17
+
+
+def published_rows() -> list[dict]:
+    """The published means in SI (m^2, m^4): Ix = int eta^2 (about the mediolateral axis), Iy = int xi^2."""
+    import csv
+
+    with open(PUBLISHED) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return [{"s": float(r["station_percent"]) / 100, "A": float(r["area_mm2"]) * 1e-6,
+             **{k: float(r[f"{k.lower()}_mm4"]) * 1e-12 for k in ("Ix", "Iy", "Imin", "Imax")}} for r in rows]
+
+
+def principal(i_eta, i_xi, i_eta_xi):
+    """Principal values and the angle theta of the I_max axis from +xi towards +eta, deg."""
+    m, h = (i_eta + i_xi) / 2, np.sqrt(((i_xi - i_eta) / 2) ** 2 + i_eta_xi**2)
+    return m + h, m - h, 0.5 * np.degrees(np.arctan2(-2 * i_eta_xi, i_xi - i_eta))
+
+
+def station_index(s: float) -> int:
+    return round(s * (N21 - 1))
+
+
+def test_published_section_at_the_stations(fmu):
+    """At each station the FMU's section has the published mean area and principal second moments (1e-6: the annulus
+    polygon), its I_xi and I_eta are the published I_x, I_y to half the mismatch of their traces (the means of
+    I_x + I_y and I_max + I_min differ by up to 0.43 %), and its principal angle is the one those four means fix,
+    cos 2 theta = (I_x - I_y) / (I_max - I_min) (the data hold no angle; the sign is the model's: theta > 0 on a
+    right tibia). I_eta_xi is not zero and falls 16-fold from 20 to 80 % as the data give."""
+    fmu.init(section="published", n_sections=N21)
+    got = {k: sections(fmu, N21, k) for k in ("A", "I_eta", "I_xi", "I_eta_xi")}
+    pe = []
+    for row in published_rows():
+        k = station_index(row["s"])
+        a, ie, ix, iex = (got[n][k] for n in ("A", "I_eta", "I_xi", "I_eta_xi"))
+        imax, imin, theta = principal(ie, ix, iex)
+        assert a == pytest.approx(row["A"], rel=1e-6)
+        assert imax == pytest.approx(row["Imax"], rel=1e-6) and imin == pytest.approx(row["Imin"], rel=1e-6)
+        assert ix == pytest.approx(row["Ix"], rel=6e-3) and ie == pytest.approx(row["Iy"], rel=6e-3)
+        expected = 0.5 * np.degrees(np.arccos((row["Ix"] - row["Iy"]) / (row["Imax"] - row["Imin"])))
+        assert theta == pytest.approx(expected, abs=1e-4)
+        # |I_eta_xi| the four means fix (the tensor with the published principal values and I_x - I_y)
+        mag = np.sqrt(((row["Imax"] - row["Imin"]) / 2) ** 2 - ((row["Ix"] - row["Iy"]) / 2) ** 2)
+        assert -iex == pytest.approx(mag, rel=1e-6)
+        pe.append(iex)
+    assert np.all(np.array(pe) < 0) and pe[0] / pe[-1] > 10
+
+
+def test_published_section_between_and_beyond_the_stations(fmu):
+    """Linear in A, I_max, I_min and theta between the stations; the nearest station's section beyond 20-80 %."""
+    n = 41  # every 2.5 %: 27.5 % is half-way from the 20 % to the 35 % station
+    fmu.init(section="published", n_sections=n)
+    got = [sections(fmu, n, k) for k in ("A", "I_eta", "I_xi", "I_eta_xi")]
+    rows = published_rows()
+    half = [principal(got[1][k], got[2][k], got[3][k]) for k in (8, 11, 14)]  # 20, 27.5, 35 %
+    assert got[0][11] == pytest.approx((rows[0]["A"] + rows[1]["A"]) / 2, rel=1e-6)
+    for j in range(3):  # I_max, I_min, theta at 27.5 % are the means of those at 20 and 35 %
+        assert half[1][j] == pytest.approx((half[0][j] + half[2][j]) / 2, rel=1e-6)
+    for k in range(0, 8):
+        assert [g[k] for g in got] == pytest.approx([g[8] for g in got], rel=1e-12)
+    for k in range(33, n):
+        assert [g[k] for g in got] == pytest.approx([g[32] for g in got], rel=1e-12)
+
+
+def test_published_section_mirrored_on_a_left_tibia(fmu):
+    fmu.init(section="published", n_sections=N21)
+    right = [sections(fmu, N21, k) for k in ("A", "I_eta", "I_xi", "I_eta_xi")]
+    fmu.fmu.freeInstance()
+    left_fmu = Slave(NAME)
+    left_fmu.init(section="published", side="left", n_sections=N21)
+    left = [sections(left_fmu, N21, k) for k in ("A", "I_eta", "I_xi", "I_eta_xi")]
+    fmu.fmu = left_fmu.fmu  # freed by the fixture
+    for r, g in zip(right[:3], left[:3]):
+        assert g == pytest.approx(r, rel=1e-9)
+    assert left[3] == pytest.approx(-right[3], rel=1e-9)
+
+
+@pytest.mark.parametrize("m_eta, m_xi", [(40.0, 0.0), (-15.0, 30.0)])
+def test_published_section_pure_bending_against_the_principal_axes_form(fmu, m_eta, m_xi):
+    """Pure bending of the published tibia: at every station sigma at the four cortex points against the textbook
+    principal-axes form with the PUBLISHED I_max, I_min and the angle they fix, the cortex points on the equivalent
+    ellipse in closed form (semi-axes from A, I_max, I_min) -- nothing taken from the FMU; 2e-4: the cortex points
+    of its 360-gon lie within 5e-5 of the ellipse."""
+    fmu.init(section="published", n_sections=N21, M_knee_eta=m_eta, M_knee_xi=m_xi, M_ankle_eta=-m_eta,
+             M_ankle_xi=-m_xi)
+    got = cortex(fmu, N21)
+    me, mx = -m_eta, -m_xi  # the internal moment on the +zeta face
+    dirs = {"anterior": (1.0, 0.0), "posterior": (-1.0, 0.0), "lateral": (0.0, 1.0), "medial": (0.0, -1.0)}
+    for row in published_rows():
+        k = station_index(row["s"])
+        theta = 0.5 * np.arccos((row["Ix"] - row["Iy"]) / (row["Imax"] - row["Imin"]))  # I_max axis from xi to eta
+        th = np.pi / 2 - theta  # the same axis u from eta towards xi, as in the angle-section test
+        c, s = np.cos(th), np.sin(th)
+        i_u, i_v = row["Imax"], row["Imin"]  # about u (int v^2) and about v
+        q = 4 * np.pi * np.sqrt(i_u * i_v) / row["A"] ** 2
+        k2 = (q - 1) / (q + 1)
+        ab = row["A"] / (np.pi * (1 - k2))
+        a, b = np.sqrt(ab / np.sqrt(i_u / i_v)), np.sqrt(ab * np.sqrt(i_u / i_v))  # along u (short), along v
+        mu, mv = me * c + mx * s, -me * s + mx * c
+        for site, d in dirs.items():
+            du, dv = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
+            t = 1 / np.sqrt((du / a) ** 2 + (dv / b) ** 2)
+            u, v = t * du, t * dv
+            expected = (mu * v / i_u - mv * u / i_v) / 1e6
+            assert got[site][k] == pytest.approx(expected, rel=2e-4), (row["s"], site)
+        if m_xi == 0.0:  # bending about eta alone stresses the cortex on the eta axis: the product of inertia at work
+            # (8 % of the lateral stress at 80 %, where I_eta_xi is smallest; below 1e-9 on the parametric tibia)
+            assert abs(got["anterior"][k]) > 0.05 * abs(got["lateral"][k])
