@@ -4,7 +4,12 @@ chapter's Figures 15-16), through the TibiaStress FMU.
 The loads are a hand-made instant, not the gait co-simulation's (that comes with the gait issue): collinear knee
 and ankle reactions of about body weight, soleus and the patellar ligament (vasti) on the stance tibia.
 
-    .venv/bin/python scripts/stress_stance.py [--out out]
+    .venv/bin/python scripts/stress_stance.py [--out out] [--section parametric|polygon|published]
+    .venv/bin/python scripts/stress_stance.py --compare [--walk]
+
+--compare prints the peak stresses of this load case with the parametric and the published section (issue 14), and
+with --walk also at the walk's swing heel strike and flat foot (the committed controls, run forward; the tibia as in
+movesim.gait.walk: reactions = chapter, residual = uniform).
 """
 
 from __future__ import annotations
@@ -13,6 +18,8 @@ import argparse
 import csv
 import sys
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -26,11 +33,70 @@ LOADS = {
 }
 
 
+PEAKS = ("sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min")
+SHAFT = ("sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min")
+
+
+def peaks(section: str, loads: dict, side: str = "right", **params) -> dict:
+    """The peak stresses (MPa) and where (zeta, m) of one instant of loads with the given section."""
+    from movesim.slave import Slave
+
+    s = Slave("TibiaStress")
+    try:
+        s.init(section=section, side=side, **params, **loads)
+        out = {k: s[k] for k in PEAKS} | {f"zeta_{k}": s[f"zeta_{k}"] for k in PEAKS}
+        # the same within 20-80 % of the length, where the published data are (outside: the nearest station's section)
+        n = int(s.vars["n_sections"].start) if "n_sections" not in params else int(params["n_sections"])
+        zeta = np.array(s.get(*[f"zeta[{k}]" for k in range(1, n + 1)]))
+        inside = (zeta >= 0.2 * zeta[-1] - 1e-12) & (zeta <= 0.8 * zeta[-1] + 1e-12)
+        for pre, key in (("sigma_", "sigma"), ("sigma_nm_", "sigma_nm")):
+            prof = np.array([s.get(*[f"{pre}{c}[{k}]" for k in range(1, n + 1)]) for c in CORTICES])[:, inside]
+            out[f"{key}_max_shaft"], out[f"{key}_min_shaft"] = float(prof.max()), float(prof.min())
+        return out
+    finally:
+        s.close()
+
+
+def walk_instants() -> dict:
+    """The walk's tibia loads at swing heel strike and flat foot (the committed controls, run forward)."""
+    from movesim.gait.controls import Controls
+    from movesim.gait.walk import events, forward, tibia_links
+
+    rec = forward(Controls.load(ROOT / "data" / "gait_controls.json"))
+    ev = events(rec)
+    links = tibia_links()
+    return {name: {a: float(rec[b][ev[f"{name}_index"]]) for a, b in links} for name in ("heel_strike", "flat_foot")}
+
+
+def compare(walk: bool) -> int:
+    cases = {"stance": (LOADS, {})}
+    if walk:
+        for name, loads in walk_instants().items():
+            cases[f"walk {name}"] = (loads, {"reactions": "chapter", "residual": "uniform"})
+    print("peak sigma_zeta, MPa (zeta from the knee, m): with muscles max / min, NM max / min; then the same within 20-80 % of L")
+    for case, (loads, params) in cases.items():
+        base = peaks("parametric", loads, **params)
+        for section, side in (("parametric", "right"), ("published", "right"), ("published", "left")):
+            p = base if section == "parametric" else peaks(section, loads, side, **params)
+            label = section if section == "parametric" else f"published ({'theta > 0' if side == 'right' else 'mirrored, theta < 0'})"
+            cells = "  ".join(f"{p[k]:7.2f} ({p['zeta_' + k]:.3f})" for k in PEAKS)
+            cells += " | " + " ".join(f"{p[k + '_shaft']:7.2f}" for k in SHAFT)
+            change = "" if section == "parametric" else "   change: " + " ".join(f"{p[k] - base[k]:+.2f}" for k in PEAKS) + \
+                " | " + " ".join(f"{p[k + '_shaft'] - base[k + '_shaft']:+.2f}" for k in SHAFT)
+            print(f"{case:20s} {label:34s} {cells}{change}")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out", help="output directory")
     ap.add_argument("--sections", type=int, default=51)
+    ap.add_argument("--section", default="parametric", choices=("parametric", "polygon", "published"))
+    ap.add_argument("--compare", action="store_true", help="print the peaks with the parametric and the published section")
+    ap.add_argument("--walk", action="store_true", help="with --compare: also the walk's heel strike and flat foot")
     args = ap.parse_args()
+    if args.compare:
+        return compare(args.walk)
     import matplotlib
 
     matplotlib.use("Agg")
@@ -38,17 +104,18 @@ def main() -> int:
     from movesim.slave import Slave
 
     s = Slave("TibiaStress")
-    s.init(n_sections=args.sections, **LOADS)
+    s.init(n_sections=args.sections, section=args.section, **LOADS)
     n = args.sections
     zeta = s.get(*[f"zeta[{k}]" for k in range(1, n + 1)])
     full = {c: s.get(*[f"sigma_{c}[{k}]" for k in range(1, n + 1)]) for c in CORTICES}
     nm = {c: s.get(*[f"sigma_nm_{c}[{k}]" for k in range(1, n + 1)]) for c in CORTICES}
-    peaks = {k: s[k] for k in ("sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min")}
+    pk = {k: s[k] for k in PEAKS}
     s.close()
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "tibia_stress_stance.csv", "w", newline="") as f:
+    stem = "tibia_stress_stance" + ("" if args.section == "parametric" else f"_{args.section}")
+    with open(out / f"{stem}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["zeta_m"] + [f"sigma_{c}_MPa" for c in CORTICES] + [f"sigma_nm_{c}_MPa" for c in CORTICES])
         for k in range(n):
@@ -64,11 +131,11 @@ def main() -> int:
     for ax in axes[1]:
         ax.set_xlabel("distance from the knee centre [m] (proximal to distal)")
     axes[0, 0].legend()
-    fig.suptitle("Tibia axial stress, stance-like load case (tension positive)")
+    fig.suptitle(f"Tibia axial stress, stance-like load case, section = {args.section} (tension positive)")
     fig.tight_layout()
-    fig.savefig(out / "tibia_stress_stance.png", dpi=120)
-    print(f"stress_stance: peak tension {peaks['sigma_max']:.1f} MPa, compression {peaks['sigma_min']:.1f} MPa; "
-          f"NM {peaks['sigma_nm_max']:.1f} / {peaks['sigma_nm_min']:.1f} MPa -> {out}/tibia_stress_stance.png")
+    fig.savefig(out / f"{stem}.png", dpi=120)
+    print(f"stress_stance: peak tension {pk['sigma_max']:.1f} MPa, compression {pk['sigma_min']:.1f} MPa; "
+          f"NM {pk['sigma_nm_max']:.1f} / {pk['sigma_nm_min']:.1f} MPa -> {out}/{stem}.png")
     return 0
 
 
