@@ -9,7 +9,9 @@ and ankle reactions of about body weight, soleus and the patellar ligament (vast
 
 --compare prints the peak stresses of this load case with the parametric and the published section (issue 14), and
 with --walk also at the walk's swing heel strike and flat foot (the committed controls, run forward; the tibia as in
-movesim.gait.walk: reactions = chapter, residual = uniform).
+movesim.gait.walk: the chapter's reading, reactions = chapter, residual = uniform, and the contact reading, reactions =
+included, residual = distribute; in the contact reading the NM columns are the contact forces without the muscles,
+not a load case of the walk).
 """
 
 from __future__ import annotations
@@ -58,21 +60,24 @@ def peaks(section: str, loads: dict, side: str = "right", **params) -> dict:
 
 
 def walk_instants() -> dict:
-    """The walk's tibia loads at swing heel strike and flat foot (the committed controls, run forward)."""
+    """The walk's tibia loads at swing heel strike and flat foot (the committed controls, run forward), in the
+    chapter's reading and as contact (movesim.gait.walk.READINGS), with the TibiaStress set-up of each."""
     from movesim.gait.controls import Controls
-    from movesim.gait.walk import events, forward, tibia_links
+    from movesim.gait.walk import events, forward, reading_links
 
     rec = forward(Controls.load(ROOT / "data" / "gait_controls.json"))
     ev = events(rec)
-    links = tibia_links()
-    return {name: {a: float(rec[b][ev[f"{name}_index"]]) for a, b in links} for name in ("heel_strike", "flat_foot")}
+    params = {"chapter": {"reactions": "chapter", "residual": "uniform"},
+              "contact": {"reactions": "included", "residual": "distribute"}}
+    return {f"{name} {r}": ({a: float(rec[b][ev[f"{name}_index"]]) for a, b in reading_links(r)}, params[r])
+            for name in ("heel_strike", "flat_foot") for r in params}
 
 
 def compare(walk: bool) -> int:
     cases = {"stance": (LOADS, {})}
     if walk:
-        for name, loads in walk_instants().items():
-            cases[f"walk {name}"] = (loads, {"reactions": "chapter", "residual": "uniform"})
+        for name, (loads, params) in walk_instants().items():
+            cases[f"walk {name}"] = (loads, params)
     print("peak sigma_zeta, MPa (zeta from the knee, m): with muscles max / min, NM max / min; then the same within 20-80 % of L")
     for case, (loads, params) in cases.items():
         base = peaks("parametric", loads, **params)

@@ -13,7 +13,7 @@ analyse(controls) does, in order:
     swing sole is flat (its angle with the ground delta = asin(-sin q8 cos q4), toe up positive, reaches 0) --
     or, if the sole never gets flat, the end of the run (62 %); `flat_foot_rule` says which one was used;
 (c) three TibiaStress instances, one per reading of the stance tibia's joint loads (READINGS: contact, net,
-    chapter; TIBIA_LINKS and _reading_links: TibiaStress input <- GaitSkeleton output), at the two instants, giving
+    chapter; TIBIA_LINKS and reading_links: TibiaStress input <- GaitSkeleton output), at the two instants, giving
     sigma_zeta at the four cortices along the bone in the CASES with muscles (joint contact forces and muscle
     forces), NM (the joint reaction forces alone, the chapter's) and, for comparison, net joint moments and the
     chapter's own reading with muscles; and every STRESS_EVERY (5 ms) the largest tensile and compressive stress of
@@ -96,7 +96,7 @@ def record_names() -> list[str]:
     """Every output the monolithic run records."""
     return [*Q, *QD, *Q_REF, *QD_REF, *JOINTS, "z_heel_st", "z_heel_sw", "z_heel_st_ref", "z_heel_sw_ref", *GRF,
             *F_T_NORM, *L_M_NORM, *ACTIVATIONS, "cycle_percent",
-            *dict.fromkeys(b for r in READINGS for _, b in _reading_links(r)), *TIBIA_R]
+            *dict.fromkeys(b for r in READINGS for _, b in reading_links(r)), *TIBIA_R]
 
 
 # (a) the monolithic run ---------------------------------------------------------------------------------------
@@ -200,7 +200,7 @@ def fibre_ranges(rec: dict) -> dict:
 READINGS = ("contact", "net", "chapter")
 
 
-def _reading_links(reading: str) -> list[tuple[str, str]]:
+def reading_links(reading: str) -> list[tuple[str, str]]:
     """(TibiaStress input, GaitSkeleton output) pairs of a reading; net sets no muscle force (see _Tibia)."""
     links = tibia_links()
     if reading == "chapter":
@@ -226,7 +226,7 @@ class _Tibia:
         from movesim.slave import Slave
 
         self.rec = rec
-        self.links = _reading_links(reading)
+        self.links = reading_links(reading)
         self.s = Slave("TibiaStress", f"walk-tibia-{reading}")
         self.n = int(self.s.vars["n_sections"].start)
         self.s.fmu.setupExperiment(startTime=t0, stopTime=float(rec["time"][-1]) + 1.0)
