@@ -354,7 +354,7 @@ def emit(MM, FF, KE, PE, pos, jac, bias, rot, angw, delta, ddelta):
         "/// Number of generalized coordinates.",
         "pub const NQ: usize = 8;",
         "",
-        "/// Symbolic parameters of the generated equations (SI units; see `gait/skeleton.rs`).",
+        "/// Symbolic parameters of the generated equations (SI units; see `gait/skeleton/segments.rs`).",
         "#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]",
         "pub struct EomParams {",
     ]

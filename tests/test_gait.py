@@ -36,7 +36,7 @@ AXES = ("zeta", "eta", "xi")
 G = 9.81
 KM = 76.0 / 75.0
 MASS = dict(hat=50.85 * KM, th=7.5 * KM, sh=3.4875 * KM, ft=1.0875 * KM)
-# principal inertias about s1, s2 (sagittal, Winter), s3: off-sagittal ratios of gait10dof18musc (skeleton.rs)
+# principal inertias about s1, s2 (sagittal, Winter), s3: off-sagittal ratios of gait10dof18musc (biomech/src/gait/skeleton/segments.rs)
 INERTIA = dict(
     hat=(0.2980 * 3.1777 * KM, 3.1777 * KM, 1.0192 * 3.1777 * KM),
     th=(0.0351 / 0.1412 * 0.1522 * KM, 0.1522 * KM, 0.1339 / 0.1412 * 0.1522 * KM),
@@ -50,7 +50,7 @@ SEG_MASS = np.array([MASS[s] for s in SEGMENTS])
 M_TOTAL = SEG_MASS.sum()
 BW = M_TOTAL * G
 
-# Passive moments of skeleton.rs (Anderson & Pandy 1999 in the chapter's form), as (k1, k2, theta2, k3, k4, theta1):
+# Passive moments of biomech/src/gait/skeleton/passive.rs (Anderson & Pandy 1999 in the chapter's form), as (k1, k2, theta2, k3, k4, theta1):
 # M = k1 exp(-k2 (th - theta2)) - k3 exp(-k4 (theta1 - th)).
 PASSIVE = {
     "ankle": (0.18, 12.12, -0.74, 2.03, 38.11, 0.52),
@@ -337,7 +337,7 @@ def contact_window(r) -> int:
 
 
 def test_passive_run_joint_angles_stay_within_anatomical_limits(passive_run):
-    """Limits: where the passive moment of skeleton.rs reaches 300 N m (about a maximal voluntary joint moment;
+    """Limits: where the passive moment of skeleton/passive.rs reaches 300 N m (about a maximal voluntary joint moment;
     the nominal ranges of Anderson & Pandy are where it starts to rise): knee -14..154 deg, hip -54..158 deg,
     ankle -78..37 deg, hip abduction +-64 deg; over the window of the model's contacts."""
     n = contact_window(passive_run)

@@ -8,7 +8,7 @@
 /// Number of generalized coordinates.
 pub const NQ: usize = 8;
 
-/// Symbolic parameters of the generated equations (SI units; see `gait/skeleton.rs`).
+/// Symbolic parameters of the generated equations (SI units; see `gait/skeleton/segments.rs`).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EomParams {
     pub g: f64,

@@ -1,12 +1,12 @@
 //! The gait skeleton's physics around the generated equations of motion: parameters of a
 //! 76 kg male, passive joint moments, the chapter's soft ground contact, `M u' = f` solved by
 //! Cholesky, ground and joint reaction forces, Figure-11 joint angles and the gait cycle's
-//! timing (the reference motion and the start state are in [`super::reference`]). Frames and sign conventions: see the parent module.
+//! timing (the reference motion and the start state are in [`super::reference`]); the segment parameters, the
+//! joint-angle maps, the passive moments and the contact parameters are the submodules `segments`, `joints`, `passive`, `contact`. Frames and sign conventions: see the parent module.
 //!
 //! State `x = [q1..q8, u1..u8]`, `u = dq/dt` (rad, rad/s).
 #![allow(clippy::needless_range_loop)] // index loops read as the formulas
 
-use std::f64::consts::FRAC_PI_2;
 use std::fmt;
 
 use nalgebra::{SMatrix, SVector};
@@ -16,284 +16,19 @@ use super::eom_generated as eom;
 use super::eom_generated::EomParams;
 use crate::ode::{Fallible, TryRhs};
 
+mod contact;
+mod joints;
+mod passive;
+mod segments;
+
+pub use contact::ContactParams;
+pub use joints::*;
+pub use passive::{passive_set, PassiveMoment, PASSIVE_DAMPING};
+pub use segments::{params_76kg, total_mass, MASS_SCALE};
+
 /// Number of generalized coordinates and of states.
 pub const NQ: usize = 8;
 pub const NX: usize = 16;
-
-// ------------------------------------------------------------------------------------------
-// Segment parameters
-// ------------------------------------------------------------------------------------------
-
-/// Mass scale from the 75 kg model of the sources to the chapter's 76 kg male.
-pub const MASS_SCALE: f64 = 76.0 / 75.0;
-
-/// Segment parameters of a 76 kg, 1.80 m male.
-///
-/// * Masses, sagittal inertias (`iyy`), lengths and centres of mass: Winter (2009) as given for
-///   75 kg / 1.80 m in csu-hmc/gait2d `examples/example_constants.yml`
-///   (REFERENCE-DATA §3 of the project's sources), masses and inertias scaled by 76/75
-///   (lengths kept). HAT 50.85 kg, COM 0.3155 m above the hip, I 3.1777 kg m²; thigh 7.5 kg,
-///   0.441 m, COM 0.191 m below the hip, I 0.1522; shank 3.4875 kg, 0.4428 m, COM 0.1917 m below
-///   the knee, I 0.0624; foot 1.0875 kg, COM (0.0768, −0.0351) m from the ankle, I 0.0184, heel
-///   (−0.06, −0.07), toe (0.15, −0.07). Total 76.0 kg.
-/// * The two other principal inertias (about the long axis and the frontal axis; only the HAT
-///   and swing segments use them, through the pelvic list): ratios to the sagittal inertia of
-///   the OpenSim gait10dof18musc bodies (`data/opensim_gait10dof18musc.osim`) times
-///   Winter's sagittal value. Femur: long 0.0351/0.1412 = 0.2486, frontal 0.1339/0.1412 =
-///   0.9483; tibia: 0.0051/0.0511 = 0.0998, 0.0504/0.0511 = 0.9863; foot (calcn): about the sole
-///   line 0.0014/0.0041 = 0.3415, about the vertical 0.0039/0.0041 = 0.9512; HAT (pelvis + torso
-///   combined about their joint COM, computed): long 0.2980, frontal 1.0192. The radii of
-///   gyration of `bmc_BSP_DempsterWinter.txt` give only the sagittal value, hence OpenSim.
-/// * Hip width 0.167 m: the hip-centre separation of gait10dof18musc (2 × 0.0835 m).
-/// * HAT length (hip centre to the "HAT top", for drawing only): 0.288 × 1.80 m = 0.518 m, the
-///   greater trochanter to glenohumeral distance of Winter's segment-length proportions.
-/// * g = 9.81 m/s².
-pub fn params_76kg() -> EomParams {
-    let k = MASS_SCALE;
-    let (hat_m, hat_i) = (50.85 * k, 3.1777 * k);
-    let (th_m, th_i) = (7.5 * k, 0.1522 * k);
-    let (sh_m, sh_i) = (3.4875 * k, 0.0624 * k);
-    let (ft_m, ft_i) = (1.0875 * k, 0.0184 * k);
-    let (th_long, th_front) = (0.0351 / 0.1412, 0.1339 / 0.1412);
-    let (sh_long, sh_front) = (0.0051 / 0.0511, 0.0504 / 0.0511);
-    let (ft_sole, ft_vert) = (0.0014 / 0.0041, 0.0039 / 0.0041);
-    let (hat_long, hat_front) = (0.2980, 1.0192);
-    EomParams {
-        g: 9.81,
-        hat_m,
-        hat_ixx: hat_long * hat_i,
-        hat_iyy: hat_i,
-        hat_izz: hat_front * hat_i,
-        hat_com: 0.3155,
-        hat_len: 0.288 * 1.80,
-        hip_width: 0.167,
-        st_thigh_m: th_m,
-        st_thigh_ixx: th_long * th_i,
-        st_thigh_iyy: th_i,
-        st_thigh_izz: th_front * th_i,
-        st_thigh_len: 0.441,
-        st_thigh_com: 0.191,
-        sw_thigh_m: th_m,
-        sw_thigh_ixx: th_long * th_i,
-        sw_thigh_iyy: th_i,
-        sw_thigh_izz: th_front * th_i,
-        sw_thigh_len: 0.441,
-        sw_thigh_com: 0.191,
-        st_shank_m: sh_m,
-        st_shank_ixx: sh_long * sh_i,
-        st_shank_iyy: sh_i,
-        st_shank_izz: sh_front * sh_i,
-        st_shank_len: 0.4428,
-        st_shank_com: 0.1917,
-        sw_shank_m: sh_m,
-        sw_shank_ixx: sh_long * sh_i,
-        sw_shank_iyy: sh_i,
-        sw_shank_izz: sh_front * sh_i,
-        sw_shank_len: 0.4428,
-        sw_shank_com: 0.1917,
-        st_foot_m: ft_m,
-        st_foot_ixx: ft_sole * ft_i,
-        st_foot_iyy: ft_i,
-        st_foot_izz: ft_vert * ft_i,
-        st_foot_com_x: 0.0768,
-        st_foot_com_z: -0.0351,
-        st_foot_heel_x: -0.06,
-        st_foot_heel_z: -0.07,
-        st_foot_toe_x: 0.15,
-        st_foot_toe_z: -0.07,
-        sw_foot_m: ft_m,
-        sw_foot_ixx: ft_sole * ft_i,
-        sw_foot_iyy: ft_i,
-        sw_foot_izz: ft_vert * ft_i,
-        sw_foot_com_x: 0.0768,
-        sw_foot_com_z: -0.0351,
-        sw_foot_heel_x: -0.06,
-        sw_foot_heel_z: -0.07,
-        sw_foot_toe_x: 0.15,
-        sw_foot_toe_z: -0.07,
-    }
-}
-
-/// Total mass of the model, kg.
-pub fn total_mass(p: &EomParams) -> f64 {
-    p.hat_m + p.st_thigh_m + p.sw_thigh_m + p.st_shank_m + p.sw_shank_m + p.st_foot_m + p.sw_foot_m
-}
-
-// ------------------------------------------------------------------------------------------
-// Joint angles (Figure 11)
-// ------------------------------------------------------------------------------------------
-
-/// Indices of the joint angles / joint moments.
-pub const J_ST_ANKLE: usize = 0;
-pub const J_ST_KNEE: usize = 1;
-pub const J_ST_HIP: usize = 2;
-pub const J_ST_HIP_ABD: usize = 3;
-pub const J_SW_HIP: usize = 4;
-pub const J_SW_KNEE: usize = 5;
-pub const J_SW_ANKLE: usize = 6;
-pub const N_JOINTS: usize = 7;
-pub const JOINT_NAMES: [&str; N_JOINTS] = [
-    "stance_ankle_dorsiflexion",
-    "stance_knee_flexion",
-    "stance_hip_flexion",
-    "stance_hip_abduction",
-    "swing_hip_flexion",
-    "swing_knee_flexion",
-    "swing_ankle_dorsiflexion",
-];
-
-/// `∂θ_j/∂q_i` of the joint angles (constant): θ = JOINT_GRADIENT q + JOINT_OFFSET.
-pub const JOINT_GRADIENT: [[f64; NQ]; N_JOINTS] = [
-    [-1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], // stance ankle dorsiflexion q2 - q1 - pi/2
-    [0.0, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0], // stance knee flexion q2 - q3
-    [0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0], // stance hip flexion q5 - q3
-    [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],  // stance hip abduction q4
-    [0.0, 0.0, 0.0, 0.0, 1.0, -1.0, 0.0, 0.0], // swing hip flexion q5 - q6
-    [0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0], // swing knee flexion q7 - q6
-    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, -1.0], // swing ankle dorsiflexion q7 - q8 - pi/2
-];
-pub const JOINT_OFFSET: [f64; N_JOINTS] = [-FRAC_PI_2, 0.0, 0.0, 0.0, 0.0, 0.0, -FRAC_PI_2];
-
-/// Joint angles (rad), flexion / dorsiflexion / abduction positive.
-pub fn joint_angles(q: &[f64; NQ]) -> [f64; N_JOINTS] {
-    let mut th = JOINT_OFFSET;
-    for (j, row) in JOINT_GRADIENT.iter().enumerate() {
-        th[j] += row.iter().zip(q).map(|(g, q)| g * q).sum::<f64>();
-    }
-    th
-}
-
-/// Joint angular rates (rad/s).
-pub fn joint_rates(u: &[f64; NQ]) -> [f64; N_JOINTS] {
-    let mut w = [0.0; N_JOINTS];
-    for (j, row) in JOINT_GRADIENT.iter().enumerate() {
-        w[j] = row.iter().zip(u).map(|(g, u)| g * u).sum::<f64>();
-    }
-    w
-}
-
-/// Generalized forces of joint moments (N m, positive in the direction of increasing joint
-/// angle): `Q = Σ_j M_j ∂θ_j/∂q`.
-pub fn joint_moments_to_generalized(m: &[f64; N_JOINTS]) -> [f64; NQ] {
-    let mut qf = [0.0; NQ];
-    for (j, row) in JOINT_GRADIENT.iter().enumerate() {
-        for i in 0..NQ {
-            qf[i] += m[j] * row[i];
-        }
-    }
-    qf
-}
-
-/// The inverse of [`joint_angles`] given the stance foot angle `q1` and the HAT angle `q5`
-/// (absolute), and the pelvic list `q4`.
-pub fn q_from_joint_angles(q1: f64, q4: f64, q5: f64, th: &[f64; N_JOINTS]) -> [f64; NQ] {
-    let q2 = q1 + FRAC_PI_2 + th[J_ST_ANKLE];
-    let q3 = q2 - th[J_ST_KNEE];
-    let q6 = q5 - th[J_SW_HIP];
-    let q7 = q6 + th[J_SW_KNEE];
-    let q8 = q7 - FRAC_PI_2 - th[J_SW_ANKLE];
-    // th[J_ST_HIP] = q5 - q3 and th[J_ST_HIP_ABD] = q4 are then implied, not free.
-    [q1, q2, q3, q4, q5, q6, q7, q8]
-}
-
-// ------------------------------------------------------------------------------------------
-// Passive joint moments
-// ------------------------------------------------------------------------------------------
-
-/// The chapter's passive joint moment `M = k1 e^(−k2(θ−θ2)) − k3 e^(−k4(θ1−θ)) − c θ'`
-/// (θ in rad, M in N m, positive in the direction of increasing θ), nominal range θ2 < θ < θ1.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PassiveMoment {
-    pub k1: f64,
-    pub k2: f64,
-    pub k3: f64,
-    pub k4: f64,
-    pub theta1: f64,
-    pub theta2: f64,
-    pub c: f64,
-}
-
-/// Passive damping for every joint, N m s/rad (REFERENCE-DATA §3: "about 0.1").
-pub const PASSIVE_DAMPING: f64 = 0.1;
-
-impl PassiveMoment {
-    pub fn moment(&self, theta: f64, dtheta: f64) -> f64 {
-        self.elastic(theta) - self.c * dtheta
-    }
-    pub fn elastic(&self, theta: f64) -> f64 {
-        self.k1 * (-self.k2 * (theta - self.theta2)).exp() - self.k3 * (-self.k4 * (self.theta1 - theta)).exp()
-    }
-
-    // Anderson & Pandy (1999), J Biomech Eng / Comput Methods Biomech Biomed Eng, in their form
-    // M = k1 e^(k2(q-θ2)) + k3 e^(k4(q-θ1)) with (k1, k2, k3, k4, θ1, θ2), rewritten in the
-    // chapter's form for flexion-positive angles: the positive (lower-limit) term becomes
-    // k1 e^(-k2(θ-θ2)), the negative (upper-limit) term -k3 e^(-k4(θ1-θ)).
-
-    /// Hip flexion: AP1999 hip (−2.44, 5.05, 1.51, −21.88, −0.6981, 1.81): range −40°..104°.
-    pub fn hip_flexion() -> Self {
-        Self { k1: 1.51, k2: 21.88, theta2: -0.6981, k3: 2.44, k4: 5.05, theta1: 1.81, c: PASSIVE_DAMPING }
-    }
-    /// Knee flexion (flexion positive; AP1999's knee angle is extension positive, so θ = −q):
-    /// AP1999 knee (−6.09, 33.94, 11.03, −11.33, −2.40, 0.13): range −7.4°..137.5° flexion.
-    pub fn knee_flexion() -> Self {
-        Self { k1: 6.09, k2: 33.94, theta2: -0.13, k3: 11.03, k4: 11.33, theta1: 2.40, c: PASSIVE_DAMPING }
-    }
-    /// Ankle dorsiflexion: AP1999 ankle (−2.03, 38.11, 0.18, −12.12, −0.74, 0.52):
-    /// range −42° (plantarflexion) .. 30° (dorsiflexion).
-    pub fn ankle_dorsiflexion() -> Self {
-        Self { k1: 0.18, k2: 12.12, theta2: -0.74, k3: 2.03, k4: 38.11, theta1: 0.52, c: PASSIVE_DAMPING }
-    }
-    /// Hip abduction: AP1999 hip ad/abduction (−0.03, 14.94, 0.03, −14.94, −0.5, 0.5),
-    /// symmetric, so the same for abduction positive: range ±28.6°.
-    pub fn hip_abduction() -> Self {
-        Self { k1: 0.03, k2: 14.94, theta2: -0.5, k3: 0.03, k4: 14.94, theta1: 0.5, c: PASSIVE_DAMPING }
-    }
-    /// Audu (1985) / Davy & Audu (1987) hip set as quoted in REFERENCE-DATA §3 (k = 2.6, 5.8,
-    /// 8.7, 1.3, θ1 = 0.95, θ2 = 0.1744). Not used: in the flexion-positive convention it gives
-    /// about 4.6 N m at 0° (its angle is not our hip flexion; the convention could not be
-    /// recovered), and its nominal range 10°..54° does not contain upright standing.
-    pub fn audu1985_hip() -> Self {
-        Self { k1: 2.6, k2: 5.8, k3: 8.7, k4: 1.3, theta1: 0.95, theta2: 0.1744, c: PASSIVE_DAMPING }
-    }
-}
-
-/// The passive moments of the seven joints, in the order of [`JOINT_NAMES`].
-pub fn passive_set() -> [PassiveMoment; N_JOINTS] {
-    let (a, k, h) = (PassiveMoment::ankle_dorsiflexion(), PassiveMoment::knee_flexion(), PassiveMoment::hip_flexion());
-    [a, k, h, PassiveMoment::hip_abduction(), h, k, a]
-}
-
-// ------------------------------------------------------------------------------------------
-// Soft ground contact
-// ------------------------------------------------------------------------------------------
-
-/// The chapter's soft constraints (section 4).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ContactParams {
-    /// Heel spring stiffness, N/m (1.5e5) and damping, N s/m (1e3):
-    /// `F_normal = −k z − c ż` for `z < 0`, 0 otherwise, on both heels, along n3.
-    pub k_heel: f64,
-    pub c_heel: f64,
-    /// Swing-heel friction coefficient (0.5): `F = −μ |F_normal| sgn(ẋ)` along n1 (the ground
-    /// line of the sagittal plane) while the swing heel is below ground.
-    pub mu: f64,
-    /// Smoothing speed of sgn(ẋ) (not in the chapter): `sgn(v) ≈ tanh(v / v_slip)`, so the
-    /// friction force is continuous in the state and the ODE well posed; 5 mm/s.
-    pub v_slip: f64,
-    /// Flat-foot torsional spring (5696 N m/rad) and damper (38.19 N m s/rad):
-    /// `T = −k δ − c δ'` when the swing heel is down (`z ≤ 0`) and `δ < 0`, δ the angle of the
-    /// swing sole line with the ground (toe up positive); `T` turns the toe up.
-    pub k_flat: f64,
-    pub c_flat: f64,
-    /// A heel deeper than this (m) is an invalid state.
-    pub max_depth: f64,
-}
-
-impl Default for ContactParams {
-    fn default() -> Self {
-        Self { k_heel: 1.5e5, c_heel: 1e3, mu: 0.5, v_slip: 0.005, k_flat: 5696.0, c_flat: 38.19, max_depth: 0.05 }
-    }
-}
 
 /// Which force elements act besides gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -715,5 +450,4 @@ pub fn initial_state_14pct() -> [f64; NX] {
 }
 
 #[cfg(test)]
-#[path = "skeleton_tests.rs"]
 mod tests;
