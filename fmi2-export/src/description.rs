@@ -31,6 +31,19 @@ pub enum Causality {
     Local,
 }
 
+impl Causality {
+    /// The standard's name, as the `causality` attribute writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
     Constant,
@@ -38,6 +51,19 @@ pub enum Variability {
     Tunable,
     Discrete,
     Continuous,
+}
+
+impl Variability {
+    /// The standard's name, as the `variability` attribute writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -239,9 +265,10 @@ pub struct Description {
 /// committed XML was stale still accepts the XML `cargo xtask fmu` packs with it).
 #[derive(Clone, Debug, Default)]
 pub struct DescriptionCache {
-    guid: std::sync::OnceLock<String>,
+    /// Written by [`Description::guid`] ([`crate::guid`]).
+    pub(crate) guid: std::sync::OnceLock<String>,
     valid: std::sync::OnceLock<Result<(), String>>,
-    ahead: Option<&'static str>,
+    pub(crate) ahead: Option<&'static str>,
 }
 
 impl DescriptionCache {
@@ -412,41 +439,6 @@ impl Description {
 
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
-    }
-
-    /// The GUID: a name-based UUID (v5) of the model description with the GUID left out,
-    /// so any change of the interface changes it.
-    pub fn guid(&self) -> &str {
-        self.guid_cache.guid.get_or_init(|| {
-            // uuid::Uuid::new_v5(&NAMESPACE_OID, xml): SHA-1 of the namespace and the text, the text hashed
-            // as it is written
-            use sha1::Digest;
-            struct Hashing(sha1::Sha1);
-            impl std::fmt::Write for Hashing {
-                fn write_str(&mut self, s: &str) -> std::fmt::Result {
-                    self.0.update(s.as_bytes());
-                    Ok(())
-                }
-            }
-            let mut h = Hashing(sha1::Sha1::new());
-            h.0.update(uuid::Uuid::NAMESPACE_OID.as_bytes());
-            crate::xml::write_model_description(&mut h, self, "");
-            let digest = h.0.finalize();
-            let bytes: [u8; 16] = digest[..16].try_into().expect("SHA-1 has 20 bytes");
-            format!("{{{}}}", uuid::Builder::from_sha1_bytes(bytes).into_uuid())
-        })
-    }
-
-    /// Whether `g` is this FMU's GUID: the one given ahead of time without computing anything, else the
-    /// computed [`Description::guid`] (see [`DescriptionCache`]).
-    pub fn guid_is(&self, g: &str) -> bool {
-        self.guid_cache.ahead == Some(g) || self.guid() == g
-    }
-
-    /// The GUID without computing it when it is known ahead of time (for serialized FMU states, which
-    /// [`Description::guid_is`] checks).
-    pub fn guid_fast(&self) -> &str {
-        self.guid_cache.ahead.unwrap_or_else(|| self.guid())
     }
 
     /// A short plain-text table of the variables, for documentation.

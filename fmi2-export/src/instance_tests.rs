@@ -857,11 +857,11 @@ fn a_guid_given_ahead_of_time_is_accepted_without_computing_the_guid_and_the_com
 
 #[test]
 fn the_guid_is_read_from_a_model_description_at_compile_time() {
-    const G: [u8; crate::xml::GUID_LEN] = crate::xml::guid_in(
+    const G: [u8; crate::guid::GUID_LEN] = crate::guid::guid_in(
         br#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="T" guid="{12345678-9abc-5def-8123-456789abcdef}" x="y">"#,
     );
     assert_eq!(std::str::from_utf8(&G).unwrap(), "{12345678-9abc-5def-8123-456789abcdef}");
     let d = Toy::description();
     let xml = crate::xml::model_description(d, d.guid());
-    assert_eq!(std::str::from_utf8(&crate::xml::guid_in(xml.as_bytes())).unwrap(), d.guid());
+    assert_eq!(std::str::from_utf8(&crate::guid::guid_in(xml.as_bytes())).unwrap(), d.guid());
 }

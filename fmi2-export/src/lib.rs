@@ -3,12 +3,19 @@
 //! A model implements [`Model`] and declares its interface once as a [`Description`] (the
 //! variable table); [`export_fmi2!`] then emits the 34 FMI 2.0 common and co-simulation C entry
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
-//! table.
+//! table, [`html::documentation_html`] its documentation page.
+//!
+//! The modules depend one way: [`description`] (the table's types) imports nothing of the crate;
+//! [`xml`] and [`html`] write from it; [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points)
+//! uses them all.
 
 pub mod abi;
 pub mod description;
+pub mod guid;
+pub mod html;
 pub mod instance;
 pub mod logger;
+mod markup;
 pub mod resource;
 pub mod statics;
 pub mod xml;
@@ -343,8 +350,8 @@ pub fn committed_model_description_is_current(d: &Description, crate_dir: &str) 
 #[macro_export]
 macro_rules! committed_guid {
     ($model_identifier:literal) => {{
-        const GUID: [u8; $crate::xml::GUID_LEN] =
-            $crate::xml::guid_in(include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/", $model_identifier, ".xml")));
+        const GUID: [u8; $crate::guid::GUID_LEN] =
+            $crate::guid::guid_in(include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/", $model_identifier, ".xml")));
         const S: &str = match ::core::str::from_utf8(&GUID) {
             Ok(s) => s,
             Err(_) => panic!("the committed GUID is not UTF-8"),
@@ -364,7 +371,7 @@ pub fn describe_main<M: Model>(extra_html: &str) {
     }
     match std::env::args().nth(1).as_deref() {
         Some("model-description") => print!("{}", xml::model_description(d, d.guid())),
-        Some("documentation") => print!("{}", xml::documentation_html(d, extra_html)),
+        Some("documentation") => print!("{}", html::documentation_html(d, extra_html)),
         Some("guid") => println!("{}", d.guid()),
         _ => {
             eprintln!("usage: {}-describe model-description | documentation | guid", d.model_identifier);

@@ -4,27 +4,8 @@
 //! fixed by the FMI 2.0 schema, and the only escaping needed is the five XML entities.
 
 use crate::description::{Causality, Description, Initial, Space, Start, Type, Variability, LOG_CATEGORIES, UNITS};
+use crate::markup::{esc, num};
 use std::fmt::Write as _;
-
-/// `s` with the five XML entities escaped; borrowed when there is none (most names and descriptions: the
-/// GUID's hash writes the whole document in every fmi2Instantiate that has no GUID ahead of time).
-fn esc(s: &str) -> std::borrow::Cow<'_, str> {
-    if !s.contains(['&', '<', '>', '"', '\'']) {
-        return std::borrow::Cow::Borrowed(s);
-    }
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&apos;"),
-            _ => o.push(c),
-        }
-    }
-    std::borrow::Cow::Owned(o)
-}
 
 /// The `<CoSimulation>` capability flags that are the export layer's, the same for every FMU, each true
 /// only where the layer implements it; the model's own are in [`crate::description::Capabilities`]. In
@@ -41,64 +22,10 @@ pub const LAYER_CAPABILITIES: [(&str, bool); 8] = [
     ("providesDirectionalDerivative", false),
 ];
 
-/// Shortest representation that reads back to the same f64 (valid xs:double).
-fn num(x: f64) -> String {
-    format!("{:?}", x)
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
 /// The description of an enumeration variable, with its items: "... (1 = massless, 2 = with_mass)".
 pub fn enumeration_description(description: &str, e: &crate::description::Enumeration) -> String {
     let items: Vec<String> = e.items.iter().enumerate().map(|(k, (n, _))| format!("{} = {}", k + 1, n)).collect();
     format!("{} ({})", description, items.join(", "))
-}
-
-/// Length of a GUID as [`crate::Description::guid`] writes it: `{8-4-4-4-12}`.
-pub const GUID_LEN: usize = 38;
-
-/// The GUID in a modelDescription.xml (the first `guid="..."` attribute, the root element's), at compile time:
-/// what [`crate::committed_guid!`] reads from a committed file. A file without one is a compile error.
-pub const fn guid_in(xml: &[u8]) -> [u8; GUID_LEN] {
-    const KEY: &[u8] = b"guid=\"";
-    let mut i = 0;
-    while i + KEY.len() + GUID_LEN < xml.len() {
-        let mut k = 0;
-        while k < KEY.len() && xml[i + k] == KEY[k] {
-            k += 1;
-        }
-        if k == KEY.len() {
-            let start = i + KEY.len();
-            assert!(xml[start + GUID_LEN] == b'"' && xml[start] == b'{', "the guid attribute is not a {{8-4-4-4-12}} GUID");
-            let mut g = [0u8; GUID_LEN];
-            let mut j = 0;
-            while j < GUID_LEN {
-                g[j] = xml[start + j];
-                j += 1;
-            }
-            return g;
-        }
-        i += 1;
-    }
-    panic!("no guid attribute in the modelDescription.xml")
 }
 
 /// The whole document. `guid` is written as given (empty while the GUID itself is computed).
@@ -189,8 +116,8 @@ pub fn write_model_description(w: &mut impl std::fmt::Write, d: &Description, gu
             r#"    <ScalarVariable name="{}" valueReference="{}" causality="{}" variability="{}""#,
             esc(&v.name),
             v.vr,
-            causality(v.causality),
-            variability(v.variability)
+            v.causality.name(),
+            v.variability.name()
         );
         let desc = match v.ty {
             Type::Enumeration(k) => std::borrow::Cow::Owned(enumeration_description(&v.description, &d.enumerations[k])),
@@ -302,46 +229,4 @@ pub fn write_model_description(w: &mut impl std::fmt::Write, d: &Description, gu
     }
     let _ = writeln!(w, "  </ModelStructure>");
     let _ = writeln!(w, "</fmiModelDescription>");
-}
-
-/// A small HTML page for the .fmu's `documentation/index.html`: the variable table with units.
-pub fn documentation_html(d: &Description, extra_html: &str) -> String {
-    let mut h = String::new();
-    let _ = writeln!(h, "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{}</title></head><body>", esc(d.model_name));
-    let _ = writeln!(h, "<h1>{}</h1><p>{}</p>{}", esc(d.model_name), esc(d.description), extra_html);
-    let _ = writeln!(h, "<table border=\"1\"><tr><th>name</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>min</th><th>max</th><th>description</th></tr>");
-    for v in &d.variables {
-        let ty = match v.ty {
-            Type::Real => "Real".to_string(),
-            Type::Integer => "Integer".to_string(),
-            Type::Boolean => "Boolean".to_string(),
-            Type::Enumeration(k) => {
-                let e = &d.enumerations[k];
-                let items: Vec<String> = e.items.iter().enumerate().map(|(i, (n, _))| format!("{}={}", i + 1, n)).collect();
-                format!("{} ({})", e.name, items.join(", "))
-            }
-        };
-        let start = match v.start {
-            Start::Real(s) => num(s),
-            Start::Integer(s) => s.to_string(),
-            Start::Boolean(s) => s.to_string(),
-            Start::None => String::new(),
-        };
-        let f = |o: Option<f64>| o.map(num).unwrap_or_default();
-        let _ = writeln!(
-            h,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            esc(&v.name),
-            causality(v.causality),
-            variability(v.variability),
-            esc(&ty),
-            start,
-            esc(v.unit),
-            f(v.min),
-            f(v.max),
-            esc(&v.description)
-        );
-    }
-    let _ = writeln!(h, "</table></body></html>");
-    h
 }
