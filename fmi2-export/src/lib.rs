@@ -10,6 +10,7 @@
 //! uses them all.
 
 pub mod abi;
+pub mod describe;
 pub mod description;
 pub mod guid;
 pub mod html;
@@ -358,24 +359,4 @@ macro_rules! committed_guid {
         };
         S
     }};
-}
-
-/// The `main` of each FMU crate's `<crate>-describe` binary, which `cargo xtask fmu` runs to get
-/// the generated files: `model-description` prints modelDescription.xml, `documentation` the
-/// HTML page (with `extra_html` about the model), `guid` the GUID.
-pub fn describe_main<M: Model>(extra_html: &str) {
-    let d = M::description();
-    if let Err(e) = d.validate() {
-        eprintln!("{}: invalid variable table: {}", d.model_identifier, e);
-        std::process::exit(1);
-    }
-    match std::env::args().nth(1).as_deref() {
-        Some("model-description") => print!("{}", xml::model_description(d, d.guid())),
-        Some("documentation") => print!("{}", html::documentation_html(d, extra_html)),
-        Some("guid") => println!("{}", d.guid()),
-        _ => {
-            eprintln!("usage: {}-describe model-description | documentation | guid", d.model_identifier);
-            std::process::exit(2);
-        }
-    }
 }
