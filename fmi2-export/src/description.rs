@@ -4,6 +4,7 @@
 //! `modelDescription.xml` are all derived from a [`Description`], so the XML and the
 //! binary cannot drift apart.
 
+pub use crate::capabilities::Capabilities;
 use std::borrow::Cow;
 use std::fmt::Write as _;
 
@@ -206,31 +207,6 @@ pub struct DefaultExperiment {
     pub step_size: f64,
 }
 
-/// The capability flags of `<CoSimulation>` that depend on the model (FMI 2.0 section 4.3.1); the others
-/// are the export layer's, the same for every FMU ([`crate::xml::LAYER_CAPABILITIES`]). Declared here,
-/// once per model: the XML, the refusals of the entry points and their messages all read them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Capabilities {
-    /// The highest order of input derivatives the model uses (`fmi2SetRealInputDerivatives`; it reads
-    /// them with [`crate::Values::input_derivative`] in its `do_step`). 0: `canInterpolateInputs="false"`
-    /// and the function is refused; 1 or more: `canInterpolateInputs="true"`, and orders above this one are
-    /// refused (FMI 2.0 has no attribute for the order a slave interpolates with; the documentation says it).
-    pub input_derivative_order: u32,
-    /// `maxOutputDerivativeOrder`: `fmi2GetRealOutputDerivatives` answers orders 1 to this one through
-    /// [`crate::Model::output_derivatives`]; 0: the function is refused.
-    pub max_output_derivative_order: u32,
-}
-
-impl Capabilities {
-    /// Neither input nor output derivatives.
-    pub const NONE: Capabilities = Capabilities { input_derivative_order: 0, max_output_derivative_order: 0 };
-
-    /// `canInterpolateInputs`.
-    pub fn can_interpolate_inputs(&self) -> bool {
-        self.input_derivative_order > 0
-    }
-}
-
 /// Everything static about one FMU.
 #[derive(Clone, Debug)]
 pub struct Description {
@@ -241,7 +217,8 @@ pub struct Description {
     pub author: &'static str,
     pub version: &'static str,
     pub default_experiment: DefaultExperiment,
-    /// The model-dependent capability flags (input and output derivatives).
+    /// The model-dependent capability flags (input and output derivatives); the layer's are
+    /// [`crate::capabilities::LAYER`].
     pub capabilities: Capabilities,
     pub enumerations: Vec<Enumeration>,
     pub variables: Vec<Variable>,

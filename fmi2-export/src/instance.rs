@@ -6,6 +6,7 @@
 //! point runs its body under `catch_unwind`.
 
 use crate::abi::*;
+use crate::capabilities::LAYER;
 use crate::description::{Causality, Description, Space, Type, Variability};
 use crate::logger::Logger;
 use crate::resource::uri_to_path;
@@ -145,7 +146,7 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
 
 /// The states of a co-simulation slave (FMI 2.0.4 section 4.2.4) that an instance can be in.
 /// `startAndEnd` is no instance at all; `stepInProgress` and `stepCanceled` never occur, since
-/// no step of ours is asynchronous.
+/// no step of ours is asynchronous ([`LAYER`]`.can_run_asynchronuously` is false).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum State {
     Instantiated,
@@ -214,7 +215,7 @@ pub mod mask {
     pub const INPUT_DERIVATIVES: Mask = Mask::of(&[Instantiated, InitializationMode, StepComplete]);
     pub const OUTPUT_DERIVATIVES: Mask = Mask::of(&[StepComplete, StepFailed, Terminated, Error]);
     pub const DO_STEP: Mask = Mask::of(&[StepComplete]);
-    /// Only in `stepInProgress`, which no instance of ours is ever in.
+    /// Only in `stepInProgress`, which no instance of ours is ever in ([`super::LAYER`]`.can_run_asynchronuously`).
     pub const CANCEL_STEP: Mask = Mask::NONE;
     pub const GET_STATUS: Mask = Mask::of(&[StepComplete, StepFailed, Terminated]);
 }
@@ -407,6 +408,20 @@ pub unsafe fn call<M: Model>(c: fmi2Component, fname: &str, legal: Mask, body: i
         }
     }
 }
+
+// The export layer's capability flags (crate::capabilities::LAYER, which the XML writes) are what the entry
+// points below do; held here at compile time, so that a flag changed there without them does not build.
+const _: () = {
+    let l = LAYER;
+    assert!(!l.needs_execution_tool, "the binary is the whole model");
+    assert!(l.can_handle_variable_communication_step_size, "do_step takes any step that advances time");
+    assert!(!l.can_run_asynchronuously, "do_step returns when the step is done: mask::CANCEL_STEP is empty, no fmi2DoStepStatus");
+    assert!(!l.can_be_instantiated_only_once_per_process, "instances share only the read-only tables");
+    assert!(l.can_not_use_memory_management_functions, "instantiate ignores allocateMemory and freeMemory");
+    assert!(l.can_get_and_set_fmu_state, "get_fmu_state, set_fmu_state, free_fmu_state");
+    assert!(l.can_serialize_fmu_state, "serialized_fmu_state_size, serialize_fmu_state, deserialize_fmu_state");
+    assert!(!l.provides_directional_derivative, "get_directional_derivative refuses");
+};
 
 // ---------------------------------------------------------------------------------------------
 // The entry points, generic over the model. The `export_fmi2!` macro wraps each in an
@@ -976,7 +991,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 }
 
 /// # Safety
-/// FMI contract. Not provided (`providesDirectionalDerivative="false"`).
+/// FMI contract. Not provided ([`LAYER`]`.provides_directional_derivative`).
 pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE, |inst| {
         inst.error("fmi2GetDirectionalDerivative: not provided by this FMU (providesDirectionalDerivative=false)")
@@ -1154,7 +1169,8 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
 }
 
 /// # Safety
-/// FMI contract. Steps are never asynchronous, so there is nothing to cancel.
+/// FMI contract. Steps are never asynchronous ([`LAYER`]`.can_run_asynchronuously`), so there is nothing to
+/// cancel.
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| fmi2Error)
 }

@@ -549,7 +549,7 @@ fn the_capabilities_are_written_from_the_description() {
     assert!(flags(&toy).contains(r#"canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false""#), "{}", flags(&toy));
     assert!(flags(&plain).contains(r#" canInterpolateInputs="false" maxOutputDerivativeOrder="0" "#), "{}", flags(&plain));
     // the layer's flags, once each
-    for (name, value) in crate::xml::LAYER_CAPABILITIES {
+    for (name, value) in crate::capabilities::LAYER.attributes() {
         assert_eq!(flags(&plain).matches(&format!(" {name}=\"{value}\"")).count(), 1, "{name}");
     }
 }

@@ -5,11 +5,13 @@
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
 //! table, [`html::documentation_html`] its documentation page.
 //!
-//! The modules depend one way: [`description`] (the table's types) imports nothing of the crate;
+//! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
+//! [`description`] (the table's types) nothing but it;
 //! [`xml`] and [`html`] write from it; [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points)
 //! uses them all.
 
 pub mod abi;
+pub mod capabilities;
 pub mod describe;
 pub mod description;
 pub mod guid;

@@ -3,24 +3,10 @@
 //! Written by hand rather than with an XML crate: the document is flat, its element order is
 //! fixed by the FMI 2.0 schema, and the only escaping needed is the five XML entities.
 
+use crate::capabilities::{LayerCapabilities, LAYER};
 use crate::description::{Causality, Description, Initial, Space, Start, Type, Variability, LOG_CATEGORIES, UNITS};
 use crate::markup::{esc, num};
 use std::fmt::Write as _;
-
-/// The `<CoSimulation>` capability flags that are the export layer's, the same for every FMU, each true
-/// only where the layer implements it; the model's own are in [`crate::description::Capabilities`]. In
-/// the schema's attribute order, `canInterpolateInputs` and `maxOutputDerivativeOrder` coming after the
-/// first two.
-pub const LAYER_CAPABILITIES: [(&str, bool); 8] = [
-    ("needsExecutionTool", false),
-    ("canHandleVariableCommunicationStepSize", true),
-    ("canRunAsynchronuously", false),
-    ("canBeInstantiatedOnlyOncePerProcess", false),
-    ("canNotUseMemoryManagementFunctions", true),
-    ("canGetAndSetFMUstate", true),
-    ("canSerializeFMUstate", true),
-    ("providesDirectionalDerivative", false),
-];
 
 /// The description of an enumeration variable, with its items: "... (1 = massless, 2 = with_mass)".
 pub fn enumeration_description(description: &str, e: &crate::description::Enumeration) -> String {
@@ -47,10 +33,12 @@ pub fn write_model_description(w: &mut impl std::fmt::Write, d: &Description, gu
         esc(d.author),
         esc(d.version)
     );
-    // Capability flags: the layer's own, then the two the model declares (in the schema's order).
+    // Capability flags (crate::capabilities): the layer's, the two the model declares among them in the
+    // schema's order.
     let c = &d.capabilities;
     let _ = write!(w, r#"  <CoSimulation modelIdentifier="{}""#, esc(d.model_identifier));
-    let (before, after) = LAYER_CAPABILITIES.split_at(2);
+    let layer = LAYER.attributes();
+    let (before, after) = layer.split_at(LayerCapabilities::BEFORE_MODEL);
     for (name, value) in before {
         let _ = write!(w, r#" {}="{}""#, name, value);
     }
