@@ -457,55 +457,103 @@ fn refused(call: impl Fn(&Harness) -> fmi2Status, part: &str) -> Harness {
     h
 }
 
+/// One of the two derivative functions, which check their arguments alike.
+#[derive(Clone, Copy, Debug)]
+enum Derivatives {
+    /// `fmi2SetRealInputDerivatives`
+    Input,
+    /// `fmi2GetRealOutputDerivatives`
+    Output,
+}
+
+impl Derivatives {
+    fn function(self) -> &'static str {
+        match self {
+            Derivatives::Input => "fmi2SetRealInputDerivatives",
+            Derivatives::Output => "fmi2GetRealOutputDerivatives",
+        }
+    }
+    /// The toy's variable the function takes, and its name.
+    fn own(self) -> (u32, &'static str) {
+        match self {
+            Derivatives::Input => (U, "u"),
+            Derivatives::Output => (Y, "y"),
+        }
+    }
+    /// The toy's two other variables, as the refusal names them, and what it says they are not.
+    fn others(self) -> ([(u32, &'static str); 2], &'static str) {
+        match self {
+            Derivatives::Input => ([(Y, "'y' (Output)"), (K, "'k' (Parameter)")], "a Real input"),
+            Derivatives::Output => ([(U, "'u' (Input)"), (K, "'k' (Parameter)")], "a Real output"),
+        }
+    }
+    /// The function on `c` with these arrays (`value` is read by the one, written by the other).
+    unsafe fn call(self, c: fmi2Component, vr: *const u32, n: usize, order: *const i32, value: *mut f64) -> fmi2Status {
+        match self {
+            Derivatives::Input => set_real_input_derivatives::<Toy>(c, vr, n, order, value),
+            Derivatives::Output => get_real_output_derivatives::<Toy>(c, vr, n, order, value),
+        }
+    }
+}
+
+/// What both derivative functions refuse (fmi2Error, a message, the error state): an unknown value
+/// reference, a variable of the wrong causality, an order outside 1..=1, a NULL array with nvr > 0; and
+/// nothing to do is fine, with NULL arrays too, and writes nothing.
+fn derivative_arguments_are_checked(which: Derivatives) {
+    let f = which.function();
+    let (own, own_name) = which.own();
+    let one = |vr: u32, order: i32| {
+        move |h: &Harness| {
+            let mut x = [1.0];
+            unsafe { which.call(h.c, &vr, 1, &order, x.as_mut_ptr()) }
+        }
+    };
+    refused(one(99, 1), &format!("{f}: unknown value reference 99"));
+    let (others, not) = which.others();
+    for (vr, named) in others {
+        refused(one(vr, 1), &format!("{named} is not {not}"));
+    }
+    for order in [0, 2, -1] {
+        refused(one(own, order), &format!("order {order} of '{own_name}' is not in 1..=1"));
+    }
+    let null = format!("{f}: vr, order or value array is NULL but nvr > 0");
+    refused(|h| unsafe { which.call(h.c, std::ptr::null(), 1, [1].as_ptr(), [1.0].as_mut_ptr()) }, &null);
+    refused(|h| unsafe { which.call(h.c, [own].as_ptr(), 1, std::ptr::null(), [1.0].as_mut_ptr()) }, &null);
+    refused(|h| unsafe { which.call(h.c, [own].as_ptr(), 1, [1].as_ptr(), std::ptr::null_mut()) }, &null);
+    let h = Harness::in_state(State::StepComplete);
+    let mut x = [-1.0];
+    assert_eq!(unsafe { which.call(h.c, std::ptr::null(), 0, std::ptr::null(), x.as_mut_ptr()) }, fmi2OK);
+    assert_eq!(unsafe { which.call(h.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()) }, fmi2OK);
+    assert_eq!(x, [-1.0]);
+    assert_eq!(h.state(), State::StepComplete);
+}
+
 #[test]
 fn input_derivative_arguments_are_checked() {
-    refused(|h| h.set_du(99, 1, 1.0), "fmi2SetRealInputDerivatives: unknown value reference 99");
-    refused(|h| h.set_du(Y, 1, 1.0), "'y' (Output) is not a Real input");
-    refused(|h| h.set_du(K, 1, 1.0), "'k' (Parameter) is not a Real input");
-    for order in [0, 2, -1] {
-        refused(|h| h.set_du(U, order, 1.0), &format!("order {order} of 'u' is not in 1..=1"));
-    }
+    derivative_arguments_are_checked(Derivatives::Input);
     for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         refused(|h| h.set_du(U, 1, x), &format!("derivative of order 1 of 'u': {x} is not a finite number"));
     }
-    let null = |h: &Harness| unsafe { set_real_input_derivatives::<Toy>(h.c, std::ptr::null(), 1, [1].as_ptr(), [1.0].as_ptr()) };
-    refused(null, "NULL");
-    let null = |h: &Harness| unsafe { set_real_input_derivatives::<Toy>(h.c, [U].as_ptr(), 1, std::ptr::null(), [1.0].as_ptr()) };
-    refused(null, "NULL");
     // a refused call stores nothing, not even its good first entry
     let h =
         refused(|h| unsafe { set_real_input_derivatives::<Toy>(h.c, [U, U].as_ptr(), 2, [1, 2].as_ptr(), [1.0, 2.0].as_ptr()) }, "order 2");
     assert_eq!(h.stored(U, 1), None);
-    // nothing to set is fine, NULL arrays included
     let h = Harness::in_state(State::StepComplete);
-    assert_eq!(unsafe { set_real_input_derivatives::<Toy>(h.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null()) }, fmi2OK);
     assert_eq!(h.set_du(U, 1, -3.5), fmi2OK);
     assert_eq!(h.stored(U, 1), Some(-3.5));
 }
 
 #[test]
 fn output_derivative_arguments_are_checked() {
-    refused(|h| h.dy(99, 1).0, "fmi2GetRealOutputDerivatives: unknown value reference 99");
-    refused(|h| h.dy(U, 1).0, "'u' (Input) is not a Real output");
-    refused(|h| h.dy(K, 1).0, "'k' (Parameter) is not a Real output");
-    for order in [0, 2, -1] {
-        refused(|h| h.dy(Y, order).0, &format!("order {order} of 'y' is not in 1..=1"));
-    }
-    let null = |h: &Harness| unsafe { get_real_output_derivatives::<Toy>(h.c, [Y].as_ptr(), 1, [1].as_ptr(), std::ptr::null_mut()) };
-    refused(null, "NULL");
-    // the model's non-finite derivative is an error naming the variable, and nothing is written
-    let h = refused(
+    derivative_arguments_are_checked(Derivatives::Output);
+    // the model's non-finite derivative is an error naming the variable
+    refused(
         |h| {
             assert_eq!(h.set(U, 7.0), fmi2OK);
             h.dy(Y, 1).0
         },
         "the model computed the derivative of order 1 of y = NaN",
     );
-    drop(h);
-    let h = Harness::in_state(State::StepComplete);
-    let mut x = [-1.0];
-    assert_eq!(unsafe { get_real_output_derivatives::<Toy>(h.c, std::ptr::null(), 0, std::ptr::null(), x.as_mut_ptr()) }, fmi2OK);
-    assert_eq!(x, [-1.0]);
 }
 
 #[test]
@@ -688,26 +736,25 @@ fn blank_or_missing_instance_names_are_refused() {
     assert!(c.is_null());
 }
 
+/// A step of `h` from `start` (a fresh instance, set up to start there and initialised) is refused with
+/// fmi2Error and a message containing `part`, and the slave's time stays at `start`.
+fn step_is_refused(start: f64, h: f64, part: &str) {
+    let inst = Harness::new();
+    unsafe {
+        assert_eq!(setup_experiment::<Toy>(inst.c, fmi2False, 0.0, start, fmi2False, 0.0), fmi2OK);
+        assert_eq!(enter_initialization_mode::<Toy>(inst.c), fmi2OK);
+        assert_eq!(exit_initialization_mode::<Toy>(inst.c), fmi2OK);
+        assert_eq!(do_step::<Toy>(inst.c, start, h, fmi2True), fmi2Error);
+    }
+    assert!(inst.log().iter().any(|(s, m)| *s == fmi2Error && m.contains(part)), "{:?}", inst.log());
+    assert_eq!(inst.time(), start);
+}
+
 #[test]
 fn steps_that_do_not_advance_time_or_end_beyond_it_are_refused() {
-    let h = Harness::new();
-    unsafe {
-        assert_eq!(setup_experiment::<Toy>(h.c, fmi2False, 0.0, 1.0e6, fmi2False, 0.0), fmi2OK);
-        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
-        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
-        // 1e-12 is below the spacing of doubles at 1e6 (1.2e-10)
-        assert_eq!(do_step::<Toy>(h.c, 1.0e6, 1.0e-12, fmi2True), fmi2Error);
-        assert!(h.log().iter().any(|(_, m)| m.contains("resolution")), "{:?}", h.log());
-        assert_eq!(h.time(), 1.0e6);
-    }
-    let h = Harness::new();
-    unsafe {
-        assert_eq!(setup_experiment::<Toy>(h.c, fmi2False, 0.0, 1.0e308, fmi2False, 0.0), fmi2OK);
-        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
-        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
-        assert_eq!(do_step::<Toy>(h.c, 1.0e308, 1.0e308, fmi2True), fmi2Error);
-        assert!(h.log().iter().any(|(_, m)| m.contains("not a finite time")), "{:?}", h.log());
-    }
+    // 1e-12 is below the spacing of doubles at 1e6 (1.2e-10)
+    step_is_refused(1.0e6, 1.0e-12, "resolution");
+    step_is_refused(1.0e308, 1.0e308, "not a finite time");
 }
 
 #[test]
