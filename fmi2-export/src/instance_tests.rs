@@ -143,9 +143,7 @@ impl Model for Ahead {
 /// What the logger received: (status, message).
 type Sink = Mutex<Vec<(fmi2Status, String)>>;
 
-// The master's logger is variadic; Rust cannot define a variadic function on stable, so the test
-// logger takes the fixed arguments plus the one "%s" argument we always pass, which is how the
-// x86-64 and AArch64 (non-Apple) C calling conventions deliver it.
+// The master's logger, as crate::test_support::callbacks takes it.
 unsafe extern "C" fn log6(
     env: fmi2ComponentEnvironment,
     _n: fmi2String,
@@ -166,19 +164,7 @@ struct Harness {
 }
 
 fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
-    let logger = unsafe {
-        std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
-            log6,
-        )
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: sink as *const Sink as *mut c_void,
-    }
+    crate::test_support::callbacks(log6, sink as *const Sink as *mut c_void)
 }
 
 fn new_instance(sink: &Sink, name: &str) -> fmi2Component {

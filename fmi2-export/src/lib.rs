@@ -21,6 +21,8 @@ pub mod logger;
 mod markup;
 pub mod resource;
 pub mod statics;
+#[cfg(any(test, feature = "test-support"))]
+pub mod test_support;
 pub mod xml;
 
 pub use description::*;
