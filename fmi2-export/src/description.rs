@@ -144,6 +144,22 @@ pub struct Enumeration {
     pub items: &'static [(&'static str, &'static str)],
 }
 
+impl Enumeration {
+    /// The items with their values, "1 = massless, 2 = with_mass" with `eq` " = ": the one formatter of
+    /// them, for the variable's description in the XML (`eq` " = ", the form masters parse: the items are
+    /// nowhere else in it, see [`crate::xml`]), the HTML page and the refusals of `fmi2SetInteger` ("=").
+    pub fn item_list(&self, eq: &str) -> String {
+        let mut s = String::new();
+        for (k, (name, _)) in self.items.iter().enumerate() {
+            if k > 0 {
+                s.push_str(", ");
+            }
+            let _ = write!(s, "{}{}{}", k + 1, eq, name);
+        }
+        s
+    }
+}
+
 /// A unit with its exponents of the SI base units and a factor/offset to them
 /// (`value_in_base_units = factor * value + offset`).
 #[derive(Clone, Copy, Debug)]
@@ -522,5 +538,18 @@ impl TableBuilder {
         self.next[k] += 1;
         self.variables.push(v);
         self.next[k] - 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Enumeration;
+
+    #[test]
+    fn enumeration_items_are_listed_with_their_values_from_one() {
+        let e = Enumeration { name: "E", description: "", items: &[("a", "first"), ("b", ""), ("with_mass", "")] };
+        assert_eq!(e.item_list(" = "), "1 = a, 2 = b, 3 = with_mass");
+        assert_eq!(e.item_list("="), "1=a, 2=b, 3=with_mass");
+        assert_eq!(Enumeration { items: &[("only", "")], ..e }.item_list(" = "), "1 = only");
     }
 }

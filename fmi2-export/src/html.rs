@@ -17,8 +17,7 @@ pub fn documentation_html(d: &Description, extra_html: &str) -> String {
             Type::Boolean => "Boolean".to_string(),
             Type::Enumeration(k) => {
                 let e = &d.enumerations[k];
-                let items: Vec<String> = e.items.iter().enumerate().map(|(i, (n, _))| format!("{}={}", i + 1, n)).collect();
-                format!("{} ({})", e.name, items.join(", "))
+                format!("{} ({})", e.name, e.item_list("="))
             }
         };
         let start = match v.start {

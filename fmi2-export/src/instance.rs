@@ -816,8 +816,7 @@ pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
             if let Type::Enumeration(e) = var.ty {
                 let en = &d.enumerations[e];
                 if x < 1 || x as usize > en.items.len() {
-                    let items: Vec<String> = en.items.iter().enumerate().map(|(i, (n, _))| format!("{}={}", i + 1, n)).collect();
-                    return Err(format!("{} is not an item of {} ({})", x, en.name, items.join(", ")));
+                    return Err(format!("{} is not an item of {} ({})", x, en.name, en.item_list("=")));
                 }
             }
             if var.min.is_some_and(|lo| (x as f64) < lo) || var.max.is_some_and(|hi| (x as f64) > hi) {

@@ -10,8 +10,7 @@ use std::fmt::Write as _;
 
 /// The description of an enumeration variable, with its items: "... (1 = massless, 2 = with_mass)".
 pub fn enumeration_description(description: &str, e: &crate::description::Enumeration) -> String {
-    let items: Vec<String> = e.items.iter().enumerate().map(|(k, (n, _))| format!("{} = {}", k + 1, n)).collect();
-    format!("{} ({})", description, items.join(", "))
+    format!("{} ({})", description, e.item_list(" = "))
 }
 
 /// The whole document. `guid` is written as given (empty while the GUID itself is computed).
