@@ -29,6 +29,19 @@ FMU_DIR = ROOT / "target" / "fmu"
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
 
+# The items of a choice at the end of its description, as fmi2-export's Enumeration::item_list writes them:
+# "... (1 = massless, 2 = with_mass)".
+_ITEMS = re.compile(r"\((\d+ = \w+(?:, \d+ = \w+)*)\)$")
+
+
+def enumeration_items(var) -> dict[str, int]:
+    """The items of a choice (a mode parameter such as `contraction`), {name: value}; empty for any other
+    variable. Our FMUs declare choices as Integer variables with min/max and the items at the end of the
+    description, not as FMI Enumerations (libcosim ignores those), so this is where they are read."""
+    m = _ITEMS.search(var.description or "")
+    return {name: int(k) for k, name in (item.split(" = ") for item in m.group(1).split(", "))} if m else {}
+
+
 def fmu_path(name: str) -> Path:
     p = FMU_DIR / f"{name}.fmu"
     if not p.exists():
@@ -133,9 +146,7 @@ class Slave:
                 self.fmu.setReal([var.valueReference], [float(v)])
             elif var.type in ("Integer", "Enumeration"):
                 if isinstance(v, str):
-                    # enumerations are Integer variables whose description ends "(1 = a, 2 = b)"
-                    items = {name: int(k) for k, name in re.findall(r"(\d+) = (\w+)", var.description or "")}
-                    v = items[v]
+                    v = enumeration_items(var)[v]
                 self.fmu.setInteger([var.valueReference], [int(v)])
             elif var.type == "Boolean":
                 self.fmu.setBoolean([var.valueReference], [bool(v)])

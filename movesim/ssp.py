@@ -24,7 +24,6 @@ SystemStructure.ssd at the root, the FMUs under resources/). The schemas are dat
 
 from __future__ import annotations
 
-import re
 import tempfile
 import zipfile
 from pathlib import Path
@@ -33,6 +32,7 @@ from lxml import etree
 
 from movesim.activation import steady_activation
 from movesim.gait.names import JOINTS, MUSCLES
+from movesim.slave import enumeration_items
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
@@ -107,7 +107,7 @@ def connections(tibia: bool = True, muscles: str = "external") -> list[tuple[str
 def item(var, name: str) -> int:
     """The integer of item `name` of an enumeration-like Integer variable, whose description ends
     "(1 = a, 2 = b)" (the FMUs' mode parameters)."""
-    items = {k: int(v) for v, k in re.findall(r"(\d+) = (\w+)", var.description or "")}
+    items = enumeration_items(var)
     if name not in items:
         raise ValueError(f"{var.name} has no item {name!r} (items: {items})")
     return items[name]

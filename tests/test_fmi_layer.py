@@ -203,7 +203,31 @@ def test_range_with_rounding(slave):
 def test_bad_enumeration_value(slave):
     with pytest.raises(FMICallException):
         slave.set(contraction=7)
-    assert any("not an item of Contraction" in m for m in slave.log.messages(ERROR))
+    assert any("not an item of Contraction (1=massless, 2=with_mass)" in m for m in slave.log.messages(ERROR))
+
+
+def test_choices_are_read_back_as_the_layer_writes_them(slave):
+    """Every choice of every FMU: the items movesim reads from the end of its description (the form of
+    fmi2-export's Enumeration::item_list) are 1 to the Integer's declared max, which starts at 1, and no other
+    variable yields any; a choice set by its item's name reaches the binary as that item's value."""
+    from fmpy import read_model_description
+    from movesim.slave import enumeration_items
+
+    choices = {}
+    for name in ["Musculotendon", "OcularPlant", "GaitSkeleton", "TibiaStress"]:
+        md = read_model_description(str(ROOT / "modelDescription" / f"{name}.xml"), validate=False)
+        for v in md.modelVariables:
+            items = enumeration_items(v)
+            if not items:
+                assert "(1 = " not in (v.description or ""), (name, v.name, v.description)
+                continue
+            assert v.type == "Integer" and int(v.min) == 1, (name, v.name)
+            assert sorted(items.values()) == list(range(1, int(v.max) + 1)), (name, v.name, items)
+            choices[name, v.name] = items
+    assert choices[NAME, "contraction"] == {"massless": 1, "with_mass": 2}
+    assert ("GaitSkeleton", "muscles") in choices and ("TibiaStress", "reactions") in choices
+    slave.init(contraction="with_mass")
+    assert slave.fmu.getInteger([slave.vr("contraction")]) == [2]
 
 
 def test_setup_experiment_refuses_bad_times(slave):

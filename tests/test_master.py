@@ -292,8 +292,7 @@ def test_the_monolithic_system_is_the_skeletons_own_run():
     res = cosim.monolithic(0.02, H, 0.1)
     s = Slave("GaitSkeleton", "by-hand")
     try:
-        items = dict((k, int(v)) for v, k in re.findall(r"(\d+) = (\w+)", s.vars["muscles"].description))
-        s.init(stop=0.02, muscles=items["internal"], **{f"u_{m}": 0.1 for m in MUSCLES})
+        s.init(stop=0.02, muscles="internal", **{f"u_{m}": 0.1 for m in MUSCLES})
         q = [s.get(*JOINTS)]
         times = np.arange(21) * H  # the master's grid: t_n = t0 + n h, steps t_n+1 - t_n (docs/master.md)
         for k in range(20):

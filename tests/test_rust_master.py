@@ -115,8 +115,7 @@ def monolithic():
     every communication point."""
     mono = Slave("GaitSkeleton", "monolithic")
     try:
-        internal = int(re.search(r"(\d+) = internal", mono.vars["muscles"].description).group(1))
-        mono.init(stop=T, muscles=internal, **{f"u_{m}": 0.1 for m in MUSCLES})
+        mono.init(stop=T, muscles="internal", **{f"u_{m}": 0.1 for m in MUSCLES})
         rows = [mono.get(*JOINTS)]
         for _ in range(round(T / H)):
             mono.step(H)

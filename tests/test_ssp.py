@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import re
 import subprocess
 import sys
 import zipfile
@@ -184,9 +183,9 @@ def test_muscle_parameters_are_the_skeletons(root, skeleton):
         assert u == 0.1  # the default excitation
         assert float(p["a_start"][1]) == pytest.approx(u / (beta + (1.0 - beta) * u), rel=1e-15)
     muscles = var["GaitSkeleton"]["muscles"]
-    assert re.search(r"(\d+) = external", muscles.description).group(1) == par["skeleton"]["muscles"][1]
+    assert str(ssp.item(muscles, "external")) == par["skeleton"]["muscles"][1]
     reactions = var["TibiaStress"]["reactions"]
-    assert re.search(r"(\d+) = chapter", reactions.description).group(1) == par["tibia"]["reactions"][1]
+    assert str(ssp.item(reactions, "chapter")) == par["tibia"]["reactions"][1]
     assert par["skeleton"]["muscles"][0] == par["tibia"]["reactions"][0] == "Integer"
 
 
@@ -264,8 +263,7 @@ def test_libcosim_steps_the_ssp_like_the_monolithic_model(package):
         assert sk[f"F_t_{m}"] > 0.0, f"skeleton input F_t_{m} was never fed"
     mono = Slave("GaitSkeleton", "monolithic")
     try:
-        internal = int(re.search(r"(\d+) = internal", mono.vars["muscles"].description).group(1))
-        mono.init(muscles=internal, **{f"u_{m}": 0.1 for m in MUSCLES})
+        mono.init(muscles="internal", **{f"u_{m}": 0.1 for m in MUSCLES})
         for _ in range(LIBCOSIM_STEPS):
             mono.step(1e-3)
         q_mono = [mono[f"q[{i}]"] for i in range(1, 9)]

@@ -35,6 +35,7 @@ import numpy as np
 
 from movesim.gait.controls import Controls
 from movesim.gait.names import EXCITATIONS
+from movesim.slave import enumeration_items
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_FMU = ROOT / "target" / "fmu" / "GaitSkeleton.fmu"
@@ -125,7 +126,7 @@ def compact(names) -> str:
 
 def _enum_value(var, item: str) -> int:
     """Mode parameters are Integer variables whose description lists '(1 = a, 2 = b)'."""
-    items = {name: int(k) for k, name in re.findall(r"(\d+) = (\w+)", var.description or "")}
+    items = enumeration_items(var)
     if item not in items:
         raise ModelMismatch(f"parameter {var.name} has no item {item!r} (description: {var.description!r})")
     return items[item]
