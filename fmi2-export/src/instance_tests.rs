@@ -385,6 +385,43 @@ fn every_function_in_every_state_follows_the_reference_rules() {
     }
 }
 
+/// The state a legal call of `function` in `s` leaves the instance in, with [`call_named`]'s arguments (all
+/// of which succeed), from the state machine of FMI 2.0.4 section 4.2.4: the set-up and end functions move
+/// along it, `fmi2Reset` goes back to `instantiated`, a step that succeeds stays in `stepComplete`, and the
+/// getters, setters and FMU-state functions stay where they are. `fmi2GetDirectionalDerivative`, refused with
+/// fmi2Error (not provided), leaves the instance in `error` (FMI 2.0 section 2.1.3).
+fn reference_state_after(function: &str, s: State) -> State {
+    match function {
+        "fmi2EnterInitializationMode" => State::InitializationMode,
+        "fmi2ExitInitializationMode" | "fmi2DoStep" => State::StepComplete,
+        "fmi2Terminate" => State::Terminated,
+        "fmi2Reset" => State::Instantiated,
+        "fmi2GetDirectionalDerivative" => State::Error,
+        _ => s,
+    }
+}
+
+#[test]
+fn every_legal_call_leaves_the_instance_in_the_state_of_the_standard() {
+    let with_state: Vec<&str> = crate::FMI2_FUNCTIONS.iter().copied().filter(|f| !WITHOUT_STATE.contains(f)).collect();
+    let mut legal_calls = 0;
+    for f in with_state {
+        for &s in reference_mask(f) {
+            let h = Harness::in_state(s);
+            let status = unsafe { call_named(f, h.c, h.time()) };
+            let expected = reference_state_after(f, s);
+            assert_eq!(h.state(), expected, "{f} in {} (status {status}): {:?}", s.name(), h.log());
+            if expected != State::Error {
+                assert_ne!(status, fmi2Error, "{f} in {}: {:?}", s.name(), h.log());
+            }
+            legal_calls += 1;
+        }
+    }
+    // the legal (function, state) pairs of the 30 functions: 6 + 1 + 1 + 1 + 2 + 6 (set-up to reset), 4 x 5
+    // getters, 4 x 3 setters, 6 x 6 FMU-state functions, 5 + 3 + 4 (derivatives), 1 + 0 (step, cancel), 5 x 3 status
+    assert_eq!(legal_calls, 113);
+}
+
 #[test]
 fn our_masks_are_the_reference_masks() {
     let ours: [(&str, Mask); 15] = [
