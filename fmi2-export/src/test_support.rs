@@ -26,7 +26,7 @@ pub fn callbacks(logger: FixedLogger, env: *mut c_void) -> fmi2CallbackFunctions
 }
 
 /// A logger that drops every message.
-pub unsafe extern "C" fn quiet(_: fmi2ComponentEnvironment, _: fmi2String, _: fmi2Status, _: fmi2String, _: fmi2String, _: *const c_char) {}
+pub extern "C" fn quiet(_: fmi2ComponentEnvironment, _: fmi2String, _: fmi2Status, _: fmi2String, _: fmi2String, _: *const c_char) {}
 
 /// The two masters a set-up is counted under: one that keeps the library loaded (100 instances), and one
 /// that loads it per instance (20), as FMPy's `FMU2Slave` does. (name, instances, loaded afresh for each)
