@@ -6,9 +6,9 @@
 //! table, [`html::documentation_html`] its documentation page.
 //!
 //! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
-//! [`description`] (the table's types) nothing but it;
-//! [`xml`] and [`html`] write from it; [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points)
-//! uses them all.
+//! [`description`] (the table's types) nothing but it; [`xml`] and [`html`] write from the description;
+//! [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe
+//! binaries' command line) use them.
 
 pub mod abi;
 pub mod capabilities;
