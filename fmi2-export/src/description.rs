@@ -4,6 +4,7 @@
 //! `modelDescription.xml` are all derived from a [`Description`], so the XML and the
 //! binary cannot drift apart.
 
+pub use crate::capabilities::Capabilities;
 use std::borrow::Cow;
 use std::fmt::Write as _;
 
@@ -31,6 +32,19 @@ pub enum Causality {
     Local,
 }
 
+impl Causality {
+    /// The standard's name, as the `causality` attribute writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
     Constant,
@@ -38,6 +52,19 @@ pub enum Variability {
     Tunable,
     Discrete,
     Continuous,
+}
+
+impl Variability {
+    /// The standard's name, as the `variability` attribute writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,6 +144,22 @@ pub struct Enumeration {
     pub items: &'static [(&'static str, &'static str)],
 }
 
+impl Enumeration {
+    /// The items with their values, "1 = massless, 2 = with_mass" with `eq` " = ": the one formatter of
+    /// them, for the variable's description in the XML (`eq` " = ", the form masters parse: the items are
+    /// nowhere else in it, see [`crate::xml`]), the HTML page and the refusals of `fmi2SetInteger` ("=").
+    pub fn item_list(&self, eq: &str) -> String {
+        let mut s = String::new();
+        for (k, (name, _)) in self.items.iter().enumerate() {
+            if k > 0 {
+                s.push_str(", ");
+            }
+            let _ = write!(s, "{}{}{}", k + 1, eq, name);
+        }
+        s
+    }
+}
+
 /// A unit with its exponents of the SI base units and a factor/offset to them
 /// (`value_in_base_units = factor * value + offset`).
 #[derive(Clone, Copy, Debug)]
@@ -180,31 +223,6 @@ pub struct DefaultExperiment {
     pub step_size: f64,
 }
 
-/// The capability flags of `<CoSimulation>` that depend on the model (FMI 2.0 section 4.3.1); the others
-/// are the export layer's, the same for every FMU ([`crate::xml::LAYER_CAPABILITIES`]). Declared here,
-/// once per model: the XML, the refusals of the entry points and their messages all read them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Capabilities {
-    /// The highest order of input derivatives the model uses (`fmi2SetRealInputDerivatives`; it reads
-    /// them with [`crate::Values::input_derivative`] in its `do_step`). 0: `canInterpolateInputs="false"`
-    /// and the function is refused; 1 or more: `canInterpolateInputs="true"`, and orders above this one are
-    /// refused (FMI 2.0 has no attribute for the order a slave interpolates with; the documentation says it).
-    pub input_derivative_order: u32,
-    /// `maxOutputDerivativeOrder`: `fmi2GetRealOutputDerivatives` answers orders 1 to this one through
-    /// [`crate::Model::output_derivatives`]; 0: the function is refused.
-    pub max_output_derivative_order: u32,
-}
-
-impl Capabilities {
-    /// Neither input nor output derivatives.
-    pub const NONE: Capabilities = Capabilities { input_derivative_order: 0, max_output_derivative_order: 0 };
-
-    /// `canInterpolateInputs`.
-    pub fn can_interpolate_inputs(&self) -> bool {
-        self.input_derivative_order > 0
-    }
-}
-
 /// Everything static about one FMU.
 #[derive(Clone, Debug)]
 pub struct Description {
@@ -215,7 +233,8 @@ pub struct Description {
     pub author: &'static str,
     pub version: &'static str,
     pub default_experiment: DefaultExperiment,
-    /// The model-dependent capability flags (input and output derivatives).
+    /// The model-dependent capability flags (input and output derivatives); the layer's are
+    /// [`crate::capabilities::LAYER`].
     pub capabilities: Capabilities,
     pub enumerations: Vec<Enumeration>,
     pub variables: Vec<Variable>,
@@ -239,9 +258,10 @@ pub struct Description {
 /// committed XML was stale still accepts the XML `cargo xtask fmu` packs with it).
 #[derive(Clone, Debug, Default)]
 pub struct DescriptionCache {
-    guid: std::sync::OnceLock<String>,
+    /// Written by [`Description::guid`] ([`crate::guid`]).
+    pub(crate) guid: std::sync::OnceLock<String>,
     valid: std::sync::OnceLock<Result<(), String>>,
-    ahead: Option<&'static str>,
+    pub(crate) ahead: Option<&'static str>,
 }
 
 impl DescriptionCache {
@@ -414,41 +434,6 @@ impl Description {
         self.variables.iter().find(|v| v.name == name)
     }
 
-    /// The GUID: a name-based UUID (v5) of the model description with the GUID left out,
-    /// so any change of the interface changes it.
-    pub fn guid(&self) -> &str {
-        self.guid_cache.guid.get_or_init(|| {
-            // uuid::Uuid::new_v5(&NAMESPACE_OID, xml): SHA-1 of the namespace and the text, the text hashed
-            // as it is written
-            use sha1::Digest;
-            struct Hashing(sha1::Sha1);
-            impl std::fmt::Write for Hashing {
-                fn write_str(&mut self, s: &str) -> std::fmt::Result {
-                    self.0.update(s.as_bytes());
-                    Ok(())
-                }
-            }
-            let mut h = Hashing(sha1::Sha1::new());
-            h.0.update(uuid::Uuid::NAMESPACE_OID.as_bytes());
-            crate::xml::write_model_description(&mut h, self, "");
-            let digest = h.0.finalize();
-            let bytes: [u8; 16] = digest[..16].try_into().expect("SHA-1 has 20 bytes");
-            format!("{{{}}}", uuid::Builder::from_sha1_bytes(bytes).into_uuid())
-        })
-    }
-
-    /// Whether `g` is this FMU's GUID: the one given ahead of time without computing anything, else the
-    /// computed [`Description::guid`] (see [`DescriptionCache`]).
-    pub fn guid_is(&self, g: &str) -> bool {
-        self.guid_cache.ahead == Some(g) || self.guid() == g
-    }
-
-    /// The GUID without computing it when it is known ahead of time (for serialized FMU states, which
-    /// [`Description::guid_is`] checks).
-    pub fn guid_fast(&self) -> &str {
-        self.guid_cache.ahead.unwrap_or_else(|| self.guid())
-    }
-
     /// A short plain-text table of the variables, for documentation.
     pub fn variable_table_text(&self) -> String {
         let mut s = String::new();
@@ -553,5 +538,18 @@ impl TableBuilder {
         self.next[k] += 1;
         self.variables.push(v);
         self.next[k] - 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Enumeration;
+
+    #[test]
+    fn enumeration_items_are_listed_with_their_values_from_one() {
+        let e = Enumeration { name: "E", description: "", items: &[("a", "first"), ("b", ""), ("with_mass", "")] };
+        assert_eq!(e.item_list(" = "), "1 = a, 2 = b, 3 = with_mass");
+        assert_eq!(e.item_list("="), "1=a, 2=b, 3=with_mass");
+        assert_eq!(Enumeration { items: &[("only", "")], ..e }.item_list(" = "), "1 = only");
     }
 }

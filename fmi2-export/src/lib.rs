@@ -3,14 +3,26 @@
 //! A model implements [`Model`] and declares its interface once as a [`Description`] (the
 //! variable table); [`export_fmi2!`] then emits the 34 FMI 2.0 common and co-simulation C entry
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
-//! table.
+//! table, [`html::documentation_html`] its documentation page.
+//!
+//! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
+//! [`description`] (the table's types) nothing but it; [`xml`] and [`html`] write from the description;
+//! [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe
+//! binaries' command line) use them.
 
 pub mod abi;
+pub mod capabilities;
+pub mod describe;
 pub mod description;
+pub mod guid;
+pub mod html;
 pub mod instance;
 pub mod logger;
+mod markup;
 pub mod resource;
 pub mod statics;
+#[cfg(any(test, feature = "test-support"))]
+pub mod test_support;
 pub mod xml;
 
 pub use description::*;
@@ -343,32 +355,12 @@ pub fn committed_model_description_is_current(d: &Description, crate_dir: &str) 
 #[macro_export]
 macro_rules! committed_guid {
     ($model_identifier:literal) => {{
-        const GUID: [u8; $crate::xml::GUID_LEN] =
-            $crate::xml::guid_in(include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/", $model_identifier, ".xml")));
+        const GUID: [u8; $crate::guid::GUID_LEN] =
+            $crate::guid::guid_in(include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/", $model_identifier, ".xml")));
         const S: &str = match ::core::str::from_utf8(&GUID) {
             Ok(s) => s,
             Err(_) => panic!("the committed GUID is not UTF-8"),
         };
         S
     }};
-}
-
-/// The `main` of each FMU crate's `<crate>-describe` binary, which `cargo xtask fmu` runs to get
-/// the generated files: `model-description` prints modelDescription.xml, `documentation` the
-/// HTML page (with `extra_html` about the model), `guid` the GUID.
-pub fn describe_main<M: Model>(extra_html: &str) {
-    let d = M::description();
-    if let Err(e) = d.validate() {
-        eprintln!("{}: invalid variable table: {}", d.model_identifier, e);
-        std::process::exit(1);
-    }
-    match std::env::args().nth(1).as_deref() {
-        Some("model-description") => print!("{}", xml::model_description(d, d.guid())),
-        Some("documentation") => print!("{}", xml::documentation_html(d, extra_html)),
-        Some("guid") => println!("{}", d.guid()),
-        _ => {
-            eprintln!("usage: {}-describe model-description | documentation | guid", d.model_identifier);
-            std::process::exit(2);
-        }
-    }
 }
