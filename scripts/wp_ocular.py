@@ -31,7 +31,7 @@ ZOH coupling error.  Each runner's curve is its Pareto front (wp_muscle.front); 
 log-log interpolation at --levels (wp_muscle.time_at).
 
 Output: out/wp_ocular.csv (one row per runner, amplitude and setting), out/wp_ocular.png, the tables on stdout.
-Run time: see the README (--quick: a smoke run).
+Run time: 27 s on 2 busy cores (load ~6) with the defaults (--quick, one amplitude: 8 s).
 
 Usage:
     .venv/bin/python scripts/wp_ocular.py [--repeats 5] [--amplitudes 10,30] [--quick] [--no-build]

@@ -35,7 +35,8 @@ and sigma_max / sigma_min) and per instantiate + initialise (fmi2Instantiate, th
 initialisation), medians of --repeats; in-process = the Rust runner fmu-steps (fmu-bench/src/bin/fmu-steps.rs),
 FMPy = the same unpacked FMU through FMPy.
 
-Output: out/wp_tibia.csv (one row per runner, case and N), out/wp_tibia.png, the table on stdout.
+Output: out/wp_tibia.csv (one row per runner, case and N), out/wp_tibia.png, the table on stdout.  Run time: 15 s
+on 2 busy cores (--quick: 3 s).
 
 Usage:
     .venv/bin/python scripts/wp_tibia.py [--repeats 5] [--sections 3,5,...] [--quick] [--no-build]
