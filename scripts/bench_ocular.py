@@ -1,8 +1,8 @@
 """Benchmark (not a test, no timing assertions): a 10 deg saccade over 0.2 s of the eye plant, three ways.
 
 (a) in-process: biomech::ocular::OcularPlant::advance at 0.1 ms steps, the code behind the FMU's
-    doStep, from `cargo run --release -p biomech --example ocular_bench` (fmu-bench/ is written for
-    the Musculotendon FMU's inputs and cannot drive this one without editing);
+    doStep, from `cargo run --release -p biomech --example ocular_bench` (the packaged FMU
+    in-process, through fmu-bench's fmu-steps runner, is in scripts/wp_ocular.py);
 (b) FMPy: the packaged target/fmu/OcularPlant.fmu, doStep at 0.1 ms + getReal(theta) per step;
 (c) scipy: the independent solve of the same ten equations (tests/test_ocular.py, ChapterEyePlant),
     Radau and LSODA at rtol = atol = 1e-9, output every 0.1 ms, with the FMU's pulse-step and

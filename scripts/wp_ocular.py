@@ -285,7 +285,7 @@ def main(argv=None) -> int:
                 th = rec["theta"]
                 _, th_lib = library(lib_exe, amp, h, T, 1, rtol=FMU_RTOL)
                 row("in-process", amp, w, max_err(th, ref[::k]), method="dopri5", rtol=FMU_RTOL, step=h,
-                    init_s=statistics.median(r["init_s"] for r in runs), fmu_vs_library_deg=max_err(th, th_lib))
+                    init_s=statistics.median(r["instantiate_s"] + r["init_s"] for r in runs), fmu_vs_library_deg=max_err(th, th_lib))
                 w, thf = fmpy_run(amp, h, T, args.repeats)
                 row("FMPy", amp, w / T, max_err(thf, ref[::k]), method="dopri5", rtol=FMU_RTOL, step=h,
                     fmu_vs_library_deg=max_err(thf, th_lib))
