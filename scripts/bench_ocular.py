@@ -4,7 +4,7 @@
     doStep, from `cargo run --release -p biomech --example ocular_bench` (the packaged FMU
     in-process, through fmu-bench's fmu-steps runner, is in scripts/wp_ocular.py);
 (b) FMPy: the packaged target/fmu/OcularPlant.fmu, doStep at 0.1 ms + getReal(theta) per step;
-(c) scipy: the independent solve of the same ten equations (tests/test_ocular.py, ChapterEyePlant),
+(c) scipy: the independent solve of the same ten equations (movesim/ocular_reference.py, ChapterEyePlant),
     Radau and LSODA at rtol = atol = 1e-9, output every 0.1 ms, with the FMU's pulse-step and
     initial state.
 
@@ -64,10 +64,8 @@ def fmpy_runs(amp: float, t_end: float, repeats: int):
 
 def scipy_runs(amp: float, t_end: float, repeats: int, method: str):
     import numpy as np
-    # The independent scipy model of the chapter's equations lives with its test (tests/test_ocular.py); until it
-    # moves into movesim (issue 12) the benchmark imports it from there.
-    sys.path.insert(0, str(ROOT / "tests"))
-    from test_ocular import ChapterEyePlant, START_OUTPUTS, pulse_step_of, run_fmu, solve_reference
+    from movesim.ocular import START_OUTPUTS, run_fmu
+    from movesim.ocular_reference import ChapterEyePlant, pulse_step_of, solve_reference
 
     r = run_fmu(amplitude=amp, t_end=H)  # the FMU's parameters, pulse-step and initial state
     plant = ChapterEyePlant(r.used)

@@ -17,7 +17,7 @@ converged reference of the same model.  Runners, all in the same run:
   master ZOH  the FMU with neural_input = inputs, its innervations n1, n2 set by the master at each communication
               point from the FMU's own pulse-step (its calculated parameters, sampled and held over the step): the
               coupling error of a master that drives the eye (in-process and FMPy)
-  scipy       tests/test_ocular.py's ChapterEyePlant (an independent Python transcription of the chapter's ten
+  scipy       movesim/ocular_reference.py's ChapterEyePlant (an independent Python transcription of the chapter's ten
               equations, written for that test; not the FMU's code), solve_ivp Radau and LSODA over rtol = atol,
               output every 0.1 ms, piecewise over the pulse-step's pieces; timed around solve_reference
 
@@ -86,7 +86,7 @@ def max_err(a, b) -> float:
 
 def zoh_rows(pulse_step, t_points):
     """The master's innervations (n1, n2) at the communication points t_points, to be held over each step: the
-    pulse-step (onset, width, initial, pulse, step, slide, slide_tau) of tests/test_ocular.pulse_step_of sampled
+    pulse-step (onset, width, initial, pulse, step, slide, slide_tau) of movesim.ocular_reference.pulse_step_of sampled
     right-continuously (the value just after t), the slide step + slide exp(-(t - t_off)/slide_tau) after the pulse,
     clipped to [0, 1] as the FMU does."""
     onset, width, initial, pulse, step, slide, slide_tau = pulse_step
@@ -196,9 +196,9 @@ def fmpy_run(amp, step, t_end, repeats, zoh=None):
 
 
 def scipy_setup(amp):
-    """The independent transcription of tests/test_ocular.py with the FMU's parameters, pulse-step and start state."""
-    sys.path.insert(0, str(ROOT / "tests"))
-    from test_ocular import START_OUTPUTS, ChapterEyePlant, pulse_step_of, run_fmu, solve_reference
+    """The independent transcription of movesim/ocular_reference.py with the FMU's parameters, pulse-step and start state."""
+    from movesim.ocular import START_OUTPUTS, run_fmu
+    from movesim.ocular_reference import ChapterEyePlant, pulse_step_of, solve_reference
 
     r = run_fmu(amplitude=amp, t_end=1e-4)
     plant = ChapterEyePlant(r.used)
@@ -430,7 +430,7 @@ def plot(path, pts, fronts, amps, runners, by, rtols, steps, h_show, split, leve
             q.set_ylabel("max |theta error| [deg]")
         q.set_title(f"error split, {amp:g} deg")
         q.legend(fontsize=6)
-    fig.suptitle("OcularPlant FMU: work-precision, against scipy solve_ivp of the same equations (tests/test_ocular.py)")
+    fig.suptitle("OcularPlant FMU: work-precision, against scipy solve_ivp of the same equations (movesim/ocular_reference.py)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
