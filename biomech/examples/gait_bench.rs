@@ -9,11 +9,18 @@
 //!   --repeats N      timed runs of each simulation (default 7)
 //!   --rhs-iters K    right-hand-side evaluations per timed batch (default 20000)
 //!   --only CASE      run just this case (e.g. for callgrind)
-//!   --rtol R         the integrator's relative tolerance (default: the model's, 1e-6, as the FMU)
+//!   --rtol R         the integrator's relative tolerance, atol = 0.01 R as the FMU's `rtol` sets
+//!                    them (default: the model's, 1e-6)
 //!   --method M       dopri5 | dop853 | radau5 (default: the model's, dopri5)
 //!   --dump PREFIX    write each simulation's q after every communication step (last run) to
 //!                    PREFIX<case>.txt, one line per step, for accuracy comparisons (and the
 //!                    integrator's step-size hint to PREFIX<case>_hint.txt)
+//!   --controls FILE  also run `controls_sim`: the monolithic model under time-varying excitations,
+//!                    as the FMU under a master: FILE has one line per communication point t_n,
+//!                    `t_n u_1 .. u_10` (held over the step to t_n+1) or `t_n u_1 .. u_10 du_1 .. du_10`
+//!                    (the rates as FMI input derivatives, u interpolated over the step); the last
+//!                    line's t is the end time (its u is not used). The start state is the FMU's:
+//!                    the 14 % state, every musculotendon in equilibrium at the steady activation of u(t_0)
 //! ```
 //!
 //! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
@@ -41,6 +48,7 @@ fn main() {
     let mut method = None;
     let mut dump = String::new();
     let mut only = String::new();
+    let mut controls = String::new();
     let mut it = std::env::args().skip(1);
     while let Some(k) = it.next() {
         let v = it.next().unwrap_or_else(|| die(&format!("{k} needs a value")));
@@ -54,6 +62,7 @@ fn main() {
             "--rtol" => rtol = Some(num(&v)),
             "--only" => only = v.clone(),
             "--dump" => dump = v.clone(),
+            "--controls" => controls = v.clone(),
             "--method" => {
                 method = Some(match v.as_str() {
                     "dopri5" => OdeMethod::Dopri5,
@@ -73,7 +82,7 @@ fn main() {
         if !(r > 0.0) {
             die("--rtol must be > 0");
         }
-        m.ode.rtol = r;
+        m.set_rtol(r); // as the FMU's rtol parameter: atol follows it
     }
     if let Some(me) = method {
         m.ode.method = me;
@@ -236,6 +245,87 @@ fn main() {
             Ok(())
         },
         &[&y0[..], &[0.0]].concat(),
+    );
+    if !controls.is_empty() && !skip("controls_sim") {
+        controls_sim(&m, &x0, &controls, repeats, &dump);
+    }
+}
+
+/// One line per communication point: (t_n, u(t_n), du/dt(t_n) or zeros).
+type ControlRow = (f64, [f64; N_MUSCLES], [f64; N_MUSCLES]);
+
+fn read_controls(path: &str) -> Vec<ControlRow> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|err| die(&format!("--controls {path}: {err}")));
+    let mut rows = Vec::new();
+    for (ln, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|x| x.parse::<f64>().unwrap_or_else(|_| die(&format!("--controls {path}:{}: not a number: {x}", ln + 1))))
+            .collect();
+        if v.len() != 1 + N_MUSCLES && v.len() != 1 + 2 * N_MUSCLES {
+            die(&format!("--controls {path}:{}: {} columns, want 11 or 21", ln + 1, v.len()));
+        }
+        let u = std::array::from_fn(|k| v[1 + k]);
+        let du = std::array::from_fn(|k| if v.len() > 1 + N_MUSCLES { v[1 + N_MUSCLES + k] } else { 0.0 });
+        if let Some(&(t_prev, _, _)) = rows.last() {
+            if !(v[0] > t_prev) {
+                die(&format!("--controls {path}:{}: times must increase", ln + 1));
+            }
+        }
+        rows.push((v[0], u, du));
+    }
+    if rows.len() < 2 {
+        die(&format!("--controls {path}: need at least two lines (a step)"));
+    }
+    rows
+}
+
+/// The monolithic model under the excitations of a --controls file, the FMU's doStep
+/// (`advance_monolithic_interpolated`, the step-size hint carried) at each communication point.
+fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump: &str) {
+    let rows = read_controls(path);
+    let u0 = rows[0].1;
+    let a0: [f64; N_MUSCLES] = std::array::from_fn(|k| steady_activation(u0[k], m.actuators[k].params().beta));
+    let y0 = m.monolithic_state(x0, &u0, &a0).unwrap_or_else(|err| die(&format!("controls start: {err}")));
+    let (mut times, mut reached, mut error) = (Vec::with_capacity(repeats), rows[0].0, String::new());
+    let mut traj: Vec<[f64; NQ]> = Vec::with_capacity(rows.len());
+    for rep in 0..repeats {
+        let record = !dump.is_empty() && rep + 1 == repeats;
+        traj.clear();
+        let (mut y, mut hint, mut sink) = (y0, 0.0, 0.0);
+        reached = rows[0].0;
+        error.clear();
+        let t0 = Instant::now();
+        for w in rows.windows(2) {
+            let ((t, u, du), t_next) = (w[0], w[1].0);
+            if let Err(err) = m.advance_monolithic_interpolated(&mut y, t, t_next - t, &u, &du, &mut hint) {
+                error = err.to_string();
+                break;
+            }
+            reached = t_next;
+            sink += y[4]; // read a state every step, as a master reads an output
+            if record {
+                traj.push(std::array::from_fn(|k| y[k]));
+            }
+        }
+        times.push(t0.elapsed().as_secs_f64());
+        black_box(sink);
+    }
+    if !dump.is_empty() {
+        let text: String = traj.iter().map(|q| q.iter().map(|v| format!("{v:.17e}")).collect::<Vec<_>>().join(" ") + "\n").collect();
+        std::fs::write(format!("{dump}controls_sim.txt"), text).unwrap_or_else(|err| die(&format!("--dump: {err}")));
+    }
+    let med = median(&times);
+    let span = reached - rows[0].0;
+    let per = if span > 0.0 { med / span } else { f64::NAN };
+    println!(
+        "{{\"case\": \"controls_sim\", \"steps\": {}, \"t_reached\": {reached}, \"runs_s\": [{}], \"median_s\": {med:.6e}, \
+         \"per_sim_s\": {per:.6e}, \"rtol\": {}, \"atol\": {}, \"error\": {:?}}}",
+        rows.len() - 1,
+        list(&times),
+        m.ode.rtol,
+        m.ode.atol,
+        error
     );
 }
 
