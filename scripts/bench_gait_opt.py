@@ -12,6 +12,7 @@ evaluation not spent evaluating.
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -74,9 +75,10 @@ def main() -> int:
 
     rows = []
     evaluate(problem, xs[0])  # the simulator is made on first use, not timed
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     evals = [evaluate(problem, x) for x in xs]
-    rows.append(("in-process, no Dask", split(evals, time.perf_counter() - t0, 1)))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    rows.append(("in-process, no Dask", split(evals, wall, 1)))
 
     for w in (1, 2):
         client, cluster, n = start_client(w)
@@ -99,6 +101,11 @@ def main() -> int:
         print(f"{name:24s} {r['runs_per_s']:8.1f} {r['per_eval_ms']:9.2f} {r['do_step_ms']:8.2f} {r['loop_ms']:9.2f} "
               f"{r['cost_ms']:7.2f} {r['dask_ms']:9.2f}" + (f"  ({r['failed']} failed)" if r["failed"] else ""))
     base, two = rows[0][1], rows[-1][1]
+    # CPU time is what a core gives when it is not shared: on this machine's 2 cores, shared with other jobs, the wall
+    # time per evaluation moves with their load, the CPU time much less
+    print(f"{PROG}: in-process, no Dask: {1e3 * cpu / len(xs):.1f} ms CPU time per evaluation, {len(xs) / cpu:.1f} half "
+          f"cycles per CPU-second (wall {len(xs) / wall:.1f} per second; load average {os.getloadavg()[0]:.1f} on "
+          f"{os.cpu_count()} cores)")
     print(f"{PROG}: simulation is {100 * base['do_step_ms'] / base['per_eval_ms']:.0f} % of an in-process evaluation; "
           f"2 workers give {two['runs_per_s'] / rows[1][1]['runs_per_s']:.2f}x the runs/s of 1 (2 cores shared with "
           "the scheduler and this process)")

@@ -18,7 +18,8 @@ A benchmark, not a test: nothing here asserts on time.  One run, three runners o
 
 Ours drives data/gait_controls.json (PCHIP through its nodes, movesim.gait.controls) over the half cycle,
 0.5928 s; OpenSim runs --opensim-t-end (0.5 s, as bench_gait.py).  Wall time per simulated second is over the
-whole run (median of --repeats); the error only over the first --window seconds, because the walk is open-loop
+whole run: the median of --repeats timing rounds, each over every setting of every runner in a shuffled order
+(the 2 cores are shared with other jobs: so the load falls on all runners alike); the error only over the first --window seconds, because the walk is open-loop
 unstable: a difference of two correct integrations grows by e about every 45 ms after 0.15 s (README, "Open-loop
 instability"), so later differences measure the instability's amplification of whatever error came first, not
 the solver.  The default window, 0.2 s, amplifies an error made at 0.15 s at most e^(0.05/0.045) = 3x; the
@@ -244,21 +245,27 @@ def osim_error(run, ref, window: float) -> float:
 class Ours:
     """Our runs over the half cycle, each once per (runner, rtol, step), and their errors over the window."""
 
-    def __init__(self, controls, duration, window, repeats, tmp):
-        self.c, self.T, self.W, self.repeats, self.tmp = controls, duration, window, repeats, tmp
+    def __init__(self, controls, duration, window, tmp):
+        self.c, self.T, self.W, self.tmp = controls, duration, window, tmp
         self.runs = {}
         self.ref = None  # (t of the reference's points incl. 0, q after t = 0, step)
 
-    def run(self, runner: str, rtol: float, step: float, repeats: int | None = None, duration: float | None = None):
+    def run(self, runner: str, rtol: float, step: float, repeats: int = 1, duration: float | None = None):
         key = (runner, rtol, step, duration)
         if key not in self.runs:
-            n = self.repeats if repeats is None else repeats
+            n = repeats
             T = self.T if duration is None else duration
             if runner == "FMPy":
                 self.runs[key] = fmpy_run(self.c, T, step, rtol, n)
             else:
                 self.runs[key] = inprocess(self.c, T, step, rtol, n, runner.endswith("rates"), self.tmp)
         return self.runs[key]
+
+    def sample(self, runner: str, rtol: float, step: float) -> float:
+        """One more timing of a setting (wall per simulated second); its q is that of the first run, bit for bit."""
+        if runner == "FMPy":
+            return fmpy_run(self.c, self.T, step, rtol, 1)[0]
+        return inprocess(self.c, self.T, step, rtol, 1, runner.endswith("rates"), self.tmp)[0]
 
     def errors(self, q, step: float, ref=None, window=None):
         """Per communication point in the window: (t, max joint-angle error [deg]) against the reference."""
@@ -278,7 +285,8 @@ class Ours:
 
 def main(argv=None) -> int:
     ap = Parser(prog=PROG, description=__doc__.split("\n")[0])
-    ap.add_argument("--repeats", type=positive_int, default=3, help="runs per point; median reported (default 3)")
+    ap.add_argument("--repeats", type=positive_int, default=None,
+                    help="timing rounds; the median per setting is reported (default 3, 1 with --quick)")
     ap.add_argument("--window", type=positive, default=0.2,
                     help="error window [s] from the start (default 0.2: before the walk's open-loop divergence dominates)")
     ap.add_argument("--ref-rtol", type=positive, default=1e-11, help="our reference rtol (default 1e-11)")
@@ -287,7 +295,7 @@ def main(argv=None) -> int:
     ap.add_argument("--opensim-t-end", type=positive, default=0.5, help="OpenSim's simulated time [s] (default 0.5, as bench_gait.py)")
     ap.add_argument("--opensim-ref-accuracy", type=positive, default=1e-10, help="OpenSim's reference accuracy (default 1e-10)")
     ap.add_argument("--levels", default="0.1,0.01,0.001,0.0001", help="error levels [deg] at which the ratios are read")
-    ap.add_argument("--quick", action="store_true", help="3 rtols x 3 steps, 3 OpenSim accuracies, 1 repeat (a smoke run)")
+    ap.add_argument("--quick", action="store_true", help="3 rtols x 3 steps, 3 OpenSim accuracies (a smoke run)")
     ap.add_argument("--no-build", action="store_true", help="do not run cargo build --example gait_bench")
     ap.add_argument("--out", default=str(ROOT / "out"), help="output directory (default out/)")
     args = ap.parse_args(argv)
@@ -296,7 +304,7 @@ def main(argv=None) -> int:
     except ValueError:
         ap.error(f"--levels: not a list of numbers: {args.levels!r}")
     rtols, steps, oacc = (QUICK["rtols"], QUICK["steps"], QUICK["osim"]) if args.quick else (RTOLS, STEPS, OSIM_ACC)
-    repeats = 1 if args.quick else args.repeats
+    repeats = args.repeats or (1 if args.quick else 3)
     t_start = time.perf_counter()
     load0 = os.getloadavg()[0]
     rows = []
@@ -320,9 +328,9 @@ def main(argv=None) -> int:
         for h in steps + [2 * args.ref_step]:
             on_ref(grid(W, h)[:-1], grid(W, args.ref_step), args.ref_step)
         tmp = tempfile.mkdtemp(prefix="wp-gait-")
-        ours = Ours(controls, T, W, repeats, tmp)
+        ours = Ours(controls, T, W, tmp)
         print(f"{PROG}: GaitSkeleton monolithic under {CONTROLS.name} ({T:g} s), error over the first {W:g} s; OpenSim "
-              f"gait10dof18musc forward {args.opensim_t_end:g} s; medians of {repeats}; load {load0:.1f} on {os.cpu_count()} cores")
+              f"gait10dof18musc forward {args.opensim_t_end:g} s; medians of {repeats} timing rounds; load {load0:.1f} on {os.cpu_count()} cores")
 
         # 0. the in-process runner is the FMU: the same q, bit for bit, at the FMU's defaults
         _, _, q_ip, _ = ours.run("in-process", 1e-6, 1e-3, 1)
@@ -357,14 +365,36 @@ def main(argv=None) -> int:
         rows.append(dict(runner="reference check OpenSim", accuracy=args.opensim_ref_accuracy, max_err_deg=oref_self,
                          note="vs accuracy x100"))
 
-        # 2. ours over rtol x step: in-process held and with the rates, FMPy held
+        # 2. every setting once (its q and a first time), then --repeats - 1 more timing rounds over all of them in
+        # a shuffled order, ours and OpenSim's alike, so that the machine's load (2 shared cores) falls on every
+        # runner evenly rather than on whichever ran while it was high; the time is the median of the rounds.
+        ours_runners = ("in-process", "in-process, rates", "FMPy")
+        settings = [(rn, r, h) for rn in ours_runners for h in steps for r in rtols] + [("OpenSim", acc, None) for acc in oacc]
+        walls, orun = {}, {}
+        for rn, r, h in settings:
+            if rn == "OpenSim":
+                orun[r] = osim_run(args.opensim_t_end, r, 1)
+                walls[(rn, r, h)] = [orun[r][0]]
+            else:
+                walls[(rn, r, h)] = [ours.run(rn, r, h, 1)[0]]
+        print(f"every setting once ({time.perf_counter() - t_start:.0f} s)", flush=True)
+        rng = np.random.default_rng(0)
+        for k in range(1, repeats):
+            for i in rng.permutation(len(settings)):
+                rn, r, h = settings[i]
+                walls[(rn, r, h)].append(osim_run(args.opensim_t_end, r, 1)[0] if rn == "OpenSim"
+                                         else ours.sample(rn, r, h))
+            print(f"timing round {k + 1} of {repeats} ({time.perf_counter() - t_start:.0f} s)", flush=True)
+        med = {key: statistics.median(v) for key, v in walls.items()}
+
         pts = {}  # runner -> [(err, time, setting)]
-        for runner in ("in-process", "in-process, rates", "FMPy"):
+        for runner in ours_runners:
             for h in steps:
                 _, _, q_tight, _ = ours.run(runner if runner != "FMPy" else "in-process", args.split_rtol, h, 1)
                 e_cpl = ours.max_err(q_tight, h)
                 for r in rtols:
-                    w, reached, q, err = ours.run(runner, r, h)
+                    _, reached, q, err = ours.run(runner, r, h, 1)
+                    w = med[(runner, r, h)]
                     e = ours.max_err(q, h)
                     t_i, e_i = ours.errors(q, h, (grid(T, h), q_tight, h))
                     e_int = float(np.max(e_i)) if len(t_i) and t_i[-1] >= W - 1e-9 else float("nan")
@@ -373,16 +403,13 @@ def main(argv=None) -> int:
                     rows.append(dict(runner=runner, rtol=r, step_s=h, wall_per_s_s=w, t_reached_s=reached,
                                      max_err_deg=e, err_integrator_deg=e_int if runner != "FMPy" else "",
                                      err_coupling_deg=e_cpl if runner != "FMPy" else "", note=err))
-            print(f"{runner} done: {len(rtols) * len(steps)} settings ({time.perf_counter() - t_start:.0f} s)", flush=True)
-
-        # 3. OpenSim over its accuracy
         for acc in oacc:
-            run = osim_run(args.opensim_t_end, acc, repeats)
+            run = orun[acc]
             e = osim_error(run, oref, W)
-            pts.setdefault("OpenSim", []).append((e, run[0], acc))
-            rows.append(dict(runner="OpenSim", accuracy=acc, wall_per_s_s=run[0], t_reached_s=run[1][-1], max_err_deg=e,
+            w = med[("OpenSim", acc, None)]
+            pts.setdefault("OpenSim", []).append((e, w, acc))
+            rows.append(dict(runner="OpenSim", accuracy=acc, wall_per_s_s=w, t_reached_s=run[1][-1], max_err_deg=e,
                              steps=len(run[1]) - 1, note=run[4]))
-        print(f"OpenSim done ({time.perf_counter() - t_start:.0f} s)", flush=True)
     except Fail as e:
         sys.stderr.write(f"{PROG}: error: {e}\n")
         return 1
@@ -403,7 +430,7 @@ def main(argv=None) -> int:
             ints = " ".join(f"{r:.0e}: {by[(runner, r, h)]['err_integrator_deg']:.1e}" for r in rtols)
             print(f"{runner:18s} {h * 1e3:4g} ms  coupling {by[(runner, rtols[0], h)]['err_coupling_deg']:.1e} | integrator {ints}")
     for runner in ("in-process", "in-process, rates"):
-        _, _, q, _ = ours.run(runner, 1e-6, 1e-3)
+        _, _, q, _ = ours.run(runner, 1e-6, 1e-3, 1)
         print(f"{runner}, rtol 1e-6 at 1 ms, max error over the first 0.15 / 0.2 / 0.25 s: "
               + " / ".join(f"{ours.max_err(q, 1e-3, window=w):.2e}" for w in SHOW_WINDOWS) + " deg")
 
