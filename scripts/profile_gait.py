@@ -17,7 +17,8 @@ drawn (it says so).
 
 Output: out/flame_gait.svg (the flame graph), out/flame_gait.folded (folded stacks), out/profile_gait.txt (the
 top functions by self share and by inclusive share, from the folded stacks, and the right-hand sides per step
-counted by callgrind on one half cycle, if valgrind is installed), printed too.
+counted by callgrind on one half cycle, if valgrind is installed, and per phase of the walk the stiffest eigenvalue
+of the right-hand side's Jacobian and the state it sits on, gait_bench --eigen-every), printed too.
 
 Usage:
     .venv/bin/python scripts/profile_gait.py [--repeats 40] [--freq 4000] [--top 25] [--step 0.001] [--rtol 1e-6]
@@ -25,6 +26,8 @@ Usage:
 from __future__ import annotations
 
 import collections
+import json
+import math
 import os
 import re
 import shutil
@@ -40,6 +43,8 @@ from movesim.cli import Parser, positive, positive_int  # noqa: E402
 PROG = "profile_gait.py"
 TARGET = ROOT / "target" / "profile"
 EXE = TARGET / "release" / "examples" / "gait_bench"
+# Phases of the half cycle [s] for the stiffness summary (swing heel strike at 44.7 %, t = 0.45 s)
+PHASES = [(0.0, 0.05), (0.05, 0.15), (0.15, 0.3), (0.3, 0.45), (0.45, 0.6)]
 
 
 class Fail(Exception):
@@ -127,6 +132,40 @@ def count_rhs(cf: Path, tmp: str, rtol: float):
     return None if n is None else (n, steps)
 
 
+STATE_NAMES = [f"q{i}" for i in range(1, 9)] + [f"qd{i}" for i in range(1, 9)]  # the monolithic state's order
+
+
+def state_name(k: int) -> str:
+    """Name of monolithic state k: q, qd, then the ten activations a_<m> and tendon forces F_t_<m>."""
+    from movesim.gait.names import MUSCLES
+
+    if k < 16:
+        return STATE_NAMES[k]
+    return f"a_{MUSCLES[k - 16]}" if k < 26 else f"F_t_{MUSCLES[k - 26]}"
+
+
+def stiffness(exe: Path, cf: Path, phases) -> list[str]:
+    """Per phase of the walk: the median and max of the Jacobian's largest |eigenvalue| (gait_bench --eigen-every 1,
+    every communication step), Dopri5's stability limit ~3.3 / |lambda| on its step, and the states whose diagonal
+    entry is the most negative there (how often)."""
+    r = subprocess.run([str(exe), "--only", "controls_sim", "--controls", str(cf), "--eigen-every", "1", "--repeats",
+                        "1"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise Fail(f"gait_bench --eigen-every failed: {last_line(r.stderr)}")
+    pts = [json.loads(x) for x in r.stdout.splitlines() if '"controls_eigen"' in x]
+    out = []
+    for a, b in phases:
+        sel = [d for d in pts if a <= d["t"] < b]
+        if not sel:
+            continue
+        lam = sorted(math.hypot(*d["eigenvalues"][0]) for d in sel)
+        med = lam[len(lam) // 2]
+        who = collections.Counter(state_name(d["diagonal"][0][0]) for d in sel).most_common(3)
+        out.append(f"{a:4.2f}-{b:4.2f} s: max |lambda| median {med:7.0f} 1/s, max {lam[-1]:7.0f}; Dopri5 step <= ~3.3/|lambda| "
+                   f"= {3.3e3 / med:5.2f} ms; stiffest state {', '.join(f'{n} ({c})' for n, c in who)}")
+    return out
+
+
 def short(name: str, width: int = 110) -> str:
     """A Rust symbol without its hash and generic noise, cut to width."""
     name = re.sub(r"::h[0-9a-f]{16}$", "", name)
@@ -165,6 +204,7 @@ def main(argv=None) -> int:
                            f"{last_line(r.stderr)}")
             run = next((x for x in r.stdout.splitlines() if x.startswith("{")), "")
             counted = count_rhs(cf, tmp, args.rtol)
+            stiff = stiffness(EXE, cf, PHASES)
             s = subprocess.run([perf, "script", "-i", str(data), "--no-inline"], capture_output=True, text=True)
             if s.returncode != 0:
                 raise Fail(f"perf script failed: {last_line(s.stderr)}")
@@ -203,6 +243,7 @@ def main(argv=None) -> int:
                      f"steps, {n / steps:.1f} per step (plus one checked evaluation at each step's end)")
     else:
         lines.append("(no valgrind/callgrind_annotate, or its output not understood: right-hand sides not counted)")
+    lines += ["", "stiffness along the walk (the monolithic Jacobian by forward differences at every step):"] + stiff
     lines += ["",
              f"top {args.top} by self share (the function's own code, inlined callees included):"]
     lines += [f"{100 * n / total:6.2f} %  {short(k)}" for k, n in own.most_common(args.top)]

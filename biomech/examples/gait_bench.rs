@@ -21,6 +21,11 @@
 //!                    (the rates as FMI input derivatives, u interpolated over the step); the last
 //!                    line's t is the end time (its u is not used). The start state is the FMU's:
 //!                    the 14 % state, every musculotendon in equilibrium at the steady activation of u(t_0)
+//!   --eigen-every K  with --controls: before the timed runs, every K communication steps, the four
+//!                    eigenvalues of largest modulus of the monolithic right-hand side's Jacobian (forward
+//!                    differences of `monolithic_derivatives`) and the states of the most negative
+//!                    diagonal entries, one `controls_eigen` JSON line each: where the stiffness that
+//!                    bounds an explicit integrator's step sits
 //! ```
 //!
 //! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
@@ -49,6 +54,7 @@ fn main() {
     let mut dump = String::new();
     let mut only = String::new();
     let mut controls = String::new();
+    let mut eigen_every = 0_usize;
     let mut it = std::env::args().skip(1);
     while let Some(k) = it.next() {
         let v = it.next().unwrap_or_else(|| die(&format!("{k} needs a value")));
@@ -63,6 +69,7 @@ fn main() {
             "--only" => only = v.clone(),
             "--dump" => dump = v.clone(),
             "--controls" => controls = v.clone(),
+            "--eigen-every" => eigen_every = num(&v).max(0.0) as usize,
             "--method" => {
                 method = Some(match v.as_str() {
                     "dopri5" => OdeMethod::Dopri5,
@@ -247,6 +254,9 @@ fn main() {
         &[&y0[..], &[0.0]].concat(),
     );
     if !controls.is_empty() && !skip("controls_sim") {
+        if eigen_every > 0 {
+            controls_eigen(&m, &x0, &controls, eigen_every);
+        }
         controls_sim(&m, &x0, &controls, repeats, &dump);
     }
 }
@@ -280,13 +290,56 @@ fn read_controls(path: &str) -> Vec<ControlRow> {
     rows
 }
 
+/// The monolithic start state of a --controls run (the FMU's initialization).
+fn controls_start(m: &GaitModel, x0: &[f64; NX], u0: &[f64; N_MUSCLES]) -> [f64; NXM] {
+    let a0: [f64; N_MUSCLES] = std::array::from_fn(|k| steady_activation(u0[k], m.actuators[k].params().beta));
+    m.monolithic_state(x0, u0, &a0).unwrap_or_else(|err| die(&format!("controls start: {err}")))
+}
+
+/// Along the --controls run, every `every` steps: the Jacobian of the monolithic right-hand side by
+/// forward differences, its four eigenvalues of largest modulus, and the four most negative diagonal
+/// entries with their state index (0-15 skeleton q, qd; 16-25 activations; 26-35 tendon forces).
+fn controls_eigen(m: &GaitModel, x0: &[f64; NX], path: &str, every: usize) {
+    use nalgebra::SMatrix;
+    let rows = read_controls(path);
+    let (mut y, mut hint) = (controls_start(m, x0, &rows[0].1), 0.0);
+    for (i, w) in rows.windows(2).enumerate() {
+        let ((t, u, du), t_next) = (w[0], w[1].0);
+        if i % every == 0 {
+            let Ok(f0) = m.monolithic_derivatives(&y, &u) else { break };
+            let mut j = SMatrix::<f64, NXM, NXM>::zeros();
+            for c in 0..NXM {
+                let d = 1e-7 * (1.0 + y[c].abs());
+                let mut yp = y;
+                yp[c] += d;
+                let Ok(fp) = m.monolithic_derivatives(&yp, &u) else { return };
+                for r in 0..NXM {
+                    j[(r, c)] = (fp[r] - f0[r]) / d;
+                }
+            }
+            let mut ev: Vec<(f64, f64)> = j.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
+            ev.sort_by(|a, b| b.0.hypot(b.1).total_cmp(&a.0.hypot(a.1)));
+            let mut diag: Vec<(f64, usize)> = (0..NXM).map(|k| (j[(k, k)], k)).collect();
+            diag.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let evs: Vec<String> = ev[..4].iter().map(|(re, im)| format!("[{re:.6e}, {im:.6e}]")).collect();
+            let dg: Vec<String> = diag[..4].iter().map(|(v, k)| format!("[{k}, {v:.6e}]")).collect();
+            println!(
+                "{{\"case\": \"controls_eigen\", \"t\": {t}, \"eigenvalues\": [{}], \"diagonal\": [{}]}}",
+                evs.join(", "),
+                dg.join(", ")
+            );
+        }
+        if m.advance_monolithic_interpolated(&mut y, t, t_next - t, &u, &du, &mut hint).is_err() {
+            break;
+        }
+    }
+}
+
 /// The monolithic model under the excitations of a --controls file, the FMU's doStep
 /// (`advance_monolithic_interpolated`, the step-size hint carried) at each communication point.
 fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump: &str) {
     let rows = read_controls(path);
-    let u0 = rows[0].1;
-    let a0: [f64; N_MUSCLES] = std::array::from_fn(|k| steady_activation(u0[k], m.actuators[k].params().beta));
-    let y0 = m.monolithic_state(x0, &u0, &a0).unwrap_or_else(|err| die(&format!("controls start: {err}")));
+    let y0 = controls_start(m, x0, &rows[0].1);
     let (mut times, mut reached, mut error) = (Vec::with_capacity(repeats), rows[0].0, String::new());
     let mut traj: Vec<[f64; NQ]> = Vec::with_capacity(rows.len());
     for rep in 0..repeats {
