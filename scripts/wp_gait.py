@@ -18,7 +18,8 @@ A benchmark, not a test: nothing here asserts on time.  One run, three runners o
 
 Ours drives data/gait_controls.json (PCHIP through its nodes, movesim.gait.controls) over the half cycle,
 0.5928 s; OpenSim runs --opensim-t-end (0.5 s, as bench_gait.py).  Wall time per simulated second is over the
-whole run: the median of --repeats timing rounds, each over every setting of every runner in a shuffled order
+whole run (and the CPU time, which the other jobs' load moves much less: gait_bench's thread, process_time()
+around the FMPy loop and OpenSim's integrate), the median of --repeats timing rounds, each over every setting of every runner in a shuffled order
 (the 2 cores are shared with other jobs: so the load falls on all runners alike); the error only over the first --window seconds, because the walk is open-loop
 unstable: a difference of two correct integrations grows by e about every 45 ms after 0.15 s (README, "Open-loop
 instability"), so later differences measure the instability's amplification of whatever error came first, not
@@ -155,7 +156,8 @@ def build() -> None:
 
 
 def inprocess(controls, duration: float, step: float, rtol: float, repeats: int, rates: bool, tmp: str):
-    """(median wall per simulated second [s], t_reached, q at the points after t = 0 [rad], error text)."""
+    """(median wall per simulated second [s], t_reached, q at the points after t = 0 [rad], error text, median CPU
+    time per simulated second [s])."""
     t = grid(duration, step)
     cf = Path(tmp) / "controls.txt"
     controls_file(cf, controls, t, rates)
@@ -165,17 +167,19 @@ def inprocess(controls, duration: float, step: float, rtol: float, repeats: int,
         raise Fail(f"gait_bench failed: {(p.stderr.strip().splitlines() or ['?'])[-1]}")
     d = next(json.loads(x) for x in p.stdout.splitlines() if x.startswith("{"))
     q = np.loadtxt(Path(tmp) / "run_controls_sim.txt", ndmin=2)
-    return d["median_s"] / d["t_reached"] if d["t_reached"] > 0 else float("nan"), d["t_reached"], q, d["error"]
+    per = (lambda x: x / d["t_reached"] if d["t_reached"] > 0 else float("nan"))  # noqa: E731
+    return per(d["median_s"]), d["t_reached"], q, d["error"], per(d["median_cpu_s"])
 
 
 def fmpy_run(controls, duration: float, step: float, rtol: float, repeats: int):
-    """The packaged FMU through FMPy, u(t_n) held: (median wall per simulated second, t_reached, q, error text)."""
+    """The packaged FMU through FMPy, u(t_n) held: (median wall per simulated second, t_reached, q, error text,
+    median CPU time per simulated second)."""
     from movesim.gait.names import EXCITATIONS, Q
     from movesim.slave import Slave
 
     t = grid(duration, step)
     U = controls.u(t[:-1])
-    walls, q, reached, error = [], None, 0.0, ""
+    walls, cpus, q, reached, error = [], [], None, 0.0, ""
     for _ in range(repeats):
         s = Slave("GaitSkeleton")
         try:
@@ -183,7 +187,7 @@ def fmpy_run(controls, duration: float, step: float, rtol: float, repeats: int):
             u_vr, q_vr = [s.vr(n) for n in EXCITATIONS], [s.vr(n) for n in Q]
             set_real, do_step, get_real = s.fmu.setReal, s.fmu.doStep, s.fmu.getReal
             rows, error, done = [], "", len(t) - 1
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 for k in range(len(t) - 1):
                     set_real(u_vr, list(U[k]))
@@ -192,19 +196,22 @@ def fmpy_run(controls, duration: float, step: float, rtol: float, repeats: int):
             except Exception as e:  # a discard ends the run: how far it got is reported
                 done, error = k, f"{type(e).__name__}: {e}"
             walls.append(time.perf_counter() - t0)
+            cpus.append(time.process_time() - c0)
             q, reached = np.array(rows), t[done]
         finally:
             s.close()
-    return statistics.median(walls) / reached if reached > 0 else float("nan"), reached, q, error
+    per = (lambda x: x / reached if reached > 0 else float("nan"))  # noqa: E731
+    return per(statistics.median(walls)), reached, q, error, per(statistics.median(cpus))
 
 
 # --- OpenSim -------------------------------------------------------------------------------------------
 def osim_run(t_end: float, accuracy: float, repeats: int, u: float = 0.1):
-    """(median wall of integrate per simulated second, step times, joint angles [rad] and speeds at them, error)."""
+    """(median wall of integrate per simulated second, step times, joint angles [rad] and speeds at them, error,
+    median CPU time of integrate per simulated second)."""
     import opensim as osim
 
     osim.Logger.setLevelString("error")
-    walls, out = [], None
+    walls, cpus, out = [], [], None
     for _ in range(repeats):
         model, state = opensim_model(u, "ik")
         mgr = osim.Manager(model)
@@ -213,12 +220,13 @@ def osim_run(t_end: float, accuracy: float, repeats: int, u: float = 0.1):
         state.setTime(0.0)
         mgr.initialize(state)
         error = ""
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             mgr.integrate(t_end)
         except Exception as e:
             error = " ".join(f"{type(e).__name__}: {e}".split())
         walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
         table = mgr.getStatesTable()
         labels = list(table.getColumnLabels())
         data = table.getMatrix().to_numpy()
@@ -230,7 +238,8 @@ def osim_run(t_end: float, accuracy: float, repeats: int, u: float = 0.1):
         tt = np.array(table.getIndependentColumn())
         out = (tt, data[:, [col[n][0] for n in OSIM_JOINTS]], data[:, [col[n][1] for n in OSIM_JOINTS]], error)
     reached = out[0][-1]
-    return (statistics.median(walls) / reached if reached > 0 else float("nan"),) + out
+    per = (lambda x: x / reached if reached > 0 else float("nan"))  # noqa: E731
+    return (per(statistics.median(walls)),) + out + (per(statistics.median(cpus)),)
 
 
 def osim_error(run, ref, window: float) -> float:
@@ -262,11 +271,14 @@ class Ours:
                 self.runs[key] = inprocess(self.c, T, step, rtol, n, runner.endswith("rates"), self.tmp)
         return self.runs[key]
 
-    def sample(self, runner: str, rtol: float, step: float) -> float:
-        """One more timing of a setting (wall per simulated second); its q is that of the first run, bit for bit."""
+    def sample(self, runner: str, rtol: float, step: float) -> tuple[float, float]:
+        """One more timing of a setting (wall and CPU time per simulated second); its q is that of the first run,
+        bit for bit."""
         if runner == "FMPy":
-            return fmpy_run(self.c, self.T, step, rtol, 1)[0]
-        return inprocess(self.c, self.T, step, rtol, 1, runner.endswith("rates"), self.tmp)[0]
+            r = fmpy_run(self.c, self.T, step, rtol, 1)
+        else:
+            r = inprocess(self.c, self.T, step, rtol, 1, runner.endswith("rates"), self.tmp)
+        return r[0], r[4]
 
     def errors(self, q, step: float, ref=None, window=None):
         """Per communication point in the window: (t, max joint-angle error [deg]) against the reference."""
@@ -334,8 +346,8 @@ def main(argv=None) -> int:
               f"gait10dof18musc forward {args.opensim_t_end:g} s; medians of {repeats} timing rounds; load {load0:.1f} on {os.cpu_count()} cores")
 
         # 0. the in-process runner is the FMU: the same q, bit for bit, at the FMU's defaults
-        _, _, q_ip, _ = ours.run("in-process", 1e-6, 1e-3, 1)
-        _, _, q_fm, _ = ours.run("FMPy", 1e-6, 1e-3, 1)
+        _, _, q_ip, _, _ = ours.run("in-process", 1e-6, 1e-3, 1)
+        _, _, q_fm, _, _ = ours.run("FMPy", 1e-6, 1e-3, 1)
         n = min(len(q_ip), len(q_fm))
         same = float(np.max(np.abs(q_ip[:n] - q_fm[:n])))
         print(f"in-process vs FMPy, rtol 1e-6 at 1 ms, {n} points: max |dq| = {same:.1e} rad"
@@ -344,12 +356,12 @@ def main(argv=None) -> int:
         # 1. references, each over the window only (ours also over the windows printed for comparison)
         W_ref = max(W, *SHOW_WINDOWS)
         t_ref = grid(W_ref, args.ref_step)
-        _, _, q_ref, err = ours.run("in-process, rates", args.ref_rtol, args.ref_step, 1, W_ref)
+        _, _, q_ref, err, _ = ours.run("in-process, rates", args.ref_rtol, args.ref_step, 1, W_ref)
         if err or len(q_ref) != len(t_ref) - 1:
             raise Fail(f"our reference stopped: {err}")
         ours.ref = (t_ref, q_ref, args.ref_step)
-        _, _, q_lo, _ = ours.run("in-process, rates", 100 * args.ref_rtol, 2 * args.ref_step, 1, W_ref)
-        _, _, q_held, _ = ours.run("in-process", args.ref_rtol, args.ref_step, 1, W_ref)
+        _, _, q_lo, _, _ = ours.run("in-process, rates", 100 * args.ref_rtol, 2 * args.ref_step, 1, W_ref)
+        _, _, q_held, _, _ = ours.run("in-process", args.ref_rtol, args.ref_step, 1, W_ref)
         ref_self = ours.max_err(q_lo, 2 * args.ref_step)
         ref_held = ours.max_err(q_held, args.ref_step)
         oref = osim_run(W, args.opensim_ref_accuracy, 1)
@@ -375,33 +387,40 @@ def main(argv=None) -> int:
         for rn, r, h in settings:
             if rn == "OpenSim":
                 orun[r] = osim_run(args.opensim_t_end, r, 1)
-                walls[(rn, r, h)] = [orun[r][0]]
+                walls[(rn, r, h)] = [(orun[r][0], orun[r][5])]
             else:
-                walls[(rn, r, h)] = [ours.run(rn, r, h, 1)[0]]
+                first = ours.run(rn, r, h, 1)
+                walls[(rn, r, h)] = [(first[0], first[4])]
         print(f"every setting once ({time.perf_counter() - t_start:.0f} s)", flush=True)
         rng = np.random.default_rng(0)
         for k in range(1, repeats):
             for i in rng.permutation(len(settings)):
                 rn, r, h = settings[i]
-                walls[(rn, r, h)].append(osim_run(args.opensim_t_end, r, 1)[0] if rn == "OpenSim"
-                                         else ours.sample(rn, r, h))
+                if rn == "OpenSim":
+                    o = osim_run(args.opensim_t_end, r, 1)
+                    walls[(rn, r, h)].append((o[0], o[5]))
+                else:
+                    walls[(rn, r, h)].append(ours.sample(rn, r, h))
             print(f"timing round {k + 1} of {repeats} ({time.perf_counter() - t_start:.0f} s)", flush=True)
-        med = {key: statistics.median(v) for key, v in walls.items()}
+        med = {key: statistics.median(w for w, _ in v) for key, v in walls.items()}
+        med_cpu = {key: statistics.median(c for _, c in v) for key, v in walls.items()}
 
-        pts = {}  # runner -> [(err, time, setting)]
+        pts, pts_cpu = {}, {}  # runner -> [(err, wall or CPU time, setting)]
         for runner in ours_runners:
             for h in steps:
-                _, _, q_tight, _ = ours.run(runner if runner != "FMPy" else "in-process", args.split_rtol, h, 1)
+                _, _, q_tight, _, _ = ours.run(runner if runner != "FMPy" else "in-process", args.split_rtol, h, 1)
                 e_cpl = ours.max_err(q_tight, h)
                 for r in rtols:
-                    _, reached, q, err = ours.run(runner, r, h, 1)
+                    _, reached, q, err, _ = ours.run(runner, r, h, 1)
                     w = med[(runner, r, h)]
                     e = ours.max_err(q, h)
                     t_i, e_i = ours.errors(q, h, (grid(T, h), q_tight, h))
                     e_int = float(np.max(e_i)) if len(t_i) and t_i[-1] >= W - 1e-9 else float("nan")
                     if np.isfinite(e):
                         pts.setdefault(runner, []).append((e, w, (r, h)))
-                    rows.append(dict(runner=runner, rtol=r, step_s=h, wall_per_s_s=w, t_reached_s=reached,
+                        pts_cpu.setdefault(runner, []).append((e, med_cpu[(runner, r, h)], (r, h)))
+                    rows.append(dict(runner=runner, rtol=r, step_s=h, wall_per_s_s=w, cpu_per_s_s=med_cpu[(runner, r, h)],
+                                     t_reached_s=reached,
                                      max_err_deg=e, err_integrator_deg=e_int if runner != "FMPy" else "",
                                      err_coupling_deg=e_cpl if runner != "FMPy" else "", note=err))
         for acc in oacc:
@@ -409,7 +428,9 @@ def main(argv=None) -> int:
             e = osim_error(run, oref, W)
             w = med[("OpenSim", acc, None)]
             pts.setdefault("OpenSim", []).append((e, w, acc))
-            rows.append(dict(runner="OpenSim", accuracy=acc, wall_per_s_s=w, t_reached_s=run[1][-1], max_err_deg=e,
+            pts_cpu.setdefault("OpenSim", []).append((e, med_cpu[("OpenSim", acc, None)], acc))
+            rows.append(dict(runner="OpenSim", accuracy=acc, wall_per_s_s=w, cpu_per_s_s=med_cpu[("OpenSim", acc, None)],
+                             t_reached_s=run[1][-1], max_err_deg=e,
                              steps=len(run[1]) - 1, note=run[4]))
     except Fail as e:
         sys.stderr.write(f"{PROG}: error: {e}\n")
@@ -420,6 +441,7 @@ def main(argv=None) -> int:
 
     runners = ["in-process", "in-process, rates", "FMPy", "OpenSim"]
     fronts = {rn: front([(e, w) for e, w, _ in pts.get(rn, [])]) for rn in runners}
+    fronts_cpu = {rn: front([(e, c) for e, c, _ in pts_cpu.get(rn, [])]) for rn in runners}
 
     # the error split
     by = {(r["runner"], r.get("rtol"), r.get("step_s")): r for r in rows}
@@ -431,33 +453,34 @@ def main(argv=None) -> int:
             ints = " ".join(f"{r:.0e}: {by[(runner, r, h)]['err_integrator_deg']:.1e}" for r in rtols)
             print(f"{runner:18s} {h * 1e3:4g} ms  coupling {by[(runner, rtols[0], h)]['err_coupling_deg']:.1e} | integrator {ints}")
     for runner in ("in-process", "in-process, rates"):
-        _, _, q, _ = ours.run(runner, 1e-6, 1e-3, 1)
+        _, _, q, _, _ = ours.run(runner, 1e-6, 1e-3, 1)
         print(f"{runner}, rtol 1e-6 at 1 ms, max error over the first 0.15 / 0.2 / 0.25 s: "
               + " / ".join(f"{ours.max_err(q, 1e-3, window=w):.2e}" for w in SHOW_WINDOWS) + " deg")
 
-    # ratios at equal error
-    print()
-    print("speed at equal error: wall time per simulated second [ms] read on each runner's front (log-log interpolation), "
-          "and OpenSim / ours")
-    hdr = (f"{'error [deg]':>11} | {'in-proc':>9} {'+rates':>9} {'FMPy':>9} {'OpenSim':>9} | {'OS/in-proc':>10} "
-           f"{'OS/+rates':>9} {'OS/FMPy':>8} | notes")
-    print(hdr)
-    print("-" * len(hdr))
-    for lv in levels:
-        got = {rn: time_at(fronts[rn], lv) for rn in runners}
-        cell = lambda rn: f"{got[rn][0] * 1e3:>9.1f}" if got[rn][0] is not None else f"{'-':>9}"  # noqa: E731
-        ratio = lambda rn: (f"{got['OpenSim'][0] / got[rn][0]:.2f}" if got[rn][0] and got["OpenSim"][0] else "-")  # noqa: E731
-        notes = "; ".join(f"{rn}: {got[rn][1]}" for rn in runners if got[rn][1])
-        print(f"{lv:>11.0e} | {cell('in-process')} {cell('in-process, rates')} {cell('FMPy')} {cell('OpenSim')} | "
-              f"{ratio('in-process'):>10} {ratio('in-process, rates'):>9} {ratio('FMPy'):>8} | {notes}")
-        rows.append(dict(runner="ratio at equal error", max_err_deg=lv,
-                         note="; ".join(f"{rn} {got[rn][0]:.4g} s/s" if got[rn][0] else f"{rn} -" for rn in runners)))
+    # ratios at equal error, by wall time (the brief's measure) and by CPU time (what a core gives when not shared)
+    for label, frs in (("wall time", fronts), ("CPU time", fronts_cpu)):
+        print()
+        print(f"speed at equal error by {label}: per simulated second [ms] read on each runner's front (log-log "
+              "interpolation), and OpenSim / ours")
+        hdr = (f"{'error [deg]':>11} | {'in-proc':>9} {'+rates':>9} {'FMPy':>9} {'OpenSim':>9} | {'OS/in-proc':>10} "
+               f"{'OS/+rates':>9} {'OS/FMPy':>8} | notes")
+        print(hdr)
+        print("-" * len(hdr))
+        for lv in levels:
+            got = {rn: time_at(frs[rn], lv) for rn in runners}
+            cell = lambda rn: f"{got[rn][0] * 1e3:>9.1f}" if got[rn][0] is not None else f"{'-':>9}"  # noqa: E731
+            ratio = lambda rn: (f"{got['OpenSim'][0] / got[rn][0]:.2f}" if got[rn][0] and got["OpenSim"][0] else "-")  # noqa: E731
+            notes = "; ".join(f"{rn}: {got[rn][1]}" for rn in runners if got[rn][1])
+            print(f"{lv:>11.0e} | {cell('in-process')} {cell('in-process, rates')} {cell('FMPy')} {cell('OpenSim')} | "
+                  f"{ratio('in-process'):>10} {ratio('in-process, rates'):>9} {ratio('FMPy'):>8} | {notes}")
+            rows.append(dict(runner=f"ratio at equal error, {label}", max_err_deg=lv,
+                             note="; ".join(f"{rn} {got[rn][0]:.4g} s/s" if got[rn][0] else f"{rn} -" for rn in runners)))
     print("('cheapest': every setting of that runner is more accurate than the level, its cheapest time is used: an upper "
           "bound on its time)")
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    cols = ["runner", "rtol", "step_s", "accuracy", "wall_per_s_s", "t_reached_s", "steps", "max_err_deg",
+    cols = ["runner", "rtol", "step_s", "accuracy", "wall_per_s_s", "cpu_per_s_s", "t_reached_s", "steps", "max_err_deg",
             "err_integrator_deg", "err_coupling_deg", "note"]
     with open(out / "wp_gait.csv", "w", newline="") as fh:
         wr = csv.DictWriter(fh, fieldnames=cols)

@@ -28,7 +28,7 @@
 //!                    bounds an explicit integrator's step sits
 //! ```
 //!
-//! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
+//! `controls_sim` also gives each run's CPU time (`cpu_s`, `median_cpu_s`; Linux). Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
 //! `monolithic_sim`) with every repeat's wall time, the median, and for simulations the
 //! simulated time reached and the wall time per simulated second. All start from the 14 % state
 //! (`initial_state_14pct`); the monolithic model starts with every musculotendon in equilibrium
@@ -341,6 +341,7 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
     let rows = read_controls(path);
     let y0 = controls_start(m, x0, &rows[0].1);
     let (mut times, mut reached, mut error) = (Vec::with_capacity(repeats), rows[0].0, String::new());
+    let mut cpu = Vec::with_capacity(repeats);
     let mut traj: Vec<[f64; NQ]> = Vec::with_capacity(rows.len());
     for rep in 0..repeats {
         let record = !dump.is_empty() && rep + 1 == repeats;
@@ -348,6 +349,7 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
         let (mut y, mut hint, mut sink) = (y0, 0.0, 0.0);
         reached = rows[0].0;
         error.clear();
+        let c0 = thread_cpu_s();
         let t0 = Instant::now();
         for w in rows.windows(2) {
             let ((t, u, du), t_next) = (w[0], w[1].0);
@@ -362,6 +364,7 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
             }
         }
         times.push(t0.elapsed().as_secs_f64());
+        cpu.push(thread_cpu_s() - c0);
         black_box(sink);
     }
     if !dump.is_empty() {
@@ -373,13 +376,24 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
     let per = if span > 0.0 { med / span } else { f64::NAN };
     println!(
         "{{\"case\": \"controls_sim\", \"steps\": {}, \"t_reached\": {reached}, \"runs_s\": [{}], \"median_s\": {med:.6e}, \
-         \"per_sim_s\": {per:.6e}, \"rtol\": {}, \"atol\": {}, \"error\": {:?}}}",
+         \"per_sim_s\": {per:.6e}, \"cpu_s\": [{}], \"median_cpu_s\": {:.6e}, \"rtol\": {}, \"atol\": {}, \"error\": {:?}}}",
         rows.len() - 1,
         list(&times),
+        list(&cpu),
+        median(&cpu),
         m.ode.rtol,
         m.ode.atol,
         error
     );
+}
+
+/// CPU time of this thread [s] (Linux: /proc/thread-self/schedstat, ns on the CPU), NaN elsewhere: on
+/// cores shared with other jobs the wall time includes the time spent waiting for one.
+fn thread_cpu_s() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|x| x.parse::<f64>().ok()))
+        .map_or(f64::NAN, |ns| ns * 1e-9)
 }
 
 fn median(v: &[f64]) -> f64 {
