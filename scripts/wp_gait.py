@@ -48,7 +48,7 @@ interpolation of the fronts at the error levels --levels (scripts/wp_muscle.py's
 
 Output: out/wp_gait.csv (one row per runner and setting), out/wp_gait.png (left: wall time per simulated second
 against max joint-angle error; right: the error split), the ratios on stdout.  Run time on 2 cores shared with
-other jobs (load 5-10): 305 s with --repeats 5, about 200 s with the default 3, 30-40 s with --quick.
+other jobs (load 5-10): 240-305 s with --repeats 5, about 150-200 s with the default 3, 30-40 s with --quick.
 
 Usage:
     .venv/bin/python scripts/wp_gait.py [--repeats 3] [--window 0.2] [--quick] [--no-build]
