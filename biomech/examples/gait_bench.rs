@@ -9,14 +9,26 @@
 //!   --repeats N      timed runs of each simulation (default 7)
 //!   --rhs-iters K    right-hand-side evaluations per timed batch (default 20000)
 //!   --only CASE      run just this case (e.g. for callgrind)
-//!   --rtol R         the integrator's relative tolerance (default: the model's, 1e-6, as the FMU)
+//!   --rtol R         the integrator's relative tolerance, atol = 0.01 R as the FMU's `rtol` sets
+//!                    them (default: the model's, 1e-6)
 //!   --method M       dopri5 | dop853 | radau5 (default: the model's, dopri5)
 //!   --dump PREFIX    write each simulation's q after every communication step (last run) to
 //!                    PREFIX<case>.txt, one line per step, for accuracy comparisons (and the
 //!                    integrator's step-size hint to PREFIX<case>_hint.txt)
+//!   --controls FILE  also run `controls_sim`: the monolithic model under time-varying excitations,
+//!                    as the FMU under a master: FILE has one line per communication point t_n,
+//!                    `t_n u_1 .. u_10` (held over the step to t_n+1) or `t_n u_1 .. u_10 du_1 .. du_10`
+//!                    (the rates as FMI input derivatives, u interpolated over the step); the last
+//!                    line's t is the end time (its u is not used). The start state is the FMU's:
+//!                    the 14 % state, every musculotendon in equilibrium at the steady activation of u(t_0)
+//!   --eigen-every K  with --controls: before the timed runs, every K communication steps, the four
+//!                    eigenvalues of largest modulus of the monolithic right-hand side's Jacobian (forward
+//!                    differences of `monolithic_derivatives`) and the states of the most negative
+//!                    diagonal entries, one `controls_eigen` JSON line each: where the stiffness that
+//!                    bounds an explicit integrator's step sits
 //! ```
 //!
-//! Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
+//! `controls_sim` also gives each run's CPU time (`cpu_s`, `median_cpu_s`; Linux). Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
 //! `monolithic_sim`) with every repeat's wall time, the median, and for simulations the
 //! simulated time reached and the wall time per simulated second. All start from the 14 % state
 //! (`initial_state_14pct`); the monolithic model starts with every musculotendon in equilibrium
@@ -41,6 +53,8 @@ fn main() {
     let mut method = None;
     let mut dump = String::new();
     let mut only = String::new();
+    let mut controls = String::new();
+    let mut eigen_every = 0_usize;
     let mut it = std::env::args().skip(1);
     while let Some(k) = it.next() {
         let v = it.next().unwrap_or_else(|| die(&format!("{k} needs a value")));
@@ -54,6 +68,8 @@ fn main() {
             "--rtol" => rtol = Some(num(&v)),
             "--only" => only = v.clone(),
             "--dump" => dump = v.clone(),
+            "--controls" => controls = v.clone(),
+            "--eigen-every" => eigen_every = num(&v).max(0.0) as usize,
             "--method" => {
                 method = Some(match v.as_str() {
                     "dopri5" => OdeMethod::Dopri5,
@@ -73,7 +89,7 @@ fn main() {
         if !(r > 0.0) {
             die("--rtol must be > 0");
         }
-        m.ode.rtol = r;
+        m.set_rtol(r); // as the FMU's rtol parameter: atol follows it
     }
     if let Some(me) = method {
         m.ode.method = me;
@@ -237,6 +253,147 @@ fn main() {
         },
         &[&y0[..], &[0.0]].concat(),
     );
+    if !controls.is_empty() && !skip("controls_sim") {
+        if eigen_every > 0 {
+            controls_eigen(&m, &x0, &controls, eigen_every);
+        }
+        controls_sim(&m, &x0, &controls, repeats, &dump);
+    }
+}
+
+/// One line per communication point: (t_n, u(t_n), du/dt(t_n) or zeros).
+type ControlRow = (f64, [f64; N_MUSCLES], [f64; N_MUSCLES]);
+
+fn read_controls(path: &str) -> Vec<ControlRow> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|err| die(&format!("--controls {path}: {err}")));
+    let mut rows = Vec::new();
+    for (ln, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|x| x.parse::<f64>().unwrap_or_else(|_| die(&format!("--controls {path}:{}: not a number: {x}", ln + 1))))
+            .collect();
+        if v.len() != 1 + N_MUSCLES && v.len() != 1 + 2 * N_MUSCLES {
+            die(&format!("--controls {path}:{}: {} columns, want 11 or 21", ln + 1, v.len()));
+        }
+        let u = std::array::from_fn(|k| v[1 + k]);
+        let du = std::array::from_fn(|k| if v.len() > 1 + N_MUSCLES { v[1 + N_MUSCLES + k] } else { 0.0 });
+        if let Some(&(t_prev, _, _)) = rows.last() {
+            if !(v[0] > t_prev) {
+                die(&format!("--controls {path}:{}: times must increase", ln + 1));
+            }
+        }
+        rows.push((v[0], u, du));
+    }
+    if rows.len() < 2 {
+        die(&format!("--controls {path}: need at least two lines (a step)"));
+    }
+    rows
+}
+
+/// The monolithic start state of a --controls run (the FMU's initialization).
+fn controls_start(m: &GaitModel, x0: &[f64; NX], u0: &[f64; N_MUSCLES]) -> [f64; NXM] {
+    let a0: [f64; N_MUSCLES] = std::array::from_fn(|k| steady_activation(u0[k], m.actuators[k].params().beta));
+    m.monolithic_state(x0, u0, &a0).unwrap_or_else(|err| die(&format!("controls start: {err}")))
+}
+
+/// Along the --controls run, every `every` steps: the Jacobian of the monolithic right-hand side by
+/// forward differences, its four eigenvalues of largest modulus, and the four most negative diagonal
+/// entries with their state index (0-15 skeleton q, qd; 16-25 activations; 26-35 tendon forces).
+fn controls_eigen(m: &GaitModel, x0: &[f64; NX], path: &str, every: usize) {
+    use nalgebra::SMatrix;
+    let rows = read_controls(path);
+    let (mut y, mut hint) = (controls_start(m, x0, &rows[0].1), 0.0);
+    for (i, w) in rows.windows(2).enumerate() {
+        let ((t, u, du), t_next) = (w[0], w[1].0);
+        if i % every == 0 {
+            let Ok(f0) = m.monolithic_derivatives(&y, &u) else { break };
+            let mut j = SMatrix::<f64, NXM, NXM>::zeros();
+            for c in 0..NXM {
+                let d = 1e-7 * (1.0 + y[c].abs());
+                let mut yp = y;
+                yp[c] += d;
+                let Ok(fp) = m.monolithic_derivatives(&yp, &u) else { return };
+                for r in 0..NXM {
+                    j[(r, c)] = (fp[r] - f0[r]) / d;
+                }
+            }
+            let mut ev: Vec<(f64, f64)> = j.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
+            ev.sort_by(|a, b| b.0.hypot(b.1).total_cmp(&a.0.hypot(a.1)));
+            let mut diag: Vec<(f64, usize)> = (0..NXM).map(|k| (j[(k, k)], k)).collect();
+            diag.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let evs: Vec<String> = ev[..4].iter().map(|(re, im)| format!("[{re:.6e}, {im:.6e}]")).collect();
+            let dg: Vec<String> = diag[..4].iter().map(|(v, k)| format!("[{k}, {v:.6e}]")).collect();
+            println!(
+                "{{\"case\": \"controls_eigen\", \"t\": {t}, \"eigenvalues\": [{}], \"diagonal\": [{}]}}",
+                evs.join(", "),
+                dg.join(", ")
+            );
+        }
+        if m.advance_monolithic_interpolated(&mut y, t, t_next - t, &u, &du, &mut hint).is_err() {
+            break;
+        }
+    }
+}
+
+/// The monolithic model under the excitations of a --controls file, the FMU's doStep
+/// (`advance_monolithic_interpolated`, the step-size hint carried) at each communication point.
+fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump: &str) {
+    let rows = read_controls(path);
+    let y0 = controls_start(m, x0, &rows[0].1);
+    let (mut times, mut reached, mut error) = (Vec::with_capacity(repeats), rows[0].0, String::new());
+    let mut cpu = Vec::with_capacity(repeats);
+    let mut traj: Vec<[f64; NQ]> = Vec::with_capacity(rows.len());
+    for rep in 0..repeats {
+        let record = !dump.is_empty() && rep + 1 == repeats;
+        traj.clear();
+        let (mut y, mut hint, mut sink) = (y0, 0.0, 0.0);
+        reached = rows[0].0;
+        error.clear();
+        let c0 = thread_cpu_s();
+        let t0 = Instant::now();
+        for w in rows.windows(2) {
+            let ((t, u, du), t_next) = (w[0], w[1].0);
+            if let Err(err) = m.advance_monolithic_interpolated(&mut y, t, t_next - t, &u, &du, &mut hint) {
+                error = err.to_string();
+                break;
+            }
+            reached = t_next;
+            sink += y[4]; // read a state every step, as a master reads an output
+            if record {
+                traj.push(std::array::from_fn(|k| y[k]));
+            }
+        }
+        times.push(t0.elapsed().as_secs_f64());
+        cpu.push(thread_cpu_s() - c0);
+        black_box(sink);
+    }
+    if !dump.is_empty() {
+        let text: String = traj.iter().map(|q| q.iter().map(|v| format!("{v:.17e}")).collect::<Vec<_>>().join(" ") + "\n").collect();
+        std::fs::write(format!("{dump}controls_sim.txt"), text).unwrap_or_else(|err| die(&format!("--dump: {err}")));
+    }
+    let med = median(&times);
+    let span = reached - rows[0].0;
+    let per = if span > 0.0 { med / span } else { f64::NAN };
+    println!(
+        "{{\"case\": \"controls_sim\", \"steps\": {}, \"t_reached\": {reached}, \"runs_s\": [{}], \"median_s\": {med:.6e}, \
+         \"per_sim_s\": {per:.6e}, \"cpu_s\": [{}], \"median_cpu_s\": {:.6e}, \"rtol\": {}, \"atol\": {}, \"error\": {:?}}}",
+        rows.len() - 1,
+        list(&times),
+        list(&cpu),
+        median(&cpu),
+        m.ode.rtol,
+        m.ode.atol,
+        error
+    );
+}
+
+/// CPU time of this thread [s] (Linux: /proc/thread-self/schedstat, ns on the CPU), NaN elsewhere: on
+/// cores shared with other jobs the wall time includes the time spent waiting for one.
+fn thread_cpu_s() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|x| x.parse::<f64>().ok()))
+        .map_or(f64::NAN, |ns| ns * 1e-9)
 }
 
 fn median(v: &[f64]) -> f64 {
