@@ -198,3 +198,23 @@ def reference_for(run: Run, t_eval=None, method="Radau", rtol=1e-9):
     plant = ChapterEyePlant(run.used)
     x0 = [run.start[k] for k in START_OUTPUTS]
     return solve_reference(plant, x0, pulse_step_of(run), run.t if t_eval is None else t_eval, method=method, rtol=rtol)
+
+
+def zoh_rows(pulse_step, t_points):
+    """The master's innervations (n1, n2) at the communication points t_points, to be held over each step: the
+    pulse-step (onset, width, initial, pulse, step, slide, slide_tau) of pulse_step_of sampled
+    right-continuously (the value just after t), the slide step + slide exp(-(t - t_off)/slide_tau) after the pulse,
+    clipped to [0, 1] as the FMU does."""
+    onset, width, initial, pulse, step, slide, slide_tau = pulse_step
+    t_off = onset + width
+    rows = []
+    for t in t_points:
+        if t < onset:
+            n = initial
+        elif t < t_off:
+            n = pulse
+        else:
+            e = math.exp(-(t - t_off) / slide_tau) if slide_tau > 0 else 0.0
+            n = [step[i] + slide[i] * e for i in range(2)]
+        rows.append([min(max(float(x), 0.0), 1.0) for x in n])
+    return rows

@@ -35,15 +35,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 from movesim.cli import Parser, positive, positive_int, run_main  # noqa: E402
+from movesim.bench import Fail  # noqa: E402
 
 PROG = "bench_cosim"
 T_END, H, U = 0.55, 1e-3, 0.1
 RUST = ROOT / "target" / "release" / "ssp-master"
 med = statistics.median
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
 
 
 def rust(ssp: Path, repeats: int, tmp: Path) -> dict:

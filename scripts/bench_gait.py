@@ -39,6 +39,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
+from movesim.bench import Fail  # noqa: E402
 from movesim.gait.names import MUSCLES  # noqa: E402
 
 PROG = "bench_gait.py"
@@ -50,10 +51,6 @@ RIGHT_HEEL_STRIKES = (0.6183, 1.8533)
 START_FRACTION = 0.14
 
 med = statistics.median
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
 
 
 def last_line(text: str) -> str:

@@ -46,13 +46,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
+from movesim.bench import Fail  # noqa: E402
 
 PROG = "bench_muscle.py"
 SLOWEST: dict[str, tuple] = {}  # contraction -> (slowest timed doStep [s], activation, t)
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
 
 
 # --- the Rust in-process runner ------------------------------------------------------------

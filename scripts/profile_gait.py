@@ -37,18 +37,14 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
+from movesim.bench import Fail  # noqa: E402
 
 PROG = "profile_gait.py"
 TARGET = ROOT / "target" / "profile"
 EXE = TARGET / "release" / "examples" / "gait_bench"
 # Phases of the half cycle [s] for the stiffness summary (swing heel strike at 44.7 %, t = 0.45 s)
 PHASES = [(0.0, 0.05), (0.05, 0.15), (0.15, 0.3), (0.3, 0.45), (0.45, 0.6)]
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
 
 
 def tool(name: str) -> str | None:

@@ -68,10 +68,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-from bench_gait import opensim_model  # noqa: E402
-from wp_muscle import front, time_at  # noqa: E402
+from bench_gait import opensim_model  # noqa: E402  (its sibling script)
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
+from movesim.bench import Fail, front, time_at  # noqa: E402
 
 PROG = "wp_gait.py"
 CONTROLS = ROOT / "data" / "gait_controls.json"
@@ -93,10 +92,6 @@ JOINT_GRADIENT = np.array([
 SHOW_WINDOWS = (0.15, 0.2, 0.25)  # our error over these windows is printed beside the chosen one
 OSIM_JOINTS = ["hip_flexion_r", "knee_angle_r", "ankle_angle_r", "hip_flexion_l", "knee_angle_l", "ankle_angle_l",
                "lumbar_extension"]
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
 
 
 # --- pure helpers ----------------------------------------------------------------------------------------

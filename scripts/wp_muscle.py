@@ -53,8 +53,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-from bench_muscle import CURVES_ENUM, Fail, run_fmpy, run_inprocess, runner_binary  # noqa: E402
+from bench_muscle import CURVES_ENUM, Fail, run_fmpy, run_inprocess, runner_binary  # noqa: E402  (its sibling script)
+from movesim.bench import every, front, max_err, time_at  # noqa: E402
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
 
 PROG = "wp_muscle.py"
@@ -68,42 +68,6 @@ OSIM_GRID = [(1e-3, acc) for acc in (1e-4, 1e-6, 1e-8, 1e-10)] + [(1e-2, acc) fo
 QUICK = dict(rtols=[1e-4, 1e-6, 1e-8], steps=[2e-4, 1e-3, 5e-3], osim=[(1e-3, 1e-6), (1e-2, 1e-6), (1e-2, 1e-9)])
 OSIM_REF_STEP = 1e-3  # OpenSim's reference output points
 T_END = 1.0
-
-
-def max_err(f, ref) -> float:
-    return float(np.max(np.abs(np.asarray(f) - np.asarray(ref))))
-
-
-def every(step: float, base: float) -> int:
-    k = step / base
-    if abs(k - round(k)) > 1e-9 or round(k) < 1:
-        raise Fail(f"step {step:g} is not a whole multiple of {base:g}")
-    return int(round(k))
-
-
-# --- Pareto fronts and reading them at equal error ----------------------------------------------------
-def front(points):
-    """Lower envelope of (error, time) points: sorted by error, each point cheaper than every more accurate one."""
-    out = []
-    for e, t in sorted(points):
-        if not out or t < out[-1][1]:
-            out.append((e, t))
-    return out
-
-
-def time_at(fr, level: float):
-    """(time, note) of front `fr` at error `level`, log-log interpolated; note '' if bracketed, 'floor' if the
-    front's best error is above the level (not reached: time None), 'cheapest' if every point is below it (the
-    cheapest point's time: an upper bound on the time needed)."""
-    if not fr:
-        return None, "no points"
-    es = np.log([p[0] for p in fr])
-    ts = np.log([p[1] for p in fr])
-    if level < fr[0][0]:
-        return None, f"not reached (best {fr[0][0]:.1e})"
-    if level >= fr[-1][0]:
-        return fr[-1][1], "cheapest"
-    return float(np.exp(np.interp(np.log(level), es, ts))), ""
 
 
 # --- the runners ---------------------------------------------------------------------------------------

@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import csv
 import json
-import math
 import statistics
 import subprocess
 import sys
@@ -51,8 +50,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-from wp_muscle import front, time_at  # noqa: E402
+from movesim.bench import Fail, every, front, last_line, max_err, time_at  # noqa: E402
+from movesim.ocular_reference import zoh_rows  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
 
 PROG = "wp_ocular.py"
@@ -63,45 +62,6 @@ SCIPY_STEP = 1e-4  # scipy's output points
 SCIPY_CHECK_RTOL = 1e-10  # Radau's check of scipy's reference (at 1e-11 Radau takes minutes: its Newton iterations)
 FMU_RTOL = 1e-8  # the FMU's fixed Dopri5 rtol = atol (biomech/src/ocular/params.rs)
 QUICK = dict(steps=[1e-4, 1e-3, 1e-2], rtols=[1e-4, 1e-6, 1e-8], scipy_rtols=[1e-4, 1e-8])
-
-
-class Fail(Exception):
-    """A one-line error for the user."""
-
-
-def last_line(text: str) -> str:
-    return (text.strip().splitlines() or ["?"])[-1]
-
-
-def every(step: float, base: float) -> int:
-    k = step / base
-    if abs(k - round(k)) > 1e-9 or round(k) < 1:
-        raise Fail(f"step {step:g} is not a whole multiple of {base:g}")
-    return int(round(k))
-
-
-def max_err(a, b) -> float:
-    return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
-
-
-def zoh_rows(pulse_step, t_points):
-    """The master's innervations (n1, n2) at the communication points t_points, to be held over each step: the
-    pulse-step (onset, width, initial, pulse, step, slide, slide_tau) of movesim.ocular_reference.pulse_step_of sampled
-    right-continuously (the value just after t), the slide step + slide exp(-(t - t_off)/slide_tau) after the pulse,
-    clipped to [0, 1] as the FMU does."""
-    onset, width, initial, pulse, step, slide, slide_tau = pulse_step
-    t_off = onset + width
-    rows = []
-    for t in t_points:
-        if t < onset:
-            n = initial
-        elif t < t_off:
-            n = pulse
-        else:
-            e = math.exp(-(t - t_off) / slide_tau) if slide_tau > 0 else 0.0
-            n = [step[i] + slide[i] * e for i in range(2)]
-        rows.append([min(max(float(x), 0.0), 1.0) for x in n])
-    return rows
 
 
 # --- the runners ---------------------------------------------------------------------------------------

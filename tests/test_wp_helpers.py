@@ -1,17 +1,15 @@
-"""The pure helpers of the work-precision benchmarks scripts/wp_ocular.py and scripts/wp_tibia.py (no FMU, no timing)."""
+"""The pure helpers of the work-precision benchmarks scripts/wp_ocular.py and scripts/wp_tibia.py (movesim.ocular_reference.zoh_rows,
+movesim.tibia_closed_form; no FMU, no timing)."""
 
 from __future__ import annotations
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from wp_ocular import zoh_rows  # noqa: E402
-from wp_tibia import F1, F2, LENGTH, TUBE, cantilever_loads, cantilever_sigma, interp_error  # noqa: E402
+from movesim.ocular_reference import zoh_rows
+from movesim.tibia_closed_form import F1, F2, LENGTH, TUBE, cantilever_loads, cantilever_sigma, interp_error
 
 # onset, width, initial, pulse (agonist, antagonist), step, slide, slide_tau
 PS = (0.1, 0.03, [0.06, 0.06], [1.0, 0.0], [0.2, 0.01], [-0.05, 0.0], 0.02)
