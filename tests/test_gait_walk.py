@@ -9,8 +9,10 @@ What the chapter's half cycle (14 % to 62 % of the right leg's cycle) must do, e
 * no FMU step fails in the walk (the monolithic run every figure comes from), in the monolithic runs at 2, 1
   and 0.5 ms, nor in the co-simulated runs at those steps: each reaches the end of the half cycle;
 * every fibre stays within 0.5-1.5 l0 (where the SIMM active force-length curve has force);
-* at heel strike and at flat foot the largest |sigma_zeta| on the tibia with the muscle forces exceeds the NM
-  one (joint reactions alone);
+* at heel strike and at flat foot the largest |sigma_zeta| on the tibia with the muscle forces (the contact
+  reading of the joint loads) exceeds the NM one (the joint reaction forces alone, the chapter's case);
+* the contact and net-joint-moment readings of the tibia's loads leave on it only the shank's weight and inertia,
+  the chapter's reading the muscles' torques too;
 * stress magnitudes: printed against the in-vivo range of REFERENCE-DATA section 4 (about 5-15 MPa in walking,
   tens of MPa at most) and asserted below 100 MPa anywhere over the half cycle: cortical bone's tensile
   strength is about 130 MPa (Reilly & Burstein 1975, longitudinal), so a walking stress above 100 MPa means a
