@@ -44,17 +44,17 @@ def report(res, timing, controls_path) -> list[str]:
                  f"(76 kg)")
     for k, pk in s["peak_abs_MPa"].items():
         lines.append(f"tibia at {k.replace('_', ' ')}: peak |sigma| {pk['with']:.1f} MPa with muscles, {pk['nm']:.1f} MPa NM "
-                     f"(ratio {s['stress_ratio'][k]:.2f}); net joint moments {pk['net']:.1f} MPa (with muscles / net "
-                     f"{s['stress_ratio_vs_net'][k]:.2f}); the chapter's reactions {pk['chapter']:.1f} MPa (over NM "
-                     f"{s['stress_ratio_chapter_reading'][k]:.2f})")
+                     f"(net joint moments; ratio {s['stress_ratio'][k]:.2f}); the chapter's NM (reaction forces only) "
+                     f"{pk['nm_chapter']:.1f} MPa (with muscles over it {s['stress_ratio_vs_chapter_nm'][k]:.2f}), its reactions "
+                     f"{pk['chapter']:.1f} MPa (over its NM {s['stress_ratio_chapter_reading'][k]:.2f})")
     tm = s["tension_MPa"]
     lines.append(f"peak tensile stress with muscles: flat foot {tm['with']['flat_foot']:.1f} vs heel strike "
                  f"{tm['with']['heel_strike']:.1f} MPa (ratio {tm['with']['flat_foot'] / tm['with']['heel_strike']:.2f}); "
                  f"NM {tm['nm']['flat_foot']:.1f} vs {tm['nm']['heel_strike']:.1f} MPa")
     ss = res.stress_series
     lines.append(f"over the half cycle (every 5 ms): tension {ss['contact_max'].max():.1f} MPa with muscles, "
-                 f"{ss['sigma_nm_max'].max():.1f} NM, {ss['net_max'].max():.1f} net joint moments; compression "
-                 f"{ss['contact_min'].min():.1f} / {ss['sigma_nm_min'].min():.1f} / {ss['net_min'].min():.1f} MPa")
+                 f"{ss['net_max'].max():.1f} NM, {ss['sigma_nm_max'].max():.1f} the chapter's NM; compression "
+                 f"{ss['contact_min'].min():.1f} / {ss['net_min'].min():.1f} / {ss['sigma_nm_min'].min():.1f} MPa")
     lines.append("fibre length l_m/l0 (min..max): " + ", ".join(f"{m} {lo:.2f}..{hi:.2f}"
                                                                for m, (lo, hi) in s["fibres"].items()))
     lines.append("EMG timing, mean u while the EMG is on / off (agreement of on/off): " + ", ".join(

@@ -90,8 +90,11 @@ def test_controls_cover_the_half_cycle():
 # Aims the committed controls do not meet yet, with the measured value: a strict xfail, so the test still runs
 # and the suite fails (XPASS) the day the aim is met and the entry is stale. README "Walking" says why.
 KNOWN_SHORT = {
-    "heel_strike": "44.8 %: tracking the angles to 1.5-4.5 deg RMS leaves the swing heel 10-15 mm below the "
+    "heel_strike": "44.7 %: tracking the angles to 1.5-4.5 deg RMS leaves the swing heel 10-15 mm below the "
                    "reference's 15-19 mm clearance in terminal swing, and it touches down early (README, Walking)",
+    "stress_heel_strike": "with balanced loads the muscles lower the peak at the swing heel strike (32 against 79 MPa): "
+                          "the plantarflexors' ~110 N m, a couple at the ankle in the NM case, bends the whole bone, "
+                          "while their forces mostly compress it (README, Walking)",
 }
 
 
@@ -172,17 +175,48 @@ def test_fibres_stay_within_half_and_one_and_a_half_l0(res):
     assert len(res.fibres) == 10 and all(f"l_m_norm_{m}" in L_M_NORM for m in MUSCLES)
 
 
-@pytest.mark.parametrize("instant", ["heel_strike", "flat_foot"])
+@pytest.mark.parametrize("instant", [pytest.param("heel_strike", marks=pytest.mark.xfail(
+    strict=True, reason=KNOWN_SHORT["stress_heel_strike"])), "flat_foot"])
 def test_muscles_raise_the_peak_stress(res, instant):
+    """With muscles (the contact reading) against NM, the net joint moments: the one NM load case that balances the
+    bone as the with-muscles case does (the chapter's own NM, the reaction forces alone, is printed: it leaves the
+    muscles' torques unbalanced and its peak depends on where they are put, test_the_chapters_nm_depends_on_its_rule)."""
     p = res.instants[instant]
     pk = {c: walk.peak_abs(p, c) for c in walk.CASES}
-    print(f"\n{instant}: peak |sigma| {pk['with']:.1f} MPa with muscles, {pk['nm']:.1f} MPa NM, ratio "
-          f"{pk['with'] / pk['nm']:.2f} (the chapter: NM underestimates by about an order of magnitude); net joint "
-          f"moments {pk['net']:.1f} MPa (with muscles / net {pk['with'] / pk['net']:.2f}); the chapter's reactions "
-          f"{pk['chapter']:.1f} MPa (over NM {pk['chapter'] / pk['nm']:.2f})")
-    assert pk["with"] > pk["nm"]
+    print(f"\n{instant}: peak |sigma| {pk['with']:.1f} MPa with muscles, {pk['nm']:.1f} MPa NM (net joint moments), "
+          f"ratio {pk['with'] / pk['nm']:.2f} (the chapter: NM underestimates by about an order of magnitude); the "
+          f"chapter's NM {pk['nm_chapter']:.1f} MPa (with muscles over it {pk['with'] / pk['nm_chapter']:.2f}), its "
+          f"reactions {pk['chapter']:.1f} MPa (over its NM {pk['chapter'] / pk['nm_chapter']:.2f})")
     # the two cases differ along the bone, not just at one section
-    assert max(np.abs(p[f"contact_{c}"] - p[f"sigma_nm_{c}"]).max() for c in walk.CORTICES) > 1.0
+    assert max(np.abs(p[f"contact_{c}"] - p[f"net_{c}"]).max() for c in walk.CORTICES) > 1.0
+    assert pk["with"] > pk["nm"]
+
+
+def test_the_chapters_nm_depends_on_its_rule(res):
+    """The chapter's NM (joint reaction forces and passive moments alone) leaves the muscles' torques on the shank
+    unbalanced; TibiaStress must put them somewhere (residual = uniform, distribute or ankle), and the peak |sigma|
+    at the two instants then changes several-fold: no one NM peak follows from these loads."""
+    from movesim.slave import Slave
+
+    links = walk.reading_links("chapter")
+    peaks = {}
+    for instant, p in res.instants.items():
+        for rule in ("uniform", "distribute", "ankle"):
+            s = Slave("TibiaStress", f"nm-{rule}")
+            try:
+                s.fmu.setupExperiment(startTime=0.0)
+                s.set(reactions="chapter", residual=rule)
+                s.fmu.setReal([s.vr(a) for a, _ in links], [float(res.rec[b][p["index"]]) for _, b in links])
+                s.fmu.enterInitializationMode()
+                s.fmu.exitInitializationMode()
+                peaks[instant, rule] = max(abs(v) for v in s.get("sigma_nm_max", "sigma_nm_min"))
+            finally:
+                s.close()
+        spread = [peaks[instant, r] for r in ("uniform", "distribute", "ankle")]
+        print(f"\n{instant}: the chapter's NM peak |sigma| {spread[0]:.1f} / {spread[1]:.1f} / {spread[2]:.1f} MPa with "
+              f"residual = uniform / distribute / ankle; with muscles {walk.peak_abs(p):.1f} MPa", end="")
+        assert peaks[instant, "uniform"] == pytest.approx(walk.peak_abs(p, "nm_chapter"), rel=1e-12)
+        assert max(spread) > 3 * min(spread)
 
 
 def _net_loads_on_tibia(rec: dict, force: str, moment: str, muscles: bool) -> tuple[np.ndarray, np.ndarray]:

@@ -228,7 +228,7 @@ def figure_stress(res, out: Path, instant: str, number: int) -> None:
     what = "heel strike" if instant == "heel_strike" else "flat foot"
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True, layout="constrained")
     styles = {"with": dict(color="k", lw=1.6), "nm": dict(color="k", lw=1.2, ls="--"),
-              "net": dict(color="tab:blue", lw=1.0, ls=":"), "chapter": dict(color="0.55", lw=1.0)}
+              "nm_chapter": dict(color="tab:blue", lw=1.0, ls=":"), "chapter": dict(color="0.55", lw=1.0)}
     for ax, c in zip(axes.flat, CORTICES):
         for case, st in styles.items():
             ax.plot(z, p[CASES[case] + c], label=CASE_LABELS[case], **st)
@@ -241,8 +241,8 @@ def figure_stress(res, out: Path, instant: str, number: int) -> None:
     axes[0, 0].legend(fontsize=7)
     fig.suptitle(f"Figure {number}: axial normal stress along the stance tibia at {what} "
                  f"(t = {p['time']:.3f} s, {p['percent']:.1f} % of the cycle)\n"
-                 f"peak |sigma| {peak_abs(p, 'with'):.1f} MPa with muscles, {peak_abs(p, 'nm'):.1f} MPa NM, "
-                 f"{peak_abs(p, 'net'):.1f} MPa net joint moments, {peak_abs(p, 'chapter'):.1f} MPa chapter's reactions",
+                 f"peak |sigma| {peak_abs(p, 'with'):.1f} MPa with muscles, {peak_abs(p, 'nm'):.1f} MPa NM (net joint "
+                 f"moments); the chapter's NM {peak_abs(p, 'nm_chapter'):.1f}, its reactions {peak_abs(p, 'chapter'):.1f} MPa",
                  fontsize=10)
     stem = f"gait_fig{number}_tibia_stress_{instant}"
     fig.savefig(out / f"{stem}.png", dpi=110)
@@ -256,8 +256,8 @@ def figure_peak_stress(res, out: Path) -> None:
     s = res.stress_series
     pct = s["cycle_percent"]
     fig, ax = plt.subplots(figsize=(10, 5), layout="constrained")
-    series = {"with": "contact_", "nm": "sigma_nm_", "net": "net_"}
-    styles = {"with": dict(lw=1.5), "nm": dict(lw=1.2, ls="--"), "net": dict(lw=1.0, ls=":")}
+    series = {"with": "contact_", "nm": "net_", "nm_chapter": "sigma_nm_"}
+    styles = {"with": dict(lw=1.5), "nm": dict(lw=1.2, ls="--"), "nm_chapter": dict(lw=1.0, ls=":")}
     for case, pre in series.items():
         ax.plot(pct, s[pre + "max"], color="tab:red", label=f"peak tension, {CASE_LABELS[case]}", **styles[case])
         ax.plot(pct, s[pre + "min"], color="tab:blue", label=f"peak compression, {CASE_LABELS[case]}", **styles[case])

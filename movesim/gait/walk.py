@@ -194,9 +194,9 @@ def fibre_ranges(rec: dict) -> dict:
 # * net: the joint reaction forces with the net joint moments (the muscles as joint torques), no muscle force: the
 #   loads of a torque-driven inverse dynamics, balanced in the same way. The NM case of Figures 15 and 16.
 # * chapter: the reaction forces and the passive moments only, the chapter's R_k1, R_k2 for each attached muscle
-#   (reactions = chapter). These leave the muscles' torques on the shank unbalanced (54-63 N m in the walk), so the
-#   residual is spread as a force and a couple per length (residual = uniform, the rule of before issue 14); its
-#   with-muscles and NM cases are the sigma_* and sigma_nm_* of the figures' CSVs, for comparison.
+#   (reactions = chapter). These leave the muscles' torques on the shank unbalanced (median 61 N m, up to 95 N m,
+#   over the walk), so the residual is spread as a force and a couple per length (residual = uniform, the rule of
+#   before issue 14); its NM and with-muscles cases are drawn for comparison (CASES nm_chapter, chapter).
 READINGS = ("contact", "net", "chapter")
 
 
@@ -309,13 +309,14 @@ def tibia_stress(rec: dict, instants: dict, every: float = STRESS_EVERY) -> tupl
     return prof, series
 
 
-# The stress cases at an instant (profile keys <prefix><cortex>): with muscles, the contact reading; NM, the chapter's
-# (the joint reaction forces alone); and, for comparison, the net joint moments (NM balanced by the muscles' torques
-# as couples) and the chapter's reading with its muscle reactions.
-CASES = {"with": "contact_", "nm": "sigma_nm_", "net": "net_", "chapter": "sigma_"}
+# The stress cases at an instant (profile keys <prefix><cortex>): with muscles, the contact reading; NM, the net joint
+# moments (the muscles as torques at the joints: without muscle forces, the one NM load case that balances the bone);
+# and, for comparison, the chapter's own NM (the joint reaction forces alone: what it leaves unbalanced, the muscles'
+# torques, spread by residual = uniform; its peak depends on that rule, see the README) and its reading with muscles.
+CASES = {"with": "contact_", "nm": "net_", "nm_chapter": "sigma_nm_", "chapter": "sigma_"}
 CASE_LABELS = {"with": "with muscles (joint contact forces and muscle forces)",
-               "nm": "NM (joint reaction forces only, the chapter's)",
-               "net": "net joint moments (muscles as joint torques)",
+               "nm": "NM: net joint moments (muscles as joint torques)",
+               "nm_chapter": "NM, the chapter's: joint reaction forces only",
                "chapter": "with muscles, the chapter's reactions R_k1, R_k2"}
 
 
@@ -429,8 +430,8 @@ class WalkResult:
         s = {"rms_deg": self.rms_deg, "heel_strike_percent": self.events["heel_strike_percent"],
              "flat_foot_percent": self.events["flat_foot_percent"], "flat_foot_rule": self.events["flat_foot_rule"],
              "grf_mean_bw": self.grf_mean_bw, "stress_ratio": self.stress_ratios(),
-             "stress_ratio_vs_net": self.stress_ratios("net"),
-             "stress_ratio_chapter_reading": self.stress_ratios("nm", "chapter"),
+             "stress_ratio_vs_chapter_nm": self.stress_ratios("nm_chapter"),
+             "stress_ratio_chapter_reading": self.stress_ratios("nm_chapter", "chapter"),
              "peak_abs_MPa": {k: {c: peak_abs(p, c) for c in CASES} for k, p in self.instants.items()},
              "tension_MPa": {c: {k: peak_tension(p, c) for k, p in self.instants.items()} for c in CASES},
              "fibres": self.fibres}

@@ -584,7 +584,7 @@ impl GaitModel {
                     _ => continue,
                 };
                 let d = sub(to, at);
-                let f = scale(f_t[k] / norm(d), d);
+                let f = scale(f_t[k] / norm(d).max(1e-12), d);
                 foot = add(foot, f);
                 foot_muscle_moment = add(foot_muscle_moment, cross(sub(at, ankle), f));
             }
@@ -794,6 +794,53 @@ mod tests {
             worst_chapter = worst_chapter.max(norm(dm));
         }
         assert!(worst_chapter > 10.0, "the chapter's reading unbalanced by {worst_chapter} N m only");
+    }
+
+    /// The contact reading muscle by muscle, where the balance above cannot tell: the soleus alone (a straight line
+    /// from the tibia to the calcaneus, no knee model) pulls the tibia and the foot equally and oppositely, so the
+    /// ankle contact gains minus its force on the tibia, the knee force stays the reaction force, and no couple is
+    /// left at the knee; and the stance foot's own free body (the contact force from the tibia, the ground, the
+    /// soleus' pull, its weight) balances its m a.
+    #[test]
+    fn the_soleus_alone_loads_the_contact_as_a_straight_line() {
+        let m = GaitModel::new().unwrap();
+        let soleus = m.geometry.iter().position(|g| g.name == "soleus" && g.leg == Leg::Stance).unwrap();
+        let slot = m.tibia_attachments.iter().position(|a| a.muscle == soleus).unwrap();
+        let p = &m.skeleton.p;
+        for s in [0.0, 0.1, -0.15] {
+            let mut x = initial_state_14pct();
+            for i in 0..NQ {
+                x[i] += s * (i as f64 - 3.5) / 10.0;
+                x[NQ + i] += s * (1.0 + i as f64);
+            }
+            let mut f_t = [0.0; N_MUSCLES];
+            f_t[soleus] = 2000.0;
+            let r = m.report(&x, &f_t).unwrap();
+            let (c, t) = (r.tibia.contact, r.tibia);
+            let f_sol = t.muscle_force[slot];
+            assert!(norm(f_sol) > 1999.0, "{f_sol:?}");
+            let tol = 1e-9 * 2000.0;
+            assert!(norm(sub(sub(c.ankle_force, t.ankle_force), scale(-1.0, f_sol))) < tol, "ankle {:?}", c.ankle_force);
+            assert!(norm(sub(c.knee_force, t.knee_force)) < tol, "knee {:?} vs {:?}", c.knee_force, t.knee_force);
+            // the knee moment is the passive one and the hinge's off-axis part: nothing about the knee axis xi
+            assert!((c.knee_moment[2] - t.knee_moment[2]).abs() < 1e-9 * 2000.0, "{:?} vs {:?}", c.knee_moment, t.knee_moment);
+            // the foot: from the tibia -contact, the soleus -f_sol, the ground and gravity give m a
+            let (q, u) = split(&x);
+            let tr = eom::trig(&q);
+            let k = eom::SEGMENT_COM[eom::ST_FOOT];
+            let jac = eom::point_jacobians_trig(p, &tr);
+            let bias = eom::point_accel_bias_trig(p, &tr, &u);
+            let o = t.orientation;
+            let to_global = |v: [f64; 3]| -> [f64; 3] { std::array::from_fn(|i| (0..3).map(|c| o[i][c] * v[c]).sum()) };
+            let e = &r.evaluation;
+            let ground = add(e.toe_force, e.loads.stance_heel_force);
+            let loads = add(add(scale(-1.0, to_global(c.ankle_force)), scale(-1.0, to_global(f_sol))), ground);
+            for i in 0..3 {
+                let a: f64 = (0..NQ).map(|j| jac[k][i][j] * e.udot[j]).sum::<f64>() + bias[k][i];
+                let weight = if i == 2 { -p.st_foot_m * p.g } else { 0.0 };
+                assert!((loads[i] + weight - p.st_foot_m * a).abs() < 1e-9 * 2000.0, "foot {i}: {loads:?}");
+            }
+        }
     }
 
     #[test]

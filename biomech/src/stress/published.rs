@@ -40,10 +40,12 @@
 //! I_max = π a b³ (1 − k⁴)/4, I_min = π a³ b (1 − k⁴)/4. So b/a = √(I_max/I_min), and with
 //! q = 4π √(I_max I_min) / A² (= 1 for a solid ellipse, the least any section can have),
 //! k² = (q − 1)/(q + 1). The published q is 1.04–1.07: the tibia's triangular section holds its area a little
-//! further out than an ellipse, and the small hole (2–3.5 % of the outer ellipse) carries that. The hole is
+//! further out than an ellipse, and the small hole (1.8–3.5 % of the outer ellipse) carries that. The hole is
 //! not the medullary canal. Between the stations A, I_max, I_min and θ are interpolated linearly in ζ/L; the
-//! stations are taken at ζ/L = 0.20 … 0.80 (the maximum length of the data ≈ the joint-centre length here);
-//! outside 0.20–0.80 (no data: the metaphyses) the section is that of the nearest station.
+//! stations are taken at ζ/L = 0.20 … 0.80 of the joint-centre length L; outside 0.20–0.80 (no data: the
+//! metaphyses) the section is that of the nearest station. The sections are the published ones, not scaled: the
+//! bones of the data have a mean maximum length of 355.5 mm, this model's shank (knee to ankle centre) 442.8 mm,
+//! 25 % longer (a bone scaled to it isometrically would have A 1.55 and I 2.4 times the published values).
 
 use super::geometry::{self, P2};
 use super::tibia::Side;
@@ -114,7 +116,7 @@ impl Equivalent {
             return Err(StressError::BadGeometry(format!("{}: need positive values with I_max > I_min: {p:?}", what())));
         }
         let c = (p.i_x - p.i_y) / (p.i_max - p.i_min);
-        // |I_x − I_y| can exceed I_max − I_min only through the trace mismatch; a few % is refused.
+        // |I_x − I_y| can exceed I_max − I_min only through the trace mismatch; more than 1 % is refused.
         if c.abs() > 1.0 + 1e-2 {
             return Err(StressError::BadGeometry(format!("{}: |I_x − I_y| > I_max − I_min", what())));
         }
@@ -155,7 +157,7 @@ impl Equivalent {
     /// The annulus as rings of `n` vertices (`[η, ξ]`, m), outer and hole, centred at the origin: vertices equally
     /// spaced in the ellipse's parameter, on the ellipse scaled by [`polygon_scale`] so that the polygon's second
     /// moments are the ellipse's (a regular n-gon's second-moment tensor is isotropic, and the affine map to the
-    /// ellipse carries it over); its area then agrees to O(n⁻⁴), 2e-8 at n = 360.
+    /// ellipse carries it over); its area then agrees to O(n⁻⁴), 3e-10 relative at n = 360.
     pub fn rings(&self, side: Side, n: usize) -> Result<(Vec<P2>, Vec<P2>), StressError> {
         let (a, b, k) = self.semi_axes()?;
         let th = self.signed_theta(side);
