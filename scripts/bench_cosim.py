@@ -11,7 +11,7 @@ into a temporary folder unless --ssp is given), 0.55 s at 1 ms, constant excitat
     (load + instantiate) and the stepping timed apart;
 (c) the Python master (movesim.master on FMPy), Gauss-Seidel: the whole run() (unpack, load, instantiate, step);
 (d) the monolithic GaitSkeleton (muscles inside) through the Python master: the model itself, one FMU;
-(e) OpenSim 4.6's gait10dof18musc forward run (scripts/bench_gait.py's runner: 18 muscles, no ground contact,
+(e) OpenSim 4.6's gait10dof18musc forward run (movesim.opensim_gait, scripts/bench_gait.py's runner: 18 muscles, no ground contact,
     RungeKuttaMerson at accuracy 1e-4; it falls freely and reaches --opensim-t-end).
 
 Printed: wall time per simulated second and OpenSim's time over each runner's (above 1: faster than OpenSim).
@@ -126,7 +126,7 @@ def monolithic(repeats: int) -> dict:
 
 
 def opensim(t_end: float, repeats: int) -> dict:
-    from bench_gait import opensim_runs
+    from movesim.opensim_gait import opensim_runs
 
     return opensim_runs(t_end, U, 1e-4, "ik", repeats)
 

@@ -38,7 +38,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
-from movesim.bench import Fail  # noqa: E402
+from movesim.bench import Fail, last_line  # noqa: E402
 
 PROG = "profile_gait.py"
 TARGET = ROOT / "target" / "profile"
@@ -53,10 +53,6 @@ def tool(name: str) -> str | None:
         return found
     p = Path.home() / ".cargo" / "bin" / name
     return str(p) if p.exists() else None
-
-
-def last_line(text: str) -> str:
-    return (text.strip().splitlines() or ["?"])[-1]
 
 
 def build() -> None:
@@ -183,7 +179,7 @@ def main(argv=None) -> int:
         if perf is None:
             raise Fail("perf is not installed (Debian: apt-get install linux-perf)")
         from movesim.gait.controls import Controls
-        from wp_gait import controls_file, grid
+        from movesim.bench import controls_file, grid
 
         build()
         out.mkdir(parents=True, exist_ok=True)

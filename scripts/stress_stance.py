@@ -36,7 +36,7 @@ LOADS = {
 
 
 PEAKS = ("sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min")
-SHAFT = ("sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min")
+SHAFT = PEAKS  # the same peaks, over 20-80 % of L
 
 
 def peaks(section: str, loads: dict, side: str = "right", **params) -> dict:

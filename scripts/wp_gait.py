@@ -55,9 +55,11 @@ Usage:
 """
 from __future__ import annotations
 
+import atexit
 import csv
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -68,9 +70,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from bench_gait import opensim_model  # noqa: E402  (its sibling script)
+from movesim.opensim_gait import opensim_model  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
-from movesim.bench import Fail, front, time_at  # noqa: E402
+from movesim.bench import Fail, controls_file, front, grid, time_at  # noqa: E402
 
 PROG = "wp_gait.py"
 CONTROLS = ROOT / "data" / "gait_controls.json"
@@ -101,13 +103,6 @@ def joint_error_deg(q, q_ref) -> np.ndarray:
     return np.degrees(np.max(np.abs(d), axis=1))
 
 
-def grid(duration: float, step: float) -> np.ndarray:
-    """The communication points of movesim.gait.simulate.time_grid: whole steps, the last one shortened."""
-    from movesim.gait.simulate import time_grid
-
-    return time_grid(duration, step)
-
-
 def on_ref(t, t_ref, step_ref: float) -> np.ndarray:
     """Indices into the reference's points t_ref (a grid of step_ref) of the points t; Fail if one is not on it."""
     k = np.rint(np.asarray(t) / step_ref).astype(int)
@@ -127,22 +122,6 @@ def hermite(t, t_k, y_k, yd_k) -> np.ndarray:
 
 
 # --- our runners ---------------------------------------------------------------------------------------
-def controls_file(path: Path, controls, t: np.ndarray, rates: bool) -> None:
-    """gait_bench --controls: t_n, u(t_n) [, du/dt(t_n)] per communication point (u as the FMU gets it, clipped)."""
-    u = controls.u(t)
-    cols = [t[:, None], u]
-    if rates:
-        cols.append(pchip_rates(controls, t))  # the FMU clamps u + du (t - t_n) to [0, 1]
-    np.savetxt(path, np.hstack(cols), fmt="%.17e")
-
-
-def pchip_rates(controls, t: np.ndarray) -> np.ndarray:
-    """du/dt at t (points x 10) of the PCHIP through the nodes that movesim.gait.controls evaluates."""
-    from scipy.interpolate import PchipInterpolator
-
-    return PchipInterpolator(controls.node_times, controls.nodes, axis=1).derivative()(t).T
-
-
 def build() -> None:
     b = subprocess.run(["cargo", "build", "--release", "-q", "-p", "biomech", "--example", "gait_bench"], cwd=ROOT,
                        capture_output=True, text=True)
@@ -336,6 +315,7 @@ def main(argv=None) -> int:
         for h in steps + [2 * args.ref_step]:
             on_ref(grid(W, h)[:-1], grid(W, args.ref_step), args.ref_step)
         tmp = tempfile.mkdtemp(prefix="wp-gait-")
+        atexit.register(shutil.rmtree, tmp, ignore_errors=True)  # removed however the run ends
         ours = Ours(controls, T, W, tmp)
         print(f"{PROG}: GaitSkeleton monolithic under {CONTROLS.name} ({T:g} s), error over the first {W:g} s; OpenSim "
               f"gait10dof18musc forward {args.opensim_t_end:g} s; medians of {repeats} timing rounds; load {load0:.1f} on {os.cpu_count()} cores")

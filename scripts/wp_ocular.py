@@ -50,7 +50,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import Fail, every, front, last_line, max_err, time_at  # noqa: E402
+from movesim.bench import Fail, every, fmu_steps, front, last_line, max_err, release_binaries, time_at  # noqa: E402
 from movesim.ocular_reference import zoh_rows  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
 
@@ -66,41 +66,7 @@ QUICK = dict(steps=[1e-4, 1e-3, 1e-2], rtols=[1e-4, 1e-6, 1e-8], scipy_rtols=[1e
 
 # --- the runners ---------------------------------------------------------------------------------------
 def build(no_build: bool):
-    if not no_build:
-        for cmd in (["cargo", "build", "--release", "-q", "-p", "fmu-bench", "--bin", "fmu-steps"],
-                    ["cargo", "build", "--release", "-q", "-p", "biomech", "--example", "ocular_bench"]):
-            p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-            if p.returncode != 0:
-                raise Fail(f"{' '.join(cmd)} failed: {last_line(p.stderr)}")
-    exes = ROOT / "target" / "release" / "fmu-steps", ROOT / "target" / "release" / "examples" / "ocular_bench"
-    for e in exes:
-        if not e.exists():
-            raise Fail(f"{e} does not exist (run without --no-build)")
-    return exes
-
-
-def fmu_steps(exe, fmu_dir, sets: dict, step, t_end, repeats, record=("theta",), inputs=None):
-    """Runs fmu-steps; returns (list of JSON dicts, one per repeat, and {name: array} of the last repeat)."""
-    with tempfile.TemporaryDirectory(prefix="wp-ocular-") as d:
-        out = Path(d) / "rec.csv"
-        cmd = [str(exe), str(fmu_dir), "--step", repr(step), "--t-end", repr(t_end), "--repeats", str(repeats),
-               "--record", ",".join(record), "--csv", str(out)]
-        for k, v in sets.items():
-            cmd += ["--set", f"{k}={float(v)!r}"]
-        if inputs is not None:
-            names, rows = inputs
-            f = Path(d) / "in.csv"
-            f.write_text(",".join(names) + "\n" + "".join(",".join(repr(float(x)) for x in r) + "\n" for r in rows))
-            cmd += ["--inputs", str(f)]
-        p = subprocess.run(cmd, capture_output=True, text=True)
-        if p.returncode != 0:
-            raise Fail(f"fmu-steps failed: {last_line(p.stderr)}")
-        runs = [json.loads(line) for line in p.stdout.splitlines() if line.startswith("{")]
-        if any(r["warnings"] for r in runs):
-            raise Fail(f"fmu-steps: the FMU logged warnings ({p.stderr.strip()[:200]})")
-        header = out.read_text().split("\n", 1)[0].split(",")
-        data = np.atleast_2d(np.loadtxt(out, delimiter=",", skiprows=1))
-        return runs, {k: data[:, header.index(k)] for k in record}
+    return release_binaries(("fmu-steps", "ocular_bench"), no_build)
 
 
 def library(exe, amp, step, t_end, repeats, rtol=None, method=None):

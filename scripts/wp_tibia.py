@@ -52,8 +52,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from wp_ocular import fmu_steps  # noqa: E402  (its sibling script)
-from movesim.bench import Fail  # noqa: E402
+from movesim.bench import Fail, fmu_steps, release_binaries  # noqa: E402
 from movesim.tibia_closed_form import (CORTICES, LENGTH, cantilever_loads, cantilever_sigma, interp_error,  # noqa: E402
                                        peak, tube_parameters)
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
@@ -160,9 +159,7 @@ def main(argv=None) -> int:
         except ImportError as e:
             raise Fail(f"{e} (use the project venv: .venv/bin/python)")
         fmu_path("TibiaStress")
-        from wp_ocular import build
-
-        exe, _ = build(args.no_build)
+        exe, = release_binaries(("fmu-steps",), args.no_build)
         probe = Slave("TibiaStress", instance_name="probe")
         fmu_dir = probe.unzipdir
         probe.close()

@@ -1,7 +1,8 @@
 //! The GUID of an FMU: a hash of its modelDescription.xml, and reading it back out of a committed one.
 //!
 //! Apart from the description and the writer so that the dependencies run one way:
-//! [`crate::description`] (the table, importing nothing of the crate) ← [`crate::xml`] (writes it) ← this
+//! [`crate::description`] (the table; of the crate it imports only the capability flags, [`crate::capabilities`])
+//! ← [`crate::xml`] (writes it) ← this
 //! module (hashes what the writer writes).
 
 use crate::description::Description;

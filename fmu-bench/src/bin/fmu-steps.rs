@@ -2,8 +2,8 @@
 //! (scripts/wp_ocular.py, scripts/wp_tibia.py); `fmu-bench` (src/main.rs) is the Musculotendon's.
 //!
 //! Loads a packaged FMI 2.0 Co-Simulation FMU (the `.fmu` zip or an unpacked directory) with the fmi crate through
-//! ssp-master's library, as `fmu-bench` does (no FMU code linked), and per repeat: fmi2Instantiate, the `--set`
-//! variables, fmi2SetupExperiment, fmi2Enter/ExitInitializationMode, then n = round(t_end / step) communication
+//! ssp-master's library, as `fmu-bench` does (no FMU code linked), and per repeat: fmi2Instantiate,
+//! fmi2SetupExperiment, the `--set` variables, fmi2Enter/ExitInitializationMode, then n = round(t_end / step) communication
 //! steps, each: the next row of `--inputs` (if given) set at t_i, fmi2DoStep(t_i, step), fmi2GetReal of the
 //! `--record` variables. Three clocks (std::time::Instant): instantiation, initialisation (setup, the sets, enter
 //! and exit), and the stepping loop (sets, doStep, getReal: what any master does per step).
