@@ -1,6 +1,6 @@
 """The four FMUs in the Modelica Association's reference importer fmusim (Reference-FMUs), against FMPy.
 
-The cases are those of scripts/fmusim_check.py: each FMU in co-simulation to its stop time with fmusim's
+The cases are those of movesim/fmusim.py (scripts/fmusim_check.py runs them): each FMU in co-simulation to its stop time with fmusim's
 call trace replayed against the FMI 2.0 state machine and every output compared with FMPy's run of the same
 FMU, step and inputs (the same doubles, up to fmusim's 16-digit CSV), and a bad start value and a bad input
 that must end in fmusim with an error status and our message in its log. They need an fmusim binary in
@@ -10,18 +10,13 @@ fmusim is built outside this repository (README). The state-machine checker itse
 
 from __future__ import annotations
 
-import importlib.util
 import os
-import sys
 
 import pytest
 
-from support import ROOT, fmu_path
+from support import fmu_path
 
-_spec = importlib.util.spec_from_file_location("fmusim_check", ROOT / "scripts" / "fmusim_check.py")
-fc = importlib.util.module_from_spec(_spec)
-sys.modules["fmusim_check"] = fc  # its dataclasses look their module up there
-_spec.loader.exec_module(fc)
+import movesim.fmusim as fc
 
 FMUSIM = os.environ.get("FMUSIM")
 needs_fmusim = pytest.mark.skipif(
