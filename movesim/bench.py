@@ -5,6 +5,8 @@ equal error. Nothing here times anything or asserts on timings."""
 from __future__ import annotations
 
 import json
+import os
+import time
 import subprocess
 import tempfile
 from pathlib import Path
@@ -127,3 +129,107 @@ def pchip_rates(controls, t: np.ndarray) -> np.ndarray:
     from scipy.interpolate import PchipInterpolator
 
     return PchipInterpolator(controls.node_times, controls.nodes, axis=1).derivative()(t).T
+
+
+# --- the Musculotendon runners of the Millard benchmark (scripts/bench_muscle.py, scripts/wp_muscle.py) ---------------
+CURVES_ENUM = {"chapter": 1, "thelen2003": 2, "millard2012": 3, "degroote2016": 4}
+SLOWEST: dict[str, tuple] = {}  # contraction -> (slowest timed doStep [s], activation, t)
+
+
+# --- the Rust in-process runner ------------------------------------------------------------
+def runner_binary(build: bool) -> Path:
+    exe = ROOT / "target" / "release" / "fmu-bench"
+    if build:
+        r = subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "fmu-bench"],
+                           cwd=ROOT, capture_output=True, text=True)
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["(no output)"])[-1]
+            raise Fail(f"cargo build -p fmu-bench failed: {last}")
+    if not exe.exists():
+        raise Fail(f"{exe} is missing (run without --no-build)")
+    return exe
+
+
+def run_inprocess(exe: Path, unzipdir: str, contraction: str, activations, repeats: int,
+                  step: float, rtol: float | None = None, sets: dict | None = None, u_is_a: bool = False,
+                  accel: bool = False):
+    """Runs fmu-bench once for all activations; returns {a: (list of wall_s, F_t array)}. `sets`: FMU
+    variables by name (fmu-bench --set), `u_is_a`: excitation u = a (the OpenSim sets)."""
+    with tempfile.TemporaryDirectory(prefix="fmu-bench-csv-") as d:
+        cmd = [str(exe), unzipdir, "--contraction", contraction,
+               "--activations", ",".join(f"{a:g}" for a in activations),
+               "--repeats", str(repeats), "--step", f"{step:g}", "--csv", d]
+        if rtol is not None:
+            cmd += ["--rtol", f"{rtol:g}"]
+        for k, x in (sets or {}).items():
+            cmd += ["--set", f"{k}={x:.17g}"]
+        if u_is_a:
+            cmd += ["--u-is-a"]
+        if accel:
+            cmd += ["--path-acceleration"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["(no output)"])[-1]
+            raise Fail(f"fmu-bench failed: {last}")
+        if r.stderr.strip():  # FMU log messages with status >= Warning
+            for line in r.stderr.strip().splitlines()[:5]:
+                print(f"  note (fmu-bench stderr): {line}")
+        walls: dict[float, list[float]] = {}
+        slowest = (0.0, None, None)
+        for line in r.stdout.splitlines():
+            rec = json.loads(line)
+            walls.setdefault(round(rec["activation"], 6), []).append(rec["wall_s"])
+            if rec.get("max_step_s", 0.0) > slowest[0]:
+                slowest = (rec["max_step_s"], rec["activation"], rec["t_max_step"])
+        SLOWEST[contraction] = max(SLOWEST.get(contraction, (0.0,)), slowest, key=lambda x: x[0])
+        out = {}
+        for a in activations:
+            trace = np.loadtxt(os.path.join(d, f"{contraction}_a{a:.2f}.csv"), delimiter=",", skiprows=1)
+            out[a] = (walls[round(a, 6)], trace[:, 1])
+        return out
+
+
+# --- FMPy -----------------------------------------------------------------------------------
+def run_fmpy(contraction: str, a: float, step: float, t_end: float = 1.0, sets: dict | None = None, u_is_a: bool = False,
+             accel: bool = False):
+    """One run of the FMU through FMPy; returns (wall of the stepping loop, F_t array). `sets`, `u_is_a`, `accel` (the
+    path's acceleration as v_mt's derivative): as run_inprocess."""
+    from movesim.slave import Slave
+    from movesim.millard import L0, millard_path
+    from movesim.activation import steady_excitation
+
+    s = Slave("Musculotendon", instance_name="bench")
+    try:
+        n = int(round(t_end / step))
+        t = np.arange(n + 1) * step
+        l, v = millard_path(t)
+        l, v = l.tolist(), v.tolist()
+        s.fmu.setupExperiment(startTime=0.0)
+        s.set(contraction=contraction, **(sets or {}))
+        beta = s.start("beta")  # no fmi2Get* before initialization mode: the XML start value
+        s.set(u=a if u_is_a else steady_excitation(a, beta), a_start=a, l_mt=l[0], v_mt=v[0])
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        fmu = s.fmu
+        inputs = [s.vr("l_mt"), s.vr("v_mt")]
+        out = [s.vr("F_t")]
+        force = [0.0] * (n + 1)
+        force[0] = fmu.getReal(out)[0]
+        acc = (-0.5 * L0 * (2 * np.pi) ** 2 * np.sin(2 * np.pi * t)).tolist()
+        vr_v = [inputs[1]]
+        if accel:
+            fmu.setRealInputDerivatives(vr_v, [1], [acc[0]])
+        t0 = time.perf_counter()
+        for i in range(1, n + 1):
+            fmu.doStep(currentCommunicationPoint=(i - 1) * step, communicationStepSize=step)
+            fmu.setReal(inputs, [l[i], v[i]])
+            if accel:
+                fmu.setRealInputDerivatives(vr_v, [1], [acc[i]])
+            force[i] = fmu.getReal(out)[0]
+        wall = time.perf_counter() - t0
+        return wall, np.asarray(force)
+    finally:
+        s.close()
+
+
+# --- OpenSim --------------------------------------------------------------------------------

@@ -65,7 +65,7 @@ def run_ours(contraction: str, a: float, step: float):
 
 
 def run_theirs(a: float, step: float):
-    from opensim_millard import run_millard as osim_run
+    from movesim.opensim_millard import run_millard as osim_run
 
     series, _ = osim_run(a, step=step)
     return series["time"], series["tendon_force"], series["l_mt"]

@@ -53,8 +53,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from bench_muscle import CURVES_ENUM, Fail, run_fmpy, run_inprocess, runner_binary  # noqa: E402  (its sibling script)
-from movesim.bench import every, front, max_err, time_at  # noqa: E402
+from movesim.bench import CURVES_ENUM, Fail, every, front, max_err, run_fmpy, run_inprocess, runner_binary, time_at  # noqa: E402
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
 
 PROG = "wp_muscle.py"
