@@ -24,6 +24,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use fmu_bench::{positive, usage, Usage};
 use std::rc::Rc;
 use std::time::Instant;
 
@@ -68,24 +70,6 @@ struct Args {
     repeats: usize,
     csv: Option<PathBuf>,
     verbose: bool,
-}
-
-/// A usage error (exit code 2) or --help (exit code 0, the text).
-enum Usage {
-    Help,
-    Error(String),
-}
-
-fn usage(msg: impl std::fmt::Display) -> Usage {
-    Usage::Error(msg.to_string())
-}
-
-fn positive(flag: &str, v: std::ffi::OsString) -> Result<f64, Usage> {
-    let s = v.to_string_lossy();
-    match s.parse::<f64>() {
-        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
-        _ => Err(usage(format!("{flag} must be a positive number, got {s:?}"))),
-    }
 }
 
 fn parse_args() -> Result<Args, Usage> {
@@ -337,24 +321,7 @@ fn run_one(lib: &Rc<Library>, vrs: &Vrs, sets: &Sets, beta: f64, a: f64, contrac
 }
 
 fn main() -> ExitCode {
-    let args = match parse_args() {
-        Ok(a) => a,
-        Err(Usage::Help) => {
-            print!("{HELP}");
-            return ExitCode::SUCCESS;
-        }
-        Err(Usage::Error(m)) => {
-            eprintln!("fmu-bench: error: {m} (see --help)");
-            return ExitCode::from(2);
-        }
-    };
-    match bench(&args) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(m) => {
-            eprintln!("fmu-bench: error: {}", ssp_master::error::one_line(&m));
-            ExitCode::from(1)
-        }
-    }
+    fmu_bench::main("fmu-bench", HELP, parse_args, bench)
 }
 
 fn bench(args: &Args) -> Result<(), String> {

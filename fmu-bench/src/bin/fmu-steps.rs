@@ -15,6 +15,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use fmu_bench::{positive, usage, Usage};
 use std::time::Instant;
 
 use ssp_master::fmu::{Fmu, Slave, RUN_FUNCTIONS};
@@ -42,23 +44,6 @@ struct Args {
     record: Vec<String>,
     repeats: usize,
     csv: Option<PathBuf>,
-}
-
-enum Usage {
-    Help,
-    Error(String),
-}
-
-fn usage(m: impl std::fmt::Display) -> Usage {
-    Usage::Error(m.to_string())
-}
-
-fn positive(flag: &str, v: std::ffi::OsString) -> Result<f64, Usage> {
-    let s = v.to_string_lossy();
-    match s.parse::<f64>() {
-        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
-        _ => Err(usage(format!("{flag} must be a positive number, got {s:?}"))),
-    }
 }
 
 fn parse_args() -> Result<Args, Usage> {
@@ -122,24 +107,7 @@ fn read_inputs(path: &PathBuf) -> Result<(Vec<String>, Vec<Vec<f64>>), String> {
 }
 
 fn main() -> ExitCode {
-    let args = match parse_args() {
-        Ok(a) => a,
-        Err(Usage::Help) => {
-            print!("{HELP}");
-            return ExitCode::SUCCESS;
-        }
-        Err(Usage::Error(m)) => {
-            eprintln!("fmu-steps: error: {m} (see --help)");
-            return ExitCode::from(2);
-        }
-    };
-    match run(&args) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(m) => {
-            eprintln!("fmu-steps: error: {}", ssp_master::error::one_line(&m));
-            ExitCode::from(1)
-        }
-    }
+    fmu_bench::main("fmu-steps", HELP, parse_args, run)
 }
 
 fn run(args: &Args) -> Result<(), String> {
