@@ -18,6 +18,16 @@ class Fail(Exception):
     """A one-line error for the user (the scripts print it through movesim.cli and exit non-zero)."""
 
 
+def report_error(prog: str, e: Exception) -> int:
+    """A benchmark's failure as one line on stderr (a Fail as its message; anything else, e.g. a multi-line FMPy or
+    OpenSim error, with its type and its lines joined); returns the exit code 1."""
+    import sys
+
+    text = str(e) if isinstance(e, Fail) else f"{type(e).__name__}: {' '.join(str(e).split())}"
+    sys.stderr.write(f"{prog}: error: {text}\n")
+    return 1
+
+
 def last_line(text: str) -> str:
     """The last line of a tool's output (what it said when it failed)."""
     return (text.strip().splitlines() or ["?"])[-1]

@@ -41,7 +41,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
-from movesim.bench import SLOWEST, CURVES_ENUM, Fail, run_fmpy, run_inprocess, runner_binary  # noqa: E402
+from movesim.bench import CURVES_ENUM, Fail, SLOWEST, report_error, run_fmpy, run_inprocess, runner_binary  # noqa: E402
 
 PROG = "bench_muscle.py"
 def run_opensim(a: float, step: float, accuracy: float):
@@ -202,12 +202,8 @@ def main(argv=None) -> int:
                                        opensim=osim[a][0], e_opensim=osim[a][1],
                                        fmax=float(np.max(np.abs(ref))))
             print(f"{c} done", flush=True)
-    except Fail as e:
-        sys.stderr.write(f"{PROG}: error: {e}\n")
-        return 1
-    except Exception as e:  # FMPy / OpenSim errors, possibly multi-line
-        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
-        return 1
+    except Exception as e:  # Fail, FMPy, OpenSim or scipy errors: one line
+        return report_error(PROG, e)
 
     per_s = 1e3 / t_end  # ms of wall per simulated second
     print()

@@ -72,7 +72,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.opensim_gait import opensim_model  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
-from movesim.bench import Fail, controls_file, front, grid, time_at  # noqa: E402
+from movesim.bench import Fail, controls_file, front, grid, report_error, time_at  # noqa: E402
 
 PROG = "wp_gait.py"
 CONTROLS = ROOT / "data" / "gait_controls.json"
@@ -407,12 +407,8 @@ def main(argv=None) -> int:
             rows.append(dict(runner="OpenSim", accuracy=acc, wall_per_s_s=w, cpu_per_s_s=med_cpu[("OpenSim", acc, None)],
                              t_reached_s=run[1][-1], max_err_deg=e,
                              steps=len(run[1]) - 1, note=run[4]))
-    except Fail as e:
-        sys.stderr.write(f"{PROG}: error: {e}\n")
-        return 1
-    except Exception as e:  # FMPy / OpenSim errors, possibly multi-line
-        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
-        return 1
+    except Exception as e:  # Fail, FMPy, OpenSim or scipy errors: one line
+        return report_error(PROG, e)
 
     runners = ["in-process", "in-process, rates", "FMPy", "OpenSim"]
     fronts = {rn: front([(e, w) for e, w, _ in pts.get(rn, [])]) for rn in runners}

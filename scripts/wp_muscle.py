@@ -53,7 +53,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import CURVES_ENUM, Fail, every, front, max_err, run_fmpy, run_inprocess, runner_binary, time_at  # noqa: E402
+from movesim.bench import CURVES_ENUM, Fail, every, front, max_err, report_error, run_fmpy, run_inprocess, runner_binary, time_at  # noqa: E402
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
 
 PROG = "wp_muscle.py"
@@ -214,12 +214,8 @@ def main(argv=None) -> int:
                 rows.append(dict(runner="OpenSim", a=a, rtol="", step_s=h, accuracy=acc, derivatives="", wall_per_s_s=w,
                                  max_err_F0=e, err_integrator_F0="", err_coupling_F0=""))
         print(f"OpenSim done ({time.perf_counter() - t_start:.0f} s)", flush=True)
-    except Fail as e:
-        sys.stderr.write(f"{PROG}: error: {e}\n")
-        return 1
-    except Exception as e:  # FMPy / OpenSim errors, possibly multi-line
-        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
-        return 1
+    except Exception as e:  # Fail, FMPy, OpenSim or scipy errors: one line
+        return report_error(PROG, e)
 
     # "all": per setting, mean time and max error over the activations
     runners = ["in-process", "FMPy", "OpenSim"]

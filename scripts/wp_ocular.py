@@ -50,7 +50,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import Fail, every, fmu_steps, front, last_line, max_err, release_binaries, time_at  # noqa: E402
+from movesim.bench import Fail, every, fmu_steps, front, last_line, max_err, release_binaries, report_error, time_at  # noqa: E402
 from movesim.ocular_reference import zoh_rows  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
 
@@ -245,12 +245,8 @@ def main(argv=None) -> int:
                     row(f"scipy {method}", amp, w / T, max_err(th, sref), method=method, rtol=r, step=SCIPY_STEP,
                         err_vs_our_ref_deg=max_err(th, ref[::k_sc]))
             print(f"  scipy done ({time.perf_counter() - t_start:.0f} s)", flush=True)
-    except Fail as e:
-        sys.stderr.write(f"{PROG}: error: {e}\n")
-        return 1
-    except Exception as e:  # FMPy / scipy errors, possibly multi-line
-        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
-        return 1
+    except Exception as e:  # Fail, FMPy, OpenSim or scipy errors: one line
+        return report_error(PROG, e)
 
     runners = ["in-process", "FMPy", "library", "master ZOH in-process", "master ZOH FMPy", "scipy Radau", "scipy LSODA"]
     fronts = {(rn, a): front(pts.get((rn, a), [])) for rn in runners for a in amps}

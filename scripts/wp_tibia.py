@@ -52,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import Fail, fmu_steps, release_binaries  # noqa: E402
+from movesim.bench import Fail, fmu_steps, release_binaries, report_error  # noqa: E402
 from movesim.tibia_closed_form import (CORTICES, LENGTH, cantilever_loads, cantilever_sigma, interp_error,  # noqa: E402
                                        peak, tube_parameters)
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
@@ -212,12 +212,8 @@ def main(argv=None) -> int:
                                  first_init_s=init0 if rn == "in-process" else "", err_interp_MPa=e_int,
                                  err_peak_MPa=e_peak, inprocess_vs_fmpy_MPa=same))
         print(f"walk done ({time.perf_counter() - t_start:.0f} s)", flush=True)
-    except Fail as e:
-        sys.stderr.write(f"{PROG}: error: {e}\n")
-        return 1
-    except Exception as e:  # FMPy errors, possibly multi-line
-        sys.stderr.write(f"{PROG}: error: {type(e).__name__}: {' '.join(str(e).split())}\n")
-        return 1
+    except Exception as e:  # Fail, FMPy, OpenSim or scipy errors: one line
+        return report_error(PROG, e)
 
     by = {(r["runner"], r["case"], r["n_sections"]): r for r in rows}
     print()
