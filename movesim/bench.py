@@ -45,6 +45,17 @@ def max_err(a, b) -> float:
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
 
 
+def write_rows(path, cols, rows) -> None:
+    """A benchmark's rows (dicts) as CSV with the columns cols; floats to 6 significant digits, missing cells empty."""
+    import csv
+
+    with open(path, "w", newline="") as fh:
+        wr = csv.DictWriter(fh, fieldnames=cols, restval="")
+        wr.writeheader()
+        for r in rows:
+            wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+
+
 def front(points):
     """Lower envelope of (error, time) points: sorted by error, each point cheaper than every more accurate one."""
     out = []

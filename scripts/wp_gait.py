@@ -56,7 +56,6 @@ Usage:
 from __future__ import annotations
 
 import atexit
-import csv
 import json
 import os
 import shutil
@@ -72,7 +71,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 from movesim.opensim_gait import opensim_model  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
-from movesim.bench import Fail, controls_file, front, grid, report_error, time_at  # noqa: E402
+from movesim.bench import Fail, controls_file, front, grid, report_error, time_at, write_rows  # noqa: E402
 
 PROG = "wp_gait.py"
 CONTROLS = ROOT / "data" / "gait_controls.json"
@@ -453,11 +452,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cols = ["runner", "rtol", "step_s", "accuracy", "wall_per_s_s", "cpu_per_s_s", "t_reached_s", "steps", "max_err_deg",
             "err_integrator_deg", "err_coupling_deg", "note"]
-    with open(out / "wp_gait.csv", "w", newline="") as fh:
-        wr = csv.DictWriter(fh, fieldnames=cols)
-        wr.writeheader()
-        for row in rows:
-            wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    write_rows(out / "wp_gait.csv", cols, rows)
     plot(out / "wp_gait.png", pts, fronts, runners, by, rtols, steps, args.split_rtol, levels, W)
     print(f"\nwrote {out / 'wp_gait.csv'}, {out / 'wp_gait.png'}; run time {time.perf_counter() - t_start:.0f} s, "
           f"load {load0:.1f} -> {os.getloadavg()[0]:.1f}")

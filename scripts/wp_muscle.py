@@ -44,7 +44,6 @@ Usage:
 """
 from __future__ import annotations
 
-import csv
 import statistics
 import sys
 import time
@@ -53,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import CURVES_ENUM, Fail, every, front, max_err, report_error, run_fmpy, run_inprocess, runner_binary, time_at  # noqa: E402
+from movesim.bench import CURVES_ENUM, Fail, every, front, max_err, report_error, run_fmpy, run_inprocess, runner_binary, time_at, write_rows  # noqa: E402
 from movesim.cli import Parser, activation_list, positive, positive_int  # noqa: E402
 
 PROG = "wp_muscle.py"
@@ -274,11 +273,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cols = ["runner", "a", "rtol", "step_s", "accuracy", "derivatives", "wall_per_s_s", "max_err_F0", "err_integrator_F0",
             "err_coupling_F0"]
-    with open(out / "wp_muscle.csv", "w", newline="") as fh:
-        wr = csv.DictWriter(fh, fieldnames=cols)
-        wr.writeheader()
-        for row in rows:
-            wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    write_rows(out / "wp_muscle.csv", cols, rows)
     plot(out / "wp_muscle.png", pts, fronts, groups, runners, rows, rtols, steps, h_show, r_min, levels)
     print(f"\nwrote {out / 'wp_muscle.csv'}, {out / 'wp_muscle.png'}; run time {time.perf_counter() - t_start:.0f} s")
     return 0

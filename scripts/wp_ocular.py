@@ -38,7 +38,6 @@ Usage:
 """
 from __future__ import annotations
 
-import csv
 import json
 import statistics
 import subprocess
@@ -50,7 +49,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import Fail, every, fmu_steps, front, last_line, max_err, release_binaries, report_error, time_at  # noqa: E402
+from movesim.bench import Fail, every, fmu_steps, front, last_line, max_err, release_binaries, report_error, time_at, write_rows  # noqa: E402
 from movesim.ocular_reference import zoh_rows  # noqa: E402
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
 
@@ -299,11 +298,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cols = ["runner", "amplitude_deg", "method", "rtol", "step_s", "wall_per_s_s", "max_err_deg", "err_integrator_deg",
             "err_step_deg", "err_vs_our_ref_deg", "fmu_vs_library_deg", "init_s"]
-    with open(out / "wp_ocular.csv", "w", newline="") as fh:
-        wr = csv.DictWriter(fh, fieldnames=cols, restval="")
-        wr.writeheader()
-        for r in rows:
-            wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_rows(out / "wp_ocular.csv", cols, rows)
     plot(out / "wp_ocular.png", pts, fronts, amps, runners, by, rtols, steps, h_show, split, levels)
     print(f"\nwrote {out / 'wp_ocular.csv'}, {out / 'wp_ocular.png'}; run time {time.perf_counter() - t_start:.0f} s")
     return 0

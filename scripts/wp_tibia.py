@@ -43,7 +43,6 @@ Usage:
 """
 from __future__ import annotations
 
-import csv
 import statistics
 import sys
 import time
@@ -52,7 +51,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-from movesim.bench import Fail, fmu_steps, release_binaries, report_error  # noqa: E402
+from movesim.bench import Fail, fmu_steps, release_binaries, report_error, write_rows  # noqa: E402
 from movesim.tibia_closed_form import (CORTICES, LENGTH, cantilever_loads, cantilever_sigma, interp_error,  # noqa: E402
                                        peak, tube_parameters)
 from movesim.cli import Parser, positive, positive_int  # noqa: E402
@@ -238,11 +237,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cols = ["runner", "case", "n_sections", "per_step_s", "init_s", "first_init_s", "err_interp_MPa", "err_peak_MPa",
             "err_at_sections_MPa", "worst_interp_MPa", "worst_peak_MPa", "inprocess_vs_fmpy_MPa"]
-    with open(out / "wp_tibia.csv", "w", newline="") as fh:
-        wr = csv.DictWriter(fh, fieldnames=cols, restval="")
-        wr.writeheader()
-        for r in rows:
-            wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_rows(out / "wp_tibia.csv", cols, rows)
     plot(out / "wp_tibia.png", by, sections)
     print(f"\nwrote {out / 'wp_tibia.csv'}, {out / 'wp_tibia.png'}; run time {time.perf_counter() - t_start:.0f} s")
     return 0
