@@ -487,22 +487,8 @@ impl GaitModel {
         let poses = self.poses(&q);
         let evaluation = self.skeleton.evaluate(x, &self.muscle_q(&poses, f_t))?;
         let (l_mt, v_mt) = self.paths(&poses, &u);
-        let tibia = self.tibia_loads(&q, &u, &poses, &evaluation, f_t);
+        let tibia = self.tibia_loads(&q, &poses, &evaluation, f_t);
         Ok(Report { evaluation, joint_angles: joint_angles(&q), l_mt, v_mt, tendon_force: *f_t, tibia })
-    }
-
-    /// The net force on the stance foot other than its weight, m (a + g n3), N (as the skeleton's
-    /// reaction forces are computed).
-    fn foot_net_force(&self, q: &[f64; NQ], u: &[f64; NQ], e: &Evaluation) -> [f64; 3] {
-        let p = &self.skeleton.p;
-        let t = eom::trig(q);
-        let k = eom::SEGMENT_COM[eom::ST_FOOT];
-        let jac = eom::point_jacobians_trig(p, &t);
-        let bias = eom::point_accel_bias_trig(p, &t, u);
-        std::array::from_fn(|i| {
-            let a: f64 = (0..NQ).map(|j| jac[k][i][j] * e.udot[j]).sum::<f64>() + bias[k][i];
-            p.st_foot_m * (a + if i == 2 { p.g } else { 0.0 })
-        })
     }
 
     /// The stance tibia's loads in the tibia frame (see the module docs): the skeleton's joint
@@ -512,7 +498,7 @@ impl GaitModel {
     /// (the gastrocnemius) are not loads of the bone in the chapter's analysis; their torques on the
     /// shank segment are left to the stress analysis' residual (its distributed load), so that the
     /// NM case (muscles left out) holds no muscle effect at all.
-    fn tibia_loads(&self, q: &[f64; NQ], u: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
+    fn tibia_loads(&self, q: &[f64; NQ], poses: &SegmentPoses, e: &Evaluation, f_t: &[f64; N_MUSCLES]) -> TibiaLoads {
         let p = &self.skeleton.p;
         let pos = eom::point_positions(p, q);
         let r = eom::segment_rotations(q)[eom::ST_SHANK]; // columns s1 (knee→ankle), s2 (= n2, medial), s3 (anterior)
@@ -610,7 +596,7 @@ impl GaitModel {
         // the ankle's constraint moment (for the muscles as forces on the foot, or as couples), the
         // shank's free body the knee's.
         let perp = |v: [f64; 3]| sub(v, scale(v[1], n2));
-        let foot_net = self.foot_net_force(q, u, e);
+        let foot_net = e.stance_foot_net_force;
         let com_f = pos[eom::SEGMENT_COM[eom::ST_FOOT]];
         let about_ankle = |x: [f64; 3], f: [f64; 3]| cross(sub(x, ankle), f);
         let ground = add(about_ankle(pos[eom::STANCE_HEEL], e.loads.stance_heel_force), about_ankle(pos[eom::STANCE_TOE], e.toe_force));

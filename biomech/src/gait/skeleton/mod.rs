@@ -117,6 +117,9 @@ pub struct Evaluation {
     /// as pure couples, so muscle forces are not in these; the stress analysis adds them.
     pub ankle_force_on_shank: [f64; 3],
     pub knee_force_on_shank: [f64; 3],
+    /// The net force on the stance foot other than its weight, m (a + g n3), N, in N components (what the
+    /// reaction forces are computed from; the tibia's contact loads take the foot's free body from it).
+    pub stance_foot_net_force: [f64; 3],
 }
 
 fn mat_t_vec(j: &[[f64; NQ]; 3], f: &[f64; 3]) -> [f64; NQ] {
@@ -278,7 +281,7 @@ impl Skeleton {
             let upper: f64 = net[eom::ST_THIGH..].iter().map(|n| n[i]).sum();
             knee_force_on_shank[i] = -(upper - loads.swing_heel_force[i]);
         }
-        Ok(Evaluation { udot, loads, toe_force, ankle_force_on_shank, knee_force_on_shank })
+        Ok(Evaluation { udot, loads, toe_force, ankle_force_on_shank, knee_force_on_shank, stance_foot_net_force: net[eom::ST_FOOT] })
     }
 
     /// The accelerations `du/dt` alone (what an integrator needs): [`Skeleton::evaluate_locked`]
