@@ -65,6 +65,26 @@ def test_no_muscle_can_pitch_the_whole_body_about_the_toe(phase1):
     assert np.all(r.max(axis=1) - r.min(axis=1) < 1e-3 * (1.0 + np.abs(r).max(axis=1)))
 
 
+def test_terminal_swing_needs_a_plantarflexor_the_swing_leg_has_not(phase1):
+    """The README's account of the early swing heel strike: late in swing, with the swing heel still clear of the
+    ground, the reference needs a plantarflexing moment on the swing foot (Q8 > 0: the sign opposite to the
+    dorsiflexors' R8), which no muscle of the chapter's swing set can give: the dorsiflexors are the only swing
+    muscle on q8, and they pull the other way. So the forward run's swing foot stays dorsiflexed (gravity alone
+    turns it down) and the heel behind the ankle hangs lower than the reference's."""
+    inv, _ = phase1
+    names = coarse.MUSCLES
+    df = names.index("sw_dorsiflexors")
+    on_q8 = [m for k, m in enumerate(names) if np.abs(inv.R[:, k, 7]).max() > 1e-12]
+    assert on_q8 == ["sw_dorsiflexors"], on_q8
+    assert np.all(inv.R[:, df, 7] < 0.0)  # dorsiflexors: negative generalized force on q8
+    late = (inv.percent >= 40.0) & (inv.percent <= 52.0) & (inv.z_heel[:, 1] > coarse.CONTACT_HEIGHT)
+    q8 = inv.Q[late, 7]
+    print(f"\nswing foot, 40-52 % with the heel clear: Q8 from {q8.min():.2f} to {q8.max():.2f} N m "
+          f"(> 0 at {inv.percent[late][q8 > 0].min():.1f}-{inv.percent[late][q8 > 0].max():.1f} %)")
+    assert q8.max() > 1.0  # N m: not round-off; the foot's weight alone turns it by 0.8 N m
+    assert np.count_nonzero(q8 > 0) >= 3
+
+
 def test_coarse_controls_are_valid_controls(tmp_path):
     c, rep = coarse.coarse_controls(n_nodes=6, step=0.02)
     assert c.nodes.shape == (10, 6) and np.all((c.nodes >= U_MIN) & (c.nodes <= U_MAX))

@@ -91,7 +91,8 @@ def test_controls_cover_the_half_cycle():
 # and the suite fails (XPASS) the day the aim is met and the entry is stale. README "Walking" says why.
 KNOWN_SHORT = {
     "heel_strike": "44.7 %: tracking the angles to 1.5-4.5 deg RMS leaves the swing heel 10-15 mm below the "
-                   "reference's 15-19 mm clearance in terminal swing, and it touches down early (README, Walking)",
+                   "reference's 15-19 mm clearance in terminal swing, and it touches down early; the reference needs a "
+                   "plantarflexing swing ankle moment there that the chapter's swing muscles cannot give (README, Walking)",
     "stress_heel_strike": "with balanced loads the muscles lower the peak at the swing heel strike (32 against 79 MPa): "
                           "the plantarflexors' ~110 N m, a couple at the ankle in the NM case, bends the whole bone, "
                           "while their forces mostly compress it (README, Walking)",
