@@ -22,6 +22,7 @@ use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, Muscl
 #[cfg(test)]
 use crate::ode::integrate;
 use crate::ode::{integrate_hinted, Fallible, OdeMethod, OdeOptions};
+use crate::stress::TibiaFrame;
 use crate::v3::{add, cross, norm, scale, sub};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -504,12 +505,10 @@ impl GaitModel {
         let r = eom::segment_rotations(q)[eom::ST_SHANK]; // columns s1 (knee→ankle), s2 (= n2, medial), s3 (anterior)
         let col = |c: usize| [r[0][c], r[1][c], r[2][c]];
         let (zeta, eta, xi) = (col(0), col(2), [-r[0][1], -r[1][1], -r[2][1]]);
-        let to_tibia = |v: [f64; 3]| {
-            let d = |a: [f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
-            [d(zeta), d(eta), d(xi)]
-        };
         let knee = pos[eom::STANCE_KNEE];
-        let point = |x: [f64; 3]| to_tibia(sub(x, knee));
+        let frame = TibiaFrame::from_axes(knee, zeta, eta, xi, p.st_shank_len);
+        let to_tibia = |v: [f64; 3]| frame.vector(v).to_array();
+        let point = |x: [f64; 3]| frame.point(x).to_array();
         // A passive moment M (positive increasing the joint angle, conjugate to q2 for both the
         // stance knee and the stance ankle) acts on the shank as the couple M n2.
         let n2 = [0.0, 1.0, 0.0];

@@ -48,6 +48,17 @@ impl TibiaFrame {
         Ok(TibiaFrame { origin: knee, zeta, eta, xi, length })
     }
 
+    /// The frame of a model that already holds the tibia's axes (a segment's rotation columns, orthonormal and
+    /// right-handed, ξ = ζ × η): taken as they are, so the model's loads in it are exactly its own dot products.
+    pub fn from_axes(origin: [f64; 3], zeta: [f64; 3], eta: [f64; 3], xi: [f64; 3], length: f64) -> Self {
+        debug_assert!({
+            let orthonormal = |a: [f64; 3], b: [f64; 3], d: f64| (dot(a, b) - d).abs() < 1e-9;
+            let c = cross(zeta, eta);
+            orthonormal(zeta, zeta, 1.0) && orthonormal(eta, eta, 1.0) && orthonormal(zeta, eta, 0.0) && orthonormal(c, xi, 1.0)
+        });
+        TibiaFrame { origin, zeta, eta, xi, length }
+    }
+
     /// A sagittal-plane model with global x forward, y up (z = x × y, to the right): the shank
     /// from knee `(x, y)` to ankle `(x, y)`, η the forward normal of the shank in that plane.
     /// ξ is then +z (lateral for a right leg, medial for a left one).
