@@ -111,7 +111,7 @@ def main(argv=None) -> int:
 
     from movesim.gait.controls import Controls
     from movesim.gait.cost import COST_OUTPUTS
-    from movesim.gait.optimize import CMAOptions, horizon_checkpoint, optimize
+    from movesim.gait.optimize import CMAOptions, horizon_checkpoint, optimize, refine_checkpoint
     from movesim.gait.simulate import describe_fmu
 
     start = Controls.load(a.controls)
@@ -150,7 +150,8 @@ def main(argv=None) -> int:
     res.controls.provenance["wall_time_s"] = earlier + session  # all sessions of a resumed run
     res.controls.save(a.out)
     if not a.keep_checkpoint:
-        for ck in (checkpoint, *(horizon_checkpoint(checkpoint, k) for k in range(a.horizon_passes))):
+        for ck in (checkpoint, refine_checkpoint(checkpoint),
+                   *(horizon_checkpoint(checkpoint, k) for k in range(a.horizon_passes))):
             if ck.exists():
                 ck.unlink()
     c = res.controls.cost

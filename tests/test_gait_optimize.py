@@ -325,3 +325,50 @@ def test_kill_in_the_growing_horizon_stages_and_resume_gives_the_uninterrupted_r
     assert a["provenance"]["horizon_stages"] == b["provenance"]["horizon_stages"]
     assert len(a["provenance"]["horizon_pass_costs"]) == 2
     assert not hck.exists() and not ck.exists()
+
+
+def test_kill_in_the_refinement_and_resume_loses_no_step(tmp_path):
+    """The refinement (phase 4) writes CHECKPOINT.refine after every accepted step: a run killed after one
+    continues from it with the steps it had left (a fresh trust region there, so not bit for bit the uninterrupted
+    run: scipy keeps its own), ends no worse than where it was killed, moves only the late nodes, and removes the
+    checkpoint once the result is written. A checkpoint of another refinement is refused."""
+    start = tmp_path / "start.json"
+    start_c = Controls.from_vector(np.linspace(0.05, 0.2, 10 * N_NODES), T, N_NODES)
+    start_c.save(start)
+    common = ["--controls", str(start), "--generations", "0", "--polish-iterations", "0", "--refine-from-node", "1",
+              "--refine-iterations", "8", "--seed", "1", "--workers", "1", "--step", str(H), "--no-progress"]
+    ck = tmp_path / "run.ckpt"
+    rck = Path(f"{ck}.refine")
+    out = tmp_path / "resumed.json"
+    p = subprocess.Popen([sys.executable, str(CLI), *common, "--out", str(out), "--checkpoint", str(ck)],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    saved = None
+    try:
+        deadline = time.monotonic() + 120
+        while saved is None or saved["steps"] < 1:
+            assert p.poll() is None, "the refinement ended before it was killed after a step"
+            assert time.monotonic() < deadline
+            if rck.exists():
+                with open(rck, "rb") as f:
+                    saved = pickle.load(f)
+            time.sleep(0.002)
+        os.killpg(p.pid, signal.SIGKILL)
+    finally:
+        p.wait()
+    with open(rck, "rb") as f:
+        saved = pickle.load(f)  # the last one written before the kill
+    assert not out.exists() and 1 <= saved["steps"] < 8
+    again = _cli([*common, "--out", str(out), "--checkpoint", str(ck)])  # no --resume: refused, nothing lost
+    assert again.returncode == 1 and "--resume" in again.stderr and rck.exists(), again.stderr
+    other_args = [("7" if prev == "--refine-iterations" else v) for prev, v in zip(["", *common], common)]
+    other = _cli([*other_args, "--out", str(out), "--checkpoint", str(ck), "--resume"])
+    assert other.returncode == 1 and "another refinement" in other.stderr and "iterations" in other.stderr, other.stderr
+    resumed = _cli([*common, "--out", str(out), "--checkpoint", str(ck), "--resume"])
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"resuming after step {saved['steps']} of 8" in resumed.stderr
+    assert not rck.exists() and not ck.exists()
+    b = Controls.load(out)
+    x0, x1 = start_c.to_vector().reshape(10, N_NODES), b.to_vector().reshape(10, N_NODES)
+    assert np.array_equal(x1[:, 0], x0[:, 0])
+    assert b.cost["J"] <= saved["cost"] <= saved["cost_before"]
+    assert b.provenance["cost_before_refine"] == saved["cost_before"]

@@ -21,7 +21,8 @@ A candidate whose run the FMU discards costs cost.penalty(t_fail, T) and is logg
 
 Phase 3 polishes the best vector with scipy.optimize.least_squares (trust-region reflective, bounds) on the
 residuals of cost.residuals (sum r^2 = J); the forward-difference Jacobian is one batch of Dask tasks per
-evaluation, in a fixed order.
+evaluation, in a fixed order. Phase 4, the refinement (refine), is the same least squares with only the late
+nodes moving; it checkpoints after every accepted step and resumes from the last one (see refine).
 """
 
 from __future__ import annotations
@@ -392,12 +393,15 @@ class PolishResult:
     wall_time_s: float
 
 
-def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3, active=None) -> PolishResult:
+def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3, active=None,
+           on_jacobian=None) -> PolishResult:
     """scipy least_squares (trf, bounds [0, 1]) from x0, at most `iterations` trust-region steps (residual
     evaluations after the first: scipy's max_nfev = iterations + 1, each accepted step followed by a Jacobian); the
     Jacobian by forward differences of step fd_step (backward where the forward point would leave the bounds),
     all its columns in one batch of Dask tasks. active: the indices of x that move (None: all); the others stay
-    at x0's values."""
+    at x0's values. on_jacobian(x, cost, steps): called at every point where a Jacobian is taken (the start and each
+    accepted step) with the whole vector, its J and the trust-region steps spent so far, accepted or not (the
+    residual evaluations after the first): the refinement's checkpoint."""
     from scipy.optimize import least_squares
 
     t0 = time.perf_counter()
@@ -414,6 +418,7 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
         key = np.asarray(z, dtype=float).tobytes()
         if key not in cache:
             (r, e), = evaluator.residuals([full(z)])
+            fun.n += 1
             if e.failed:
                 log.info("polish: the FMU failed at t = %.4f s (%s): penalty", e.t_fail, e.message)
             cache.clear()  # only the last point is asked for again (by jac)
@@ -426,7 +431,11 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
         h = np.where(z + fd_step <= U_MAX, fd_step, -fd_step)
         zs = [full(z + hj * e) for hj, e in zip(h, np.eye(len(z)))]
         cols = evaluator.residuals(zs)
+        if on_jacobian is not None:
+            on_jacobian(full(z), float(r0 @ r0), fun.n - 1)
         return np.column_stack([(r - r0) / h[j] for j, (r, _) in enumerate(cols)])
+
+    fun.n = 0
 
     z0 = x0[idx]
     r0 = fun(z0)
@@ -445,8 +454,19 @@ def polish(evaluator: Evaluator, x0, iterations: int = 20, fd_step: float = 1e-3
                         time.perf_counter() - t0)
 
 
-def refine(evaluator: Evaluator, x0, from_node: int, iterations: int) -> PolishResult:
+def refine_checkpoint(checkpoint) -> Path:
+    """The refinement's checkpoint beside the CMA-ES one."""
+    return Path(f"{checkpoint}.refine")
+
+
+def refine(evaluator: Evaluator, x0, from_node: int, iterations: int, checkpoint=None,
+           resume: bool = False) -> PolishResult:
     """Least squares over the whole half cycle with only the nodes from `from_node` on moving (every muscle).
+
+    checkpoint: after every accepted step the vector, its J and the steps taken are written there; with resume
+    a killed refinement continues from the last of them with the steps it had left. scipy's least_squares keeps
+    its trust region to itself, so the continued run starts a new one there: it loses no step taken, but it is
+    not the uninterrupted run bit for bit (the CMA-ES and growing-horizon phases are).
 
     Why not all nodes (the polish): on this unstable motion a change of an early node is amplified along the
     rest of the run, and the trust region over all 160 nodes collapses at its start (measured: the polish of the
@@ -456,7 +476,35 @@ def refine(evaluator: Evaluator, x0, from_node: int, iterations: int) -> PolishR
     n_nodes = evaluator.problem.n_nodes
     x0 = np.asarray(x0, dtype=float)
     active = np.array([k * n_nodes + j for k in range(len(x0) // n_nodes) for j in range(from_node, n_nodes)])
-    return polish(evaluator, x0, iterations, active=active)
+    if checkpoint is None:
+        return polish(evaluator, x0, iterations, active=active)
+    ck = Path(checkpoint)
+    # the fingerprint of the refinement's own start, so that a checkpoint of another refinement is refused
+    fp = {**_fingerprint(evaluator.problem, x0, CMAOptions(generations=0)), "from_node": from_node,
+          "iterations": iterations}
+    x_from, done, before = x0, 0, None
+    if resume and ck.exists():
+        saved = load_checkpoint(ck)
+        if saved.get("kind") != "refine" or saved.get("fingerprint") != fp:
+            diff = sorted(k for k in fp if saved.get("fingerprint", {}).get(k) != fp[k])
+            raise OptimizeError(f"checkpoint {ck} belongs to another refinement (differs in: {', '.join(diff)})")
+        x_from, done, before = np.asarray(saved["x"], dtype=float), int(saved["steps"]), saved["cost_before"]
+        log.info("refinement: resuming after step %d of %d (J %.6g)", done, iterations, saved["cost"])
+    elif ck.exists():
+        raise OptimizeError(f"the refinement's checkpoint {ck} exists: pass --resume to continue it, or remove it")
+    first = {}
+
+    def save(x, cost, spent):
+        first.setdefault("cost", cost)
+        steps = done + spent
+        _write_atomic(ck, pickle.dumps({"format": CHECKPOINT_FORMAT, "kind": "refine", "fingerprint": fp, "x": x,
+                                        "cost": cost, "steps": steps,
+                                        "cost_before": before if before is not None else first["cost"]}))
+
+    res = polish(evaluator, x_from, max(iterations - done, 0), active=active, on_jacobian=save)
+    if before is not None:
+        res = dataclasses.replace(res, cost_before=before)
+    return res
 
 
 class SubspaceEvaluator:
@@ -638,7 +686,8 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
             x = pol.x
         ref = None
         if refine_iterations > 0:
-            ref = refine(ev, x, refine_from_node, refine_iterations)
+            ref = refine(ev, x, refine_from_node, refine_iterations,
+                         checkpoint=None if checkpoint is None else refine_checkpoint(checkpoint), resume=resume)
             log.info("refinement (nodes %d.. moving): cost %.6g -> %.6g (%d residual evaluations, %d Jacobians, %s)",
                      refine_from_node, ref.cost_before, ref.cost_after, ref.nfev, ref.njev, ref.message)
             x = ref.x
