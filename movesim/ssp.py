@@ -2,15 +2,18 @@
 
 The one description of the system that every master runs (docs/master.md; movesim.master, the Rust ssp-master,
 libcosim): one Musculotendon per muscle of movesim.gait.names.MUSCLES (named by the muscle, e.g. "st_soleus"),
-GaitSkeleton with muscles = external ("skeleton") and TibiaStress ("tibia"), in that order (the Gauss-Seidel
-order):
+GaitSkeleton with muscles = external ("skeleton") and one TibiaStress per reading of the stance tibia's loads
+(TIBIA_READINGS: "tibia_contact", the with-muscles case, and "tibia_net", the NM case, as the monolithic walk
+movesim.gait.walk reads them), in that order (the Gauss-Seidel order):
 
 * skeleton l_mt_<m>, v_mt_<m> -> <m> l_mt, v_mt; <m> F_t -> skeleton F_t_<m>;
-* skeleton tibia_<x> -> tibia <x> for the stance tibia's loads (TIBIA_LINKS);
+* skeleton -> tibia_<reading> for the stance tibia's loads of that reading (movesim.gait.tibia.reading_links, the
+  one rule that the walk uses too);
 * output connectors beyond the connections, for the masters to record (recorded()): the joint angles, the
-  TibiaStress extremes;
-* parameter values (inline ssv:ParameterSet per component): skeleton muscles = external; tibia reactions =
-  chapter; every muscle F0, l0, alpha0, l_ts = the skeleton's calculated parameters F0_<m>, l0_<m>,
+  TibiaStress extremes that are a load case of each reading (movesim.gait.tibia.EXTREMES);
+* parameter values (inline ssv:ParameterSet per component): skeleton muscles = external; each tibia its
+  reading's reactions and residual (movesim.gait.tibia.PARAMETERS; contact and net: included, distribute);
+  every muscle F0, l0, alpha0, l_ts = the skeleton's calculated parameters F0_<m>, l0_<m>,
   alpha0_<m>, l_ts_<m>, its excitation u, a_start = the steady activation of u (with the muscle FMU's own beta),
   and start l_mt / v_mt = the skeleton's outputs after its initialization, so that each muscle starts in
   static equilibrium with its path.
@@ -31,6 +34,7 @@ from pathlib import Path
 from lxml import etree
 
 from movesim.activation import steady_activation
+from movesim.gait import tibia as tibia_loads
 from movesim.gait.names import JOINTS, MUSCLES
 from movesim.slave import enumeration_items
 
@@ -45,15 +49,15 @@ SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 NSMAP = {"ssd": SSD_NS, "ssc": SSC_NS, "ssv": SSV_NS}
 SSD_NAME = "SystemStructure.ssd"
 
-SKELETON, TIBIA = "skeleton", "tibia"
+SKELETON = "skeleton"
 MUSCLE_PARAMETERS = ("F0", "l0", "alpha0", "l_ts")  # Musculotendon p <- GaitSkeleton calculated p_<m>
 DEFAULT_EXCITATION = 0.1  # scripts/gait_cosim.py's --excitation default
-COMP = ("zeta", "eta", "xi")
-# TibiaStress input <- GaitSkeleton output (the same tibia frame; the skeleton's documentation says so)
-TIBIA_LINKS = ([(f"{q}_{j}_{c}", f"tibia_{q}_{j}_{c}") for q in ("F", "M") for j in ("knee", "ankle") for c in COMP]
-               + [(f"muscle[{k}].{q}_{c}", f"tibia_muscle[{k}].{q}_{c}") for k in range(1, 5) for q in ("F", "r")
-                  for c in COMP])
-STRESS = ["sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"]  # TibiaStress extremes, MPa
+# The readings of the stance tibia's loads the system runs, one TibiaStress each: the with-muscles (contact) and the
+# NM (net joint moments) cases of the walk. The chapter's reading (movesim.gait.tibia) is left out: it is a comparison
+# the walk draws from the monolithic run, and each TibiaStress costs about a quarter of the Rust master's stepping
+# loop without them (0.13 s for the half cycle at 1 ms; 0.21-0.27 s with two, 0.27-0.31 s with three, 2 shared
+# cores). build_ssd(tibia=(..., "chapter")) adds it.
+TIBIA_READINGS = ("contact", "net")
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 
 
@@ -69,13 +73,34 @@ def ssv(tag: str) -> str:
     return f"{{{SSV_NS}}}{tag}"
 
 
-def components(tibia: bool = True, muscles: str = "external") -> list[tuple[str, str]]:
+def tibia_readings(tibia=True) -> tuple[str, ...]:
+    """The readings of the tibia's loads in a system: True is TIBIA_READINGS, False none, or the readings named
+    (any of movesim.gait.tibia.READINGS, e.g. ("contact", "net", "chapter"))."""
+    if tibia is True:
+        return TIBIA_READINGS
+    if tibia is False or tibia is None:
+        return ()
+    readings = tuple(tibia)
+    for r in readings:
+        tibia_loads.reading_parameters(r)  # a known reading
+    if len(set(readings)) != len(readings):
+        raise ValueError(f"a reading is named twice: {readings}")
+    return readings
+
+
+def tibia_component(reading: str) -> str:
+    """The component name of the TibiaStress of a reading: tibia_contact, tibia_net, tibia_chapter."""
+    return f"tibia_{reading}"
+
+
+def components(tibia=True, muscles: str = "external") -> list[tuple[str, str]]:
     """(instance name, FMU name) of every component, in the order of the .ssd, which is the Gauss-Seidel order of
     the project's masters (docs/master.md): the muscles step first on the skeleton's path at t_n, the skeleton then
-    on their forces at t_n+1, TibiaStress last on the skeleton's loads at t_n+1. muscles = "internal": the
-    monolithic system, the skeleton with its muscles inside (and TibiaStress)."""
+    on their forces at t_n+1, the TibiaStress instances last on the skeleton's loads at t_n+1. muscles = "internal":
+    the monolithic system, the skeleton with its muscles inside (and the TibiaStress instances). `tibia`: see
+    tibia_readings()."""
     out = [(m, "Musculotendon") for m in MUSCLES] if _external(muscles) else []
-    return out + [(SKELETON, "GaitSkeleton")] + ([(TIBIA, "TibiaStress")] if tibia else [])
+    return out + [(SKELETON, "GaitSkeleton")] + [(tibia_component(r), "TibiaStress") for r in tibia_readings(tibia)]
 
 
 def _external(muscles: str) -> bool:
@@ -84,23 +109,31 @@ def _external(muscles: str) -> bool:
     return muscles == "external"
 
 
-def recorded(tibia: bool = True, muscles: str = "external") -> dict[str, list[str]]:
+def recorded(tibia=True, muscles: str = "external") -> dict[str, list[str]]:
     """Output connectors declared beyond the connections, so that a master records them (docs/master.md): the
-    joint angles of Figure 11, the TibiaStress extremes, and in the monolithic system F_t/F0 of its muscles."""
+    joint angles of Figure 11, each TibiaStress's extremes that are a load case of its reading, and in the
+    monolithic system F_t/F0 of its muscles."""
     out = {SKELETON: list(JOINTS) + ([] if _external(muscles) else [f"F_t_norm_{m}" for m in MUSCLES])}
-    if tibia:
-        out[TIBIA] = list(STRESS)
+    for r in tibia_readings(tibia):
+        out[tibia_component(r)] = list(tibia_loads.EXTREMES[r])
     return out
 
 
-def connections(tibia: bool = True, muscles: str = "external") -> list[tuple[str, str, str, str]]:
+def stress_columns(tibia=True) -> dict[str, str]:
+    """{master column "<component>.<output>": key} of the recorded TibiaStress extremes, the keys of
+    movesim.gait.tibia.extreme_key (contact_max, contact_min, net_max, net_min; the chapter's sigma_max, ...)."""
+    return {f"{tibia_component(r)}.{o}": tibia_loads.extreme_key(r, o) for r in tibia_readings(tibia)
+            for o in tibia_loads.EXTREMES[r]}
+
+
+def connections(tibia=True, muscles: str = "external") -> list[tuple[str, str, str, str]]:
     """(start element, start connector, end element, end connector), output -> input: the muscle paths to the
-    muscles, their tendon forces to the skeleton, the stance tibia's loads to TibiaStress."""
+    muscles, their tendon forces to the skeleton, the stance tibia's loads of each reading to its TibiaStress."""
     links = []
     for m in MUSCLES if _external(muscles) else ():
         links += [(SKELETON, f"l_mt_{m}", m, "l_mt"), (SKELETON, f"v_mt_{m}", m, "v_mt"), (m, "F_t", SKELETON, f"F_t_{m}")]
-    if tibia:
-        links += [(SKELETON, src, TIBIA, dst) for dst, src in TIBIA_LINKS]
+    for r in tibia_readings(tibia):
+        links += [(SKELETON, src, tibia_component(r), dst) for dst, src in tibia_loads.reading_links(r)]
     return links
 
 
@@ -166,25 +199,26 @@ def excitations(excitation) -> list[float]:
     return u
 
 
-def parameter_values(mds: dict, skeleton: dict[str, float] | None, excitation=DEFAULT_EXCITATION, tibia: bool = True,
+def parameter_values(mds: dict, skeleton: dict[str, float] | None, excitation=DEFAULT_EXCITATION, tibia=True,
                      muscles: str = "external") -> dict:
     """{component: {variable: value}} set before initialization. `excitation`: one number or one per muscle;
-    `skeleton`: skeleton_values() (not used for muscles = internal)."""
+    `skeleton`: skeleton_values() (not used for muscles = internal); `tibia`: see tibia_readings()."""
     sk = variables(mds["GaitSkeleton"])
     out = {SKELETON: {"muscles": item(sk["muscles"], muscles)}}
     if not _external(muscles):
         out[SKELETON].update({f"u_{m}": u for m, u in zip(MUSCLES, excitations(excitation))})
-        if tibia:
-            out[TIBIA] = {"reactions": item(variables(mds["TibiaStress"])["reactions"], "chapter")}
-        return out
-    mt = variables(mds["Musculotendon"])
-    beta = float(mt["beta"].start)  # the muscle FMU's own default
-    for m, u in zip(MUSCLES, excitations(excitation)):
-        p = {q: skeleton[f"{q}_{m}"] for q in MUSCLE_PARAMETERS}
-        p.update(u=u, a_start=steady_activation(u, beta), l_mt=skeleton[f"l_mt_{m}"], v_mt=skeleton[f"v_mt_{m}"])
-        out[m] = p
-    if tibia:
-        out[TIBIA] = {"reactions": item(variables(mds["TibiaStress"])["reactions"], "chapter")}
+    else:
+        mt = variables(mds["Musculotendon"])
+        beta = float(mt["beta"].start)  # the muscle FMU's own default
+        for m, u in zip(MUSCLES, excitations(excitation)):
+            p = {q: skeleton[f"{q}_{m}"] for q in MUSCLE_PARAMETERS}
+            p.update(u=u, a_start=steady_activation(u, beta), l_mt=skeleton[f"l_mt_{m}"], v_mt=skeleton[f"v_mt_{m}"])
+            out[m] = p
+    readings = tibia_readings(tibia)
+    if readings:
+        ts = variables(mds["TibiaStress"])
+        for r in readings:
+            out[tibia_component(r)] = {k: item(ts[k], v) for k, v in tibia_loads.reading_parameters(r).items()}
     return out
 
 
@@ -228,10 +262,11 @@ def _units(mds: dict, used: set[str]):
 
 
 def build_ssd(fmu_dir: Path = FMU_DIR, excitation=DEFAULT_EXCITATION, skeleton: dict | None = None,
-              tibia: bool = True, muscles: str = "external"):
+              tibia=True, muscles: str = "external"):
     """The gait system's SystemStructure.ssd as an lxml element (root ssd:SystemStructureDescription).
     `excitation`: one number or one per muscle (the muscles' u and a_start); `skeleton`: the values of
-    skeleton_values() (read from the FMU when not given); tibia=False leaves TibiaStress out; muscles =
+    skeleton_values() (read from the FMU when not given); tibia: the TibiaStress instances (tibia_readings(): True
+    the system's two, False none, or the readings named); muscles =
     "internal": the monolithic system (components())."""
     mds = model_descriptions(fmu_dir)
     if skeleton is None and _external(muscles):

@@ -1,10 +1,13 @@
-"""Gait co-simulation: GaitSkeleton (external muscles) + ten Musculotendon FMUs + TibiaStress, against the monolithic model.
+"""Gait co-simulation: GaitSkeleton (external muscles) + ten Musculotendon FMUs + two TibiaStress, against the monolithic model.
 
 Both runs are the project's master (movesim.master, docs/master.md) on systems described by movesim.ssp, as
 movesim.gait.cosim runs them: the co-simulation is the SSP gait system (the same .ssd that scripts/make_ssp.py
 packages as target/ssp/Gait.ssp), Gauss-Seidel (muscles, skeleton, tibia) or Jacobi; the monolithic reference is
 GaitSkeleton with muscles = internal (the same ten massless musculotendons inside the skeleton's own ODE). The
-excitations are one constant for all ten muscles (--excitation), sampled at each communication point.
+excitations are one constant for all ten muscles (--excitation), sampled at each communication point. The two
+TibiaStress instances read the stance tibia's loads as the walk does (movesim.gait.tibia): with muscles, the joint
+contact forces and the muscle forces (tibia_contact); NM, the net joint moments with the joint reaction forces
+(tibia_net); both reactions = included, residual = distribute, in both systems.
 
 With --input-order 0 the coupling error is first order in h; with 1 (the default) the masters pass first-order
 input polynomials (docs/master.md) and it is second order.
@@ -97,18 +100,18 @@ def plot(path: Path, co: dict, mono: dict, h: float, excitation, diff: dict, sch
         if k == 0:
             ax.legend(fontsize=7.5, loc="best")
     ax = fig.add_subplot(gs[7, :])
-    style = [("sigma_max", "tab:red", "-", "peak tension, with muscles"),
-             ("sigma_nm_max", "tab:red", ":", "peak tension, no muscles (NM)"),
-             ("sigma_min", "tab:blue", "-", "peak compression, with muscles"),
-             ("sigma_nm_min", "tab:blue", ":", "peak compression, no muscles (NM)")]
+    style = [("contact_max", "tab:red", "-", "peak tension, with muscles (contact)"),
+             ("net_max", "tab:red", ":", "peak tension, NM (net joint moments)"),
+             ("contact_min", "tab:blue", "-", "peak compression, with muscles (contact)"),
+             ("net_min", "tab:blue", ":", "peak compression, NM (net joint moments)")]
     for s, col, ls, label in style:
         ax.plot(t, co[s], color=col, ls=ls, lw=1.4, label=label)
-    if "sigma_max" in mono:
-        ax.plot(t, mono["sigma_max"], color="0.3", lw=0.8, ls="--", label="with muscles, monolithic loads")
-        ax.plot(t, mono["sigma_min"], color="0.3", lw=0.8, ls="--")
+    if "contact_max" in mono:
+        ax.plot(t, mono["contact_max"], color="0.3", lw=0.8, ls="--", label="with muscles, monolithic")
+        ax.plot(t, mono["contact_min"], color="0.3", lw=0.8, ls="--")
     ax.axhline(0, color="0.6", lw=0.6)
-    ax.set_title("Stance tibia (TibiaStress, reactions = chapter): largest tensile and compressive axial stress "
-                 "over the 51 sections and four cortices")
+    ax.set_title("Stance tibia (TibiaStress, reactions = included, residual = distribute): largest tensile and "
+                 "compressive axial stress over the 51 sections and four cortices")
     ax.set_ylabel("sigma_zeta (MPa)")
     ax.set_xlabel("time from 14 % of the gait cycle (s)")
     ax.legend(fontsize=8, ncol=3, loc="best")
@@ -147,8 +150,12 @@ def main() -> int:
     print(f"{PROG}: t = 0..{a.t_end:g} s, h = {a.step * 1e3:g} ms: max joint-angle difference co-sim vs monolithic "
           f"{diff[jw]:.3g} deg ({jw}); max F_t/F0 difference {diff[mw]:.3g} ({mw}); "
           f"co-sim {t1 - t0:.2f} s, monolithic {t2 - t1:.2f} s")
-    print(f"{PROG}: tibia peak stress with muscles {co['sigma_max'].max():.1f} / {co['sigma_min'].min():.1f} MPa, "
-          f"without (NM) {co['sigma_nm_max'].max():.1f} / {co['sigma_nm_min'].min():.1f} MPa (tension / compression)")
+    dmax = max(float(np.abs(co[s] - mono[s]).max()) for s in STRESS)
+    print(f"{PROG}: tibia peak stress over the run (tension / compression), co-sim: with muscles (contact) "
+          f"{co['contact_max'].max():.1f} / {co['contact_min'].min():.1f} MPa, NM (net joint moments) "
+          f"{co['net_max'].max():.1f} / {co['net_min'].min():.1f} MPa; monolithic {mono['contact_max'].max():.1f} / "
+          f"{mono['contact_min'].min():.1f} and {mono['net_max'].max():.1f} / {mono['net_min'].min():.1f} MPa; "
+          f"largest co-sim - monolithic difference {dmax:.3g} MPa")
     print(f"{PROG}: wrote gait_cosim.png, gait_cosim.csv to {a.out}/")
     return 0
 

@@ -86,7 +86,41 @@ def report(res, timing, controls_path) -> list[str]:
                     + (f"; fails at {v['mono_failed'][0]:.4f} s" if v["mono_failed"] else "; reaches the end"))
         lines.append(f"monolithic FMU run (movesim.gait.cosim.monolithic) vs movesim.gait.simulate at 1 ms: "
                      f"{math.degrees(res.mono_vs_simulate):.2g} deg")
+        lines += tibia_report(res)
     return lines
+
+
+def tibia_report(res) -> list[str]:
+    """The co-simulated tibias (contact: with muscles; net: NM) at the two instants against the walk's."""
+    ct = res.cosim_tibia
+    if not ct:
+        return []
+    lines = []
+    for name, w in ct["walk"].items():
+        lines.append(f"tibia at {name.replace('_', ' ')} (t = {w['time']:.3f} s), the walk: peak |sigma| with muscles "
+                     f"{w['with']:.2f}, NM {w['nm']:.2f} MPa")
+        for h in sorted((h for h in ct if h != "walk"), reverse=True):
+            p = ct[h][name]
+            if p["co"] is None:
+                lines.append(f"  co-sim at h = {h * 1e3:g} ms: did not get there")
+                continue
+            vs_walk = f", vs the walk {p['co_vs_walk']:.3g} MPa" if abs(h - 1e-3) < 1e-12 else ""
+            lines.append(f"  co-sim at h = {h * 1e3:g} ms (t = {p['co']['time']:.4f} s): with muscles {p['co']['with']:.2f}, "
+                         f"NM {p['co']['nm']:.2f} MPa (the monolithic system at that step, whose walk its excitation "
+                         f"sampling changes: {p['mono']['with']:.2f}, {p['mono']['nm']:.2f}); largest difference of the "
+                         f"four extremes from it {p['co_vs_mono']:.3g} MPa{vs_walk}")
+    for h, v in sorted(res.cosim.items(), reverse=True):
+        if "stress_diff" in v:
+            lines.append(f"tibia extremes, co-sim vs monolithic at h = {h * 1e3:g} ms: over the window "
+                         f"{max(v['stress_diff'].values()):.2g} MPa, over the half cycle "
+                         f"{max(v['stress_diff_full'].values()):.2g} MPa")
+    return lines
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {(f"{k:g}" if isinstance(k, float) else k): _jsonable(v) for k, v in x.items()}
+    return x
 
 
 def summary_json(res, timing) -> dict:
@@ -105,6 +139,9 @@ def summary_json(res, timing) -> dict:
         s["cosim_failed_at"] = {f"{h:g}": v for h, v in s["cosim_failed_at"].items()}
         s["mono_failed_at"] = {f"{h:g}": v for h, v in s["mono_failed_at"].items()}
         s["cosim_ratios"] = {f"{a:g}->{b:g}": r for (a, b), r in convergence_ratios(res.cosim).items()}
+    for k in ("cosim_tibia_MPa", "cosim_stress_diff_MPa"):
+        if k in s:
+            s[k] = _jsonable(s[k])
     return s
 
 

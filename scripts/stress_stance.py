@@ -61,16 +61,16 @@ def peaks(section: str, loads: dict, side: str = "right", **params) -> dict:
 
 def walk_instants() -> dict:
     """The walk's tibia loads at swing heel strike and flat foot (the committed controls, run forward), in the
-    chapter's reading and as contact (movesim.gait.walk.READINGS), with the TibiaStress set-up of each."""
+    chapter's reading and as contact (movesim.gait.tibia.READINGS), with the TibiaStress set-up of each."""
     from movesim.gait.controls import Controls
-    from movesim.gait.walk import events, forward, reading_links
+    from movesim.gait.tibia import reading_links, reading_parameters
+    from movesim.gait.walk import events, forward
 
     rec = forward(Controls.load(ROOT / "data" / "gait_controls.json"))
     ev = events(rec)
-    params = {"chapter": {"reactions": "chapter", "residual": "uniform"},
-              "contact": {"reactions": "included", "residual": "distribute"}}
-    return {f"{name} {r}": ({a: float(rec[b][ev[f"{name}_index"]]) for a, b in reading_links(r)}, params[r])
-            for name in ("heel_strike", "flat_foot") for r in params}
+    return {f"{name} {r}": ({a: float(rec[b][ev[f"{name}_index"]]) for a, b in reading_links(r)},
+                            reading_parameters(r))
+            for name in ("heel_strike", "flat_foot") for r in ("chapter", "contact")}
 
 
 def compare(walk: bool) -> int:

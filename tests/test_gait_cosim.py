@@ -1,7 +1,8 @@
 """The gait co-simulation (movesim.gait.cosim on the project's master, and scripts/gait_cosim.py) against the
 monolithic GaitSkeleton.
 
-Ten Musculotendon FMUs + GaitSkeleton (muscles = external) + TibiaStress under the fixed-step Gauss-Seidel master,
+Ten Musculotendon FMUs + GaitSkeleton (muscles = external) + two TibiaStress (the contact and the net-joint-moment
+reading of the stance tibia's loads, movesim.gait.tibia) under the fixed-step Gauss-Seidel master,
 values only (input order 0), must converge to GaitSkeleton with the same ten musculotendons inside (muscles =
 internal): the only difference is the master's coupling error, first order in the communication step h.
 
@@ -11,6 +12,12 @@ Measured over 0.15 s at excitation 0.1 (h = 2, 1, 0.5, 0.25 ms), largest |co-sim
 Every one of the 17 quantities shrinks by 0.51-0.65 per halving (0.51-0.58 from 1 to 0.5 ms), and Richardson
 extrapolation 2 x(h/2) - x(h) leaves at most 0.40 of the h/2 error: the co-simulation tends to the monolithic
 model, not to something else. Tolerances below: those measured values at 1 ms with about 40 % margin.
+
+The tibias' extremes (MPa) against those of the same two TibiaStress instances on the monolithic system's loads,
+largest |co-sim - monolithic| over the run at h = 1, 0.5 ms:
+  contact_max 1.77, 0.97   contact_min 2.45, 1.65   net_max 0.81, 0.42   net_min 0.91, 0.47
+ratios 0.51-0.67 per halving: first order as the loads. (Richardson extrapolation does not cancel the contact
+extremes' error: each extreme is the largest over 204 section points, whose site moves, not a smooth function.)
 """
 
 from __future__ import annotations
@@ -33,6 +40,7 @@ H = 1e-3
 U = 0.1
 TOL_ANGLE_DEG = 1.5  # at h = 1 ms (measured 1.05 deg)
 TOL_F_NORM = 0.12  # at h = 1 ms (measured 0.083)
+TOL_STRESS_MPA = 3.5  # at h = 1 ms (measured 2.45, contact_min)
 KEYS = JOINTS + [f"F_t_norm_{m}" for m in MUSCLES]
 
 
@@ -45,8 +53,8 @@ def err(co: dict, mono: dict, key: str, every: int = 1) -> float:
 @pytest.fixture(scope="module")
 def runs():
     co = gc.cosimulate(T_END, H, U, stress=True, input_order=0)
-    co_half = gc.cosimulate(T_END, H / 2, U, stress=False, input_order=0)
-    mono = gc.monolithic(T_END, H, U)
+    co_half = gc.cosimulate(T_END, H / 2, U, stress=True, input_order=0)
+    mono = gc.monolithic(T_END, H, U, stress=True)
     return co, co_half, mono
 
 
@@ -98,25 +106,34 @@ def test_richardson_extrapolation_approaches_the_monolithic_model(runs, key):
     assert extrapolated < 0.5 * err(co_half, mono, key, every=2)
 
 
-def test_tibia_stresses_finite_and_muscles_raise_the_tensile_peak(runs):
-    """TibiaStress fed every step with the stance tibia's loads: finite stresses, tension and compression, and
-    the peak tensile stress with the muscle forces exceeds the one from the joint loads alone (NM), 49.6 vs
-    40.3 MPa (at about 0.01 s, soleus and vasti at F_t/F0 about 0.5).
+@pytest.mark.parametrize("key", gc.STRESS)
+def test_tibia_stresses_follow_the_monolithic_ones(runs, key):
+    """Each TibiaStress extreme against the same instance on the monolithic system's loads: within TOL_STRESS_MPA at
+    1 ms, and the difference shrinks with h as the loads' does (first order, measured 0.51-0.67 per halving)."""
+    co, co_half, mono = runs
+    e1, e2 = err(co, mono, key), err(co_half, mono, key, every=2)
+    assert 0.0 < e1 < TOL_STRESS_MPA
+    assert 0.4 < e2 / e1 < 0.8, (e1, e2)
 
-    Only in this window and only for tension: the compressive peak is about the same (-62.4 vs -64.2 MPa), and
-    from about 0.16 s, when the stance knee is hyperextended and its passive moment reaches -130 N.m, the NM
-    peaks are the larger ones (0.3 s run: 60 vs 50 MPa tension, -79 vs -62 MPa compression). The chapter has NM
-    underestimating the stress several times over; these runs do not show that."""
+
+def test_tibia_stresses_with_muscles_and_nm(runs):
+    """The two TibiaStress instances, fed every step: finite, tension and compression at every point in both cases,
+    and different loads. Measured over this falling run (every excitation 0.1): with muscles (contact) 38.7 /
+    -53.5 MPa (tension / compression), NM (net joint moments) 119.4 / -136.9 MPa, and at every point the NM peak
+    |sigma| exceeds the with-muscles one (ratio at most 0.47): the muscles' torques as couples at the joints bend
+    the whole bone, while the muscles' forces mostly compress it, as at the walk's swing heel strike (README,
+    Walking). The chapter has NM underestimating the stress; these balanced loads do not show that."""
     co, _, _ = runs
     sig = {k: co[k] for k in gc.STRESS}
     for k, v in sig.items():
         assert np.all(np.isfinite(v)), k
-    assert np.all(sig["sigma_max"] > 0.0) and np.all(sig["sigma_min"] < 0.0)
-    assert np.all(sig["sigma_max"] >= sig["sigma_min"]) and np.all(sig["sigma_nm_max"] >= sig["sigma_nm_min"])
-    assert sig["sigma_max"].max() > 1.1 * sig["sigma_nm_max"].max()
+    for r in ("contact", "net"):
+        assert np.all(sig[f"{r}_max"] > 0.0) and np.all(sig[f"{r}_min"] < 0.0), r
+    peak = {r: np.maximum(np.abs(sig[f"{r}_max"]), np.abs(sig[f"{r}_min"])) for r in ("contact", "net")}
+    assert np.all(peak["net"] > peak["contact"])
     # the muscle forces change the stress, not a copy of the NM case
-    assert np.abs(sig["sigma_max"] - sig["sigma_nm_max"]).max() > 5.0
-    # tens of MPa, not a unit error (REFERENCE-DATA 4: walking stresses are tens of MPa at most)
+    assert np.abs(sig["contact_max"] - sig["net_max"]).max() > 5.0
+    # tens of MPa, not a unit error (REFERENCE-DATA 4: walking stresses are tens of MPa at most; this run falls)
     assert max(np.abs(v).max() for v in sig.values()) < 200.0
 
 
@@ -134,6 +151,8 @@ def test_script_writes_png_and_csv(tmp_path):
         rows = list(csv.reader(f))
     assert len(rows) == 1 + 21
     assert "cosim_knee_flexion_st_deg" in rows[0] and "monolithic_F_t_norm_sw_iliopsoas" in rows[0]
+    assert {f"{w}_{k}_MPa" for w in ("cosim", "monolithic") for k in gc.STRESS} <= set(rows[0])
+    assert "with muscles (contact)" in r.stdout and "NM (net joint moments)" in r.stdout
 
 
 def test_script_errors_are_one_line(tmp_path):

@@ -17,9 +17,11 @@ What the chapter's half cycle (14 % to 62 % of the right leg's cycle) must do, e
   tens of MPa at most) and asserted below 100 MPa anywhere over the half cycle: cortical bone's tensile
   strength is about 130 MPa (Reilly & Burstein 1975, longitudinal), so a walking stress above 100 MPa means a
   unit or load error, not bone;
-* the co-simulation (the SSP gait system: ten Musculotendon FMUs + GaitSkeleton external + TibiaStress,
-  Gauss-Seidel, input order 1) agrees with the monolithic GaitSkeleton at the same step within the tolerances
-  below and converges at second order.
+* the co-simulation (the SSP gait system: ten Musculotendon FMUs + GaitSkeleton external + two TibiaStress,
+  the contact and the net reading, Gauss-Seidel, input order 1) agrees with the monolithic GaitSkeleton at the same
+  step within the tolerances below and converges at second order; its tibias are the walk's with-muscles and NM
+  cases (the monolithic system's are the walk's to the bit), and at the two instants its peaks are the walk's within
+  the tolerances below.
 
 Convergence study behind the co-simulation tolerances (these controls; largest |co-sim - monolithic| against the
 monolithic FMU run at the same step, over the first walk.COSIM_WINDOW = 0.25 s; scripts/gait_walk.py prints it):
@@ -35,6 +37,21 @@ monolithic walk is as sensitive to the sampling of its own excitations: at 0.5 m
 at 0.5 s (walk.py, COSIM_WINDOW). With values only (input order 0) the co-simulation was 2.14, 1.20, 0.63 deg
 from the monolithic model in the window, and every run stopped at 0.566-0.574 s (the stance soleus path too
 short for its tendon).
+
+The tibias (the same study; TibiaStress extremes contact_max / contact_min, with muscles, and net_max / net_min, NM,
+largest |co-sim - monolithic| of the four, MPa; the monolithic system's TibiaStress instances see the walk's loads):
+  h          window 0-0.25 s   whole half cycle   heel strike (0.379 s)   flat foot (0.575 s)
+  2 ms       0.022             3.4                0.86                    0.088
+  1 ms       0.0036            0.65               0.033                   0.27
+  0.5 ms     0.0013            0.59               0.0059                  0.012
+  in the window x0.16-0.23, then x0.28-0.53 per halving (the contact extremes' 6e-4 MPa at 0.5 ms are at the
+  floor of the muscle forces' difference, F_t/F0 1e-5, x0.34); at the instants, past the window, not ordered in h,
+  like the angles. (2 and 0.5 ms co-simulate other walks: at flat foot the 0.5 ms monolithic walk's peaks are 36 MPa,
+  the 1 ms walk's 12.)
+At 1 ms, against the walk's peaks (32.38 / 79.24 MPa with muscles / NM at heel strike, 12.34 / 11.14 at flat
+foot), the co-simulation's are 32.39 / 79.28 and 12.28 / 11.39 MPa. Tolerances: at 1 ms, each instant's measured
+difference with a 40 % margin; at every step, the largest measured at an instant (0.86 MPa) with 40 %; in the
+window, the 1 ms value with 40 % and each ratio per halving in 0.1-0.65.
 """
 
 from __future__ import annotations
@@ -74,6 +91,11 @@ COSIM_FULL_DEG = 1.5  # the whole half cycle, every step (measured 0.30, 0.69, 0
 MEASURED_COSIM = {2e-3: (0.0242, 1.9e-4), 1e-3: (0.00397, 3.0e-5), 5e-4: (0.00089, 1.0e-5)}
 TOL_COSIM_ANGLE_DEG = 1.4 * MEASURED_COSIM[1e-3][0]
 TOL_COSIM_F_NORM = 1.4 * MEASURED_COSIM[1e-3][1]
+# the tibias' four extremes (MPa), measured on data/gait_controls.json (2026-12-15), input order 1: the largest
+# |co-sim - monolithic| at each instant at 1 ms, at an instant at any step (2 ms, heel strike), in the window at 1 ms
+MEASURED_COSIM_TIBIA = {"heel_strike": 0.0333, "flat_foot": 0.270}
+MEASURED_COSIM_TIBIA_ANY_STEP = 0.860
+MEASURED_COSIM_TIBIA_WINDOW = 0.0036
 
 
 @pytest.fixture(scope="module")
@@ -289,6 +311,55 @@ def test_cosim_agrees_with_monolithic(res):
     assert v["max_F_norm"] < TOL_COSIM_F_NORM
     # the two monolithic runs (movesim.gait.cosim.monolithic on the master, movesim.gait.simulate) are the same run
     assert res.mono_vs_simulate <= 1e-12
+
+
+def test_cosim_tibias_are_the_walks_cases(res):
+    """The SSP system wires its TibiaStress instances by the walk's rule (movesim.gait.tibia): at 1 ms the monolithic
+    system (the same FMU run as the walk) gives at both instants exactly the walk's extremes with muscles (contact)
+    and NM (net joint moments), which the walk computed from its recorded loads with instances of its own."""
+    ct = res.cosim_tibia
+    for name in res.instants:
+        p, w = ct[1e-3][name], ct["walk"][name]
+        assert p["mono"]["time"] == pytest.approx(w["time"], abs=1e-12), name
+        print(f"\n{name}: the monolithic system's tibias {p['mono']['with']:.2f} / {p['mono']['nm']:.2f} MPa, the walk's "
+              f"{w['with']:.2f} / {w['nm']:.2f} MPa (with muscles / NM)", end="")
+        assert p["mono_vs_walk"] <= 1e-9, name
+        assert w["with"] == pytest.approx(walk.peak_abs(res.instants[name], "with"), rel=1e-15)
+        assert w["nm"] == pytest.approx(walk.peak_abs(res.instants[name], "nm"), rel=1e-15)
+
+
+@pytest.mark.parametrize("instant", ["heel_strike", "flat_foot"])
+def test_cosim_tibia_peaks_at_the_instants(res, instant):
+    """The co-simulation's tibia extremes at each instant against the monolithic walk's (module docstring): at 1 ms
+    within MEASURED_COSIM_TIBIA with 40 % (so the peaks with muscles and NM, and their ratio, are the walk's to
+    that); at every step of the study within
+    the largest measured difference with 40 % of the monolithic system at that step."""
+    ct = res.cosim_tibia
+    w = ct["walk"][instant]
+    for h in sorted(walk.COSIM_STEPS, reverse=True):
+        p = ct[h][instant]
+        print(f"\n{instant}, h = {h * 1e3:g} ms: co-sim {p['co']['with']:.2f} / {p['co']['nm']:.2f} MPa (with muscles / "
+              f"NM), {p['co_vs_mono']:.3g} MPa from the monolithic system at that step", end="")
+        assert p["co_vs_mono"] < 1.4 * MEASURED_COSIM_TIBIA_ANY_STEP, h
+    p = ct[1e-3][instant]
+    print(f"\n{instant}, 1 ms: co-sim vs the walk {p['co_vs_walk']:.3g} MPa (walk {w['with']:.2f} / {w['nm']:.2f} MPa)")
+    assert p["co"]["time"] == pytest.approx(w["time"], abs=1e-12)
+    print(f"{instant}: with muscles over NM {p['co']['with'] / p['co']['nm']:.3f} co-simulated, "
+          f"{w['with'] / w['nm']:.3f} in the walk", end="")
+    assert 0.0 < p["co_vs_walk"] < 1.4 * MEASURED_COSIM_TIBIA[instant]  # a co-simulation, not the walk's own run
+
+
+def test_cosim_tibias_converge_in_the_window(res):
+    """Over the window the tibias' difference is the coupling error: within 40 % of the 1 ms value measured, and
+    smaller at every halving of h (x0.16-0.53 measured)."""
+    hs = sorted(walk.COSIM_STEPS, reverse=True)
+    e = {h: max(res.cosim[h]["stress_diff"].values()) for h in hs}
+    print("\ntibias in the window: " + ", ".join(f"h = {h * 1e3:g} ms {e[h]:.2g} MPa" for h in hs), end="")
+    assert e[1e-3] < 1.4 * MEASURED_COSIM_TIBIA_WINDOW
+    for a, b in zip(hs, hs[1:]):
+        for k in res.cosim[a]["stress_diff"]:
+            r = res.cosim[b]["stress_diff"][k] / res.cosim[a]["stress_diff"][k]
+            assert 0.1 < r < 0.65, (a, b, k, r)
 
 
 def test_cosim_converges_at_second_order(res):

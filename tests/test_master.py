@@ -61,8 +61,11 @@ def test_the_package_and_the_in_memory_system_are_the_same_run(runs):
     res = runs["gauss-seidel"]
     for j in JOINTS:
         assert np.array_equal(co[j], res[f"skeleton.{j}"]), j
-    for s in cosim.STRESS:
-        assert np.array_equal(co[s], res[f"tibia.{s}"]), s
+    columns = ssp.stress_columns()
+    assert sorted(columns) == ["tibia_contact.sigma_max", "tibia_contact.sigma_min", "tibia_net.sigma_max",
+                               "tibia_net.sigma_min"]
+    for col, key in columns.items():
+        assert np.array_equal(co[key], res[col]), col
     f0 = ssp.skeleton_values()
     for m in MUSCLES:
         assert np.array_equal(co[f"F_t_norm_{m}"], res[f"{m}.F_t"] / f0[f"F0_{m}"]), m
@@ -240,7 +243,7 @@ BROKEN = {
     "unknown component": (lambda t: edit(t, 'startElement="st_soleus"', 'startElement="st_solues"'),
                           "there is no component 'st_solues'"),
     "unknown variable": (lambda t: edit(t, '<ssd:Connector name="sigma_max"', '<ssd:Connector name="sigma_maxx"'),
-                         "component 'tibia': connector 'sigma_maxx': resources/TibiaStress.fmu has no variable 'sigma_maxx'"),
+                         "component 'tibia_contact': connector 'sigma_maxx': resources/TibiaStress.fmu has no variable 'sigma_maxx'"),
     "unknown connector": (lambda t: edit(t, 'endElement="st_soleus" endConnector="v_mt"', 'endElement="st_soleus" endConnector="vmt"'),
                           "component 'st_soleus' has no connector 'vmt'"),
     "causality": (lambda t: edit(t, '<ssd:Connector name="F_t_st_soleus" kind="input">', '<ssd:Connector name="F_t_st_soleus" kind="output">'),
@@ -256,7 +259,7 @@ BROKEN = {
                                             '<ssv:Parameter name="muscles">'),
                              "component 'skeleton': parameter 'F0_st_soleus': the variable is a fixed calculatedParameter"),
     "parameter type": (lambda t: re.sub(r'(<ssv:Parameter name="reactions">\s*)<ssv:Integer', r"\1<ssv:Real", t),
-                       "component 'tibia': parameter 'reactions': a Real value for a Integer variable"),
+                       "component 'tibia_contact': parameter 'reactions': a Real value for a Integer variable"),
     "not XML": (lambda t: t[:200], "is not well-formed XML"),
 }
 

@@ -259,8 +259,8 @@ def duplicate(line: str):
 
 FEED = '<ssd:Connection startElement="st_soleus" startConnector="F_t" endElement="skeleton" endConnector="F_t_st_soleus"/>'
 BROKEN = {
-    "missing FMU": (within("tibia", 'source="resources/TibiaStress.fmu"', 'source="resources/Tibia.fmu"'),
-                    'component "tibia": source "resources/Tibia.fmu": not in the package'),
+    "missing FMU": (within("tibia_net", 'source="resources/TibiaStress.fmu"', 'source="resources/Tibia.fmu"'),
+                    'component "tibia_net": source "resources/Tibia.fmu": not in the package'),
     "unknown variable": (within("st_vasti", '<ssd:Connector name="F_t" kind="output">', '<ssd:Connector name="F_tendon" kind="output">'),
                          'connector "st_vasti"."F_tendon": the FMU Musculotendon has no variable "F_tendon"'),
     "unknown component": (replace('startElement="sw_vasti"', 'startElement="sw_vastus"'),
@@ -278,8 +278,9 @@ BROKEN = {
                        'parameter "skeleton"."muscles": a Real value for a Integer variable'),
     "parameter unit": (within("st_soleus", 'value="0.05" unit="m"', 'value="0.05" unit="mm"'),
                        'parameter "st_soleus"."l0": value in unit "mm", but the variable\'s unit is "m"'),
-    "parameter file": (within("tibia", "<ssd:ParameterBinding>", '<ssd:ParameterBinding source="tibia.ssv">'),
-                       'component "tibia": parameter binding with source "tibia.ssv": only inline values are supported'),
+    "parameter file": (within("tibia_contact", "<ssd:ParameterBinding>", '<ssd:ParameterBinding source="tibia.ssv">'),
+                       'component "tibia_contact": parameter binding with source "tibia.ssv": only inline values are '
+                       'supported'),
 }
 
 
@@ -300,7 +301,7 @@ def test_a_bad_package_is_refused_with_one_line_naming_the_element(exe, gait_ssp
 def test_the_package_checks_as_valid(exe, gait_ssp):
     r = rust(exe, "check", gait_ssp)
     assert r.returncode == 0, r.stderr
-    assert re.search(r"12 components, 66 connections, \d+ bound values", r.stdout), r.stdout
+    assert re.search(r"13 components, 90 connections, \d+ bound values", r.stdout), r.stdout
 
 
 @pytest.mark.parametrize("args, message", [

@@ -20,6 +20,7 @@ from lxml import etree
 from support import ROOT, Slave, fmu_path
 
 from movesim import ssp
+from movesim.gait import tibia as tibia_loads
 from movesim.gait.names import JOINTS, MUSCLES
 
 SCHEMAS = ROOT / "data" / "ssp-1.0-schema"
@@ -52,7 +53,7 @@ def package(tmp_path_factory):
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "make_ssp.py"), "--out", str(out)],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith(f"make_ssp: wrote {out}") and "12 components" in r.stdout, r.stdout
+    assert r.stdout.startswith(f"make_ssp: wrote {out}") and "13 components" in r.stdout, r.stdout
     return out
 
 
@@ -98,7 +99,7 @@ def test_ssd_is_valid_ssp_1_0(root):
     # the inline parameter sets are lax in the SSD schema: check them against their own
     values = etree.XMLSchema(etree.parse(str(SCHEMAS / "SystemStructureParameterValues.xsd")))
     sets = list(root.iter(ssp.ssv("ParameterSet")))
-    assert len(sets) == 12
+    assert len(sets) == 13
     for s in sets:
         assert values.validate(etree.fromstring(etree.tostring(s))), values.error_log
     assert root.nsmap == {"ssd": ssp.SSD_NS, "ssc": ssp.SSC_NS, "ssv": ssp.SSV_NS}
@@ -140,7 +141,9 @@ def test_endpoints_exist_with_matching_causality_and_unit(root):
         assert ca[ac][1:] == cb[bc][1:] == ("Real", var[fa][ac].unit), (a, ac, b, bc)
     # nothing more than what is connected, bound, or recorded (outputs only)
     par = bound(root)
-    extra = {"skeleton": set(JOINTS), "tibia": {"sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"}}
+    # the tibias record the extremes of their reading's load case; sigma_nm_* (sigma without the muscle forces) is
+    # none: in the net reading it repeats sigma_*, in the contact reading it is contact forces without the muscles
+    extra = {"skeleton": set(JOINTS), "tibia_contact": {"sigma_max", "sigma_min"}, "tibia_net": {"sigma_max", "sigma_min"}}
     for name, (_, conns) in comps.items():
         used = {ac for a, ac, _, _ in ls if a == name} | {bc for _, _, b, bc in ls if b == name} | set(par[name])
         assert set(conns) == used | extra.get(name, set()), name
@@ -149,22 +152,56 @@ def test_endpoints_exist_with_matching_causality_and_unit(root):
 
 # (c) ---------------------------------------------------------------------------------------------------------
 def test_connections(root):
+    """Written out from the variable names (README, "The stance tibia's loads, three readings"), not from
+    movesim.gait.tibia: the contact tibia gets the skeleton's tibia_contact_* joint loads and the four muscles' forces
+    and attachment points, the net tibia the joint reaction forces tibia_F_* with the net moments tibia_net_M_* and
+    no muscle force (the attachment points alone, which a zero force leaves out)."""
     comp = ("zeta", "eta", "xi")
     expected = set()
     for m in MUSCLES:  # path -> muscle, muscle F_t -> skeleton F_t_<m>
         expected |= {("skeleton", f"l_mt_{m}", m, "l_mt"), ("skeleton", f"v_mt_{m}", m, "v_mt"),
                      (m, "F_t", "skeleton", f"F_t_{m}")}
-    for j in ("knee", "ankle"):  # the skeleton's tibia_* outputs -> TibiaStress's inputs of the same name
+    for j in ("knee", "ankle"):
         for q in ("F", "M"):
-            expected |= {("skeleton", f"tibia_{q}_{j}_{c}", "tibia", f"{q}_{j}_{c}") for c in comp}
+            expected |= {("skeleton", f"tibia_contact_{q}_{j}_{c}", "tibia_contact", f"{q}_{j}_{c}") for c in comp}
+        expected |= {("skeleton", f"tibia_F_{j}_{c}", "tibia_net", f"F_{j}_{c}") for c in comp}
+        expected |= {("skeleton", f"tibia_net_M_{j}_{c}", "tibia_net", f"M_{j}_{c}") for c in comp}
     for k in range(1, 5):
         for q in ("F", "r"):
-            expected |= {("skeleton", f"tibia_muscle[{k}].{q}_{c}", "tibia", f"muscle[{k}].{q}_{c}") for c in comp}
-    assert len(expected) == 3 * 10 + 12 + 24
+            expected |= {("skeleton", f"tibia_muscle[{k}].{q}_{c}", "tibia_contact", f"muscle[{k}].{q}_{c}")
+                         for c in comp}
+        expected |= {("skeleton", f"tibia_muscle[{k}].r_{c}", "tibia_net", f"muscle[{k}].r_{c}") for c in comp}
+    assert len(expected) == 3 * 10 + (12 + 24) + (12 + 12)
     assert links(root) == expected
-    assert {("skeleton", b, "tibia", a) for a, b in ssp.TIBIA_LINKS} == {x for x in expected if x[2] == "tibia"}
-    # the element order is the masters' Gauss-Seidel order (docs/master.md): muscles, skeleton, tibia
-    assert [c.get("name") for c in root.iter(ssp.ssd("Component"))] == [*MUSCLES, "skeleton", "tibia"]
+    # the one rule, which the walk uses too (movesim.gait.walk reads the same loads)
+    for r in ssp.TIBIA_READINGS:
+        assert {("skeleton", b, f"tibia_{r}", a) for a, b in tibia_loads.reading_links(r)} == {
+            x for x in expected if x[2] == f"tibia_{r}"}
+    # the element order is the masters' Gauss-Seidel order (docs/master.md): muscles, skeleton, the tibias
+    assert [c.get("name") for c in root.iter(ssp.ssd("Component"))] == [*MUSCLES, "skeleton", "tibia_contact",
+                                                                        "tibia_net"]
+
+
+def test_the_chapters_reading_can_be_added():
+    """tibia = the readings named: the chapter's as a third TibiaStress, its own links, reactions = chapter with
+    residual = uniform (as the walk reads it), and its NM extremes recorded too."""
+    root = ssp.build_ssd(tibia=("contact", "net", "chapter"))
+    comps = components(root)
+    assert list(comps)[-3:] == ["tibia_contact", "tibia_net", "tibia_chapter"]
+    ls = links(root)
+    # the contact tibia's 36 inputs, each from the skeleton's output of the same name with tibia_ before it
+    contact_inputs = {bc for _, _, b, bc in ls if b == "tibia_contact"}
+    assert len(contact_inputs) == 36
+    assert {x for x in ls if x[2] == "tibia_chapter"} == {("skeleton", f"tibia_{i}", "tibia_chapter", i)
+                                                          for i in contact_inputs}
+    assert {c for c, (kind, _, _) in comps["tibia_chapter"][1].items() if kind == "output"} == {
+        "sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"}
+    var = mds()["TibiaStress"]
+    par = bound(root)["tibia_chapter"]
+    assert par["reactions"][1] == str(ssp.item(var["reactions"], "chapter"))
+    assert par["residual"][1] == str(ssp.item(var["residual"], "uniform"))
+    with pytest.raises(ValueError, match="reading"):
+        ssp.build_ssd(tibia=("contact", "muscles"))
 
 
 # (d) ---------------------------------------------------------------------------------------------------------
@@ -184,9 +221,14 @@ def test_muscle_parameters_are_the_skeletons(root, skeleton):
         assert float(p["a_start"][1]) == pytest.approx(u / (beta + (1.0 - beta) * u), rel=1e-15)
     muscles = var["GaitSkeleton"]["muscles"]
     assert str(ssp.item(muscles, "external")) == par["skeleton"]["muscles"][1]
-    reactions = var["TibiaStress"]["reactions"]
-    assert str(ssp.item(reactions, "chapter")) == par["tibia"]["reactions"][1]
-    assert par["skeleton"]["muscles"][0] == par["tibia"]["reactions"][0] == "Integer"
+    # both tibias as the walk sets up its with-muscles (contact) and NM (net) cases: reactions = included,
+    # residual = distribute, written out here
+    reactions, residual = var["TibiaStress"]["reactions"], var["TibiaStress"]["residual"]
+    for t in ("tibia_contact", "tibia_net"):
+        assert set(par[t]) == {"reactions", "residual"}, t
+        assert par[t]["reactions"] == ("Integer", str(ssp.item(reactions, "included")), None), t
+        assert par[t]["residual"] == ("Integer", str(ssp.item(residual, "distribute")), None), t
+    assert par["skeleton"]["muscles"][0] == "Integer"
 
 
 # (e) ---------------------------------------------------------------------------------------------------------
@@ -236,7 +278,7 @@ def libcosim(package, what: str, *args: str) -> subprocess.CompletedProcess:
 def test_libcosim_loads_the_ssp(package):
     r = libcosim(package, "load")
     assert r.returncode == 0, r.stderr
-    assert "slaves 12" in r.stdout
+    assert "slaves 13" in r.stdout
 
 
 LIBCOSIM_STEPS = 100  # of 1 ms

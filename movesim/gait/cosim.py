@@ -1,20 +1,24 @@
 """The gait co-simulation against the monolithic model, both run by the project's master (movesim.master) on
 systems described by movesim.ssp:
 
-* cosimulate(): the SSP gait system, ten Musculotendon FMUs + GaitSkeleton (muscles = external) + TibiaStress,
-  Gauss-Seidel in that order (or Jacobi): each step the muscles get the skeleton's l_mt, v_mt at t_n (each FMU
-  extrapolates l_mt with v_mt over the step), the skeleton gets their F_t at t_n+1, TibiaStress the skeleton's
-  stance tibia loads at t_n+1. With input order 1 the masters also pass first derivatives where the FMUs declare
-  them (docs/master.md).
+* cosimulate(): the SSP gait system, ten Musculotendon FMUs + GaitSkeleton (muscles = external) + two TibiaStress
+  (the contact and the net reading of the stance tibia's loads, movesim.gait.tibia), Gauss-Seidel in that order (or
+  Jacobi): each step the muscles get the skeleton's l_mt, v_mt at t_n (each FMU extrapolates l_mt with v_mt over
+  the step), the skeleton gets their F_t at t_n+1, the TibiaStress instances the skeleton's stance tibia loads at
+  t_n+1. With input order 1 the masters also pass first derivatives where the FMUs declare them (docs/master.md).
 * monolithic(): GaitSkeleton with muscles = internal (the same ten massless musculotendons integrated inside the
-  skeleton's own ODE), optionally with TibiaStress; its excitations u(t_n) set at each communication point.
+  skeleton's own ODE), optionally with the same TibiaStress instances; its excitations u(t_n) set at each
+  communication point.
 
 Excitations: a constant (one number for all ten muscles), a function u(t) returning the ten excitations in the
 order of MUSCLES, or any object with such a method `u` (a movesim.gait.controls.Controls): see
 excitation_function(). They are sampled at each communication point t_n and held over the step, in both runs;
 u(0) is also the muscles' start excitation in the .ssd (and a_start its steady activation).
 
-Both return {"time", <joint angle>..., "F_t_norm_<m>"..., and with stress the TibiaStress extremes (MPa)}.
+Both return {"time", <joint angle>..., "F_t_norm_<m>"..., and with stress the TibiaStress extremes (MPa): STRESS,
+contact_max / contact_min (with muscles) and net_max / net_min (NM), the keys of movesim.gait.walk's series}.
+`stress` may also name the readings (e.g. ("contact", "net", "chapter"): the chapter's adds sigma_max, ...,
+sigma_nm_min).
 """
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ import numpy as np
 from movesim import master, ssp
 from movesim.gait.names import JOINTS, MUSCLES
 
-STRESS = ssp.STRESS
+STRESS = list(ssp.stress_columns().values())  # the extremes the system records: contact_max, ..., net_min
 
 
 class StepFailed(RuntimeError):
@@ -86,7 +90,7 @@ def _rename(res: master.Result, names: dict) -> dict:
     return out
 
 
-def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = True, shorten_last: bool = False,
+def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress=True, shorten_last: bool = False,
                scheme: str = "gauss-seidel", input_order: int = 1, fmu_dir=ssp.FMU_DIR) -> dict:
     """The co-simulation of the SSP gait system (see the module). input_order 1 (the default, as the masters'):
     first-order input polynomials, second-order coupling (docs/master.md); 0: values only, first order."""
@@ -96,21 +100,19 @@ def cosimulate(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool
     system = _system(ssp.build_ssd(fmu_dir, excitation=u0, skeleton=skeleton, tibia=stress), fmu_dir)
     names = {f"{ssp.SKELETON}.{j}": (j, 1.0) for j in JOINTS}
     names.update({f"{m}.F_t": (f"F_t_norm_{m}", skeleton[f"F0_{m}"]) for m in MUSCLES})
-    if stress:
-        names.update({f"{ssp.TIBIA}.{s}": (s, 1.0) for s in STRESS})
+    names.update({col: (key, 1.0) for col, key in ssp.stress_columns(stress).items()})
     return _run(system, t_end, h, u_of, [(m, "u") for m in MUSCLES], shorten_last, scheme, input_order, names)
 
 
-def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress: bool = False,
+def monolithic(t_end: float = 0.3, h: float = 1e-3, excitation=0.1, stress=False,
                shorten_last: bool = False, fmu_dir=ssp.FMU_DIR) -> dict:
     """GaitSkeleton with muscles = internal (and TibiaStress on its loads with stress=True), its excitations
     u(t_n) set at each communication point and held over the step; the skeleton's own error-controlled
-    integrator does the work. Same keys as cosimulate()."""
+    integrator does the work. Same keys as cosimulate() (`stress` as there)."""
     u_of = excitation_function(excitation)
     system = _system(ssp.build_ssd(fmu_dir, excitation=u_of(0.0), tibia=stress, muscles="internal"), fmu_dir)
     names = {f"{ssp.SKELETON}.{j}": (j, 1.0) for j in [*JOINTS, *[f"F_t_norm_{m}" for m in MUSCLES]]}
-    if stress:
-        names.update({f"{ssp.TIBIA}.{s}": (s, 1.0) for s in STRESS})
+    names.update({col: (key, 1.0) for col, key in ssp.stress_columns(stress).items()})
     return _run(system, t_end, h, u_of, [(ssp.SKELETON, f"u_{m}") for m in MUSCLES], shorten_last, "gauss-seidel",
                 0, names)
 

@@ -340,7 +340,7 @@ def figure_cosim(res, out: Path) -> None:
                  f"{COSIM_WINDOW:g} s", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    fig.suptitle("GaitSkeleton (external muscles) + 10 Musculotendon FMUs + TibiaStress, Gauss-Seidel, under the "
+    fig.suptitle("GaitSkeleton (external muscles) + 10 Musculotendon FMUs + two TibiaStress, Gauss-Seidel, under the "
                  "walking controls, vs the monolithic GaitSkeleton at the same step", fontsize=10.5)
     fig.savefig(out / "gait_walk_cosim.png", dpi=110)
     plt.close(fig)
@@ -349,9 +349,12 @@ def figure_cosim(res, out: Path) -> None:
         w.writerow(["step_s", "span", "quantity", "max_abs_difference", "unit"])
         for h in hs:
             reached = min(study[h]["co"]["time"][-1], study[h]["mono"]["time"][-1])
-            for span, diff in ((f"0-{COSIM_WINDOW:g} s", study[h]["diff"]), (f"0-{reached:.4f} s", study[h]["diff_full"])):
+            for span, diff, sd in ((f"0-{COSIM_WINDOW:g} s", study[h]["diff"], study[h].get("stress_diff", {})),
+                                   (f"0-{reached:.4f} s", study[h]["diff_full"], study[h].get("stress_diff_full", {}))):
                 for k, v in diff.items():
                     w.writerow([h, span, k, v, "deg" if k in JOINTS else "F_t/F0"])
+                for k, v in sd.items():  # the tibias' extremes (contact: with muscles, net: NM)
+                    w.writerow([h, span, k, v, "MPa"])
     with open(out / "gait_walk_cosim_growth.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["step_s", "time_s", "max_joint_angle_difference_deg", "monolithic_vs_1ms_deg"])

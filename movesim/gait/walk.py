@@ -19,12 +19,14 @@ analyse(controls) does, in order:
     chapter's own reading with muscles; and every STRESS_EVERY (5 ms) the largest tensile and compressive stress of
     each case over the half cycle;
 (d) the co-simulation of the same controls (movesim.gait.cosim: the SSP gait system, ten Musculotendon FMUs +
-    GaitSkeleton with external muscles + TibiaStress, Gauss-Seidel, input order 1) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
+    GaitSkeleton with external muscles + two TibiaStress, the contact and the net reading wired as in (c), Gauss-Seidel,
+    input order 1) at COSIM_STEPS = 2, 1 and 0.5 ms, each against the
     monolithic FMU run at the same step (the same excitation samples), so that the differences are the
     master's coupling error alone: max joint-angle (deg) and F_t/F0 differences per step over the first
     COSIM_WINDOW s (see there why not the whole half cycle), and, over the whole half cycle, how far each run
     got and how the difference grew; also each monolithic run against the 1 ms one (what the sampling of the
-    excitations alone does).
+    excitations alone does); and the tibias' extremes, over the window and at the two instants of (b), against the
+    monolithic system's at the same step and against the walk's of (c) (cosim_tibia).
 
 Body weight: the chapter's 76 kg male, BW = 76 * 9.81 N.
 """
@@ -37,12 +39,12 @@ from pathlib import Path
 
 import numpy as np
 
-from movesim import ssp
 from movesim.gait import cosim
 from movesim.gait.controls import Controls
 from movesim.gait.cosim import StepFailed
 from movesim.gait.names import (ACTIVATIONS, EXCITATIONS, F_T_NORM, JOINTS, L_M_NORM, MUSCLES, Q, Q_REF, QD,
                                 QD_REF)
+from movesim.gait.tibia import READINGS, TIBIA_LINKS, reading_links, reading_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 H = 1e-3  # communication step of the monolithic run, s
@@ -85,8 +87,8 @@ SITE_NAMES = {1: "anterior", 2: "posterior", 3: "medial", 4: "lateral"}  # Tibia
 
 
 def tibia_links() -> list[tuple[str, str]]:
-    """(TibiaStress input, GaitSkeleton output) pairs: the SSP gait system's tibia connections."""
-    return list(ssp.TIBIA_LINKS)
+    """(TibiaStress input, GaitSkeleton output) pairs of the chapter's reading (movesim.gait.tibia.TIBIA_LINKS)."""
+    return list(TIBIA_LINKS)
 
 
 TIBIA_R = [f"tibia_R[{i},{j}]" for i in range(1, 4) for j in range(1, 4)]
@@ -186,35 +188,11 @@ def fibre_ranges(rec: dict) -> dict:
 
 
 # (c) the tibia stresses -----------------------------------------------------------------------------------------
-# The three readings of the stance tibia's joint loads (biomech::gait::model::TibiaLoads, the GaitSkeleton's tibia_*
-# outputs), each a TibiaStress set-up:
-# * contact: the joint contact forces with the muscles as forces on the bone and the foot (reactions = included);
-#   with the attached muscles they balance the shank but for its own weight and inertia, which residual = distribute
-#   spreads by the bone's mass. The with-muscles case of Figures 15 and 16.
-# * net: the joint reaction forces with the net joint moments (the muscles as joint torques), no muscle force: the
-#   loads of a torque-driven inverse dynamics, balanced in the same way. The NM case of Figures 15 and 16.
-# * chapter: the reaction forces and the passive moments only, the chapter's R_k1, R_k2 for each attached muscle
-#   (reactions = chapter). These leave the muscles' torques on the shank unbalanced (median 61 N m, up to 95 N m,
-#   over the walk), so the residual is spread as a force and a couple per length (residual = uniform, the rule of
-#   before issue 14); its NM and with-muscles cases are drawn for comparison (CASES nm_chapter, chapter).
-READINGS = ("contact", "net", "chapter")
-
-
-def reading_links(reading: str) -> list[tuple[str, str]]:
-    """(TibiaStress input, GaitSkeleton output) pairs of a reading; net sets no muscle force (see _Tibia)."""
-    links = tibia_links()
-    if reading == "chapter":
-        return links
-    out = []
-    for a, b in links:
-        if reading == "contact" and b.startswith(("tibia_F_", "tibia_M_")):
-            b = "tibia_contact_" + b[len("tibia_"):]
-        elif reading == "net" and b.startswith("tibia_M_"):
-            b = "tibia_net_" + b[len("tibia_"):]
-        elif reading == "net" and ".F_" in a:
-            continue
-        out.append((a, b))
-    return out
+# The three readings of the stance tibia's joint loads (READINGS: contact, net, chapter), their links and their
+# TibiaStress set-ups are movesim.gait.tibia's (reading_links, reading_parameters): the co-simulated system
+# (movesim.ssp) wires its TibiaStress instances by the same rule. contact is the with-muscles case of Figures 15 and
+# 16, net the NM case; the chapter's reading (residual = uniform) gives its NM and with-muscles cases for comparison
+# (CASES nm_chapter, chapter).
 
 
 class _Tibia:
@@ -230,10 +208,7 @@ class _Tibia:
         self.s = Slave("TibiaStress", f"walk-tibia-{reading}")
         self.n = int(self.s.vars["n_sections"].start)
         self.s.fmu.setupExperiment(startTime=t0, stopTime=float(rec["time"][-1]) + 1.0)
-        if reading == "chapter":
-            self.s.set(reactions="chapter", residual="uniform")
-        else:  # muscle forces left at their zero start values in net
-            self.s.set(reactions="included", residual="distribute")
+        self.s.set(**reading_parameters(reading))  # net: the muscle forces stay at their zero start values
         self.vin = [self.s.vr(a) for a, _ in self.links]
         self._set(i0)
         self.s.fmu.enterInitializationMode()
@@ -349,18 +324,19 @@ def _max_angle(a: dict, b: dict) -> np.ndarray:
 
 
 def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = None, window: float = COSIM_WINDOW,
-                stress_at: float = 1e-3) -> dict:
+                stress: bool = True) -> dict:
     """Co-simulation against the monolithic FMU run at each step h, over the whole duration (both end exactly
     at it, or where a step fails). Returns {h: {...}} with "co", "mono" (the runs, up to where they got),
     "diff" (max |co - mono| per quantity over [0, window]: joint angles in deg, F_t/F0), "max_angle_deg",
     "worst_angle", "max_F_norm", "worst_muscle" (of "diff"), "diff_full" (the same up to where both got),
     "co_failed" / "mono_failed" (None, or (time, message)), "angle_growth" (t, largest joint-angle
     difference over time) and "mono_vs_1ms" (largest joint-angle difference of this step's monolithic run
-    from the 1 ms one, over time, on the common points). TibiaStress is co-simulated at h = stress_at."""
+    from the 1 ms one, over time, on the common points). With `stress` both systems carry the two TibiaStress
+    instances of the SSP gait system (contact and net reading, cosim.STRESS) at every h, and "stress_diff" /
+    "stress_diff_full" are the largest |co - mono| of each extreme (MPa) over the window / up to where both got."""
     T = float(controls.duration if duration is None else duration)
     out = {}
     for h in steps:
-        stress = abs(h - stress_at) < 1e-12
         co, co_failed = _run_to_failure(cosim.cosimulate, T, h, controls, stress=stress)
         mono, mono_failed = _run_to_failure(cosim.monolithic, T, h, controls, stress=stress)
         n = min(len(co["time"]), len(mono["time"]))
@@ -376,6 +352,9 @@ def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = 
                   "max_F_norm": d[mw], "worst_muscle": mw, "diff_full": cosim.differences(co_n, mono_n),
                   "co_failed": co_failed, "mono_failed": mono_failed,
                   "angle_growth": (co_n["time"], _max_angle(co_n, mono_n))}
+        if stress:
+            out[h]["stress_diff"] = {k: float(np.max(np.abs(co_n[k][:win] - mono_n[k][:win]))) for k in cosim.STRESS}
+            out[h]["stress_diff_full"] = {k: float(np.max(np.abs(co_n[k] - mono_n[k]))) for k in cosim.STRESS}
     h1 = min(out, key=lambda h: abs(h - H))
     ref = out[h1]["mono"]
     for h, v in out.items():
@@ -383,6 +362,55 @@ def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = 
         ia = np.flatnonzero(np.isin(np.round(tm, 9), np.round(ref["time"], 9)))
         ib = np.searchsorted(np.round(ref["time"], 9), np.round(tm[ia], 9))
         v["mono_vs_1ms"] = (tm[ia], _max_angle(_pick(v["mono"], ia), _pick(ref, ib)))
+    return out
+
+
+# The tibia's extremes at the two instants in a run (cosim.STRESS; MPa): with muscles the contact reading, NM the net
+# joint moments, as the walk's CASES "with" and "nm".
+TIBIA_CASES = {"with": "contact", "nm": "net"}
+
+
+def run_tibia_peaks(run: dict, t: float) -> dict | None:
+    """The recorded TibiaStress extremes of a run (cosimulate / monolithic with stress) at the first point at or after
+    time t: {"time", "<reading>_max", "<reading>_min", and per case of TIBIA_CASES its peak |sigma|}; None if the run
+    did not get there."""
+    k = int(np.searchsorted(run["time"], t - 1e-9))
+    if k >= len(run["time"]):
+        return None
+    out = {"time": float(run["time"][k]), **{s: float(run[s][k]) for s in cosim.STRESS}}
+    out.update({c: max(abs(out[f"{r}_max"]), abs(out[f"{r}_min"])) for c, r in TIBIA_CASES.items()})
+    return out
+
+
+def walk_tibia_peaks(profile: dict) -> dict:
+    """The same extremes from the monolithic walk's profiles at an instant (tibia_stress(); over the sections and the
+    four cortices, which is what TibiaStress's sigma_max / sigma_min are)."""
+    out = {"time": profile["time"]}
+    for c, r in TIBIA_CASES.items():
+        pre = CASES[c]
+        out[f"{r}_max"] = float(max(profile[pre + x].max() for x in CORTICES))
+        out[f"{r}_min"] = float(min(profile[pre + x].min() for x in CORTICES))
+        out[c] = peak_abs(profile, c)
+    return out
+
+
+def cosim_tibia(study: dict, instants: dict) -> dict:
+    """The co-simulated and the monolithic systems' tibia extremes at the walk's instants, at every step of the study,
+    against the monolithic walk's (tibia_stress() on the 1 ms run): {"walk": {instant: peaks}, h: {instant: {"co",
+    "mono": peaks, "co_vs_mono", "co_vs_walk", "mono_vs_walk": largest |difference| of the four extremes (MPa)}}}.
+    At 1 ms the monolithic system's TibiaStress instances see the walk's loads (the same FMU run), so "mono_vs_walk"
+    there checks that the system wires its tibias as the walk does; "co_vs_mono" is the master's coupling error."""
+    out = {"walk": {name: walk_tibia_peaks(p) for name, p in instants.items()}}
+    for h, v in study.items():
+        if "stress_diff" not in v:
+            continue
+        per = {}
+        for name, p in instants.items():
+            co, mono, wk = run_tibia_peaks(v["co"], p["time"]), run_tibia_peaks(v["mono"], p["time"]), out["walk"][name]
+            d = lambda a, b: (max(abs(a[s] - b[s]) for s in cosim.STRESS) if a and b else None)  # noqa: E731
+            per[name] = {"co": co, "mono": mono, "co_vs_mono": d(co, mono), "co_vs_walk": d(co, wk),
+                         "mono_vs_walk": d(mono, wk)}
+        out[h] = per
     return out
 
 
@@ -418,6 +446,7 @@ class WalkResult:
     instants: dict
     stress_series: dict
     cosim: dict = field(default_factory=dict)
+    cosim_tibia: dict = field(default_factory=dict)
     angle_formula_dev: float = 0.0
     mono_vs_simulate: float = float("nan")
 
@@ -444,6 +473,15 @@ class WalkResult:
                                    for h, v in self.cosim.items()}
             h1 = min(self.cosim, key=lambda h: abs(h - H))
             s["efolding_s"] = efolding_time(*self.cosim[h1]["angle_growth"])
+        if self.cosim_tibia:
+            ct = self.cosim_tibia
+            s["cosim_tibia_MPa"] = {
+                "walk": {k: {c: p[c] for c in TIBIA_CASES} for k, p in ct["walk"].items()},
+                **{h: {k: {"co": {c: p["co"][c] for c in TIBIA_CASES} if p["co"] else None,
+                           "co_vs_mono": p["co_vs_mono"], "co_vs_walk": p["co_vs_walk"]} for k, p in v.items()}
+                   for h, v in ct.items() if h != "walk"}}
+            s["cosim_stress_diff_MPa"] = {h: {"window": v["stress_diff"], "full": v["stress_diff_full"]}
+                                          for h, v in self.cosim.items() if "stress_diff" in v}
         return s
 
 
@@ -457,6 +495,7 @@ def analyse(controls: Controls, h: float = H, cosim_steps=COSIM_STEPS, every: fl
                      series, angle_formula_dev=dev)
     if cosim_steps:
         res.cosim = cosim_study(controls, cosim_steps)
+        res.cosim_tibia = cosim_tibia(res.cosim, inst)
         if h in res.cosim:  # the same FMU, inputs and grid: the two monolithic runs must agree
             mono = res.cosim[h]["mono"]
             n = len(mono["time"])
