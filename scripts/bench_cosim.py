@@ -157,7 +157,7 @@ def main() -> int:
             res["OpenSim 4.6 gait10dof18musc"] = opensim(a.opensim_t_end, a.repeats)
     ref = res.get("OpenSim 4.6 gait10dof18musc")
     ref_per = ref["median_s"] / ref["t_reached"] if ref and ref.get("t_reached") else float("nan")
-    print(f"\n{PROG}: 12-FMU gait system, {T_END:g} s at {H * 1e3:g} ms, median of {a.repeats}; 'whole' includes "
+    print(f"\n{PROG}: {len(ssp_mod.components())}-FMU gait system, {T_END:g} s at {H * 1e3:g} ms, median of {a.repeats}; 'whole' includes "
           "start-up, loading and initialisation, 'stepping' the step loop alone (OpenSim: integrate() alone)")
     print(f"{'runner':30s} {'reached s':>9s} {'whole ms/sim s':>14s} {'OpenSim/whole':>13s} {'stepping ms/sim s':>17s} "
           f"{'OpenSim/stepping':>16s}")

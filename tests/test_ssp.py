@@ -291,7 +291,7 @@ Q_DEV_DEG = 1.0
 
 def test_libcosim_steps_the_ssp_like_the_monolithic_model(package):
     """The .ssd is all libcosim needs: it loads, initialises (the muscles' outputs read in initialization mode
-    before the bound start values are applied are a warning, see the export layer) and steps the twelve FMUs,
+    before the bound start values are applied are a warning, see the export layer) and steps the thirteen FMUs,
     and the result follows the monolithic model."""
     r = libcosim(package, "step", str(LIBCOSIM_STEPS), ",".join(MUSCLES))
     assert r.returncode == 0, r.stderr[-2000:]
