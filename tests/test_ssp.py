@@ -244,6 +244,17 @@ def test_package(package, root):
     assert {c.get("source") for c in ssd.iter(ssp.ssd("Component"))} == {f"resources/{n}.fmu" for n in FMUS}
 
 
+def test_fmpy_reads_the_package_with_its_own_schema(package):
+    """FMPy's SSP reader validates the .ssd against the SSP 1.0 schema it ships (validate=True) and reads the
+    system: the thirteen components and the 90 connections (tests/test_master.py has what its simulate_ssp cannot
+    do with them)."""
+    from fmpy.ssp.ssd import read_ssd
+
+    system = read_ssd(str(package), validate=True).system
+    assert [e.name for e in system.elements] == [*MUSCLES, "skeleton", "tibia_contact", "tibia_net"]
+    assert len(system.connections) == 90
+
+
 # (f) libcosim, in a child process (it can abort the process) -------------------------------------------------
 LIBCOSIM = """
 import json, sys
