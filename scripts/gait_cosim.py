@@ -110,15 +110,15 @@ def plot(path: Path, co: dict, mono: dict, h: float, excitation, diff: dict, sch
         ax.plot(t, mono["contact_max"], color="0.3", lw=0.8, ls="--", label="with muscles, monolithic")
         ax.plot(t, mono["contact_min"], color="0.3", lw=0.8, ls="--")
     ax.axhline(0, color="0.6", lw=0.6)
-    ax.set_title("Stance tibia (TibiaStress, reactions = included, residual = distribute): largest tensile and "
-                 "compressive axial stress over the 51 sections and four cortices")
+    ax.set_title("Stance tibia (two TibiaStress, reactions = included, residual = distribute): largest tension and "
+                 "compression over the 51 sections and 4 cortices", fontsize=10)
     ax.set_ylabel("sigma_zeta (MPa)")
     ax.set_xlabel("time from 14 % of the gait cycle (s)")
     ax.legend(fontsize=8, ncol=3, loc="best")
     ax.grid(alpha=0.3)
     jmax = max(diff[j] for j in JOINTS)
     fmax = max(diff[m] for m in MUSCLES)
-    fig.suptitle(f"Gait co-simulation: 10 Musculotendon FMUs + GaitSkeleton + TibiaStress, {scheme}, input order "
+    fig.suptitle(f"Gait co-simulation: 10 Musculotendon FMUs + GaitSkeleton + 2 TibiaStress, {scheme}, input order "
                  f"{input_order}, h = {h * 1e3:g} ms, "
                  f"{excitation if isinstance(excitation, str) else f'all excitations {excitation:g}'}\nvs the monolithic GaitSkeleton (muscles inside): "
                  f"max |diff| {jmax:.2g} deg (joint angles), {fmax:.2g} (F_t/F0)", fontsize=11)

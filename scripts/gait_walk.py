@@ -106,9 +106,9 @@ def tibia_report(res) -> list[str]:
                 continue
             vs_walk = f", vs the walk {p['co_vs_walk']:.3g} MPa" if abs(h - 1e-3) < 1e-12 else ""
             lines.append(f"  co-sim at h = {h * 1e3:g} ms (t = {p['co']['time']:.4f} s): with muscles {p['co']['with']:.2f}, "
-                         f"NM {p['co']['nm']:.2f} MPa (the monolithic system at that step, whose walk its excitation "
-                         f"sampling changes: {p['mono']['with']:.2f}, {p['mono']['nm']:.2f}); largest difference of the "
-                         f"four extremes from it {p['co_vs_mono']:.3g} MPa{vs_walk}")
+                         f"NM {p['co']['nm']:.2f} MPa (the monolithic system at that step, another walk where h is not "
+                         f"1 ms: {p['mono']['with']:.2f}, {p['mono']['nm']:.2f}); largest difference of the four "
+                         f"extremes from it {p['co_vs_mono']:.3g} MPa{vs_walk}")
     for h, v in sorted(res.cosim.items(), reverse=True):
         if "stress_diff" in v:
             lines.append(f"tibia extremes, co-sim vs monolithic at h = {h * 1e3:g} ms: over the window "
