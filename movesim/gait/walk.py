@@ -13,7 +13,7 @@ analyse(controls) does, in order:
     swing sole is flat (its angle with the ground delta = asin(-sin q8 cos q4), toe up positive, reaches 0) --
     or, if the sole never gets flat, the end of the run (62 %); `flat_foot_rule` says which one was used;
 (c) three TibiaStress instances, one per reading of the stance tibia's joint loads (READINGS: contact, net,
-    chapter; TIBIA_LINKS and reading_links: TibiaStress input <- GaitSkeleton output), at the two instants, giving
+    chapter; movesim.gait.tibia.reading_links: TibiaStress input <- GaitSkeleton output), at the two instants, giving
     sigma_zeta at the four cortices along the bone in the CASES with muscles (joint contact forces and muscle
     forces), NM (the joint reaction forces alone, the chapter's) and, for comparison, net joint moments and the
     chapter's own reading with muscles; and every STRESS_EVERY (5 ms) the largest tensile and compressive stress of
@@ -44,7 +44,7 @@ from movesim.gait.controls import Controls
 from movesim.gait.cosim import StepFailed
 from movesim.gait.names import (ACTIVATIONS, EXCITATIONS, F_T_NORM, JOINTS, L_M_NORM, MUSCLES, Q, Q_REF, QD,
                                 QD_REF)
-from movesim.gait.tibia import READINGS, TIBIA_LINKS, reading_links, reading_parameters
+from movesim.gait.tibia import READINGS, reading_links, reading_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 H = 1e-3  # communication step of the monolithic run, s
@@ -84,11 +84,6 @@ STRESS_PEAKS = ["sigma_max", "sigma_min", "sigma_nm_max", "sigma_nm_min"]
 STRESS_WHERE = ["zeta_sigma_max", "zeta_sigma_min", "zeta_sigma_nm_max", "zeta_sigma_nm_min"]
 STRESS_SITES = ["site_sigma_max", "site_sigma_min", "site_sigma_nm_max", "site_sigma_nm_min"]
 SITE_NAMES = {1: "anterior", 2: "posterior", 3: "medial", 4: "lateral"}  # TibiaStress's site_* codes
-
-
-def tibia_links() -> list[tuple[str, str]]:
-    """(TibiaStress input, GaitSkeleton output) pairs of the chapter's reading (movesim.gait.tibia.TIBIA_LINKS)."""
-    return list(TIBIA_LINKS)
 
 
 TIBIA_R = [f"tibia_R[{i},{j}]" for i in range(1, 4) for j in range(1, 4)]
