@@ -418,3 +418,21 @@ def test_script_errors_are_one_line(tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode != 0
     assert len(r.stderr.strip().splitlines()) == 1 and "gait_walk: error" in r.stderr
+
+
+def test_the_chapters_swing_ankle_gives_its_walk_back():
+    """swing_ankle_passive = chapter is the model of before the swing ankle's moment changed: the controls optimised
+    for it (data/gait_controls_chapter.json) give the cost the optimiser recorded for them, and their heel strike
+    comes as early as the README says (the shortfall that led to Riener & Edrich's moment)."""
+    from movesim.gait.cost import COST_OUTPUTS, CostWeights, cost_terms
+    from movesim.gait.simulate import GaitSimulator
+
+    c = Controls.load(ROOT / "data" / "gait_controls_chapter.json")
+    names = list(dict.fromkeys([*COST_OUTPUTS, "cycle_percent", "q[4]", "q[8]"]))
+    with GaitSimulator(names, step=c.provenance["step"], parameters={"swing_ankle_passive": "chapter"}) as sim:
+        rec = sim.run(c)
+    j = cost_terms(rec, CostWeights(**c.cost["weights"]))["total"]
+    assert j == pytest.approx(c.cost["J"], rel=1e-12, abs=0.0)
+    ev = walk.events(rec)
+    print(f"\nthe chapter's swing ankle, its own controls: J {j:.4f}, heel strike at {ev['heel_strike_percent']:.1f} %")
+    assert 44.0 < ev["heel_strike_percent"] < 45.5

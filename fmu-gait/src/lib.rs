@@ -8,7 +8,7 @@
 
 use biomech::gait::model::{interpolated_excitations, interpolated_forces, GaitModel, ModelError, Report, NXM, N_MUSCLES, N_TIBIA_MUSCLES};
 use biomech::gait::reference;
-use biomech::gait::skeleton::{NQ, NX};
+use biomech::gait::skeleton::{SwingAnklePassive, NQ, NX};
 use biomech::muscle::{steady_activation, MuscleInputs, MuscleState};
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
@@ -42,12 +42,14 @@ const JOINTS: [&str; 7] = [
 ];
 const AXES: [&str; 3] = ["zeta", "eta", "xi"];
 const E_MUSCLES: usize = 0;
+const E_SWING_ANKLE: usize = 1;
 
 /// Value references by meaning.
 pub struct Vrs {
     pub f_t: [u32; N_MUSCLES],
     pub excitation: [u32; N_MUSCLES],
     pub muscles: u32,
+    pub swing_ankle_passive: u32,
     pub rtol: u32,
     /// Per actuator: F0, l0, alpha0, l_ts (calculated parameters, to configure muscle FMUs).
     pub actuator: [[u32; 4]; N_MUSCLES],
@@ -116,6 +118,14 @@ fn build() -> (Description, Vrs) {
     });
     let all_f_t = f_t.to_vec();
     let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
+    let swing_ankle_passive = t.add(Variable::enumeration(
+        "swing_ankle_passive",
+        E_SWING_ANKLE,
+        C::Parameter,
+        V::Fixed,
+        Some(1),
+        "The passive moment at the swing ankle, whose leg has no plantarflexor",
+    ));
     let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
     // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
     let actuator = MUSCLES.enumerate_map(|k, m| {
@@ -260,14 +270,28 @@ fn build() -> (Description, Vrs) {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.55, tolerance: 1e-6, step_size: 1e-3 },
         // First derivatives of the inputs (linear over the step) and of every output.
         capabilities: Capabilities { input_derivative_order: 1, max_output_derivative_order: 1 },
-        enumerations: vec![Enumeration {
-            name: "MuscleForces",
-            description: "Where the muscle forces come from",
-            items: &[
-                ("external", "Tendon forces are inputs (F_t_*), held over each step or linear with their derivatives"),
-                ("internal", "The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs"),
-            ],
-        }],
+        enumerations: vec![
+            Enumeration {
+                name: "MuscleForces",
+                description: "Where the muscle forces come from",
+                items: &[
+                    ("external", "Tendon forces are inputs (F_t_*), held over each step or linear with their derivatives"),
+                    ("internal", "The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs"),
+                ],
+            },
+            Enumeration {
+                name: "SwingAnklePassive",
+                description: "The passive moment at the swing ankle",
+                items: &[
+                    (
+                        "riener_edrich",
+                        "Riener & Edrich 1999: the measured passive moment of all the ankle's structures, coupled to the knee angle; it stands \
+                         in for the plantarflexors the chapter's swing leg lacks (beyond the chapter)",
+                    ),
+                    ("chapter", "The chapter's set: the single-joint double exponential of the stance ankle (Anderson & Pandy 1999)"),
+                ],
+            },
+        ],
         variables: t.variables,
         guid_cache: Default::default(),
     };
@@ -275,6 +299,7 @@ fn build() -> (Description, Vrs) {
         f_t,
         excitation,
         muscles,
+        swing_ankle_passive,
         rtol,
         actuator,
         q_start,
@@ -336,6 +361,7 @@ pub struct GaitFmu {
     model: Option<Arc<GaitModel>>,
     rtol: f64,
     internal: bool,
+    swing_ankle: SwingAnklePassive,
     /// The FMU's time, s (the reference motion's clock).
     time: f64,
     /// Skeleton state [q, u], and for `internal` the muscles' [a, F_t] after it.
@@ -376,6 +402,7 @@ impl GaitFmu {
         if self.model.is_none() {
             let mut m = GaitModel::new().map_err(|e| Failure::Error(e.to_string()))?;
             m.set_rtol(self.rtol);
+            m.skeleton.swing_ankle_passive = self.swing_ankle;
             self.model = Some(Arc::new(m));
         }
         Ok(self.model.clone().expect("set above"))
@@ -528,6 +555,11 @@ impl Model for GaitFmu {
             time: ctx.time,
             rtol: v.reals[o.rtol as usize],
             internal: v.integers[o.muscles as usize] == 2,
+            swing_ankle: if v.integers[o.swing_ankle_passive as usize] == 2 {
+                SwingAnklePassive::Chapter
+            } else {
+                SwingAnklePassive::RienerEdrich1999
+            },
             state: vec![],
             h_hint: 0.0,
             end: None,

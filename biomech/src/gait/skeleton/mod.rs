@@ -23,7 +23,7 @@ mod segments;
 
 pub use contact::ContactParams;
 pub use joints::*;
-pub use passive::{passive_set, PassiveMoment, PASSIVE_DAMPING};
+pub use passive::{passive_set, riener_edrich_1999_ankle, PassiveMoment, SwingAnklePassive, PASSIVE_DAMPING};
 pub use segments::{params_76kg, total_mass, MASS_SCALE};
 
 /// Number of generalized coordinates and of states.
@@ -42,6 +42,8 @@ pub struct Elements {
 pub struct Skeleton {
     pub p: EomParams,
     pub passive: [PassiveMoment; N_JOINTS],
+    /// What acts at the swing ankle instead of `passive[J_SW_ANKLE]`'s elastic part (its damping stays).
+    pub swing_ankle_passive: SwingAnklePassive,
     pub contact: ContactParams,
     pub elements: Elements,
 }
@@ -51,6 +53,7 @@ impl Default for Skeleton {
         Self {
             p: params_76kg(),
             passive: passive_set(),
+            swing_ankle_passive: SwingAnklePassive::default(),
             contact: ContactParams::default(),
             elements: Elements { passive: true, contact: true },
         }
@@ -185,6 +188,10 @@ impl Skeleton {
             let w = joint_rates(u);
             for j in 0..N_JOINTS {
                 l.passive[j] = self.passive[j].moment(th[j], w[j]);
+            }
+            if self.swing_ankle_passive == SwingAnklePassive::RienerEdrich1999 {
+                let c = self.passive[J_SW_ANKLE].c;
+                l.passive[J_SW_ANKLE] = riener_edrich_1999_ankle(th[J_SW_ANKLE], th[J_SW_KNEE]) - c * w[J_SW_ANKLE];
             }
             l.q_loads = joint_moments_to_generalized(&l.passive);
         }

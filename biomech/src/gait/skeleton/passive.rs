@@ -61,6 +61,38 @@ impl PassiveMoment {
     }
 }
 
+/// Which passive moment acts at the swing ankle.
+///
+/// The chapter's set (Anderson & Pandy's single-joint ankle, as at the stance ankle) holds the ankle only near
+/// the ends of its range. That is right where the model's muscles carry the rest: the stance leg has the soleus
+/// and the gastrocnemius, whose passive fibres pull as the ankle dorsiflexes and the knee extends. The chapter's
+/// swing leg has no plantarflexor, so nothing but gravity turns its foot down: late in swing, as the knee
+/// extends, the reference needs a plantarflexing moment of up to 2.25 N m that no swing muscle can give
+/// (README, "Walking"), the foot stays 5-10 deg too dorsiflexed and the heel strikes early. Riener & Edrich's
+/// moment is the measured passive moment of all the ankle's structures, the plantarflexors' stretch included,
+/// and it grows as the knee extends (the biarticular gastrocnemius), so it stands in for the swing leg's
+/// missing plantarflexors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum SwingAnklePassive {
+    /// [`riener_edrich_1999_ankle`] with the chapter's damping.
+    #[default]
+    RienerEdrich1999,
+    /// The chapter's set: [`PassiveMoment::ankle_dorsiflexion`], as at the stance ankle.
+    Chapter,
+}
+
+/// Passive ankle moment of Riener & Edrich (1999, J Biomech 32:539-544, ten healthy subjects, the ankle's
+/// double exponential with its knee-angle coupling), N m, dorsiflexing positive, from the dorsiflexion angle
+/// `theta_ankle` and the knee flexion angle `theta_knee` (rad; the paper's fit is in degrees and its signs are
+/// turned here to dorsiflexion positive, as Miller et al. 2012 used it):
+/// `M = e^(-7.9763 - 0.1949 a + 0.0008 k) - e^(2.1016 + 0.0843 a - 0.0176 k) + 1.792`, `a`, `k` in degrees.
+/// With the knee straight it is zero at 18 deg plantarflexion (the relaxed foot's rest) and -6.4 N m at 0 deg;
+/// with the knee flexed 60 deg it is zero near 5.5 deg plantarflexion. No damping: the caller adds the chapter's.
+pub fn riener_edrich_1999_ankle(theta_ankle: f64, theta_knee: f64) -> f64 {
+    let (a, k) = (theta_ankle.to_degrees(), theta_knee.to_degrees());
+    (-7.9763 - 0.1949 * a + 0.0008 * k).exp() - (2.1016 + 0.0843 * a - 0.0176 * k).exp() + 1.792
+}
+
 /// The passive moments of the seven joints, in the order of [`JOINT_NAMES`].
 pub fn passive_set() -> [PassiveMoment; N_JOINTS] {
     let (a, k, h) = (PassiveMoment::ankle_dorsiflexion(), PassiveMoment::knee_flexion(), PassiveMoment::hip_flexion());

@@ -730,3 +730,59 @@ fn inverse_dynamics_round_trip() {
     // bad input is an error, not a panic
     assert!(s.generalized_forces_required(&x0, &[f64::NAN; NQ]).is_err());
 }
+
+/// Riener & Edrich's ankle moment at the points its documentation names (closed forms of the fit): with the knee
+/// straight, e^2.1016 - 1.792 plantarflexing at 0 deg and zero where e^(2.1016 + 0.0843 a) = 1.792 (about 18 deg
+/// plantarflexion, the first exponential there being 1e-2 N m); the knee flexed moves the rest towards neutral.
+#[test]
+fn riener_edrich_ankle_at_its_landmarks() {
+    let d = |deg: f64| deg.to_radians();
+    let at0 = riener_edrich_1999_ankle(0.0, 0.0);
+    assert!((at0 - ((-7.9763f64).exp() - 2.1016f64.exp() + 1.792)).abs() < 1e-12, "{at0}");
+    assert!((at0 + 6.39).abs() < 0.01, "{at0}");
+    let rest = |knee_deg: f64| -> f64 {
+        // the dorsiflexion angle where the moment is zero, by bisection on [-40, 20] deg (monotone in the angle)
+        let (mut lo, mut hi) = (d(-40.0), d(20.0));
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if riener_edrich_1999_ankle(mid, d(knee_deg)) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        (0.5 * (lo + hi)).to_degrees()
+    };
+    let straight = (1.792f64.ln() - 2.1016) / 0.0843; // the second exponential alone: -18.0 deg
+    assert!((rest(0.0) - straight).abs() < 0.3, "{} vs {straight}", rest(0.0));
+    let flexed = rest(60.0);
+    assert!((-7.0..-4.0).contains(&flexed) && flexed > rest(0.0) + 10.0, "{flexed}");
+    // plantarflexing wherever the foot is above its rest, and more so with the knee straighter
+    for a in [-10.0, 0.0, 10.0] {
+        assert!(riener_edrich_1999_ankle(d(a), d(5.0)) < riener_edrich_1999_ankle(d(a), d(40.0)));
+    }
+}
+
+/// The swing ankle takes Riener & Edrich's moment (with the chapter's damping) by default, and the chapter's
+/// single-joint moment with `SwingAnklePassive::Chapter`; every other joint is the chapter's either way.
+#[test]
+fn the_swing_ankle_passive_moment_follows_its_choice() {
+    let mut rng = Lcg(11);
+    assert_eq!(Skeleton::default().swing_ankle_passive, SwingAnklePassive::RienerEdrich1999);
+    // the ground left out, so that any pose is valid
+    let elements = Elements { passive: true, contact: false };
+    let re = Skeleton { elements, ..Skeleton::default() };
+    let chapter = Skeleton { swing_ankle_passive: SwingAnklePassive::Chapter, ..re.clone() };
+    for _ in 0..20 {
+        let (q, u): ([f64; NQ], [f64; NQ]) =
+            (std::array::from_fn(|i| STANDING[i] + rng.range(-0.5, 0.5)), std::array::from_fn(|_| rng.range(-3.0, 3.0)));
+        let (a, b) = (chapter.loads(&q, &u).unwrap(), re.loads(&q, &u).unwrap());
+        let (th, w) = (joint_angles(&q), joint_rates(&u));
+        for j in 0..N_JOINTS {
+            let want_chapter = chapter.passive[j].moment(th[j], w[j]);
+            assert_eq!(a.passive[j], want_chapter, "joint {j}");
+            let want = if j == J_SW_ANKLE { riener_edrich_1999_ankle(th[j], th[J_SW_KNEE]) - PASSIVE_DAMPING * w[j] } else { want_chapter };
+            assert_eq!(b.passive[j], want, "joint {j}");
+        }
+    }
+}
