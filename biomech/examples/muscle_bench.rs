@@ -60,6 +60,8 @@ fn parse_args() -> Args {
                 a.method = match val().as_str() {
                     "auto" => None,
                     "radau5" => Some(OdeMethod::Radau5),
+                    "ros3" => Some(OdeMethod::Ros3),
+                    "rodas3" => Some(OdeMethod::Rodas3),
                     "dopri5" => Some(OdeMethod::Dopri5),
                     "dop853" => Some(OdeMethod::Dop853),
                     o => panic!("unknown method {o}"),

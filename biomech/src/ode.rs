@@ -26,6 +26,14 @@ pub enum OdeMethod {
     Dop853,
     /// Radau IIA order 5 (Hairer & Wanner), implicit, L-stable: stiff problems.
     Radau5,
+    /// Rosenbrock (linearly implicit) 3(2), ROS3 of Sandu et al. (1997): L-stable, three stages and two
+    /// right-hand sides per step plus a finite-difference Jacobian (N + 1 right-hand sides: N columns
+    /// and ∂f/∂t), one N x N solve per stage, no iteration, no allocation. For small stiff systems
+    /// where Radau5's Newton iterations and the crate's heap matrices cost more than the stiffness.
+    Ros3,
+    /// Rosenbrock 3(2), RODAS3 of Sandu et al. (1997): L-stable, method and embedded method stiffly
+    /// accurate; four stages, three right-hand sides plus the Jacobian per step, as `Ros3`.
+    Rodas3,
 }
 // Not offered, after trying them on the muscle models (differential-equations 0.7.0): the
 // crate's ESDIRK/Kvaerno methods (absolute Newton tolerance, finite-difference Jacobian)
@@ -58,7 +66,7 @@ pub struct OdeStats {
     pub rejected: usize,
     /// Right-hand-side evaluations counted by the method (not those of Jacobians).
     pub f_evals: usize,
-    /// Jacobian evaluations (each N + 1 right-hand sides with the default finite differences).
+    /// Jacobian evaluations (finite differences: N right-hand sides for Radau5, N + 1 with ∂f/∂t for Ros3).
     pub jacobians: usize,
 }
 
@@ -350,8 +358,266 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, n);
             drive(&mut s, ode, t0, t1, y, n, stretch, &mut h_next)
         }
+        OdeMethod::Ros3 => rosenbrock(&ROS3, ode, t0, t1, y, opts, stretch, &mut h_next),
+        OdeMethod::Rodas3 => rosenbrock(&RODAS3, ode, t0, t1, y, opts, stretch, &mut h_next),
     }?;
     *h_hint = h_next;
+    Ok(stats)
+}
+
+/// A Rosenbrock method in Hairer & Wanner's (transformed, "U") form with at most four stages: with
+/// W = I/(h γ) − J, J = ∂f/∂y and f_t = ∂f/∂t at (t, y),
+///   W k_i = f(t + α_i h, y + Σ_j a_ij k_j) + Σ_j (c_ij/h) k_j + h γ_i f_t,
+///   y_new = y + Σ m_i k_i, error estimate Σ e_i k_i (order `q` + 1 in h).
+/// A stage without `new_f` reuses the previous stage's right-hand side (same point).
+struct Rosenbrock {
+    stages: usize,
+    gamma: f64,
+    a: [[f64; 4]; 4],
+    c: [[f64; 4]; 4],
+    alpha: [f64; 4],
+    gamma_i: [f64; 4],
+    new_f: [bool; 4],
+    m: [f64; 4],
+    e: [f64; 4],
+    /// 1/(order of the error estimate): the step-size exponent.
+    inv_q: f64,
+}
+
+/// ROS3 of Sandu, Verwer, Blom, Spee, Carmichael & Potra (1997), "Benchmarking stiff ODE solvers for
+/// atmospheric chemistry problems II: Rosenbrock solvers", Atmos. Environ. 31: order 3(2), L-stable,
+/// three stages, two right-hand sides (stages 2 and 3 at the same point).
+const ROS3: Rosenbrock = {
+    const G: f64 = 0.435_866_521_508_458_999_416_019_451_193_56;
+    Rosenbrock {
+        stages: 3,
+        gamma: G,
+        a: [[0.0; 4], [1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0; 4]],
+        c: [
+            [0.0; 4],
+            [-1.015_617_108_387_770_209_197_560_011_554_5, 0.0, 0.0, 0.0],
+            [4.075_995_645_253_769_982_480_583_535_806_7, 9.207_679_429_833_079_124_215_681_847_400_3, 0.0, 0.0],
+            [0.0; 4],
+        ],
+        alpha: [0.0, G, G, 0.0],
+        gamma_i: [G, 0.242_919_964_548_168_043_665_922_496_833_14, 2.185_138_002_766_405_851_151_316_948_583_2, 0.0],
+        new_f: [true, true, false, false],
+        m: [1.0, 6.169_794_704_382_824_559_255_361_568_973_0, -0.427_722_565_432_185_733_262_383_738_065_1, 0.0],
+        e: [0.5, -2.907_955_871_680_546_982_171_823_620_801_7, 0.223_540_698_978_115_696_273_609_092_761_9, 0.0],
+        inv_q: 1.0 / 3.0,
+    }
+};
+
+/// RODAS3 of Sandu et al. (1997): order 3(2), four stages, three right-hand sides; the method and its
+/// embedded one are both stiffly accurate (the last stages at t + h, y_new = Y_4 + k_4, the estimate
+/// k_4), so both damp a stiff component completely and the estimate does not see a fast transient
+/// that the step has already damped (a state moved off the slow manifold at a communication point).
+const RODAS3: Rosenbrock = Rosenbrock {
+    stages: 4,
+    gamma: 0.5,
+    a: [[0.0; 4], [0.0; 4], [2.0, 0.0, 0.0, 0.0], [2.0, 0.0, 1.0, 0.0]],
+    c: [[0.0; 4], [4.0, 0.0, 0.0, 0.0], [1.0, -1.0, 0.0, 0.0], [1.0, -1.0, -8.0 / 3.0, 0.0]],
+    alpha: [0.0, 0.0, 1.0, 1.0],
+    gamma_i: [0.5, 1.5, 0.0, 0.0],
+    new_f: [true, false, true, true],
+    m: [2.0, 0.0, 1.0, 1.0],
+    e: [0.0, 0.0, 0.0, 1.0],
+    inv_q: 1.0 / 3.0,
+};
+
+/// LU factors of a small dense matrix (partial pivoting) on the stack.
+struct SmallLu<const N: usize> {
+    lu: [[f64; N]; N],
+    perm: [usize; N],
+}
+
+impl<const N: usize> SmallLu<N> {
+    /// None if a pivot is zero or not finite.
+    fn new(mut a: [[f64; N]; N]) -> Option<Self> {
+        let mut perm = [0; N];
+        for (i, p) in perm.iter_mut().enumerate() {
+            *p = i;
+        }
+        for k in 0..N {
+            let p = (k..N).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs())).unwrap_or(k);
+            if !(a[p][k].is_finite() && a[p][k] != 0.0) {
+                return None;
+            }
+            a.swap(k, p);
+            perm.swap(k, p);
+            for i in k + 1..N {
+                let l = a[i][k] / a[k][k];
+                a[i][k] = l;
+                for j in k + 1..N {
+                    a[i][j] -= l * a[k][j];
+                }
+            }
+        }
+        Some(Self { lu: a, perm })
+    }
+
+    fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        let mut x = [0.0; N];
+        for i in 0..N {
+            x[i] = b[self.perm[i]] - (0..i).map(|j| self.lu[i][j] * x[j]).sum::<f64>();
+        }
+        for i in (0..N).rev() {
+            x[i] = (x[i] - (i + 1..N).map(|j| self.lu[i][j] * x[j]).sum::<f64>()) / self.lu[i][i];
+        }
+        x
+    }
+}
+
+/// A Rosenbrock method from `t0` to `t1` with the step control of Hairer & Wanner (safety 0.9, growth in [0.2, 6],
+/// no growth after a rejection); the first trial step `*h_next`. The Jacobian and ∂f/∂t are
+/// finite differences (forward, increments √ε max(1e-5, |y_j|) as Hairer's RADAU5, √ε max(1e-6, |t|)),
+/// made once per accepted point and kept for the retries after a rejection.
+fn rosenbrock<const N: usize, F: ODE<f64, [f64; N]>>(
+    tab: &Rosenbrock,
+    ode: &F,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+    stretch: f64,
+    h_next: &mut f64,
+) -> Result<OdeStats, OdeError> {
+    let (rtol, atol, max_steps) = (opts.rtol, opts.atol, opts.max_steps);
+    let mut stats = OdeStats::default();
+    let eval = |t: f64, y: &[f64; N]| {
+        let mut dy = [0.0; N];
+        ode.diff(t, y, &mut dy);
+        dy
+    };
+    let tiny = 10.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(1.0);
+    let sqrt_eps = f64::EPSILON.sqrt();
+    let (mut t, mut yv, mut h) = (t0, *y, *h_next);
+    let mut h_free = h;
+    let mut f0 = eval(t, &yv);
+    stats.f_evals += 1;
+    // (J, f_t) at (t, yv), valid until a step is accepted.
+    let mut jac: Option<([[f64; N]; N], [f64; N])> = None;
+    let mut reject_last = false;
+    loop {
+        let mut clipped = false;
+        if t + stretch * h >= t1 {
+            let h_new = t1 - t;
+            if h_new.abs() <= tiny {
+                *h_next = h_free;
+                break;
+            }
+            h_free = h_free.min(h);
+            h = h_new;
+            clipped = true;
+        } else {
+            h_free = h;
+        }
+        let (j, ft) = *jac.get_or_insert_with(|| {
+            let mut j = [[0.0; N]; N];
+            for c in 0..N {
+                let d = sqrt_eps * yv[c].abs().max(1e-5);
+                let mut yp = yv;
+                yp[c] += d;
+                let fp = eval(t, &yp);
+                for r in 0..N {
+                    j[r][c] = (fp[r] - f0[r]) / d;
+                }
+            }
+            let dt = sqrt_eps * t.abs().max(1e-6);
+            let fp = eval(t + dt, &yv);
+            let mut ft = [0.0; N];
+            for r in 0..N {
+                ft[r] = (fp[r] - f0[r]) / dt;
+            }
+            stats.jacobians += 1;
+            (j, ft)
+        });
+        let g = 1.0 / (h * tab.gamma);
+        let mut w = [[0.0; N]; N];
+        for r in 0..N {
+            for c in 0..N {
+                w[r][c] = if r == c { g } else { 0.0 } - j[r][c];
+            }
+        }
+        // A singular or non-finite iteration matrix, or a non-finite stage: rejected, retried at a quarter.
+        let trial = match SmallLu::new(w) {
+            None => None,
+            Some(lu) => {
+                let mut k = [[0.0; N]; 4];
+                let mut f = f0;
+                for i in 0..tab.stages {
+                    if i > 0 && tab.new_f[i] {
+                        let mut yi = yv;
+                        for (j, kj) in k.iter().enumerate().take(i) {
+                            for r in 0..N {
+                                yi[r] += tab.a[i][j] * kj[r];
+                            }
+                        }
+                        f = eval(t + tab.alpha[i] * h, &yi);
+                        stats.f_evals += 1;
+                    }
+                    let mut b = [0.0; N];
+                    for r in 0..N {
+                        let coupling: f64 = (0..i).map(|j| tab.c[i][j] * k[j][r]).sum();
+                        b[r] = f[r] + coupling / h + h * tab.gamma_i[i] * ft[r];
+                    }
+                    k[i] = lu.solve(&b);
+                }
+                let (mut y_new, mut e) = (yv, [0.0; N]);
+                for r in 0..N {
+                    for (i, ki) in k.iter().enumerate().take(tab.stages) {
+                        y_new[r] += tab.m[i] * ki[r];
+                        e[r] += tab.e[i] * ki[r];
+                    }
+                }
+                let mut sum = 0.0;
+                for r in 0..N {
+                    let sc = atol + rtol * yv[r].abs().max(y_new[r].abs());
+                    sum += (e[r] / sc) * (e[r] / sc);
+                }
+                let err = (sum / N as f64).sqrt();
+                (err.is_finite() && y_new.iter().all(|v| v.is_finite())).then_some((y_new, err))
+            }
+        };
+        match trial {
+            Some((y_new, err)) if err <= 1.0 => {
+                stats.accepted += 1;
+                let mut fac = (0.9 * err.max(1e-10).powf(-tab.inv_q)).clamp(0.2, 6.0);
+                if reject_last {
+                    fac = fac.min(1.0);
+                }
+                reject_last = false;
+                t = if clipped { t1 } else { t + h };
+                yv = y_new;
+                let h_prop = h * fac;
+                if (t1 - t).abs() <= tiny {
+                    *h_next = if clipped { h_free.max(h_prop) } else { h_prop };
+                    break;
+                }
+                h = h_prop;
+                f0 = eval(t, &yv);
+                stats.f_evals += 1;
+                jac = None;
+            }
+            other => {
+                stats.rejected += 1;
+                reject_last = true;
+                let fac = match other {
+                    Some((_, err)) => (0.9 * err.powf(-tab.inv_q)).clamp(0.2, 1.0),
+                    None => 0.25,
+                };
+                h *= fac;
+                h_free = h_free.min(h);
+            }
+        }
+        if stats.accepted + stats.rejected > max_steps {
+            return Err(OdeError::StepLimit { max_steps, t0, t1, t });
+        }
+        if !(h.is_finite() && h > tiny) {
+            return Err(OdeError::StepSize { t, h: Some(h) });
+        }
+    }
+    *y = yv;
     Ok(stats)
 }
 
@@ -380,12 +646,44 @@ mod tests {
 
     #[test]
     fn every_method_solves_a_stiff_linear_system() {
-        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5] {
+        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5, OdeMethod::Ros3, OdeMethod::Rodas3] {
             let k = 50.0;
             let mut y = [1.0, 0.0];
             let opts = OdeOptions { method, rtol: 1e-8, atol: 1e-10, ..Default::default() };
             integrate(&Decay(k), 0.0, 0.7, &mut y, &opts).unwrap();
             assert!((y[0] - (-k * 0.7f64).exp()).abs() < 1e-6, "{method:?}: {y:?}");
+        }
+    }
+
+    /// y' = -k (y - cos t) - sin t: y = cos t + (y0 - 1) e^(-k t), non-autonomous (∂f/∂t acts).
+    struct Forced(f64);
+    impl ODE<f64, [f64; 1]> for Forced {
+        fn diff(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
+            dy[0] = -self.0 * (y[0] - t.cos()) - t.sin();
+        }
+    }
+
+    #[test]
+    fn the_rosenbrock_methods_meet_their_tolerance_on_a_forced_problem() {
+        for method in [OdeMethod::Ros3, OdeMethod::Rodas3] {
+            for k in [1.0, 1e2, 1e5] {
+                let mut last = f64::INFINITY;
+                for rtol in [1e-4, 1e-6, 1e-8] {
+                    let (mut y, t1) = ([2.0], 2.0f64);
+                    let opts = OdeOptions { method, rtol, atol: rtol, ..Default::default() };
+                    // in 0.1 steps, as communication steps
+                    let mut st = OdeStats::default();
+                    for i in 0..20 {
+                        let s = integrate(&Forced(k), i as f64 * 0.1, (i + 1) as f64 * 0.1, &mut y, &opts).unwrap();
+                        (st.accepted, st.rejected) = (st.accepted + s.accepted, st.rejected + s.rejected);
+                    }
+                    let exact = t1.cos() + (-k * t1).exp();
+                    let err = (y[0] - exact).abs();
+                    // global error within a few hundred tolerances, and not growing as the tolerance falls
+                    assert!(err < 300.0 * rtol && err <= last, "{method:?} k = {k} rtol = {rtol}: error {err:e}, {st:?}");
+                    last = err;
+                }
+            }
         }
     }
 
@@ -413,7 +711,7 @@ mod tests {
 
     #[test]
     fn the_step_limit_is_told_apart_from_other_failures() {
-        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5] {
+        for method in [OdeMethod::Dopri5, OdeMethod::Dop853, OdeMethod::Radau5, OdeMethod::Ros3, OdeMethod::Rodas3] {
             let mut y = [1.0, 0.0];
             let opts = OdeOptions { method, rtol: 1e-10, atol: 1e-12, max_steps: 3 };
             let e = integrate(&Decay(50.0), 0.0, 10.0, &mut y, &opts).unwrap_err();

@@ -462,7 +462,7 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    (OdeMethod::Radau5, Some(e))
+                    (OdeMethod::Ros3, Some(e))
                 }
             }
         }

@@ -376,3 +376,54 @@ fn input_rates_make_a_step_follow_its_inputs() {
         assert!(ramp < 1e-3 * held, "{contraction:?}: {ramp} vs {held}");
     }
 }
+
+/// Right-hand sides per communication step over the Millard benchmark at 1 ms (Jacobians counted as
+/// their finite-difference evaluations) and the share of steps on each method.
+fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
+    let (p, h, n) = (m.params(), 1e-3, 1000);
+    let u = excitation_for_activation(a, p.beta);
+    let (l, v) = path(p, 0.0);
+    let mut s = m.equilibrium(a, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+    let (mut rhs, mut stiff, mut forces) = (0usize, 0usize, Vec::with_capacity(n));
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (l, v) = path(p, t);
+        let (used, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+        let per_jacobian = match used {
+            OdeMethod::Ros3 | OdeMethod::Rodas3 => 3,
+            _ => 2,
+        };
+        rhs += st.f_evals + per_jacobian * st.jacobians;
+        stiff += (used != OdeMethod::Dopri5) as usize;
+        forces.push(s.f_t);
+    }
+    (rhs as f64 / n as f64, stiff as f64 / n as f64, forces)
+}
+
+/// Issue 11: at zero activation (a = a_min) the massless model is stiff and its steps went to Radau5; the
+/// Rosenbrock method that replaces it (no Newton iteration, no heap matrices: ~35 % fewer instructions per
+/// simulated second under callgrind, for ~16 right-hand sides per 1 ms step against Radau5's ~14) must keep
+/// the integrator error no larger than Radau5's, below the benchmark's coupling error (~1e-5 F0).
+#[test]
+fn the_stiff_massless_steps_run_a_rosenbrock_method_at_radau5s_accuracy() {
+    let auto = muscle(Contraction::Massless);
+    let radau = Muscle::new(MuscleParams { method: Some(OdeMethod::Radau5), ..params(Contraction::Massless) }).unwrap();
+    let a = auto.params().a_min;
+    let (n_auto, stiff, f_auto) = benchmark_cost(&auto, a);
+    let (n_radau, _, f_radau) = benchmark_cost(&radau, a);
+    assert!(stiff > 0.5, "only {stiff} of the steps were stiff");
+    // integrator error: against Dop853 at rtol 1e-11 (explicit: stable at this stiffness with many short
+    // steps, no Newton iteration to stop early) over the same communication steps, so the same coupling
+    let tight =
+        Muscle::new(MuscleParams { rtol: 1e-11, atol: 1e-13, method: Some(OdeMethod::Dop853), ..params(Contraction::Massless) }).unwrap();
+    let (_, _, f_ref) = benchmark_cost(&tight, a);
+    let err = |f: &[f64]| f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let (e_auto, e_radau) = (err(&f_auto), err(&f_radau));
+    eprintln!("integrator error at a = a_min: automatic {e_auto:e} N, Radau5 {e_radau:e} N");
+    // (here 2.0e-6 N against Radau5's 6.8e-6 N)
+    assert!(e_auto < 1e-5 * auto.params().f0 && e_auto <= e_radau, "integrator error {e_auto} N (Radau5: {e_radau} N)");
+    // and at high activation the automatic choice stays on Dopri5's single step
+    let (n_one, stiff_one, _) = benchmark_cost(&auto, 1.0);
+    assert!(stiff_one == 0.0 && n_one <= 7.0, "{n_one} right-hand sides, {stiff_one} stiff");
+    eprintln!("a = a_min: {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); a = 1: {n_one:.2}");
+}

@@ -661,10 +661,11 @@ impl OpenSimMuscle {
         }
         let y0 = self.check_state(state)?;
         let p = &self.params;
-        let opts = OdeOptions { method: self.choose_method(&start, y0, h), rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
+        let (method, e0) = self.choose_method(&start, y0, h);
+        let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
         // As the chapter's model: one retry with Radau5 at 100x tighter tolerances.
         let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
-        let ode = Rhs { m: self, inputs: start, rates: *rates, t0: t };
+        let ode = Rhs { m: self, inputs: start, rates: *rates, t0: t, start: (y0, [e0.da, e0.dl]) };
         let mut y = y0;
         if integrate(&ode, t, t + h, &mut y, &opts).is_err() {
             y = y0;
@@ -674,18 +675,20 @@ impl OpenSimMuscle {
         Ok(())
     }
 
-    /// Dormand-Prince 5(4) when the step is well inside its stability interval, Radau5 otherwise:
-    /// the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start) grows as
-    /// 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
-    fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> OdeMethod {
+    /// Dormand-Prince 5(4) when the step is well inside its stability interval, the Rosenbrock
+    /// method ROS3 otherwise (L-stable; for two states cheaper than Radau5, see the chapter's
+    /// model): the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
+    /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
+    /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
+    fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
         let d = 1e-6;
         let e0 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
         let e1 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1] + d);
         let lam = ((e1.dl - e0.dl) / d).abs().max(self.act.max_rate());
         if lam.is_finite() && lam * h <= 1.0 {
-            OdeMethod::Dopri5
+            (OdeMethod::Dopri5, e0)
         } else {
-            OdeMethod::Radau5
+            (OdeMethod::Ros3, e0)
         }
     }
 }
@@ -696,11 +699,18 @@ struct Rhs<'a> {
     inputs: MuscleInputs,
     rates: InputRates,
     t0: f64,
+    /// (y0, f(t0, y0)), already evaluated by `choose_method` (a pure function: the memo returns what
+    /// evaluating again would).
+    start: ([f64; 2], [f64; 2]),
 }
 
 impl ODE<f64, [f64; 2]> for Rhs<'_> {
     #[inline]
     fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        if t == self.t0 && *y == self.start.0 {
+            *dy = self.start.1;
+            return;
+        }
         let i = self.inputs.at(&self.rates, t - self.t0);
         let e = self.m.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
         dy[0] = e.da;
