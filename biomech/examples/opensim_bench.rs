@@ -1,0 +1,80 @@
+//! The Millard et al. (2013) benchmark on the FMU's OpenSim curve sets (`biomech::muscle::opensim`),
+//! in-process, as scripts/wp_muscle.py drives the FMU (u = a, the path's acceleration given as an input
+//! rate). A benchmark, not a test; for instruction counts run it under callgrind with
+//! `--toggle-collect='*simulate*'` and `--repeats 1` (one simulated second).
+//!
+//! ```text
+//! cargo run --release -p biomech --example opensim_bench -- [--set thelen2003|millard2012|degroote2016]
+//!     [--step H] [--rtol R] [--activations 0,0.5,1] [--repeats N] [--values-only]
+//! ```
+
+use std::time::Instant;
+
+use biomech::muscle::opensim::{CurveSet, OpenSimMuscle, OpenSimParams};
+use biomech::muscle::{InputRates, MuscleInputs};
+
+/// Millard 2013 path: l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t), its speed and acceleration.
+fn path(m: &OpenSimMuscle, t: f64) -> (f64, f64, f64) {
+    let p = m.params();
+    let w = 2.0 * std::f64::consts::PI;
+    let (s, c) = (w * t).sin_cos();
+    (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * s, 0.5 * p.l0 * w * c, -0.5 * p.l0 * w * w * s)
+}
+
+/// One simulated second; returns F_t at the communication points.
+#[inline(never)]
+fn simulate(m: &OpenSimMuscle, a: f64, h: f64, accel: bool) -> Vec<f64> {
+    let (l, v, _) = path(m, 0.0);
+    let mut s = m.equilibrium(a, &MuscleInputs { u: a, l_mt: l, v_mt: v }).expect("equilibrium");
+    let n = (1.0 / h).round() as usize;
+    let mut f = Vec::with_capacity(n);
+    for i in 0..n {
+        let t = i as f64 * h;
+        let (l, v, acc) = path(m, t);
+        let rates = InputRates { du: 0.0, a_mt: if accel { acc } else { 0.0 } };
+        m.advance_interpolated(&mut s, t, h, &MuscleInputs { u: a, l_mt: l, v_mt: v }, &rates).expect("advance");
+        let (l1, v1, _) = path(m, t + h);
+        f.push(m.outputs(&s, &MuscleInputs { u: a, l_mt: l1, v_mt: v1 }).expect("outputs").f_t);
+    }
+    f
+}
+
+fn main() {
+    let (mut set, mut h, mut rtol, mut acts, mut repeats, mut accel) = (CurveSet::Thelen2003, 1e-3, None, vec![0.0, 0.5, 1.0], 5, true);
+    let mut it = std::env::args().skip(1);
+    while let Some(k) = it.next() {
+        let mut val = || it.next().unwrap_or_else(|| panic!("{k} needs a value"));
+        match k.as_str() {
+            "--set" => {
+                set = match val().as_str() {
+                    "thelen2003" => CurveSet::Thelen2003,
+                    "millard2012" => CurveSet::Millard2012,
+                    "degroote2016" => CurveSet::DeGroote2016,
+                    o => panic!("unknown set {o}"),
+                }
+            }
+            "--step" => h = val().parse().expect("--step"),
+            "--rtol" => rtol = Some(val().parse().expect("--rtol")),
+            "--activations" => acts = val().split(',').map(|s| s.trim().parse().expect("--activations")).collect(),
+            "--repeats" => repeats = val().parse().expect("--repeats"),
+            "--values-only" => accel = false,
+            o => panic!("unknown option {o}"),
+        }
+    }
+    let mut params = OpenSimParams::new(set);
+    if let Some(r) = rtol {
+        params.rtol = r;
+    }
+    let m = OpenSimMuscle::new(params).expect("muscle");
+    for a in acts {
+        let mut times = Vec::new();
+        let mut f = Vec::new();
+        for _ in 0..repeats.max(1) {
+            let start = Instant::now();
+            f = simulate(&m, a, h, accel);
+            times.push(start.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        println!("{set:?} a = {a}: {:.3} ms per simulated second, F_t(1 s) = {:.9} N", times[times.len() / 2] * 1e3, f.last().unwrap());
+    }
+}
