@@ -86,7 +86,7 @@ pub struct MuscleParams {
     /// Contraction model.
     pub contraction: Contraction,
     /// Integration method; `None` chooses per step (Radau5 for the with-mass model, Dopri5
-    /// or Radau5 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
+    /// or Ros3 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
     pub method: Option<OdeMethod>,
     /// Relative tolerance of the integrator. Default 1e-6.
     pub rtol: f64,
@@ -444,7 +444,17 @@ impl Muscle {
     ///   the SIMM curve. It is estimated from that formula at the step's start, together
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
-    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3
+    ///   (L-stable, linearly implicit: a 2 x 2 solve per stage on the stack), or Radau5 at rtol
+    ///   below 1e-7, where its order 5 makes it cheaper (`OdeMethod::stiff_for`). Ros3 replaced
+    ///   Radau5 here (issue 11): on the Millard benchmark at a = a_min, 1 ms steps, it runs
+    ///   ~16 right-hand sides per step against Radau5's ~14 but ~35 % fewer instructions (no
+    ///   Newton iteration, no complex LU, no heap matrices per call), with a smaller
+    ///   integrator error (see the test `the_stiff_massless_steps_run_a_rosenbrock_method_at_radau5s_accuracy`).
+    ///   Why a = a_min still costs more than high activations: each communication point moves
+    ///   the path (the master's l_mt against the extrapolated one) and `conform` puts that
+    ///   into the tendon force, a transient the stiff fibre relaxes in ~0.1-0.3 ms, which an
+    ///   honest error estimate resolves with 2-3 steps.
     ///
     /// For the massless model it also returns the right-hand side at the step's start that
     /// the estimate needed, so that the integrator's first evaluation reuses it.
@@ -462,7 +472,7 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    (OdeMethod::Ros3, Some(e))
+                    (OdeMethod::stiff_for(p.rtol), Some(e))
                 }
             }
         }

@@ -676,8 +676,8 @@ impl OpenSimMuscle {
     }
 
     /// Dormand-Prince 5(4) when the step is well inside its stability interval, the Rosenbrock
-    /// method ROS3 otherwise (L-stable; for two states cheaper than Radau5, see the chapter's
-    /// model): the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
+    /// method ROS3 otherwise (L-stable; for two states cheaper than Radau5 down to rtol 1e-7, see
+    /// `OdeMethod::stiff_for`): the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
     /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
     /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
     fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
@@ -688,7 +688,7 @@ impl OpenSimMuscle {
         if lam.is_finite() && lam * h <= 1.0 {
             (OdeMethod::Dopri5, e0)
         } else {
-            (OdeMethod::Ros3, e0)
+            (OdeMethod::stiff_for(self.params.rtol), e0)
         }
     }
 }
