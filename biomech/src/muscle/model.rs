@@ -86,7 +86,7 @@ pub struct MuscleParams {
     /// Contraction model.
     pub contraction: Contraction,
     /// Integration method; `None` chooses per step (Radau5 for the with-mass model, Dopri5
-    /// or Ros3 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
+    /// or Radau5 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
     pub method: Option<OdeMethod>,
     /// Relative tolerance of the integrator. Default 1e-6.
     pub rtol: f64,
@@ -444,17 +444,17 @@ impl Muscle {
     ///   the SIMM curve. It is estimated from that formula at the step's start, together
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
-    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3
-    ///   (L-stable, linearly implicit: a 2 x 2 solve per stage on the stack), or Radau5 at rtol
-    ///   below 1e-7, where its order 5 makes it cheaper (`OdeMethod::stiff_for`). Ros3 replaced
-    ///   Radau5 here (issue 11): on the Millard benchmark at a = a_min, 1 ms steps, it runs
-    ///   ~16 right-hand sides per step against Radau5's ~14 but ~35 % fewer instructions (no
-    ///   Newton iteration, no complex LU, no heap matrices per call), with a smaller
-    ///   integrator error (see the test `the_stiff_massless_steps_run_a_rosenbrock_method_at_radau5s_accuracy`).
-    ///   Why a = a_min still costs more than high activations: each communication point moves
-    ///   the path (the master's l_mt against the extrapolated one) and `conform` puts that
-    ///   into the tendon force, a transient the stiff fibre relaxes in ~0.1-0.3 ms, which an
-    ///   honest error estimate resolves with 2-3 steps.
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
+    ///   Not the Rosenbrock method Ros3, which the OpenSim sets use for their stiff steps
+    ///   (issue 11, measured on the Millard benchmark at a = a_min): here it takes ~16
+    ///   right-hand sides per 1 ms step against Radau5's ~14 and, although ~30 % fewer
+    ///   instructions (no Newton iteration, no heap matrices), 3-10 % more wall time at 1 and 5
+    ///   ms steps: this model's right-hand side (spline inverse of f_v) is dear, so the count of
+    ///   evaluations decides. (The OpenSim sets' right-hand side is several times cheaper, and
+    ///   there Ros3 is 1.2-2.9x faster.) Why a = a_min costs more than high activations at all: each
+    ///   communication point moves the path (the master's l_mt against the extrapolated one),
+    ///   `conform` puts that into the tendon force, and the stiff fibre relaxes it in ~0.1-0.3
+    ///   ms, a transient an honest error estimate resolves with 2-3 steps.
     ///
     /// For the massless model it also returns the right-hand side at the step's start that
     /// the estimate needed, so that the integrator's first evaluation reuses it.
@@ -472,7 +472,7 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    (OdeMethod::stiff_for(p.rtol), Some(e))
+                    (OdeMethod::Radau5, Some(e))
                 }
             }
         }

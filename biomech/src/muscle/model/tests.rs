@@ -400,18 +400,21 @@ fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
     (rhs as f64 / n as f64, stiff as f64 / n as f64, forces)
 }
 
-/// Issue 11: at zero activation (a = a_min) the massless model is stiff and its steps went to Radau5; the
-/// Rosenbrock method that replaces it (no Newton iteration, no heap matrices: ~35 % fewer instructions per
-/// simulated second under callgrind, for ~16 right-hand sides per 1 ms step against Radau5's ~14) must keep
-/// the integrator error no larger than Radau5's, below the benchmark's coupling error (~1e-5 F0).
+/// Issue 11: at zero activation (a = a_min) the massless model is stiff. The Rosenbrock method Ros3 (used
+/// by the OpenSim sets' stiff steps; here offered as `method = Ros3`, the automatic choice keeps Radau5,
+/// see `Muscle::choose_method`) must integrate it with an error no larger than Radau5's, below the
+/// benchmark's coupling error (~1e-5 F0), at no more than 18 right-hand sides per 1 ms step (measured 17.0, Jacobians counted as 3).
 #[test]
-fn the_stiff_massless_steps_run_a_rosenbrock_method_at_radau5s_accuracy() {
+fn ros3_integrates_the_stiff_massless_model_at_radau5s_accuracy() {
     let auto = muscle(Contraction::Massless);
+    let ros3 = Muscle::new(MuscleParams { method: Some(OdeMethod::Ros3), ..params(Contraction::Massless) }).unwrap();
     let radau = Muscle::new(MuscleParams { method: Some(OdeMethod::Radau5), ..params(Contraction::Massless) }).unwrap();
     let a = auto.params().a_min;
-    let (n_auto, stiff, f_auto) = benchmark_cost(&auto, a);
+    let (n_auto, stiff, f_auto) = benchmark_cost(&ros3, a);
     let (n_radau, _, f_radau) = benchmark_cost(&radau, a);
-    assert!(stiff > 0.5, "only {stiff} of the steps were stiff");
+    assert!(stiff == 1.0 && n_auto <= 18.0, "{n_auto} right-hand sides per step ({stiff} on Ros3)");
+    let (_, stiff_auto, _) = benchmark_cost(&auto, a);
+    assert!(stiff_auto > 0.5, "only {stiff_auto} of the automatic steps were stiff");
     // integrator error: against Dop853 at rtol 1e-11 (explicit: stable at this stiffness with many short
     // steps, no Newton iteration to stop early) over the same communication steps, so the same coupling
     let tight =
@@ -419,11 +422,11 @@ fn the_stiff_massless_steps_run_a_rosenbrock_method_at_radau5s_accuracy() {
     let (_, _, f_ref) = benchmark_cost(&tight, a);
     let err = |f: &[f64]| f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     let (e_auto, e_radau) = (err(&f_auto), err(&f_radau));
-    eprintln!("integrator error at a = a_min: automatic {e_auto:e} N, Radau5 {e_radau:e} N");
+    eprintln!("integrator error at a = a_min: Ros3 {e_auto:e} N, Radau5 {e_radau:e} N");
     // (here 2.0e-6 N against Radau5's 6.8e-6 N)
     assert!(e_auto < 1e-5 * auto.params().f0 && e_auto <= e_radau, "integrator error {e_auto} N (Radau5: {e_radau} N)");
     // and at high activation the automatic choice stays on Dopri5's single step
     let (n_one, stiff_one, _) = benchmark_cost(&auto, 1.0);
     assert!(stiff_one == 0.0 && n_one <= 7.0, "{n_one} right-hand sides, {stiff_one} stiff");
-    eprintln!("a = a_min: {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); a = 1: {n_one:.2}");
+    eprintln!("a = a_min: Ros3 {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); automatic, a = 1: {n_one:.2}");
 }
