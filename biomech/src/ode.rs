@@ -403,6 +403,8 @@ struct Rosenbrock {
 /// ROS3 of Sandu, Verwer, Blom, Spee, Carmichael & Potra (1997), "Benchmarking stiff ODE solvers for
 /// atmospheric chemistry problems II: Rosenbrock solvers", Atmos. Environ. 31: order 3(2), L-stable,
 /// three stages, two right-hand sides (stages 2 and 3 at the same point).
+// The coefficients with the digits published (the compiler rounds each to the nearest f64).
+#[allow(clippy::excessive_precision)]
 const ROS3: Rosenbrock = {
     const G: f64 = 0.435_866_521_508_458_999_416_019_451_193_56;
     Rosenbrock {
