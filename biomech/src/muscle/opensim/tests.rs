@@ -92,3 +92,48 @@ fn a_short_path_leaves_the_tendon_slack() {
     m.advance_interpolated(&mut s1, 0.0, 0.01, &i, &InputRates::default()).unwrap();
     assert_eq!(m.outputs(&s1, &i).unwrap().f_t, 0.0);
 }
+
+/// The Millard benchmark path at `h` steps with its acceleration given, u = a: F_t at the step ends and how
+/// many steps `choose_method` put on each method.
+fn millard_run(m: &OpenSimMuscle, a: f64, h: f64) -> (Vec<f64>, usize) {
+    let p = m.params().clone();
+    let w = 2.0 * std::f64::consts::PI;
+    let path = |t: f64| {
+        let (s, c) = (w * t).sin_cos();
+        (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * s, 0.5 * p.l0 * w * c, -0.5 * p.l0 * w * w * s)
+    };
+    let (l, v, _) = path(0.0);
+    let mut s = m.equilibrium(a, &MuscleInputs { u: a, l_mt: l, v_mt: v }).unwrap();
+    let n = (1.0 / h).round() as usize;
+    let (mut f, mut ros3) = (Vec::with_capacity(n), 0);
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (l, v, acc) = path(t);
+        let i = MuscleInputs { u: a, l_mt: l, v_mt: v };
+        let y = m.check_state(&s).unwrap();
+        ros3 += (m.choose_method(&i, y, h).0 == OdeMethod::Ros3) as usize;
+        m.advance_interpolated(&mut s, t, h, &i, &InputRates { du: 0.0, a_mt: acc }).unwrap();
+        f.push(s.f_t);
+    }
+    (f, ros3)
+}
+
+/// Issue 11: the stiff steps (most of them at a = 0 and 5 ms) run Ros3 down to rtol 1e-7, and its error against a tight
+/// reference over the same steps (rtol 1e-9, so Radau5) falls with rtol and stays within 30 rtol F0.
+#[test]
+fn the_stiff_steps_run_ros3_within_their_tolerance() {
+    let with_rtol =
+        |rtol: f64| OpenSimMuscle::new(OpenSimParams { rtol, atol: rtol * 1e-2, ..OpenSimParams::new(CurveSet::Thelen2003) }).unwrap();
+    let h = 5e-3;
+    let (f_ref, ros3_ref) = millard_run(&with_rtol(1e-9), 0.0, h);
+    assert_eq!(ros3_ref, 0);
+    let mut last = f64::INFINITY;
+    for rtol in [1e-4, 1e-5, 1e-6, 1e-7] {
+        let (f, ros3) = millard_run(&with_rtol(rtol), 0.0, h);
+        let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        eprintln!("rtol {rtol:e}: {ros3} of {} steps on Ros3, max |F_t error| {err:e} N", f.len());
+        assert!(2 * ros3 > f.len(), "rtol {rtol}: only {ros3} of {} steps on Ros3", f.len());
+        assert!(err < 30.0 * rtol && err < last, "rtol {rtol}: error {err} N");
+        last = err;
+    }
+}
