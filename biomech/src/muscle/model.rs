@@ -445,6 +445,16 @@ impl Muscle {
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
     ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
+    ///   Not the Rosenbrock method Ros3, which the OpenSim sets use for their stiff steps
+    ///   (issue 11, measured on the Millard benchmark at a = a_min): here it takes ~16
+    ///   right-hand sides per 1 ms step against Radau5's ~14 and, although ~30 % fewer
+    ///   instructions (no Newton iteration, no heap matrices), 3-10 % more wall time at 1 and 5
+    ///   ms steps: this model's right-hand side (spline inverse of f_v) is dear, so the count of
+    ///   evaluations decides. (The OpenSim sets' right-hand side is several times cheaper, and
+    ///   there Ros3 is 1.2-2.9x faster.) Why a = a_min costs more than high activations at all: each
+    ///   communication point moves the path (the master's l_mt against the extrapolated one),
+    ///   `conform` puts that into the tendon force, and the stiff fibre relaxes it in ~0.1-0.3
+    ///   ms, a transient an honest error estimate resolves with 2-3 steps.
     ///
     /// For the massless model it also returns the right-hand side at the step's start that
     /// the estimate needed, so that the integrator's first evaluation reuses it.
