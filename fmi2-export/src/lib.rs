@@ -5,13 +5,17 @@
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
 //! table, [`html::documentation_html`] its documentation page.
 //!
+//! Enumerations are Rust enums implementing [`Choice`] ([`choice!`]).
+//!
 //! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
-//! [`description`] (the table's types) nothing but it; [`xml`] and [`html`] write from the description;
+//! [`description`] (the table's types) nothing but it; [`choice`] (enumerations as Rust enums) the
+//! description's `Enumeration`; [`xml`] and [`html`] write from the description;
 //! [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe
 //! binaries' command line) use them.
 
 pub mod abi;
 pub mod capabilities;
+pub mod choice;
 pub mod describe;
 pub mod description;
 pub mod guid;
@@ -25,6 +29,7 @@ pub mod statics;
 pub mod test_support;
 pub mod xml;
 
+pub use choice::Choice;
 pub use description::*;
 pub use instance::{Context, Failure, Instance, Model, Values};
 
