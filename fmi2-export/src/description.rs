@@ -338,6 +338,11 @@ impl Description {
         if self.capabilities.max_output_derivative_order > 0 && !has_real(Causality::Output) {
             return Err("maxOutputDerivativeOrder > 0 without a Real output".into());
         }
+        for (k, e) in self.enumerations.iter().enumerate() {
+            if self.enumerations[..k].iter().any(|x| x.name == e.name) {
+                return Err(format!("enumeration type '{}' appears twice", e.name));
+            }
+        }
         for v in &self.variables {
             if !names.insert(v.name.as_ref()) {
                 return Err(format!("variable name '{}' appears twice", v.name));
@@ -520,24 +525,6 @@ impl Variable {
     pub fn depends(mut self, on: &[u32]) -> Variable {
         self.depends_on = Cow::Owned(on.to_vec());
         self
-    }
-}
-
-/// Builds a variable table with value references assigned densely, in order, per space.
-#[derive(Default)]
-pub struct TableBuilder {
-    pub variables: Vec<Variable>,
-    next: [u32; 3],
-}
-
-impl TableBuilder {
-    /// Adds `v` and returns its value reference.
-    pub fn add(&mut self, mut v: Variable) -> u32 {
-        let k = v.space() as usize;
-        v.vr = self.next[k];
-        self.next[k] += 1;
-        self.variables.push(v);
-        self.next[k] - 1
     }
 }
 

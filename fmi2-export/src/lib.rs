@@ -5,13 +5,17 @@
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
 //! table, [`html::documentation_html`] its documentation page.
 //!
-//! Enumerations are Rust enums implementing [`Choice`] ([`choice!`]).
+//! The table is built with typed declarations ([`Var`]) added to a [`TableBuilder`], which gives back a
+//! handle of each variable's type ([`vr::Real`], [`vr::Integer`], [`vr::Boolean`], [`vr::Choice`]); the
+//! model reads and writes its [`Values`] by those handles. Enumerations are Rust enums implementing
+//! [`Choice`] ([`choice!`]), read back as their items ([`Values::choice`]).
 //!
 //! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
 //! [`description`] (the table's types) nothing but it; [`choice`] (enumerations as Rust enums) the
-//! description's `Enumeration`; [`xml`] and [`html`] write from the description;
-//! [`guid`] hashes what [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe
-//! binaries' command line) use them.
+//! description's `Enumeration`; [`xml`] and [`html`] write from the description; [`guid`] hashes what
+//! [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe binaries' command line)
+//! use them; [`vr`] (the handles, and the typed access to the instance's [`Values`]) and [`table`] (the
+//! builder) sit beside them, used by the FMU crates only.
 
 pub mod abi;
 pub mod capabilities;
@@ -25,13 +29,16 @@ pub mod logger;
 mod markup;
 pub mod resource;
 pub mod statics;
+pub mod table;
 #[cfg(any(test, feature = "test-support"))]
 pub mod test_support;
+pub mod vr;
 pub mod xml;
 
 pub use choice::Choice;
 pub use description::*;
 pub use instance::{Context, Failure, Instance, Model, Values};
+pub use table::{TableBuilder, Var};
 
 /// The FMI 2.0 functions a co-simulation FMU exports: the whole dynamic symbol table of ours.
 pub const FMI2_FUNCTIONS: [&str; 34] = [

@@ -12,8 +12,7 @@ use biomech::gait::skeleton::{NQ, NX};
 use biomech::muscle::{steady_activation, MuscleInputs, MuscleState};
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Capabilities, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values,
-    Variability as V, Variable,
+    vr, Capabilities, Causality as C, Context, DefaultExperiment, Description, Failure, Model, TableBuilder, Values, Var, Variability as V,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -41,45 +40,52 @@ const JOINTS: [&str; 7] = [
     "ankle_dorsiflexion_sw",
 ];
 const AXES: [&str; 3] = ["zeta", "eta", "xi"];
-const E_MUSCLES: usize = 0;
+
+fmi2_export::choice! {
+    /// `muscles`: where the muscle forces come from.
+    pub enum MuscleForces = "MuscleForces": "Where the muscle forces come from" {
+        External = "external": "Tendon forces are inputs (F_t_*), held over each step or linear with their derivatives",
+        Internal = "internal": "The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs",
+    }
+}
 
 /// Value references by meaning.
 pub struct Vrs {
-    pub f_t: [u32; N_MUSCLES],
-    pub excitation: [u32; N_MUSCLES],
-    pub muscles: u32,
-    pub rtol: u32,
+    pub f_t: [vr::Real; N_MUSCLES],
+    pub excitation: [vr::Real; N_MUSCLES],
+    pub muscles: vr::Choice<MuscleForces>,
+    pub rtol: vr::Real,
     /// Per actuator: F0, l0, alpha0, l_ts (calculated parameters, to configure muscle FMUs).
-    pub actuator: [[u32; 4]; N_MUSCLES],
-    pub q_start: [u32; NQ],
-    pub u_start: [u32; NQ],
-    pub q: [u32; NQ],
-    pub u: [u32; NQ],
-    pub joint: [u32; 7],
-    pub z_heel: [u32; 2],
-    pub grf_st: [u32; 3],
-    pub grf_sw: [u32; 3],
-    pub l_mt: [u32; N_MUSCLES],
-    pub v_mt: [u32; N_MUSCLES],
-    pub f_t_norm: [u32; N_MUSCLES],
-    pub tibia_f_knee: [u32; 3],
-    pub tibia_m_knee: [u32; 3],
-    pub tibia_f_ankle: [u32; 3],
-    pub tibia_m_ankle: [u32; 3],
-    pub tibia_muscle_f: [[u32; 3]; N_TIBIA_MUSCLES],
-    pub tibia_muscle_r: [[u32; 3]; N_TIBIA_MUSCLES],
-    pub tibia_r: [[u32; 3]; 3],
+    pub actuator: [[vr::Real; 4]; N_MUSCLES],
+    pub q_start: [vr::Real; NQ],
+    pub u_start: [vr::Real; NQ],
+    pub q: [vr::Real; NQ],
+    pub u: [vr::Real; NQ],
+    pub joint: [vr::Real; 7],
+    pub z_heel: [vr::Real; 2],
+    pub grf_st: [vr::Real; 3],
+    pub grf_sw: [vr::Real; 3],
+    pub l_mt: [vr::Real; N_MUSCLES],
+    pub v_mt: [vr::Real; N_MUSCLES],
+    pub f_t_norm: [vr::Real; N_MUSCLES],
+    pub tibia_f_knee: [vr::Real; 3],
+    pub tibia_m_knee: [vr::Real; 3],
+    pub tibia_f_ankle: [vr::Real; 3],
+    pub tibia_m_ankle: [vr::Real; 3],
+    pub tibia_muscle_f: [[vr::Real; 3]; N_TIBIA_MUSCLES],
+    pub tibia_muscle_r: [[vr::Real; 3]; N_TIBIA_MUSCLES],
+    pub tibia_r: [[vr::Real; 3]; 3],
     /// The tibia's joint loads as contact (muscles as forces) and as net joint moments
     /// (biomech::gait::model::TibiaLoads): F_knee, M_knee, F_ankle, M_ankle; the net forces are tibia_F_*.
-    pub tibia_contact: [[u32; 3]; 4],
-    pub tibia_net_m: [[u32; 3]; 2],
-    pub q_ref: [u32; NQ],
-    pub u_ref: [u32; NQ],
-    pub cycle_percent: u32,
-    pub z_heel_ref: [u32; 2],
-    pub l_m: [u32; N_MUSCLES],
-    pub l_m_norm: [u32; N_MUSCLES],
-    pub activation: [u32; N_MUSCLES],
+    pub tibia_contact: [[vr::Real; 3]; 4],
+    pub tibia_net_m: [[vr::Real; 3]; 2],
+    pub q_ref: [vr::Real; NQ],
+    pub u_ref: [vr::Real; NQ],
+    pub cycle_percent: vr::Real,
+    pub z_heel_ref: [vr::Real; 2],
+    pub l_m: [vr::Real; N_MUSCLES],
+    pub l_m_norm: [vr::Real; N_MUSCLES],
+    pub activation: [vr::Real; N_MUSCLES],
 }
 
 fn build() -> (Description, Vrs) {
@@ -88,7 +94,7 @@ fn build() -> (Description, Vrs) {
     let x0 = reference::start_state();
     let mut t = TableBuilder::default();
     let f_t = MUSCLES.map(|m| {
-        t.add(Variable::real(
+        t.add(Var::real(
             format!("F_t_{m}"),
             C::Input,
             V::Continuous,
@@ -101,7 +107,7 @@ fn build() -> (Description, Vrs) {
     });
     let excitation = MUSCLES.map(|m| {
         t.add(
-            Variable::real(
+            Var::real(
                 format!("u_{m}"),
                 C::Input,
                 V::Continuous,
@@ -114,13 +120,18 @@ fn build() -> (Description, Vrs) {
             .range(Some(0.0), Some(1.0)),
         )
     });
-    let all_f_t = f_t.to_vec();
-    let muscles = t.add(Variable::enumeration("muscles", E_MUSCLES, C::Parameter, V::Fixed, Some(1), "Where the muscle forces come from"));
-    let rtol = t.add(Variable::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
+    let muscles = t.add(Var::choice::<MuscleForces>(
+        "muscles",
+        C::Parameter,
+        V::Fixed,
+        Some(MuscleForces::External),
+        "Where the muscle forces come from",
+    ));
+    let rtol = t.add(Var::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
     // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
     let actuator = MUSCLES.enumerate_map(|k, m| {
         let (g, f) = (&gm.geometry[k], &gm.length_fits[k]);
-        let calc = |name: String, unit: &'static str, d: String| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
+        let calc = |name: String, unit: &'static str, d: String| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
         [
             t.add(calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source))),
             t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m} (source table: {} m; scaled only if the path excursion along the reference needs it)", f.l0_source))),
@@ -128,11 +139,11 @@ fn build() -> (Description, Vrs) {
             t.add(calc(format!("l_ts_{m}"), "m", format!("Tendon slack length l_ts of {m}, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: {} m)", f.l_ts_source))),
         ]
     });
-    let q_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(format!("q_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[i]), "rad", format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1)))
+    let q_start: [vr::Real; NQ] = std::array::from_fn(|i| {
+        t.add(Var::real(format!("q_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[i]), "rad", format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1)))
     });
-    let u_start: [u32; NQ] = std::array::from_fn(|i| {
-        t.add(Variable::real(
+    let u_start: [vr::Real; NQ] = std::array::from_fn(|i| {
+        t.add(Var::real(
             format!("qd_start[{}]", i + 1),
             C::Parameter,
             V::Fixed,
@@ -141,19 +152,19 @@ fn build() -> (Description, Vrs) {
             format!("Generalized speed dq{}/dt at the start", i + 1),
         ))
     });
-    let out = |name: String, unit: &'static str, d: String| Variable::real(name, C::Output, V::Continuous, None, unit, d);
-    let q: [u32; NQ] = std::array::from_fn(|i| {
+    let out = |name: String, unit: &'static str, d: String| Var::real(name, C::Output, V::Continuous, None, unit, d);
+    let q: [vr::Real; NQ] = std::array::from_fn(|i| {
         t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1)))
     });
-    let u: [u32; NQ] = std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
+    let u: [vr::Real; NQ] =
+        std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
     let joint = JOINTS.map(|j| t.add(out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))));
     let z_heel = [
         t.add(out("z_heel_st".into(), "m", "Height of the stance heel above the ground".into())),
         t.add(out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into())),
     ];
-    let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [u32; 3] {
-        ["x", "y", "z"]
-            .map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&all_f_t)))
+    let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [vr::Real; 3] {
+        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&f_t)))
     };
     let grf_st = grf(&mut t, "st", "Ground reaction force on the stance foot (toe pin and heel spring)");
     let grf_sw = grf(&mut t, "sw", "Ground reaction force on the swing foot (heel spring and friction)");
@@ -162,11 +173,11 @@ fn build() -> (Description, Vrs) {
     let f_t_norm = MUSCLES.enumerate_map(|k, m| {
         t.add(
             out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0))
-                .depends(&all_f_t),
+                .depends(&f_t),
         )
     });
-    let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
-        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(&all_f_t)))
+    let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [vr::Real; 3] {
+        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(&f_t)))
     };
     let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
     let tibia_m_knee = tib(
@@ -183,29 +194,29 @@ fn build() -> (Description, Vrs) {
         "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
     );
     let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
-    let mut tibia_muscle_f = [[0; 3]; N_TIBIA_MUSCLES];
-    let mut tibia_muscle_r = [[0; 3]; N_TIBIA_MUSCLES];
-    for k in 0..N_TIBIA_MUSCLES {
+    let tibia_muscle: [_; N_TIBIA_MUSCLES] = std::array::from_fn(|k| {
         let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
-        tibia_muscle_f[k] = AXES.map(|ax| {
+        let force = AXES.map(|ax| {
             t.add(
                 out(
                     format!("tibia_muscle[{}].F_{ax}", k + 1),
                     "N",
                     format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1),
                 )
-                .depends(&all_f_t),
+                .depends(&f_t),
             )
         });
-        tibia_muscle_r[k] = AXES.map(|ax| {
+        let point = AXES.map(|ax| {
             t.add(out(
                 format!("tibia_muscle[{}].r_{ax}", k + 1),
                 "m",
                 format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1),
             ))
         });
-    }
-    let tibia_r: [[u32; 3]; 3] = std::array::from_fn(|i| {
+        (force, point)
+    });
+    let (tibia_muscle_f, tibia_muscle_r) = (tibia_muscle.map(|m| m.0), tibia_muscle.map(|m| m.1));
+    let tibia_r: [[vr::Real; 3]; 3] = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             t.add(out(
                 format!("tibia_R[{},{}]", i + 1, j + 1),
@@ -227,7 +238,7 @@ fn build() -> (Description, Vrs) {
     ]
     .map(|(w, d)| tib(&mut t, w, "N.m", d));
     // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
-    let q_ref: [u32; NQ] = std::array::from_fn(|i| {
+    let q_ref: [vr::Real; NQ] = std::array::from_fn(|i| {
         t.add(out(
             format!("q_ref[{}]", i + 1),
             "rad",
@@ -237,7 +248,7 @@ fn build() -> (Description, Vrs) {
             ),
         ))
     });
-    let u_ref: [u32; NQ] =
+    let u_ref: [vr::Real; NQ] =
         std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
     let cycle_percent = t.add(out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()));
     let z_heel_ref = [
@@ -260,14 +271,7 @@ fn build() -> (Description, Vrs) {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.55, tolerance: 1e-6, step_size: 1e-3 },
         // First derivatives of the inputs (linear over the step) and of every output.
         capabilities: Capabilities { input_derivative_order: 1, max_output_derivative_order: 1 },
-        enumerations: vec![Enumeration {
-            name: "MuscleForces",
-            description: "Where the muscle forces come from",
-            items: &[
-                ("external", "Tendon forces are inputs (F_t_*), held over each step or linear with their derivatives"),
-                ("internal", "The ten massless musculotendons (chapter 2.2.8) are integrated inside, with excitations u_* as inputs"),
-            ],
-        }],
+        enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: Default::default(),
     };
@@ -367,8 +371,8 @@ fn failure(e: ModelError) -> Failure {
     Failure::Discard(e.to_string())
 }
 
-fn reals<const N: usize>(v: &Values, vr: &[u32; N]) -> [f64; N] {
-    std::array::from_fn(|i| v.reals[vr[i] as usize])
+fn reals<const N: usize>(v: &Values, vr: &[vr::Real; N]) -> [f64; N] {
+    std::array::from_fn(|i| v[vr[i]])
 }
 
 impl GaitFmu {
@@ -397,7 +401,7 @@ impl GaitFmu {
         }
     }
 
-    fn input_vrs(&self) -> &'static [u32; N_MUSCLES] {
+    fn input_vrs(&self) -> &'static [vr::Real; N_MUSCLES] {
         let o = &table().1;
         if self.internal {
             &o.excitation
@@ -415,8 +419,8 @@ impl GaitFmu {
 }
 
 /// The master's first derivatives of the inputs `vrs` (0 where none is set).
-fn input_rates(v: &Values, vrs: &[u32; N_MUSCLES]) -> [f64; N_MUSCLES] {
-    std::array::from_fn(|k| v.input_derivative(vrs[k], 1).unwrap_or(0.0))
+fn input_rates(v: &Values, vrs: &[vr::Real; N_MUSCLES]) -> [f64; N_MUSCLES] {
+    std::array::from_fn(|k| v.input_derivative_of(vrs[k], 1).unwrap_or(0.0))
 }
 
 /// The tendon forces at `state` with `inputs` (the tendon forces with `external`, the excitations
@@ -448,7 +452,7 @@ fn outputs_at(m: &GaitModel, internal: bool, time: f64, state: &[f64], inputs: &
         }
     }
     let x_ref = reference::state(time);
-    let put = |v: &mut Values, k: u32, x: f64| v.reals[k as usize] = x;
+    let put = |v: &mut Values, k: vr::Real, x: f64| v[k] = x;
     for i in 0..NQ {
         put(v, o.q[i], x[i]);
         put(v, o.u[i], x[NQ + i]);
@@ -526,8 +530,8 @@ impl Model for GaitFmu {
         let mut fresh = GaitFmu {
             model: None,
             time: ctx.time,
-            rtol: v.reals[o.rtol as usize],
-            internal: v.integers[o.muscles as usize] == 2,
+            rtol: v[o.rtol],
+            internal: v.choice(o.muscles)? == MuscleForces::Internal,
             state: vec![],
             h_hint: 0.0,
             end: None,
@@ -628,7 +632,8 @@ impl Model for GaitFmu {
             m.paths(&m.poses(&q), &u).1
         };
         let mut speed_diff: Option<([f64; N_MUSCLES], [f64; N_MUSCLES])> = None;
-        let position = |vrs: &[u32], vr: u32| vrs.iter().position(|&x| x == vr);
+        // (the layer's requests are value references it has checked to be Real outputs)
+        let position = |vrs: &[vr::Real], vr: u32| vrs.iter().position(|x| x.vr() == vr);
         let a_ref = reference::acceleration(self.time);
         for (y, &(vr, _order)) in out.iter_mut().zip(requests) {
             *y = if let Some(i) = position(&o.q, vr) {
@@ -636,17 +641,17 @@ impl Model for GaitFmu {
             } else if let Some(i) = position(&o.u, vr) {
                 dx[NQ + i]
             } else if let Some(k) = position(&o.l_mt, vr) {
-                v.reals[o.v_mt[k] as usize]
+                v[o.v_mt[k]]
             } else if let (Some(k), true) = (position(&o.activation, vr), self.internal) {
                 dx[NX + k]
             } else if let (Some(k), true) = (position(&o.f_t_norm, vr), self.internal) {
                 // F_t_norm = max(F_t, 0)/F0; the state's F_t is >= 0 and its rate projected there
                 dx[NX + N_MUSCLES + k] / m.geometry[k].f0
             } else if let Some(i) = position(&o.q_ref, vr) {
-                v.reals[o.u_ref[i] as usize]
+                v[o.u_ref[i]]
             } else if let Some(i) = position(&o.u_ref, vr) {
                 a_ref[i]
-            } else if vr == o.cycle_percent {
+            } else if vr == o.cycle_percent.vr() {
                 100.0 / reference::cycle_duration()
             } else if let Some(k) = position(&o.v_mt, vr) {
                 let (hi, lo) = speed_diff.get_or_insert_with(|| (speeds_along(FD_TAU), speeds_along(-FD_TAU)));

@@ -6,63 +6,75 @@
 use biomech::ocular::{NeuralDrive, OcularError, OcularParams, OcularPlant, OcularState, PulseStep};
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, TableBuilder, Values, Variability as V, Variable,
+    vr, Causality as C, Context, DefaultExperiment, Description, Failure, Model, TableBuilder, Values, Var, Variability as V,
 };
 use serde::{Deserialize, Serialize};
 
-const E_NEURAL: usize = 0;
-const E_SOURCE: usize = 1;
+fmi2_export::choice! {
+    /// `neural_input`: where the innervations come from.
+    pub enum NeuralInput = "NeuralInput": "Source of the innervations" {
+        PulseStep = "pulse_step": "The internal pulse-step generator",
+        Inputs = "inputs": "The inputs n1, n2 (held over each step)",
+    }
+}
+
+fmi2_export::choice! {
+    /// `pulse_step`: how the internal pulse-step is set.
+    pub enum PulseStepSource = "PulseStepSource": "How the pulse-step is set" {
+        Rule = "rule": "From the amplitude: steps from the static equilibrium at the target, a burst saturating with the amplitude, a slide, width solved to land on the target",
+        Explicit = "explicit": "From pulse_width, pulse_height, step1, step2, antagonist_pulse",
+    }
+}
 
 /// Value references by meaning.
 pub struct Vrs {
-    pub n: [u32; 2],
-    pub neural_input: u32,
-    pub pulse_step: u32,
-    pub amplitude: u32,
-    pub onset: u32,
-    pub pulse_width_factor: u32,
-    pub pulse_height_factor: u32,
-    pub pulse_width: u32,
-    pub pulse_height: u32,
-    pub step: [u32; 2],
-    pub antagonist_pulse: u32,
-    pub burst_half_amplitude: u32,
-    pub slide_fraction: u32,
-    pub slide_tau: u32,
-    pub j_g: u32,
-    pub b_g: u32,
-    pub k_g: u32,
-    pub f0: u32,
-    pub mass: u32,
-    pub b_pm: u32,
-    pub tau_act: u32,
-    pub tau_deact: u32,
-    pub primary_innervation: u32,
+    pub n: [vr::Real; 2],
+    pub neural_input: vr::Choice<NeuralInput>,
+    pub pulse_step: vr::Choice<PulseStepSource>,
+    pub amplitude: vr::Real,
+    pub onset: vr::Real,
+    pub pulse_width_factor: vr::Real,
+    pub pulse_height_factor: vr::Real,
+    pub pulse_width: vr::Real,
+    pub pulse_height: vr::Real,
+    pub step: [vr::Real; 2],
+    pub antagonist_pulse: vr::Real,
+    pub burst_half_amplitude: vr::Real,
+    pub slide_fraction: vr::Real,
+    pub slide_tau: vr::Real,
+    pub j_g: vr::Real,
+    pub b_g: vr::Real,
+    pub k_g: vr::Real,
+    pub f0: vr::Real,
+    pub mass: vr::Real,
+    pub b_pm: vr::Real,
+    pub tau_act: vr::Real,
+    pub tau_deact: vr::Real,
+    pub primary_innervation: vr::Real,
     // calculated parameters: the pulse-step in use
-    pub used_width: u32,
-    pub used_height: u32,
-    pub used_step: [u32; 2],
-    pub used_antagonist: u32,
-    pub used_slide: u32,
+    pub used_width: vr::Real,
+    pub used_height: vr::Real,
+    pub used_step: [vr::Real; 2],
+    pub used_antagonist: vr::Real,
+    pub used_slide: vr::Real,
     // outputs
-    pub theta: u32,
-    pub theta_dot: u32,
-    pub f_t: [u32; 2],
-    pub a: [u32; 2],
-    pub l_m: [u32; 2],
-    pub v_m: [u32; 2],
-    pub n_applied: [u32; 2],
+    pub theta: vr::Real,
+    pub theta_dot: vr::Real,
+    pub f_t: [vr::Real; 2],
+    pub a: [vr::Real; 2],
+    pub l_m: [vr::Real; 2],
+    pub v_m: [vr::Real; 2],
+    pub n_applied: [vr::Real; 2],
 }
 
 fn build() -> (Description, Vrs) {
     let d = OcularParams::default();
     let m = &d.muscles[0];
     let mut t = TableBuilder::default();
-    let par =
-        |name, start: f64, unit, min, max, desc| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
+    let par = |name, start: f64, unit, min, max, desc| Var::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
     let n = [
         t.add(
-            Variable::real(
+            Var::real(
                 "n1",
                 C::Input,
                 V::Continuous,
@@ -73,7 +85,7 @@ fn build() -> (Description, Vrs) {
             .range(Some(0.0), Some(1.0)),
         ),
         t.add(
-            Variable::real(
+            Var::real(
                 "n2",
                 C::Input,
                 V::Continuous,
@@ -84,14 +96,18 @@ fn build() -> (Description, Vrs) {
             .range(Some(0.0), Some(1.0)),
         ),
     ];
-    let neural_input =
-        t.add(Variable::enumeration("neural_input", E_NEURAL, C::Parameter, V::Fixed, Some(1), "Where the innervations come from"));
-    let pulse_step = t.add(Variable::enumeration(
-        "pulse_step",
-        E_SOURCE,
+    let neural_input = t.add(Var::choice::<NeuralInput>(
+        "neural_input",
         C::Parameter,
         V::Fixed,
-        Some(1),
+        Some(NeuralInput::PulseStep),
+        "Where the innervations come from",
+    ));
+    let pulse_step = t.add(Var::choice::<PulseStepSource>(
+        "pulse_step",
+        C::Parameter,
+        V::Fixed,
+        Some(PulseStepSource::Rule),
         "How the internal pulse-step is set (neural_input = pulse_step)",
     ));
     // Pulse-step parameters: innervations are normalised to [0, 1]; a pulse is at most
@@ -280,7 +296,7 @@ fn build() -> (Description, Vrs) {
         Some(1.0),
         "Innervation of both recti at the primary position (chapter: 0.17; normalised, 0 < n < 1)",
     ));
-    let calc = |name, unit, desc| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc);
+    let calc = |name, unit, desc| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc);
     let used_width = t.add(calc("pulse_width_used", "s", "Pulse width in use (from the rule, with its mismatch factor, or explicit)"));
     let used_height = t.add(calc("pulse_height_used", "1", "Agonist pulse height in use"));
     let used_step = [
@@ -293,7 +309,7 @@ fn build() -> (Description, Vrs) {
         "1",
         "Agonist slide in use: its innervation minus its step at the end of the pulse (decays with slide_tau; 0 when explicit)",
     ));
-    let out = |name, unit, desc| Variable::real(name, C::Output, V::Continuous, None, unit, desc);
+    let out = |name, unit, desc| Var::real(name, C::Output, V::Continuous, None, unit, desc);
     let theta = t.add(out("theta", "deg", "Horizontal eye position theta (abduction positive)"));
     let theta_dot = t.add(out("theta_dot", "deg/s", "Eye velocity"));
     let f_t = [t.add(out("F_t1", "gf", "Lateral rectus tendon force")), t.add(out("F_t2", "gf", "Medial rectus tendon force"))];
@@ -302,8 +318,8 @@ fn build() -> (Description, Vrs) {
     let v_m =
         [t.add(out("v_m1", "mm/s", "Lateral rectus lengthening speed")), t.add(out("v_m2", "mm/s", "Medial rectus lengthening speed"))];
     let n_applied = [
-        t.add(out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[0])),
-        t.add(out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[1])),
+        t.add(out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[n[0]])),
+        t.add(out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[n[1]])),
     ];
     let desc = Description {
         model_name: "OcularPlant",
@@ -314,21 +330,7 @@ fn build() -> (Description, Vrs) {
         version: env!("CARGO_PKG_VERSION"),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.3, tolerance: 1e-8, step_size: 1e-4 },
         capabilities: fmi2_export::Capabilities::NONE,
-        enumerations: vec![
-            Enumeration {
-                name: "NeuralInput",
-                description: "Source of the innervations",
-                items: &[("pulse_step", "The internal pulse-step generator"), ("inputs", "The inputs n1, n2 (held over each step)")],
-            },
-            Enumeration {
-                name: "PulseStepSource",
-                description: "How the pulse-step is set",
-                items: &[
-                    ("rule", "From the amplitude: steps from the static equilibrium at the target, a burst saturating with the amplitude, a slide, width solved to land on the target"),
-                    ("explicit", "From pulse_width, pulse_height, step1, step2, antagonist_pulse"),
-                ],
-            },
-        ],
+        enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: fmi2_export::DescriptionCache::ahead_of_time(fmi2_export::committed_guid!("OcularPlant")),
     };
@@ -369,7 +371,6 @@ fn build() -> (Description, Vrs) {
         v_m,
         n_applied,
     };
-    assert_eq!(vrs.n, [0, 1], "n1, n2 are the first Real variables (their dependencies are written as 0, 1)");
     (desc, vrs)
 }
 
@@ -415,7 +416,7 @@ fn failure(e: OcularError) -> Failure {
 
 fn params_from(v: &Values) -> OcularParams {
     let r = &table().1;
-    let x = |k: u32| v.reals[k as usize];
+    let x = |k: vr::Real| v[k];
     let mut p = OcularParams {
         j_g: x(r.j_g),
         b_g: x(r.b_g),
@@ -440,9 +441,9 @@ fn params_from(v: &Values) -> OcularParams {
 /// The pulse-step in use, from the rule (with its mismatch factors) or explicit.
 fn pulse_from(plant: &OcularPlant, v: &Values) -> Result<PulseStep, Failure> {
     let r = &table().1;
-    let x = |k: u32| v.reals[k as usize];
+    let x = |k: vr::Real| v[k];
     let primary = plant.tonic_innervation(0.0).map_err(failure)?;
-    let ps = if v.integers[r.pulse_step as usize] == 2 {
+    let ps = if v.choice(r.pulse_step)? == PulseStepSource::Explicit {
         let agonist = if x(r.step[0]) >= x(r.step[1]) { 0 } else { 1 };
         PulseStep::reciprocal(
             agonist,
@@ -473,7 +474,7 @@ impl OcularFmu {
         let r = &table().1;
         match &self.pulse {
             Some(_) => [0.0; 2], // set by the caller from the pulse at the right time
-            None => [v.reals[r.n[0] as usize], v.reals[r.n[1] as usize]],
+            None => [v[r.n[0]], v[r.n[1]]],
         }
     }
 
@@ -483,7 +484,7 @@ impl OcularFmu {
         };
         let _ = plant;
         let r = &table().1;
-        let put = |v: &mut Values, k: u32, x: f64| v.reals[k as usize] = x;
+        let put = |v: &mut Values, k: vr::Real, x: f64| v[k] = x;
         put(v, r.theta, s.theta());
         put(v, r.theta_dot, s.velocity());
         for i in 0..2 {
@@ -521,8 +522,8 @@ impl Model for OcularFmu {
         if self.pulse.is_none() {
             let n = self.drive(v);
             let r = &table().1;
-            v.reals[r.n_applied[0] as usize] = n[0];
-            v.reals[r.n_applied[1] as usize] = n[1];
+            v[r.n_applied[0]] = n[0];
+            v[r.n_applied[1]] = n[1];
         }
         Ok(())
     }
@@ -532,26 +533,26 @@ impl OcularFmu {
     fn initialize_from(&mut self, v: &mut Values) -> Result<(), Failure> {
         let r = &table().1;
         let plant = OcularPlant::new(params_from(v)).map_err(failure)?;
-        let internal = v.integers[r.neural_input as usize] == 1;
+        let internal = v.choice(r.neural_input)? == NeuralInput::PulseStep;
         let mut v1 = v.clone();
         let (pulse, n0) = if internal {
             let ps = pulse_from(&plant, v)?;
             let agonist = if ps.step[0] >= ps.step[1] { 0 } else { 1 };
-            v1.reals[r.used_width as usize] = ps.width;
-            v1.reals[r.used_height as usize] = ps.pulse[agonist];
-            v1.reals[r.used_step[0] as usize] = ps.step[0];
-            v1.reals[r.used_step[1] as usize] = ps.step[1];
-            v1.reals[r.used_antagonist as usize] = ps.pulse[1 - agonist];
-            v1.reals[r.used_slide as usize] = ps.slide[agonist];
+            v1[r.used_width] = ps.width;
+            v1[r.used_height] = ps.pulse[agonist];
+            v1[r.used_step[0]] = ps.step[0];
+            v1[r.used_step[1]] = ps.step[1];
+            v1[r.used_antagonist] = ps.pulse[1 - agonist];
+            v1[r.used_slide] = ps.slide[agonist];
             (Some(ps), ps.initial)
         } else {
-            let n = [v.reals[r.n[0] as usize], v.reals[r.n[1] as usize]];
-            v1.reals[r.used_width as usize] = 0.0;
-            v1.reals[r.used_height as usize] = 0.0;
-            v1.reals[r.used_step[0] as usize] = n[0];
-            v1.reals[r.used_step[1] as usize] = n[1];
-            v1.reals[r.used_antagonist as usize] = 0.0;
-            v1.reals[r.used_slide as usize] = 0.0;
+            let n = [v[r.n[0]], v[r.n[1]]];
+            v1[r.used_width] = 0.0;
+            v1[r.used_height] = 0.0;
+            v1[r.used_step[0]] = n[0];
+            v1[r.used_step[1]] = n[1];
+            v1[r.used_antagonist] = 0.0;
+            v1[r.used_slide] = 0.0;
             (None, n)
         };
         // The start: the static equilibrium of the innervation before the pulse (or of the start

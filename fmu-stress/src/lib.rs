@@ -10,11 +10,10 @@ use biomech::stress::{
 };
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Causality as C, Context, DefaultExperiment, Description, DescriptionCache, Enumeration, Failure, Model, TableBuilder, Text, Values,
-    Variability as V, Variable,
+    vr, Causality as C, Context, DefaultExperiment, Description, DescriptionCache, Failure, Model, TableBuilder, Text, Values, Var,
+    Variability as V,
 };
 use serde::{Deserialize, Serialize};
-use std::borrow::Cow;
 use std::sync::Mutex;
 
 /// Output slots for sections; `n_sections` may be at most this (FMI 2.0 has no arrays whose size
@@ -22,18 +21,57 @@ use std::sync::Mutex;
 pub const N_MAX: usize = 101;
 /// Muscle force inputs (force and attachment point each); a muscle with zero force is left out.
 pub const N_MUSCLES: usize = 4;
-const CORTEX: [(&str, Cortex); 4] =
-    [("anterior", Cortex::Anterior), ("posterior", Cortex::Posterior), ("medial", Cortex::Medial), ("lateral", Cortex::Lateral)];
+/// The cortices' names in the outputs' names, in the order of the sections' `cortex` ([`Cortex::ALL`]).
+const CORTEX: [&str; 4] = ["anterior", "posterior", "medial", "lateral"];
 const AXES: [&str; 3] = ["zeta", "eta", "xi"];
 
 /// Vertices of the `section = polygon` outer contour and of its hole (FMI 2.0 has no variable-size arrays).
 pub const N_POLYGON: usize = 16;
 
-const E_SIDE: usize = 0;
-const E_REACTIONS: usize = 1;
-const E_RESIDUAL: usize = 2;
-const E_CORTEX: usize = 3;
-const E_SECTION: usize = 4;
+fmi2_export::choice! {
+    /// The item type of `side`: the physics' [`Side`].
+    pub enum SideChoice for Side = "Side": "Which tibia" {
+        Right = "right": "Right tibia: +xi is lateral",
+        Left = "left": "Left tibia: +xi is medial",
+    }
+}
+
+fmi2_export::choice! {
+    /// `reactions`: which [`MuscleReactions`] (the chapter's with `knee_couple_fraction`).
+    pub enum Reactions = "MuscleReactions": "How the joint loads relate to the muscle forces" {
+        Chapter = "chapter": "The chapter: joint loads are the skeleton's joint reactions; each muscle force is balanced by R_k1 = -F_k/2 at both joints and a couple R_k2",
+        Included = "included": "The joint loads already balance the muscle forces; nothing is added",
+    }
+}
+
+fmi2_export::choice! {
+    /// `residual`: which [`ResidualPolicy`] (`reject` with the two tolerances).
+    pub enum Residual = "Residual": "A net force/moment left on the bone" {
+        Distribute = "distribute": "Spread along the bone by its mass, the section areas (the d'Alembert load of its weight and inertia)",
+        Ankle = "ankle": "Taken up at the ankle centre (sections computed from the knee side, as the chapter's formulas)",
+        Reject = "reject": "A discard if it exceeds residual_force_tol / residual_moment_tol",
+        Uniform = "uniform": "Spread uniformly as a force and a couple per length (the distribute of before issue 14)",
+    }
+}
+
+fmi2_export::choice! {
+    /// The item type of the `site_*` outputs: the physics' [`Cortex`].
+    pub enum CortexChoice for Cortex = "Cortex": "A cortex point of a section" {
+        Anterior = "anterior": "",
+        Posterior = "posterior": "",
+        Medial = "medial": "",
+        Lateral = "lateral": "",
+    }
+}
+
+fmi2_export::choice! {
+    /// `section`: which [`SectionShape`] (`polygon` with its rings).
+    pub enum Section = "Section": "The cross-sections" {
+        Parametric = "parametric": "The parametric tibia: a hollow rounded triangle varying along the bone, symmetric about eta (I_eta_xi = 0)",
+        Polygon = "polygon": "One polygon (polygon[k], and hole[k] if hole_n > 0) all along the bone, e.g. an unsymmetric closed-form section",
+        Published = "published": "Published adult tibiae (Bertsatos, csg-toolkit 1.4.2): an elliptical annulus with the mean area and principal second moments at 20-80 % of the length, principal axes turning along the shaft (I_eta_xi not 0; its sign is not in the data)",
+    }
+}
 
 /// The default polygon: an unequal angle (a 60 x 20 mm leg along eta and a 20 x 20 mm leg on it along xi),
 /// whose principal axes are not eta and xi (I_eta_xi = -1.2e-7 m^4), in m.
@@ -41,40 +79,40 @@ const DEFAULT_POLYGON: [[f64; 2]; 6] = [[0.0, 0.0], [0.060, 0.0], [0.060, 0.020]
 
 /// Value references of the table, by meaning.
 pub struct Vrs {
-    pub knee_force: [u32; 3],
-    pub knee_moment: [u32; 3],
-    pub ankle_force: [u32; 3],
-    pub ankle_moment: [u32; 3],
+    pub knee_force: [vr::Real; 3],
+    pub knee_moment: [vr::Real; 3],
+    pub ankle_force: [vr::Real; 3],
+    pub ankle_moment: [vr::Real; 3],
     /// Per muscle: force (ζ, η, ξ), attachment (ζ, η, ξ).
-    pub muscle_force: [[u32; 3]; N_MUSCLES],
-    pub muscle_point: [[u32; 3]; N_MUSCLES],
-    pub length: u32,
-    pub knee_couple_fraction: u32,
-    pub attachment_tolerance: u32,
-    pub residual_force_tol: u32,
-    pub residual_moment_tol: u32,
-    pub n_sections: u32,
-    pub side: u32,
-    pub reactions: u32,
-    pub residual: u32,
-    pub section: u32,
-    pub polygon_n: u32,
+    pub muscle_force: [[vr::Real; 3]; N_MUSCLES],
+    pub muscle_point: [[vr::Real; 3]; N_MUSCLES],
+    pub length: vr::Real,
+    pub knee_couple_fraction: vr::Real,
+    pub attachment_tolerance: vr::Real,
+    pub residual_force_tol: vr::Real,
+    pub residual_moment_tol: vr::Real,
+    pub n_sections: vr::Integer,
+    pub side: vr::Choice<SideChoice>,
+    pub reactions: vr::Choice<Reactions>,
+    pub residual: vr::Choice<Residual>,
+    pub section: vr::Choice<Section>,
+    pub polygon_n: vr::Integer,
     /// (eta, xi) of each vertex of the outer contour and of the hole.
-    pub polygon: [[u32; 2]; N_POLYGON],
-    pub hole_n: u32,
-    pub hole: [[u32; 2]; N_POLYGON],
-    pub zeta: Vec<u32>,
-    pub area: Vec<u32>,
-    pub i_eta: Vec<u32>,
-    pub i_xi: Vec<u32>,
-    pub i_eta_xi: Vec<u32>,
+    pub polygon: [[vr::Real; 2]; N_POLYGON],
+    pub hole_n: vr::Integer,
+    pub hole: [[vr::Real; 2]; N_POLYGON],
+    pub zeta: Vec<vr::Real>,
+    pub area: Vec<vr::Real>,
+    pub i_eta: Vec<vr::Real>,
+    pub i_xi: Vec<vr::Real>,
+    pub i_eta_xi: Vec<vr::Real>,
     /// [section][cortex]
-    pub sigma: Vec<[u32; 4]>,
-    pub tau_zeta_eta: Vec<[u32; 4]>,
-    pub tau_zeta_xi: Vec<[u32; 4]>,
-    pub sigma_nm: Vec<[u32; 4]>,
+    pub sigma: Vec<[vr::Real; 4]>,
+    pub tau_zeta_eta: Vec<[vr::Real; 4]>,
+    pub tau_zeta_xi: Vec<[vr::Real; 4]>,
+    pub sigma_nm: Vec<[vr::Real; 4]>,
     /// (σ, ζ, cortex) of the largest tensile and compressive stress, with and without muscles.
-    pub peaks: [(u32, u32, u32); 4],
+    pub peaks: [(vr::Real, vr::Real, vr::Choice<CortexChoice>); 4],
 }
 
 /// The Real inputs: knee and ankle force and moment, and per muscle its force and attachment point.
@@ -102,8 +140,8 @@ fn cat(parts: &[&str]) -> String {
 fn build() -> (Description, Vrs) {
     let mut t = TableBuilder::default();
     t.variables.reserve(2300);
-    let input = |name: String, unit, d: String| Variable::real(name, C::Input, V::Continuous, Some(0.0), unit, d);
-    let vec_inputs = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [u32; 3] {
+    let input = |name: String, unit, d: String| Var::real(name, C::Input, V::Continuous, Some(0.0), unit, d);
+    let vec_inputs = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [vr::Real; 3] {
         AXES.map(|ax| t.add(input(format!("{what}_{ax}"), unit, format!("{d}, {ax} component (tibia frame)"))))
     };
     let knee_force = vec_inputs(&mut t, "F_knee", "N", "Knee joint reaction force on the tibia at the knee centre C_1 (the chapter's F_b)");
@@ -111,26 +149,27 @@ fn build() -> (Description, Vrs) {
     let ankle_force =
         vec_inputs(&mut t, "F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)");
     let ankle_moment = vec_inputs(&mut t, "M_ankle", "N.m", "Ankle joint reaction moment on the tibia");
-    let mut muscle_force = [[0; 3]; N_MUSCLES];
-    let mut muscle_point = [[0; 3]; N_MUSCLES];
-    for k in 0..N_MUSCLES {
-        muscle_force[k] =
+    let muscles: [_; N_MUSCLES] = std::array::from_fn(|k| {
+        let force =
             vec_inputs(&mut t, &format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)");
         // A default attachment on the axis, inside the bone, so an unused slot is valid.
         let z0 = 0.1 * (k + 1) as f64;
-        for (a, ax) in AXES.iter().enumerate() {
+        let point = std::array::from_fn(|a| {
+            let ax = AXES[a];
             let start = if a == 0 { z0 } else { 0.0 };
-            muscle_point[k][a] = t.add(Variable::real(
+            t.add(Var::real(
                 format!("muscle[{}].r_{ax}", k + 1),
                 C::Input,
                 V::Continuous,
                 Some(start),
                 "m",
                 format!("Attachment point A_k of muscle {}, {ax} coordinate (tibia frame, from the knee centre)", k + 1),
-            ));
-        }
-    }
-    let par = |name, start, unit, min, max, d| Variable::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max);
+            ))
+        });
+        (force, point)
+    });
+    let (muscle_force, muscle_point) = (muscles.map(|m| m.0), muscles.map(|m| m.1));
+    let par = |name, start, unit, min, max, d| Var::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max);
     let length = t.add(par(
         "length",
         biomech::stress::tibia::DEFAULT_LENGTH,
@@ -160,7 +199,7 @@ fn build() -> (Description, Vrs) {
     let residual_moment_tol =
         t.add(par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"));
     let n_sections = t.add(
-        Variable::integer(
+        Var::integer(
             "n_sections",
             C::Parameter,
             V::Fixed,
@@ -169,34 +208,36 @@ fn build() -> (Description, Vrs) {
         )
         .range(Some(2.0), Some(N_MAX as f64)),
     );
-    let side =
-        t.add(Variable::enumeration("side", E_SIDE, C::Parameter, V::Fixed, Some(1), "Which tibia (names the medial and lateral cortex)"));
-    let reactions = t.add(Variable::enumeration(
-        "reactions",
-        E_REACTIONS,
+    let side = t.add(Var::choice::<SideChoice>(
+        "side",
         C::Parameter,
         V::Fixed,
-        Some(1),
+        Some(Side::Right),
+        "Which tibia (names the medial and lateral cortex)",
+    ));
+    let reactions = t.add(Var::choice::<Reactions>(
+        "reactions",
+        C::Parameter,
+        V::Fixed,
+        Some(Reactions::Chapter),
         "How the joint loads relate to the muscle forces",
     ));
-    let residual = t.add(Variable::enumeration(
+    let residual = t.add(Var::choice::<Residual>(
         "residual",
-        E_RESIDUAL,
         C::Parameter,
         V::Fixed,
-        Some(1),
+        Some(Residual::Distribute),
         "What to do with a net force/moment left on the bone (its weight and inertia)",
     ));
-    let section = t.add(Variable::enumeration(
+    let section = t.add(Var::choice::<Section>(
         "section",
-        E_SECTION,
         C::Parameter,
         V::Fixed,
-        Some(1),
+        Some(Section::Parametric),
         "The cross-sections: the parametric tibia, one polygon all along the bone, or the published adult tibia",
     ));
     let polygon_n = t.add(
-        Variable::integer(
+        Var::integer(
             "polygon_n",
             C::Parameter,
             V::Fixed,
@@ -205,39 +246,33 @@ fn build() -> (Description, Vrs) {
         )
         .range(Some(3.0), Some(N_POLYGON as f64)),
     );
-    let vertex = |t: &mut TableBuilder, ring: &str, k: usize, start: [f64; 2], what: &str| -> [u32; 2] {
-        let mut out = [0; 2];
-        for (a, ax) in ["eta", "xi"].iter().enumerate() {
-            out[a] = t.add(Variable::real(
+    let vertex = |t: &mut TableBuilder, ring: &str, k: usize, start: [f64; 2], what: &str| -> [vr::Real; 2] {
+        std::array::from_fn(|a| {
+            let ax = ["eta", "xi"][a];
+            t.add(Var::real(
                 format!("{ring}[{}].{ax}", k + 1),
                 C::Parameter,
                 V::Fixed,
                 Some(start[a]),
                 "m",
                 format!("Vertex {} of the {what} (section = polygon), {ax} coordinate in the tibia frame", k + 1),
-            ));
-        }
-        out
+            ))
+        })
     };
-    let mut polygon = [[0; 2]; N_POLYGON];
-    for (k, p) in polygon.iter_mut().enumerate() {
-        *p = vertex(&mut t, "polygon", k, DEFAULT_POLYGON.get(k).copied().unwrap_or([0.0; 2]), "outer contour");
-    }
+    let polygon: [_; N_POLYGON] =
+        std::array::from_fn(|k| vertex(&mut t, "polygon", k, DEFAULT_POLYGON.get(k).copied().unwrap_or([0.0; 2]), "outer contour"));
     let hole_n = t.add(
-        Variable::integer("hole_n", C::Parameter, V::Fixed, Some(0), "Vertices of the hole of the section = polygon (0: a solid section)")
+        Var::integer("hole_n", C::Parameter, V::Fixed, Some(0), "Vertices of the hole of the section = polygon (0: a solid section)")
             .range(Some(0.0), Some(N_POLYGON as f64)),
     );
-    let mut hole = [[0; 2]; N_POLYGON];
-    for (k, p) in hole.iter_mut().enumerate() {
-        *p = vertex(&mut t, "hole", k, [0.0; 2], "hole");
-    }
+    let hole: [_; N_POLYGON] = std::array::from_fn(|k| vertex(&mut t, "hole", k, [0.0; 2], "hole"));
 
     // About 2,100 of the table's 2,245 variables are the per-section ones below: their names are put
     // together by concatenation (format! cost a third of a millisecond here, in every fmi2Instantiate of a
     // master that loads the library per instance), their descriptions are static (the section is the
     // name's index) and their dependencies one static list.
     let num: Vec<String> = (0..=N_MAX).map(|k| k.to_string()).collect();
-    let calc = |name: String, unit, d: &'static str| Variable::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
+    let calc = |name: String, unit, d: &'static str| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
     let (mut zeta, mut area, mut i_eta, mut i_xi, mut i_eta_xi) = (vec![], vec![], vec![], vec![], vec![]);
     for k in 1..=N_MAX {
         let k = num[k].as_str();
@@ -257,15 +292,12 @@ fn build() -> (Description, Vrs) {
     }
     let all_inputs: Vec<u32> = t.variables.iter().filter(|v| v.causality == C::Input).map(|v| v.vr).collect();
     assert_eq!(all_inputs, INPUT_VRS, "the inputs come first in the table");
-    let out = |name: String, unit, d: Text| Variable {
-        depends_on: Cow::Borrowed(&INPUT_VRS),
-        ..Variable::real(name, C::Output, V::Continuous, None, unit, d)
-    };
-    let per_cortex = |t: &mut TableBuilder, what: &str, d: [&'static str; 4]| -> Vec<[u32; 4]> {
+    let out = |name: String, unit, d: Text| Var::real(name, C::Output, V::Continuous, None, unit, d).depends_on_static(&INPUT_VRS);
+    let per_cortex = |t: &mut TableBuilder, what: &str, d: [&'static str; 4]| -> Vec<[vr::Real; 4]> {
         (1..=N_MAX)
             .map(|k| {
                 let k = num[k].as_str();
-                std::array::from_fn(|c| t.add(out(cat(&[what, "_", CORTEX[c].0, "[", k, "]"]), "MPa", Text::Borrowed(d[c]))))
+                std::array::from_fn(|c| t.add(out(cat(&[what, "_", CORTEX[c], "[", k, "]"]), "MPa", Text::Borrowed(d[c]))))
             })
             .collect()
     };
@@ -284,20 +316,26 @@ fn build() -> (Description, Vrs) {
     let tau_zeta_eta = per_cortex(&mut t, "tau_zeta_eta", at_cortices!("Shear stress tau_zeta_eta (transverse shear plus torsion)"));
     let tau_zeta_xi = per_cortex(&mut t, "tau_zeta_xi", at_cortices!("Shear stress tau_zeta_xi (transverse shear plus torsion)"));
     let sigma_nm = per_cortex(&mut t, "sigma_nm", at_cortices!("Axial normal stress without muscle forces (the chapter's NM case)"));
-    let peak = |t: &mut TableBuilder, name: &str, d: &str| {
+    // (the site's name is a literal: a choice's handle holds its name for messages)
+    let peak = |t: &mut TableBuilder, name: &str, site: &'static str, d: &str| {
         let s = t.add(out(name.to_string(), "MPa", d.to_string().into()));
         let z = t.add(out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}").into()));
-        let c = t.add(Variable {
-            depends_on: Cow::Borrowed(&INPUT_VRS),
-            ..Variable::enumeration(format!("site_{name}"), E_CORTEX, C::Output, V::Discrete, None, format!("Where: cortex of {name}"))
-        });
+        let c = t.add(
+            Var::choice::<CortexChoice>(site, C::Output, V::Discrete, None, format!("Where: cortex of {name}"))
+                .depends_on_static(&INPUT_VRS),
+        );
         (s, z, c)
     };
+    macro_rules! peak {
+        ($name:literal, $d:literal) => {
+            peak(&mut t, $name, concat!("site_", $name), $d)
+        };
+    }
     let peaks = [
-        peak(&mut t, "sigma_max", "Largest tensile axial stress on the bone (most positive sigma_zeta)"),
-        peak(&mut t, "sigma_min", "Largest compressive axial stress on the bone (most negative sigma_zeta)"),
-        peak(&mut t, "sigma_nm_max", "Largest tensile axial stress without muscle forces (NM)"),
-        peak(&mut t, "sigma_nm_min", "Largest compressive axial stress without muscle forces (NM)"),
+        peak!("sigma_max", "Largest tensile axial stress on the bone (most positive sigma_zeta)"),
+        peak!("sigma_min", "Largest compressive axial stress on the bone (most negative sigma_zeta)"),
+        peak!("sigma_nm_max", "Largest tensile axial stress without muscle forces (NM)"),
+        peak!("sigma_nm_min", "Largest compressive axial stress without muscle forces (NM)"),
     ];
     let d = Description {
         model_name: "TibiaStress",
@@ -308,41 +346,7 @@ fn build() -> (Description, Vrs) {
         version: env!("CARGO_PKG_VERSION"),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
         capabilities: fmi2_export::Capabilities::NONE,
-        enumerations: vec![
-            Enumeration { name: "Side", description: "Which tibia", items: &[("right", "Right tibia: +xi is lateral"), ("left", "Left tibia: +xi is medial")] },
-            Enumeration {
-                name: "MuscleReactions",
-                description: "How the joint loads relate to the muscle forces",
-                items: &[
-                    ("chapter", "The chapter: joint loads are the skeleton's joint reactions; each muscle force is balanced by R_k1 = -F_k/2 at both joints and a couple R_k2"),
-                    ("included", "The joint loads already balance the muscle forces; nothing is added"),
-                ],
-            },
-            Enumeration {
-                name: "Residual",
-                description: "A net force/moment left on the bone",
-                items: &[
-                    ("distribute", "Spread along the bone by its mass, the section areas (the d'Alembert load of its weight and inertia)"),
-                    ("ankle", "Taken up at the ankle centre (sections computed from the knee side, as the chapter's formulas)"),
-                    ("reject", "A discard if it exceeds residual_force_tol / residual_moment_tol"),
-                    ("uniform", "Spread uniformly as a force and a couple per length (the distribute of before issue 14)"),
-                ],
-            },
-            Enumeration {
-                name: "Cortex",
-                description: "A cortex point of a section",
-                items: &[("anterior", ""), ("posterior", ""), ("medial", ""), ("lateral", "")],
-            },
-            Enumeration {
-                name: "Section",
-                description: "The cross-sections",
-                items: &[
-                    ("parametric", "The parametric tibia: a hollow rounded triangle varying along the bone, symmetric about eta (I_eta_xi = 0)"),
-                    ("polygon", "One polygon (polygon[k], and hole[k] if hole_n > 0) all along the bone, e.g. an unsymmetric closed-form section"),
-                    ("published", "Published adult tibiae (Bertsatos, csg-toolkit 1.4.2): an elliptical annulus with the mean area and principal second moments at 20-80 % of the length, principal axes turning along the shaft (I_eta_xi not 0; its sign is not in the data)"),
-                ],
-            },
-        ],
+        enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: DescriptionCache::ahead_of_time(fmi2_export::committed_guid!("TibiaStress")),
     };
@@ -436,8 +440,8 @@ pub struct StressFmu {
     options: Option<StressOptions>,
 }
 
-fn vec3(v: &Values, vr: &[u32; 3]) -> Vec3 {
-    Vec3 { zeta: v.reals[vr[0] as usize], eta: v.reals[vr[1] as usize], xi: v.reals[vr[2] as usize] }
+fn vec3(v: &Values, vr: &[vr::Real; 3]) -> Vec3 {
+    Vec3 { zeta: v[vr[0]], eta: v[vr[1]], xi: v[vr[2]] }
 }
 
 fn loads_from(v: &Values) -> TibiaLoads {
@@ -470,10 +474,6 @@ fn failure(e: StressError) -> Failure {
     }
 }
 
-fn cortex_item(c: Cortex) -> i32 {
-    CORTEX.iter().position(|(_, k)| *k == c).map(|p| p as i32 + 1).unwrap_or(1)
-}
-
 impl StressFmu {
     fn compute(&self, v: &mut Values) -> Result<(), Failure> {
         let (Some(prep), Some(opts)) = (&self.prepared, &self.options) else {
@@ -488,16 +488,16 @@ impl StressFmu {
         for k in 0..N_MAX {
             let (s, snm) = (&with.sections[k.min(last)], &nm.sections[k.min(last)]);
             for c in 0..4 {
-                out.reals[r.sigma[k][c] as usize] = s.cortex[c].sigma_mpa;
-                out.reals[r.tau_zeta_eta[k][c] as usize] = s.cortex[c].tau_zeta_eta_mpa;
-                out.reals[r.tau_zeta_xi[k][c] as usize] = s.cortex[c].tau_zeta_xi_mpa;
-                out.reals[r.sigma_nm[k][c] as usize] = snm.cortex[c].sigma_mpa;
+                out[r.sigma[k][c]] = s.cortex[c].sigma_mpa;
+                out[r.tau_zeta_eta[k][c]] = s.cortex[c].tau_zeta_eta_mpa;
+                out[r.tau_zeta_xi[k][c]] = s.cortex[c].tau_zeta_xi_mpa;
+                out[r.sigma_nm[k][c]] = snm.cortex[c].sigma_mpa;
             }
         }
-        let put = |out: &mut Values, (s, z, c): (u32, u32, u32), e: biomech::stress::Extreme| {
-            out.reals[s as usize] = e.sigma_mpa;
-            out.reals[z as usize] = e.zeta;
-            out.integers[c as usize] = cortex_item(e.site);
+        let put = |out: &mut Values, (s, z, c): (vr::Real, vr::Real, vr::Choice<CortexChoice>), e: biomech::stress::Extreme| {
+            out[s] = e.sigma_mpa;
+            out[z] = e.zeta;
+            out.set_choice(c, e.site);
         };
         put(&mut out, r.peaks[0], with.peak_tension);
         put(&mut out, r.peaks[1], with.peak_compression);
@@ -513,11 +513,11 @@ fn geometry_outputs(v: &mut Values, result: &StressResult) {
     let last = result.sections.len() - 1;
     for k in 0..N_MAX {
         let s = &result.sections[k.min(last)];
-        v.reals[r.zeta[k] as usize] = s.zeta;
-        v.reals[r.area[k] as usize] = s.area;
-        v.reals[r.i_eta[k] as usize] = s.i_eta;
-        v.reals[r.i_xi[k] as usize] = s.i_xi;
-        v.reals[r.i_eta_xi[k] as usize] = s.i_eta_xi;
+        v[r.zeta[k]] = s.zeta;
+        v[r.area[k]] = s.area;
+        v[r.i_eta[k]] = s.i_eta;
+        v[r.i_xi[k]] = s.i_xi;
+        v[r.i_eta_xi[k]] = s.i_eta_xi;
     }
 }
 
@@ -532,41 +532,33 @@ impl Model for StressFmu {
 
     fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
         let r = vrs();
-        let real = |k: u32| v.reals[k as usize];
-        let int = |k: u32| v.integers[k as usize];
-        let ring = |n: u32, vr: &[[u32; 2]; N_POLYGON]| -> Vec<[f64; 2]> {
-            vr[..(int(n).clamp(0, N_POLYGON as i32) as usize)].iter().map(|p| [real(p[0]), real(p[1])]).collect()
+        let ring = |n: vr::Integer, vr: &[[vr::Real; 2]; N_POLYGON]| -> Vec<[f64; 2]> {
+            vr[..(v[n].clamp(0, N_POLYGON as i32) as usize)].iter().map(|p| [v[p[0]], v[p[1]]]).collect()
         };
-        let shape = match int(r.section) {
-            2 => {
-                let holes = if int(r.hole_n) > 0 { vec![ring(r.hole_n, &r.hole)] } else { vec![] };
+        let shape = match v.choice(r.section)? {
+            Section::Parametric => SectionShape::Parametric,
+            Section::Polygon => {
+                let holes = if v[r.hole_n] > 0 { vec![ring(r.hole_n, &r.hole)] } else { vec![] };
                 SectionShape::Polygon { outer: ring(r.polygon_n, &r.polygon), holes }
             }
-            3 => SectionShape::Published,
-            _ => SectionShape::Parametric,
+            Section::Published => SectionShape::Published,
         };
-        let geometry = TibiaGeometry {
-            length: real(r.length),
-            side: if int(r.side) == 2 { Side::Left } else { Side::Right },
-            shape,
-            ..TibiaGeometry::default()
-        };
-        let n = int(r.n_sections) as usize;
+        let geometry = TibiaGeometry { length: v[r.length], side: v.choice(r.side)?, shape, ..TibiaGeometry::default() };
+        let n = v[r.n_sections] as usize;
         let options = StressOptions {
             n_sections: n,
             include_muscles: true,
-            muscle_reactions: if int(r.reactions) == 2 {
-                MuscleReactions::Included
-            } else {
-                MuscleReactions::Chapter { knee_couple_fraction: real(r.knee_couple_fraction) }
+            muscle_reactions: match v.choice(r.reactions)? {
+                Reactions::Chapter => MuscleReactions::Chapter { knee_couple_fraction: v[r.knee_couple_fraction] },
+                Reactions::Included => MuscleReactions::Included,
             },
-            residual: match int(r.residual) {
-                2 => ResidualPolicy::AnkleTakesUp,
-                3 => ResidualPolicy::Reject { force_tol: real(r.residual_force_tol), moment_tol: real(r.residual_moment_tol) },
-                4 => ResidualPolicy::Uniform,
-                _ => ResidualPolicy::Distribute,
+            residual: match v.choice(r.residual)? {
+                Residual::Distribute => ResidualPolicy::Distribute,
+                Residual::Ankle => ResidualPolicy::AnkleTakesUp,
+                Residual::Reject => ResidualPolicy::Reject { force_tol: v[r.residual_force_tol], moment_tol: v[r.residual_moment_tol] },
+                Residual::Uniform => ResidualPolicy::Uniform,
             },
-            attachment_tolerance: real(r.attachment_tolerance),
+            attachment_tolerance: v[r.attachment_tolerance],
         };
         let prepared = prepared_tibia(&geometry, n).map_err(failure)?;
         // The geometry outputs (calculated parameters) from an unloaded analysis.
