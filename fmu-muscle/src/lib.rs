@@ -9,208 +9,172 @@ use biomech::muscle::{
 };
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    Capabilities, Causality as C, Context, DefaultExperiment, Description, Enumeration, Failure, Model, Values, Variability as V, Variable,
+    vr, Capabilities, Causality as C, Choice, Context, DefaultExperiment, Description, Failure, Model, Space, TableBuilder, Values, Var,
+    Variability as V,
 };
 use serde::{Deserialize, Serialize};
 
-/// Real value references, in table order.
-#[allow(non_camel_case_types)]
-#[derive(Clone, Copy)]
-#[repr(u32)]
-pub enum R {
+fmi2_export::choice! {
+    /// The item type of `active_force_length`: the physics' [`ActiveForceLength`].
+    pub enum ActiveForceLengthChoice for ActiveForceLength = "ActiveForceLength": "Active force-length relation" {
+        Spline = "spline": "Natural cubic spline through the SIMM generic data (Delp 1990)",
+        Parabola = "parabola": "The chapter's parabola 1 - ((l_m/l0 - 1)/0.5)^2",
+    }
+}
+
+fmi2_export::choice! {
+    /// `force_velocity`: which [`ForceVelocity`] (`hill` with hill_A and f_v_max).
+    pub enum ForceVelocityChoice = "ForceVelocity": "Force-velocity relation" {
+        Spline = "spline": "Natural cubic spline through the SIMM generic data (Delp 1990)",
+        Hill = "hill": "Hill's hyperbola when shortening, a hyperbola to the eccentric limit when lengthening",
+    }
+}
+
+fmi2_export::choice! {
+    /// The item type of `contraction`: the physics' [`Contraction`].
+    pub enum ContractionChoice for Contraction = "Contraction": "Contraction dynamics" {
+        Massless = "massless": "No fibre mass: tendon force is the state, through f_v^-1 (chapter 2.2.8)",
+        WithMass = "with_mass": "Fibre mass: fibre length and speed are states, forward f_v (chapter 2.2.7)",
+    }
+}
+
+fmi2_export::choice! {
+    /// `curves`: the chapter's model or one of OpenSim's [`CurveSet`]s ([`Curves::opensim`]).
+    pub enum Curves = "Curves": "Curve set" {
+        Chapter = "chapter": "The chapter's model: active force-length and force-velocity as chosen by active_force_length and \
+                              force_velocity, the generic exponential-linear tendon (2.1.4) and an exponential-linear passive \
+                              force-length (2.1.1) fitted to the SIMM passive data",
+        Thelen2003 = "thelen2003": "OpenSim 4.6 Thelen2003Muscle: Gaussian active force-length, exponential passive force-length and tendon \
+                                    (FmaxTendonStrain, FmaxMuscleStrain, KshapeActive, KshapePassive), Thelen's force-velocity (Af, Flen), \
+                                    constant-height pennation, first-order activation (activation/deactivation_time_constant)",
+        Millard2012 = "millard2012": "OpenSim 4.6 Millard2012EquilibriumMuscle with its default curve objects (quintic Bezier \
+                                      ActiveForceLengthCurve, FiberForceLengthCurve, TendonForceLengthCurve, ForceVelocityCurve and its \
+                                      inverse), fibre damping fiber_damping (0: the undamped model), constant-height pennation, first-order \
+                                      activation",
+        DeGroote2016 = "degroote2016": "OpenSim 4.6 DeGrooteFregly2016Muscle, explicit tendon dynamics: De Groote et al. (2016)'s analytic \
+                                        curves (active_force_width_scale, passive_fiber_strain_at_one_norm_force, \
+                                        tendon_strain_at_one_norm_force), tanh-smoothed activation (activation_dynamics_smoothing); its \
+                                        fiber_damping does not enter the explicit dynamics and is not offered",
+    }
+}
+
+impl Curves {
+    /// The OpenSim curve set, or `None` for the chapter's model.
+    fn opensim(self) -> Option<CurveSet> {
+        match self {
+            Curves::Chapter => None,
+            Curves::Thelen2003 => Some(CurveSet::Thelen2003),
+            Curves::Millard2012 => Some(CurveSet::Millard2012),
+            Curves::DeGroote2016 => Some(CurveSet::DeGroote2016),
+        }
+    }
+}
+
+/// Value references by meaning, in table order.
+pub struct Vrs {
     // inputs
-    u,
-    l_mt,
-    v_mt,
-    // parameters
-    F0,
-    l0,
-    alpha0,
-    l_ts,
-    tau_c,
-    tau_act,
-    beta,
-    mass,
-    B_m,
-    a_min,
-    a_start,
-    hill_A,
-    f_v_max,
-    rtol,
-    // outputs
-    F_t,
-    a,
-    l_m,
-    v_m,
-    alpha,
-    eps_t,
-    F_t_norm,
-    F_act,
-    F_pas,
+    pub u: vr::Real,
+    pub l_mt: vr::Real,
+    pub v_mt: vr::Real,
+    // parameters of the chapter's model
+    pub f0: vr::Real,
+    pub l0: vr::Real,
+    pub alpha0: vr::Real,
+    pub l_ts: vr::Real,
+    pub tau_c: vr::Real,
+    pub tau_act: vr::Real,
+    pub beta: vr::Real,
+    pub mass: vr::Real,
+    pub b_m: vr::Real,
+    pub a_min: vr::Real,
+    pub a_start: vr::Real,
+    pub hill_a: vr::Real,
+    pub f_v_max: vr::Real,
+    pub rtol: vr::Real,
+    /// The outputs, in the order [`outputs_of`] gives them: F_t, a, l_m, v_m, alpha, eps_t, F_t_norm, F_act, F_pas.
+    pub outputs: [vr::Real; 9],
+    pub active_force_length: vr::Choice<ActiveForceLengthChoice>,
+    pub force_velocity: vr::Choice<ForceVelocityChoice>,
+    pub contraction: vr::Choice<ContractionChoice>,
+    pub curves: vr::Choice<Curves>,
     // parameters of the OpenSim curve sets (after the outputs, so that the value references of
     // before they existed stay)
-    FmaxTendonStrain,
-    FmaxMuscleStrain,
-    KshapeActive,
-    KshapePassive,
-    Af,
-    Flen,
-    fv_linear_extrap_threshold,
-    activation_time_constant,
-    deactivation_time_constant,
-    minimum_activation,
-    maximum_pennation_angle,
-    // Millard2012EquilibriumMuscle's, in the order of MILLARD
-    fiber_damping,
-    fal_min_norm_active_fiber_length,
-    fal_transition_norm_fiber_length,
-    fal_max_norm_active_fiber_length,
-    fal_shallow_ascending_slope,
-    fal_minimum_value,
-    fpe_strain_at_zero_force,
-    fpe_strain_at_one_norm_force,
-    fse_strain_at_one_norm_force,
-    fv_concentric_slope_at_vmax,
-    fv_concentric_slope_near_vmax,
-    fv_isometric_slope,
-    fv_eccentric_slope_at_vmax,
-    fv_eccentric_slope_near_vmax,
-    fv_max_eccentric_velocity_force_multiplier,
-    fv_concentric_curviness,
-    fv_eccentric_curviness,
-    // DeGrooteFregly2016Muscle's
-    active_force_width_scale,
-    passive_fiber_strain_at_one_norm_force,
-    tendon_strain_at_one_norm_force,
-    activation_dynamics_smoothing,
+    pub fmax_tendon_strain: vr::Real,
+    pub fmax_muscle_strain: vr::Real,
+    pub kshape_active: vr::Real,
+    pub kshape_passive: vr::Real,
+    pub af: vr::Real,
+    pub flen: vr::Real,
+    pub fv_linear_extrap_threshold: vr::Real,
+    pub activation_time_constant: vr::Real,
+    pub deactivation_time_constant: vr::Real,
+    pub minimum_activation: vr::Real,
+    pub maximum_pennation_angle: vr::Real,
+    /// Millard2012EquilibriumMuscle's, in the order of [`MILLARD`].
+    pub millard: [vr::Real; 17],
+    /// DeGrooteFregly2016Muscle's: active_force_width_scale, passive_fiber_strain_at_one_norm_force,
+    /// tendon_strain_at_one_norm_force, activation_dynamics_smoothing.
+    pub degroote: [vr::Real; 4],
 }
 
-/// Integer (enumeration) value references.
-#[allow(non_camel_case_types)]
-#[derive(Clone, Copy)]
-#[repr(u32)]
-pub enum I {
-    active_force_length,
-    force_velocity,
-    contraction,
-    curves,
-}
+/// The indices of F_t, a, l_m, v_m and F_t_norm in [`Vrs::outputs`].
+const F_T: usize = 0;
+const A: usize = 1;
+const L_M: usize = 2;
+const V_M: usize = 3;
+const F_T_NORM: usize = 6;
 
-const E_FL: usize = 0;
-const E_FV: usize = 1;
-const E_CONTRACTION: usize = 2;
-const E_CURVES: usize = 3;
-
-/// The items of `curves`, in order (value k + 1).
-const CURVES_CHAPTER: i32 = 1;
-const CURVES_THELEN2003: i32 = 2;
-const CURVES_MILLARD2012: i32 = 3;
-const CURVES_DEGROOTE2016: i32 = 4;
-
-/// Millard2012EquilibriumMuscle's parameters: (value reference, FMU name = OpenSim's property path,
-/// min, max, what it is). Start values: OpenSim's defaults (`Millard2012Constants::default`).
-const MILLARD: [(R, &str, f64, f64, &str); 17] = [
+/// Millard2012EquilibriumMuscle's parameters, in the order of [`Millard2012Constants`]'s fields
+/// ([`millard_starts`], [`millard_constants`]): (FMU name = OpenSim's property path, min, max, what it
+/// is). Start values: OpenSim's defaults (`Millard2012Constants::default`).
+const MILLARD: [(&str, f64, f64, &str); 17] = [
+    ("fiber_damping", 0.0, 10.0, "normalised fibre damping (F0 per vmax l0); below 0.001 the undamped model (OpenSim: 0.1)"),
     (
-        R::fiber_damping,
-        "fiber_damping",
-        0.0,
-        10.0,
-        "normalised fibre damping (F0 per vmax l0); below 0.001 the undamped model (OpenSim: 0.1)",
-    ),
-    (
-        R::fal_min_norm_active_fiber_length,
         "ActiveForceLengthCurve.min_norm_active_fiber_length",
         0.0,
         1.0,
         "where the active force-length curve starts, over l0 (OpenSim: 0.4441)",
     ),
+    ("ActiveForceLengthCurve.transition_norm_fiber_length", 0.0, 1.0, "where its steep ascending limb ends, over l0 (OpenSim: 0.73)"),
+    ("ActiveForceLengthCurve.max_norm_active_fiber_length", 1.0, 5.0, "where its descending limb ends, over l0 (OpenSim: 1.8123)"),
+    ("ActiveForceLengthCurve.shallow_ascending_slope", 0.0, 10.0, "slope of its shallow ascending limb (OpenSim: 0.8616)"),
     (
-        R::fal_transition_norm_fiber_length,
-        "ActiveForceLengthCurve.transition_norm_fiber_length",
-        0.0,
-        1.0,
-        "where its steep ascending limb ends, over l0 (OpenSim: 0.73)",
-    ),
-    (
-        R::fal_max_norm_active_fiber_length,
-        "ActiveForceLengthCurve.max_norm_active_fiber_length",
-        1.0,
-        5.0,
-        "where its descending limb ends, over l0 (OpenSim: 1.8123)",
-    ),
-    (
-        R::fal_shallow_ascending_slope,
-        "ActiveForceLengthCurve.shallow_ascending_slope",
-        0.0,
-        10.0,
-        "slope of its shallow ascending limb (OpenSim: 0.8616)",
-    ),
-    (
-        R::fal_minimum_value,
         "ActiveForceLengthCurve.minimum_value",
         0.0,
         1.0,
         "its floor (OpenSim: 0.1; the damped model uses 0, the undamped at least 0.1, as OpenSim does)",
     ),
+    ("FiberForceLengthCurve.strain_at_zero_force", -0.5, 1.0, "fibre strain where the passive force starts (OpenSim: 0)"),
     (
-        R::fpe_strain_at_zero_force,
-        "FiberForceLengthCurve.strain_at_zero_force",
-        -0.5,
-        1.0,
-        "fibre strain where the passive force starts (OpenSim: 0)",
-    ),
-    (
-        R::fpe_strain_at_one_norm_force,
         "FiberForceLengthCurve.strain_at_one_norm_force",
         0.0,
         5.0,
         "fibre strain at F0 of the passive force; stiffness and curviness are the class's defaults for it (OpenSim: 0.7)",
     ),
     (
-        R::fse_strain_at_one_norm_force,
         "TendonForceLengthCurve.strain_at_one_norm_force",
         1e-3,
         0.5,
         "tendon strain at F0; stiffness 1.375/it, toe end at 2/3 F0, curviness 0.5 as the class's defaults (OpenSim: 0.049)",
     ),
     (
-        R::fv_concentric_slope_at_vmax,
         "ForceVelocityCurve.concentric_slope_at_vmax",
         0.0,
         1.0,
         "f_v slope at -vmax (OpenSim: 0; the undamped model raises it to half the near slope, as OpenSim does)",
     ),
-    (R::fv_concentric_slope_near_vmax, "ForceVelocityCurve.concentric_slope_near_vmax", 0.0, 1.0, "f_v slope near -vmax (OpenSim: 0.25)"),
-    (R::fv_isometric_slope, "ForceVelocityCurve.isometric_slope", 1.0, 100.0, "f_v slope at 0, > 1 (OpenSim: 5)"),
+    ("ForceVelocityCurve.concentric_slope_near_vmax", 0.0, 1.0, "f_v slope near -vmax (OpenSim: 0.25)"),
+    ("ForceVelocityCurve.isometric_slope", 1.0, 100.0, "f_v slope at 0, > 1 (OpenSim: 5)"),
     (
-        R::fv_eccentric_slope_at_vmax,
         "ForceVelocityCurve.eccentric_slope_at_vmax",
         0.0,
         10.0,
         "f_v slope at vmax (OpenSim: 0; the undamped model raises it to half the near slope, as OpenSim does)",
     ),
-    (R::fv_eccentric_slope_near_vmax, "ForceVelocityCurve.eccentric_slope_near_vmax", 0.0, 10.0, "f_v slope near vmax (OpenSim: 0.15)"),
-    (
-        R::fv_max_eccentric_velocity_force_multiplier,
-        "ForceVelocityCurve.max_eccentric_velocity_force_multiplier",
-        1.0,
-        5.0,
-        "f_v at vmax lengthening, > 1 (OpenSim: 1.4)",
-    ),
-    (
-        R::fv_concentric_curviness,
-        "ForceVelocityCurve.concentric_curviness",
-        0.0,
-        1.0,
-        "curviness of f_v shortening, in [0, 1] (OpenSim: 0.6)",
-    ),
-    (
-        R::fv_eccentric_curviness,
-        "ForceVelocityCurve.eccentric_curviness",
-        0.0,
-        1.0,
-        "curviness of f_v lengthening, in [0, 1] (OpenSim: 0.9)",
-    ),
+    ("ForceVelocityCurve.eccentric_slope_near_vmax", 0.0, 10.0, "f_v slope near vmax (OpenSim: 0.15)"),
+    ("ForceVelocityCurve.max_eccentric_velocity_force_multiplier", 1.0, 5.0, "f_v at vmax lengthening, > 1 (OpenSim: 1.4)"),
+    ("ForceVelocityCurve.concentric_curviness", 0.0, 1.0, "curviness of f_v shortening, in [0, 1] (OpenSim: 0.6)"),
+    ("ForceVelocityCurve.eccentric_curviness", 0.0, 1.0, "curviness of f_v lengthening, in [0, 1] (OpenSim: 0.9)"),
 ];
 
 /// The start values of [`MILLARD`], in its order.
@@ -237,8 +201,30 @@ fn millard_starts() -> [f64; 17] {
     ]
 }
 
+/// The constants of the values of [`MILLARD`]'s parameters, in its order.
+fn millard_constants(x: [f64; 17]) -> Millard2012Constants {
+    Millard2012Constants {
+        fiber_damping: x[0],
+        fal_min_norm_active_fiber_length: x[1],
+        fal_transition_norm_fiber_length: x[2],
+        fal_max_norm_active_fiber_length: x[3],
+        fal_shallow_ascending_slope: x[4],
+        fal_minimum_value: x[5],
+        fpe_strain_at_zero_force: x[6],
+        fpe_strain_at_one_norm_force: x[7],
+        fse_strain_at_one_norm_force: x[8],
+        fv_concentric_slope_at_vmax: x[9],
+        fv_concentric_slope_near_vmax: x[10],
+        fv_isometric_slope: x[11],
+        fv_eccentric_slope_at_vmax: x[12],
+        fv_eccentric_slope_near_vmax: x[13],
+        fv_max_eccentric_velocity_force_multiplier: x[14],
+        fv_concentric_curviness: x[15],
+        fv_eccentric_curviness: x[16],
+    }
+}
+
 fn real(
-    vr: R,
     name: &'static str,
     causality: C,
     variability: V,
@@ -247,321 +233,301 @@ fn real(
     min: Option<f64>,
     max: Option<f64>,
     description: &'static str,
-    depends_on: &'static [u32],
-) -> Variable {
-    // The shared constructor, with the value reference this crate's enum fixes.
-    Variable { vr: vr as u32, ..Variable::real(name, causality, variability, start, unit, description).range(min, max).depends(depends_on) }
+    depends_on: &[vr::Real],
+) -> Var<vr::Real> {
+    Var::real(name, causality, variability, start, unit, description).range(min, max).depends(depends_on)
 }
 
-fn enumeration(vr: I, name: &'static str, e: usize, start: i32, description: &'static str) -> Variable {
-    Variable { vr: vr as u32, ..Variable::enumeration(name, e, C::Parameter, V::Fixed, Some(start), description) }
-}
-
-/// Outputs computed from the fibre geometry depend directly on the path length input.
-const ON_L_MT: &[u32] = &[R::l_mt as u32];
-
-fn build_description() -> Description {
+fn build() -> (Description, Vrs) {
     let p = MuscleParams::default();
-    let par = |vr, name, start: f64, unit, min: Option<f64>, max: Option<f64>, d| {
-        real(vr, name, C::Parameter, V::Fixed, Some(start), unit, min, max, d, &[])
+    let par = |name, start: f64, unit, min: Option<f64>, max: Option<f64>, d| {
+        real(name, C::Parameter, V::Fixed, Some(start), unit, min, max, d, &[])
     };
-    let out = |vr, name, unit, d, dep| real(vr, name, C::Output, V::Continuous, None, unit, None, None, d, dep);
+    let out = |name, unit, d, dep: &[vr::Real]| real(name, C::Output, V::Continuous, None, unit, None, None, d, dep);
     let l_mt0 = p.l0 * p.alpha0.cos() + p.l_ts;
-    let t = Thelen2003Constants::default();
+    let th = Thelen2003Constants::default();
     let os = OpenSimParams::new(CurveSet::Thelen2003);
-    let mut variables = vec![
-        real(
-            R::u,
-            "u",
-            C::Input,
-            V::Continuous,
-            Some(0.0),
-            "1",
-            Some(0.0),
-            Some(1.0),
-            "Neural excitation u (chapter 2.1), in [0, 1]; held over a step, or linear with its derivative (clamped to [0, 1])",
-            &[],
-        ),
-        real(
-            R::l_mt,
-            "l_mt",
-            C::Input,
-            V::Continuous,
-            Some(l_mt0),
-            "m",
-            Some(0.0),
-            None,
-            "Musculotendon path length l_mt; extrapolated over a step with v_mt (and v_mt's derivative, if set); \
-             its derivative, if set, is the path speed in place of v_mt",
-            &[],
-        ),
-        real(
-            R::v_mt,
-            "v_mt",
-            C::Input,
-            V::Continuous,
-            Some(0.0),
-            "m/s",
-            None,
-            None,
-            "Musculotendon path speed dl_mt/dt, lengthening positive; its derivative, if set, is the path acceleration",
-            &[],
-        ),
-        par(R::F0, "F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"),
-        par(R::l0, "l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"),
-        par(R::alpha0, "alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"),
-        par(R::l_ts, "l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"),
-        par(R::tau_c, "tau_c", p.tau_c, "s", Some(0.0), None, "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s); the OpenSim sets' max_contraction_velocity \
-             is 1/tau_c in l0/s (their default 10 l0/s)"),
-        par(R::tau_act, "tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1; curves = chapter only)"),
-        par(
-            R::beta,
-            "beta",
-            p.beta,
-            "1",
-            Some(0.0),
-            Some(1.0),
-            "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1; curves = chapter only)",
-        ),
-        par(
-            R::mass,
-            "mass",
-            p.mass,
-            "kg",
-            Some(0.0),
-            None,
-            "Muscle mass M_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0",
-        ),
-        par(
-            R::B_m,
-            "B_m",
-            p.b_m,
-            "N.s/m",
-            Some(0.0),
-            None,
-            "Passive fibre viscosity B_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)",
-        ),
-        par(
-            R::a_min,
-            "a_min",
-            p.a_min,
-            "1",
-            Some(0.0),
-            Some(0.5),
-            "Activation floor: the contractile element sees max(a, a_min) (curves = chapter only; the OpenSim sets use minimum_activation). \
-             The massless model needs it (f_v^-1 divides by a: > 0 there); the with-mass model applies it too, so that both \
-             contraction models are the same muscle (a = 0 gives a_min F0 f_l f_v of active force in both); 0 drops it there",
-        ),
-        par(
-            R::a_start,
-            "a_start",
-            0.0,
-            "1",
-            Some(0.0),
-            Some(1.0),
-            "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs",
-        ),
-        par(
-            R::hill_A,
-            "hill_A",
-            0.25,
-            "1",
-            Some(1e-3),
-            Some(10.0),
-            "Hill's a/F0 of the hyperbola (curves = chapter, force_velocity = hill only; Hill 1938, Zajac 1989: 0.25)",
-        ),
-        par(
-            R::f_v_max,
-            "f_v_max",
-            1.8,
-            "1",
-            Some(1.0),
-            Some(3.0),
-            "Eccentric force limit over F0 (curves = chapter, force_velocity = hill only; chapter: about 1.8)",
-        ),
-        par(R::rtol, "rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"),
-        out(R::F_t, "F_t", "N", "Tendon force F_t", ON_L_MT),
-        out(R::a, "a", "1", "Activation a", &[]),
-        out(R::l_m, "l_m", "m", "Fibre length l_m", ON_L_MT),
-        out(R::v_m, "v_m", "m/s", "Fibre velocity dl_m/dt, lengthening positive", ON_L_MT),
-        out(R::alpha, "alpha", "rad", "Pennation angle alpha", ON_L_MT),
-        out(R::eps_t, "eps_t", "1", "Tendon strain (l_t - l_ts)/l_ts", ON_L_MT),
-        out(R::F_t_norm, "F_t_norm", "1", "Normalised tendon force F_t/F0", ON_L_MT),
-        out(
-            R::F_act,
-            "F_act",
-            "N",
-            "Active fibre force a F0 f_l f_v; curves = chapter: F0 max(a, a_min) max(f_l, 0.1) f_v in both contraction models",
-            ON_L_MT,
-        ),
-        out(
-            R::F_pas,
-            "F_pas",
-            "N",
-            "Passive fibre force F_pe (plus B_m v_m with mass). curves = chapter: the chapter's exponential-linear form (2.1.1) \
-             fitted to the SIMM passive data, slack 1.1345 l0, k_e 7.1384, k_l 0.21585 F0/l0, linear from 1.6461 l0 (not the \
-             SIMM spline); the OpenSim sets: their class's passive curve",
-            ON_L_MT,
-        ),
-        enumeration(I::active_force_length, "active_force_length", E_FL, 1, "Active force-length curve f_l (curves = chapter only)"),
-        enumeration(I::force_velocity, "force_velocity", E_FV, 1, "Force-velocity curve f_v (curves = chapter only)"),
-        enumeration(I::contraction, "contraction", E_CONTRACTION, 1, "Contraction model (the OpenSim sets are massless only)"),
-        enumeration(
-            I::curves,
-            "curves",
-            E_CURVES,
-            CURVES_CHAPTER,
-            "Curve set: the chapter's model, or an OpenSim 4.6 muscle's curves, pennation, activation dynamics and initial \
-             equilibrium (states activation and fibre length)",
-        ),
-        par(
-            R::FmaxTendonStrain,
-            "FmaxTendonStrain",
-            t.fmax_tendon_strain,
-            "1",
-            Some(1e-3),
-            Some(0.5),
-            "Thelen2003Muscle FmaxTendonStrain: tendon strain at F0 (curves = thelen2003 only; OpenSim: 0.04)",
-        ),
-        par(
-            R::FmaxMuscleStrain,
-            "FmaxMuscleStrain",
-            t.fmax_muscle_strain,
-            "1",
-            Some(1e-2),
-            Some(5.0),
-            "Thelen2003Muscle FmaxMuscleStrain: passive fibre strain at F0 (curves = thelen2003 only; OpenSim: 0.6)",
-        ),
-        par(
-            R::KshapeActive,
-            "KshapeActive",
-            t.kshape_active,
-            "1",
-            Some(1e-2),
-            Some(10.0),
-            "Thelen2003Muscle KshapeActive: width of the Gaussian active force-length curve exp(-(l_m/l0 - 1)^2/KshapeActive) \
-             (curves = thelen2003 only; OpenSim: 0.45)",
-        ),
-        par(
-            R::KshapePassive,
-            "KshapePassive",
-            t.kshape_passive,
-            "1",
-            Some(1e-2),
-            Some(100.0),
-            "Thelen2003Muscle KshapePassive: exponential shape of the passive force-length curve (curves = thelen2003 only; OpenSim: 5)",
-        ),
-        par(
-            R::Af,
-            "Af",
-            t.af,
-            "1",
-            Some(1e-3),
-            Some(10.0),
-            "Thelen2003Muscle Af: force-velocity shape factor (curves = thelen2003 only; OpenSim: 0.25)",
-        ),
-        par(
-            R::Flen,
-            "Flen",
-            t.flen,
-            "1",
-            Some(1.0),
-            Some(3.0),
-            "Thelen2003Muscle Flen: eccentric force limit over a f_l F0, > 1 (curves = thelen2003 only; OpenSim: 1.4)",
-        ),
-        par(
-            R::fv_linear_extrap_threshold,
-            "fv_linear_extrap_threshold",
-            t.fv_linear_extrap_threshold,
-            "1",
-            Some(0.0),
-            Some(1.0),
-            "Thelen2003Muscle fv_linear_extrap_threshold: fraction of Flen beyond which the force-velocity inverse is extended \
-             linearly, in (1/Flen, 1) (curves = thelen2003 only; OpenSim: 0.95)",
-        ),
-        par(
-            R::activation_time_constant,
-            "activation_time_constant",
-            0.0,
-            "s",
-            Some(0.0),
-            Some(10.0),
-            "OpenSim activation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.015 s, millard2012: \
-             0.010 s, degroote2016: 0.015 s). \
-             curves = chapter ignores it (it uses tau_act, beta)",
-        ),
-        par(
-            R::deactivation_time_constant,
-            "deactivation_time_constant",
-            0.0,
-            "s",
-            Some(0.0),
-            Some(10.0),
-            "OpenSim deactivation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.050 s, \
-             millard2012: 0.040 s, degroote2016: 0.060 s). \
-             curves = chapter ignores it (it uses tau_act, beta)",
-        ),
-        par(
-            R::minimum_activation,
-            "minimum_activation",
-            os.minimum_activation,
-            "1",
-            Some(0.0),
-            Some(0.99),
-            "OpenSim minimum_activation: the fibre sees max(a, minimum_activation), and an excitation below it is raised to it \
-             (OpenSim requires min_control >= minimum_activation); thelen2003 and undamped millard2012 need >= 0.01 \
-             (OpenSim: 0.01 for both). degroote2016: the fibre sees max(a, minimum_activation), the excitation is \
-             not raised (OpenSim's DeGrooteFregly2016Muscle has no minimum and divides by a). \
-             curves = chapter ignores it (it uses a_min)",
-        ),
-        par(
-            R::maximum_pennation_angle,
-            "maximum_pennation_angle",
-            os.maximum_pennation_angle,
-            "rad",
-            Some(0.0),
-            Some(std::f64::consts::FRAC_PI_2),
-            "OpenSim maximum_pennation_angle, between alpha0 and pi/2: the shortest fibre is l0 sin(alpha0)/sin of it \
-             (OpenSim: acos(0.1)); degroote2016 (OpenSim's has no maximum) ends the run with a discard beyond it. \
-             curves = chapter ignores it (its maximum is acos(0.1) too)",
-        ),
-    ];
+    let mut t = TableBuilder::default();
+    let u = t.add(real(
+        "u",
+        C::Input,
+        V::Continuous,
+        Some(0.0),
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Neural excitation u (chapter 2.1), in [0, 1]; held over a step, or linear with its derivative (clamped to [0, 1])",
+        &[],
+    ));
+    let l_mt = t.add(real(
+        "l_mt",
+        C::Input,
+        V::Continuous,
+        Some(l_mt0),
+        "m",
+        Some(0.0),
+        None,
+        "Musculotendon path length l_mt; extrapolated over a step with v_mt (and v_mt's derivative, if set); \
+         its derivative, if set, is the path speed in place of v_mt",
+        &[],
+    ));
+    let v_mt = t.add(real(
+        "v_mt",
+        C::Input,
+        V::Continuous,
+        Some(0.0),
+        "m/s",
+        None,
+        None,
+        "Musculotendon path speed dl_mt/dt, lengthening positive; its derivative, if set, is the path acceleration",
+        &[],
+    ));
+    let f0 = t.add(par("F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"));
+    let l0 = t.add(par("l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"));
+    let alpha0 =
+        t.add(par("alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"));
+    let l_ts = t.add(par("l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"));
+    let tau_c = t.add(par(
+        "tau_c",
+        p.tau_c,
+        "s",
+        Some(0.0),
+        None,
+        "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s); the OpenSim sets' max_contraction_velocity \
+         is 1/tau_c in l0/s (their default 10 l0/s)",
+    ));
+    let tau_act =
+        t.add(par("tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1; curves = chapter only)"));
+    let beta = t.add(par(
+        "beta",
+        p.beta,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1; curves = chapter only)",
+    ));
+    let mass = t.add(par(
+        "mass",
+        p.mass,
+        "kg",
+        Some(0.0),
+        None,
+        "Muscle mass M_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0",
+    ));
+    let b_m = t.add(par(
+        "B_m",
+        p.b_m,
+        "N.s/m",
+        Some(0.0),
+        None,
+        "Passive fibre viscosity B_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)",
+    ));
+    let a_min = t.add(par(
+        "a_min",
+        p.a_min,
+        "1",
+        Some(0.0),
+        Some(0.5),
+        "Activation floor: the contractile element sees max(a, a_min) (curves = chapter only; the OpenSim sets use minimum_activation). \
+         The massless model needs it (f_v^-1 divides by a: > 0 there); the with-mass model applies it too, so that both \
+         contraction models are the same muscle (a = 0 gives a_min F0 f_l f_v of active force in both); 0 drops it there",
+    ));
+    let a_start = t.add(par(
+        "a_start",
+        0.0,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs",
+    ));
+    let hill_a = t.add(par(
+        "hill_A",
+        0.25,
+        "1",
+        Some(1e-3),
+        Some(10.0),
+        "Hill's a/F0 of the hyperbola (curves = chapter, force_velocity = hill only; Hill 1938, Zajac 1989: 0.25)",
+    ));
+    let f_v_max = t.add(par(
+        "f_v_max",
+        1.8,
+        "1",
+        Some(1.0),
+        Some(3.0),
+        "Eccentric force limit over F0 (curves = chapter, force_velocity = hill only; chapter: about 1.8)",
+    ));
+    let rtol = t.add(par("rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"));
+    // Outputs computed from the fibre geometry depend directly on the path length input.
+    let on_l_mt = [l_mt];
+    let f_t = t.add(out("F_t", "N", "Tendon force F_t", &on_l_mt));
+    let a = t.add(out("a", "1", "Activation a", &[]));
+    let l_m = t.add(out("l_m", "m", "Fibre length l_m", &on_l_mt));
+    let v_m = t.add(out("v_m", "m/s", "Fibre velocity dl_m/dt, lengthening positive", &on_l_mt));
+    let alpha = t.add(out("alpha", "rad", "Pennation angle alpha", &on_l_mt));
+    let eps_t = t.add(out("eps_t", "1", "Tendon strain (l_t - l_ts)/l_ts", &on_l_mt));
+    let f_t_norm = t.add(out("F_t_norm", "1", "Normalised tendon force F_t/F0", &on_l_mt));
+    let f_act = t.add(out(
+        "F_act",
+        "N",
+        "Active fibre force a F0 f_l f_v; curves = chapter: F0 max(a, a_min) max(f_l, 0.1) f_v in both contraction models",
+        &on_l_mt,
+    ));
+    let f_pas = t.add(out(
+        "F_pas",
+        "N",
+        "Passive fibre force F_pe (plus B_m v_m with mass). curves = chapter: the chapter's exponential-linear form (2.1.1) \
+         fitted to the SIMM passive data, slack 1.1345 l0, k_e 7.1384, k_l 0.21585 F0/l0, linear from 1.6461 l0 (not the \
+         SIMM spline); the OpenSim sets: their class's passive curve",
+        &on_l_mt,
+    ));
+    let active_force_length = t.add(Var::choice::<ActiveForceLengthChoice>(
+        "active_force_length",
+        C::Parameter,
+        V::Fixed,
+        Some(ActiveForceLength::Spline),
+        "Active force-length curve f_l (curves = chapter only)",
+    ));
+    let force_velocity = t.add(Var::choice::<ForceVelocityChoice>(
+        "force_velocity",
+        C::Parameter,
+        V::Fixed,
+        Some(ForceVelocityChoice::Spline),
+        "Force-velocity curve f_v (curves = chapter only)",
+    ));
+    let contraction = t.add(Var::choice::<ContractionChoice>(
+        "contraction",
+        C::Parameter,
+        V::Fixed,
+        Some(Contraction::Massless),
+        "Contraction model (the OpenSim sets are massless only)",
+    ));
+    let curves = t.add(Var::choice::<Curves>(
+        "curves",
+        C::Parameter,
+        V::Fixed,
+        Some(Curves::Chapter),
+        "Curve set: the chapter's model, or an OpenSim 4.6 muscle's curves, pennation, activation dynamics and initial \
+         equilibrium (states activation and fibre length)",
+    ));
+    let fmax_tendon_strain = t.add(par(
+        "FmaxTendonStrain",
+        th.fmax_tendon_strain,
+        "1",
+        Some(1e-3),
+        Some(0.5),
+        "Thelen2003Muscle FmaxTendonStrain: tendon strain at F0 (curves = thelen2003 only; OpenSim: 0.04)",
+    ));
+    let fmax_muscle_strain = t.add(par(
+        "FmaxMuscleStrain",
+        th.fmax_muscle_strain,
+        "1",
+        Some(1e-2),
+        Some(5.0),
+        "Thelen2003Muscle FmaxMuscleStrain: passive fibre strain at F0 (curves = thelen2003 only; OpenSim: 0.6)",
+    ));
+    let kshape_active = t.add(par(
+        "KshapeActive",
+        th.kshape_active,
+        "1",
+        Some(1e-2),
+        Some(10.0),
+        "Thelen2003Muscle KshapeActive: width of the Gaussian active force-length curve exp(-(l_m/l0 - 1)^2/KshapeActive) \
+         (curves = thelen2003 only; OpenSim: 0.45)",
+    ));
+    let kshape_passive = t.add(par(
+        "KshapePassive",
+        th.kshape_passive,
+        "1",
+        Some(1e-2),
+        Some(100.0),
+        "Thelen2003Muscle KshapePassive: exponential shape of the passive force-length curve (curves = thelen2003 only; OpenSim: 5)",
+    ));
+    let af = t.add(par(
+        "Af",
+        th.af,
+        "1",
+        Some(1e-3),
+        Some(10.0),
+        "Thelen2003Muscle Af: force-velocity shape factor (curves = thelen2003 only; OpenSim: 0.25)",
+    ));
+    let flen = t.add(par(
+        "Flen",
+        th.flen,
+        "1",
+        Some(1.0),
+        Some(3.0),
+        "Thelen2003Muscle Flen: eccentric force limit over a f_l F0, > 1 (curves = thelen2003 only; OpenSim: 1.4)",
+    ));
+    let fv_linear_extrap_threshold = t.add(par(
+        "fv_linear_extrap_threshold",
+        th.fv_linear_extrap_threshold,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Thelen2003Muscle fv_linear_extrap_threshold: fraction of Flen beyond which the force-velocity inverse is extended \
+         linearly, in (1/Flen, 1) (curves = thelen2003 only; OpenSim: 0.95)",
+    ));
+    let activation_time_constant = t.add(par(
+        "activation_time_constant",
+        0.0,
+        "s",
+        Some(0.0),
+        Some(10.0),
+        "OpenSim activation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.015 s, millard2012: \
+         0.010 s, degroote2016: 0.015 s). \
+         curves = chapter ignores it (it uses tau_act, beta)",
+    ));
+    let deactivation_time_constant = t.add(par(
+        "deactivation_time_constant",
+        0.0,
+        "s",
+        Some(0.0),
+        Some(10.0),
+        "OpenSim deactivation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.050 s, \
+         millard2012: 0.040 s, degroote2016: 0.060 s). \
+         curves = chapter ignores it (it uses tau_act, beta)",
+    ));
+    let minimum_activation = t.add(par(
+        "minimum_activation",
+        os.minimum_activation,
+        "1",
+        Some(0.0),
+        Some(0.99),
+        "OpenSim minimum_activation: the fibre sees max(a, minimum_activation), and an excitation below it is raised to it \
+         (OpenSim requires min_control >= minimum_activation); thelen2003 and undamped millard2012 need >= 0.01 \
+         (OpenSim: 0.01 for both). degroote2016: the fibre sees max(a, minimum_activation), the excitation is \
+         not raised (OpenSim's DeGrooteFregly2016Muscle has no minimum and divides by a). \
+         curves = chapter ignores it (it uses a_min)",
+    ));
+    let maximum_pennation_angle = t.add(par(
+        "maximum_pennation_angle",
+        os.maximum_pennation_angle,
+        "rad",
+        Some(0.0),
+        Some(std::f64::consts::FRAC_PI_2),
+        "OpenSim maximum_pennation_angle, between alpha0 and pi/2: the shortest fibre is l0 sin(alpha0)/sin of it \
+         (OpenSim: acos(0.1)); degroote2016 (OpenSim's has no maximum) ends the run with a discard beyond it. \
+         curves = chapter ignores it (its maximum is acos(0.1) too)",
+    ));
     let starts = millard_starts();
-    for (k, &(vr, name, min, max, what)) in MILLARD.iter().enumerate() {
+    let millard = std::array::from_fn(|k| {
+        let (name, min, max, what) = MILLARD[k];
         let d = format!("Millard2012EquilibriumMuscle {name}: {what} (curves = millard2012 only)");
-        variables.push(Variable {
-            vr: vr as u32,
-            ..Variable::real(name, C::Parameter, V::Fixed, Some(starts[k]), "1", d).range(Some(min), Some(max))
-        });
-    }
+        t.add(Var::real(name, C::Parameter, V::Fixed, Some(starts[k]), "1", d).range(Some(min), Some(max)))
+    });
     let g = DeGroote2016Constants::default();
-    for (vr, name, start, min, max, what) in [
+    // In the order of DeGroote2016Constants's fields (opensim_params_from).
+    let degroote = [
         (
-            R::active_force_width_scale,
             "active_force_width_scale",
             g.active_force_width_scale,
             1.0,
             10.0,
             "widens the active force-length curve about l0, >= 1 (OpenSim: 1)",
         ),
+        ("passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, 1e-2, 5.0, "(OpenSim: 0.6)"),
+        ("tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, 1e-3, 0.5, "(OpenSim: 0.049)"),
         (
-            R::passive_fiber_strain_at_one_norm_force,
-            "passive_fiber_strain_at_one_norm_force",
-            g.passive_fiber_strain_at_one_norm_force,
-            1e-2,
-            5.0,
-            "(OpenSim: 0.6)",
-        ),
-        (
-            R::tendon_strain_at_one_norm_force,
-            "tendon_strain_at_one_norm_force",
-            g.tendon_strain_at_one_norm_force,
-            1e-3,
-            0.5,
-            "(OpenSim: 0.049)",
-        ),
-        (
-            R::activation_dynamics_smoothing,
             "activation_dynamics_smoothing",
             g.activation_dynamics_smoothing,
             1e-3,
@@ -569,14 +535,12 @@ fn build_description() -> Description {
             "steepness of the tanh switch between the activation and deactivation time constants (OpenSim: 0.1, the published \
              model's; OpenSim recommends 10)",
         ),
-    ] {
+    ]
+    .map(|(name, start, min, max, what)| {
         let d = format!("DeGrooteFregly2016Muscle {name}: {what} (curves = degroote2016 only)");
-        variables.push(Variable {
-            vr: vr as u32,
-            ..Variable::real(name, C::Parameter, V::Fixed, Some(start), "1", d).range(Some(min), Some(max))
-        });
-    }
-    Description {
+        t.add(Var::real(name, C::Parameter, V::Fixed, Some(start), "1", d).range(Some(min), Some(max)))
+    });
+    let d = Description {
         model_name: "Musculotendon",
         model_identifier: "Musculotendon",
         description: "Hill-type musculotendon actuator (Martin & Schovanec, section 2): activation dynamics, generic tendon, \
@@ -586,67 +550,48 @@ fn build_description() -> Description {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
         // First derivatives of the inputs (linear u, quadratic path) and of every output.
         capabilities: Capabilities { input_derivative_order: 1, max_output_derivative_order: 1 },
-        enumerations: vec![
-            Enumeration {
-                name: "ActiveForceLength",
-                description: "Active force-length relation",
-                items: &[
-                    ("spline", "Natural cubic spline through the SIMM generic data (Delp 1990)"),
-                    ("parabola", "The chapter's parabola 1 - ((l_m/l0 - 1)/0.5)^2"),
-                ],
-            },
-            Enumeration {
-                name: "ForceVelocity",
-                description: "Force-velocity relation",
-                items: &[
-                    ("spline", "Natural cubic spline through the SIMM generic data (Delp 1990)"),
-                    ("hill", "Hill's hyperbola when shortening, a hyperbola to the eccentric limit when lengthening"),
-                ],
-            },
-            Enumeration {
-                name: "Contraction",
-                description: "Contraction dynamics",
-                items: &[
-                    ("massless", "No fibre mass: tendon force is the state, through f_v^-1 (chapter 2.2.8)"),
-                    ("with_mass", "Fibre mass: fibre length and speed are states, forward f_v (chapter 2.2.7)"),
-                ],
-            },
-            Enumeration {
-                name: "Curves",
-                description: "Curve set",
-                items: &[
-                    (
-                        "chapter",
-                        "The chapter's model: active force-length and force-velocity as chosen by active_force_length and \
-                         force_velocity, the generic exponential-linear tendon (2.1.4) and an exponential-linear passive \
-                         force-length (2.1.1) fitted to the SIMM passive data",
-                    ),
-                    (
-                        "thelen2003",
-                        "OpenSim 4.6 Thelen2003Muscle: Gaussian active force-length, exponential passive force-length and tendon \
-                         (FmaxTendonStrain, FmaxMuscleStrain, KshapeActive, KshapePassive), Thelen's force-velocity (Af, Flen), \
-                         constant-height pennation, first-order activation (activation/deactivation_time_constant)",
-                    ),
-                    (
-                        "millard2012",
-                        "OpenSim 4.6 Millard2012EquilibriumMuscle with its default curve objects (quintic Bezier \
-                         ActiveForceLengthCurve, FiberForceLengthCurve, TendonForceLengthCurve, ForceVelocityCurve and its \
-                         inverse), fibre damping fiber_damping (0: the undamped model), constant-height pennation, first-order \
-                         activation",
-                    ),
-                    (
-                        "degroote2016",
-                        "OpenSim 4.6 DeGrooteFregly2016Muscle, explicit tendon dynamics: De Groote et al. (2016)'s analytic \
-                         curves (active_force_width_scale, passive_fiber_strain_at_one_norm_force, \
-                         tendon_strain_at_one_norm_force), tanh-smoothed activation (activation_dynamics_smoothing); its \
-                         fiber_damping does not enter the explicit dynamics and is not offered",
-                    ),
-                ],
-            },
-        ],
-        variables,
+        enumerations: t.enumerations,
+        variables: t.variables,
         guid_cache: Default::default(),
-    }
+    };
+    let vrs = Vrs {
+        u,
+        l_mt,
+        v_mt,
+        f0,
+        l0,
+        alpha0,
+        l_ts,
+        tau_c,
+        tau_act,
+        beta,
+        mass,
+        b_m,
+        a_min,
+        a_start,
+        hill_a,
+        f_v_max,
+        rtol,
+        outputs: [f_t, a, l_m, v_m, alpha, eps_t, f_t_norm, f_act, f_pas],
+        active_force_length,
+        force_velocity,
+        contraction,
+        curves,
+        fmax_tendon_strain,
+        fmax_muscle_strain,
+        kshape_active,
+        kshape_passive,
+        af,
+        flen,
+        fv_linear_extrap_threshold,
+        activation_time_constant,
+        deactivation_time_constant,
+        minimum_activation,
+        maximum_pennation_angle,
+        millard,
+        degroote,
+    };
+    (d, vrs)
 }
 
 /// The physics of the selected curve set: the chapter's model (states a and F_t, or a, l_m and
@@ -739,129 +684,105 @@ const FD_TAU: f64 = 1e-6;
 /// one (a master may connect l_mt with its derivative and leave v_mt unconnected) and v_mt otherwise,
 /// and dv is v_mt's derivative (0 if not set). Also the disagreement (derivative, v_mt), if any.
 fn step_inputs(v: &Values) -> (MuscleInputs, InputRates, Option<(f64, f64)>) {
-    let d = |k: R| v.input_derivative(k as u32, 1);
+    let r = vrs();
+    let d = |k: vr::Real| v.input_derivative_of(k, 1);
     let mut inputs = inputs_from(v);
     let mut disagree = None;
-    if let Some(dl) = d(R::l_mt) {
+    if let Some(dl) = d(r.l_mt) {
         let tol = PATH_SPEED_AGREEMENT * dl.abs().max(inputs.v_mt.abs()) + 1e-9;
         if (dl - inputs.v_mt).abs() > tol {
             disagree = Some((dl, inputs.v_mt));
         }
         inputs.v_mt = dl;
     }
-    (inputs, InputRates { du: d(R::u).unwrap_or(0.0), a_mt: d(R::v_mt).unwrap_or(0.0) }, disagree)
+    (inputs, InputRates { du: d(r.u).unwrap_or(0.0), a_mt: d(r.v_mt).unwrap_or(0.0) }, disagree)
 }
 
-fn params_from(v: &Values) -> MuscleParams {
-    let r = |k: R| v.reals[k as usize];
-    let i = |k: I| v.integers[k as usize];
-    MuscleParams {
-        f0: r(R::F0),
-        l0: r(R::l0),
-        alpha0: r(R::alpha0),
-        l_ts: r(R::l_ts),
-        tau_c: r(R::tau_c),
-        tau_act: r(R::tau_act),
-        beta: r(R::beta),
-        mass: r(R::mass),
-        b_m: r(R::B_m),
-        a_min: r(R::a_min),
-        rtol: r(R::rtol),
-        active_fl: if i(I::active_force_length) == 2 { ActiveForceLength::Parabola } else { ActiveForceLength::Spline },
-        force_velocity: if i(I::force_velocity) == 2 {
-            ForceVelocity::Hill { a: r(R::hill_A), f_max: r(R::f_v_max) }
-        } else {
-            ForceVelocity::Spline
+fn params_from(v: &Values) -> Result<MuscleParams, Failure> {
+    let r = vrs();
+    Ok(MuscleParams {
+        f0: v[r.f0],
+        l0: v[r.l0],
+        alpha0: v[r.alpha0],
+        l_ts: v[r.l_ts],
+        tau_c: v[r.tau_c],
+        tau_act: v[r.tau_act],
+        beta: v[r.beta],
+        mass: v[r.mass],
+        b_m: v[r.b_m],
+        a_min: v[r.a_min],
+        rtol: v[r.rtol],
+        active_fl: v.choice(r.active_force_length)?,
+        force_velocity: match v.choice(r.force_velocity)? {
+            ForceVelocityChoice::Spline => ForceVelocity::Spline,
+            ForceVelocityChoice::Hill => ForceVelocity::Hill { a: v[r.hill_a], f_max: v[r.f_v_max] },
         },
-        contraction: if i(I::contraction) == 2 { Contraction::WithMass } else { Contraction::Massless },
+        contraction: v.choice(r.contraction)?,
         ..MuscleParams::default()
-    }
+    })
 }
 
 /// The OpenSim set's parameters: the four scale parameters, vmax = 1/tau_c [l0/s] and rtol shared
 /// with the chapter's model, the rest its own (0 for a time constant: the set's default).
 fn opensim_params_from(v: &Values, set: CurveSet) -> OpenSimParams {
-    let r = |k: R| v.reals[k as usize];
+    let r = vrs();
+    let [active_force_width_scale, passive_fiber_strain_at_one_norm_force, tendon_strain_at_one_norm_force, activation_dynamics_smoothing] =
+        r.degroote.map(|h| v[h]);
     let (tau_act, tau_deact, _) = OpenSimParams::activation_defaults(set);
     let or_default = |x: f64, d: f64| if x == 0.0 { d } else { x };
     OpenSimParams {
-        f0: r(R::F0),
-        l0: r(R::l0),
-        alpha0: r(R::alpha0),
-        l_ts: r(R::l_ts),
-        vmax: 1.0 / r(R::tau_c),
-        maximum_pennation_angle: r(R::maximum_pennation_angle),
-        activation_time_constant: or_default(r(R::activation_time_constant), tau_act),
-        deactivation_time_constant: or_default(r(R::deactivation_time_constant), tau_deact),
-        minimum_activation: r(R::minimum_activation),
+        f0: v[r.f0],
+        l0: v[r.l0],
+        alpha0: v[r.alpha0],
+        l_ts: v[r.l_ts],
+        vmax: 1.0 / v[r.tau_c],
+        maximum_pennation_angle: v[r.maximum_pennation_angle],
+        activation_time_constant: or_default(v[r.activation_time_constant], tau_act),
+        deactivation_time_constant: or_default(v[r.deactivation_time_constant], tau_deact),
+        minimum_activation: v[r.minimum_activation],
         thelen: Thelen2003Constants {
-            fmax_tendon_strain: r(R::FmaxTendonStrain),
-            fmax_muscle_strain: r(R::FmaxMuscleStrain),
-            kshape_active: r(R::KshapeActive),
-            kshape_passive: r(R::KshapePassive),
-            af: r(R::Af),
-            flen: r(R::Flen),
-            fv_linear_extrap_threshold: r(R::fv_linear_extrap_threshold),
+            fmax_tendon_strain: v[r.fmax_tendon_strain],
+            fmax_muscle_strain: v[r.fmax_muscle_strain],
+            kshape_active: v[r.kshape_active],
+            kshape_passive: v[r.kshape_passive],
+            af: v[r.af],
+            flen: v[r.flen],
+            fv_linear_extrap_threshold: v[r.fv_linear_extrap_threshold],
         },
-        millard: Millard2012Constants {
-            fiber_damping: r(R::fiber_damping),
-            fal_min_norm_active_fiber_length: r(R::fal_min_norm_active_fiber_length),
-            fal_transition_norm_fiber_length: r(R::fal_transition_norm_fiber_length),
-            fal_max_norm_active_fiber_length: r(R::fal_max_norm_active_fiber_length),
-            fal_shallow_ascending_slope: r(R::fal_shallow_ascending_slope),
-            fal_minimum_value: r(R::fal_minimum_value),
-            fpe_strain_at_zero_force: r(R::fpe_strain_at_zero_force),
-            fpe_strain_at_one_norm_force: r(R::fpe_strain_at_one_norm_force),
-            fse_strain_at_one_norm_force: r(R::fse_strain_at_one_norm_force),
-            fv_concentric_slope_at_vmax: r(R::fv_concentric_slope_at_vmax),
-            fv_concentric_slope_near_vmax: r(R::fv_concentric_slope_near_vmax),
-            fv_isometric_slope: r(R::fv_isometric_slope),
-            fv_eccentric_slope_at_vmax: r(R::fv_eccentric_slope_at_vmax),
-            fv_eccentric_slope_near_vmax: r(R::fv_eccentric_slope_near_vmax),
-            fv_max_eccentric_velocity_force_multiplier: r(R::fv_max_eccentric_velocity_force_multiplier),
-            fv_concentric_curviness: r(R::fv_concentric_curviness),
-            fv_eccentric_curviness: r(R::fv_eccentric_curviness),
-        },
+        millard: millard_constants(r.millard.map(|h| v[h])),
         degroote: DeGroote2016Constants {
-            active_force_width_scale: r(R::active_force_width_scale),
-            passive_fiber_strain_at_one_norm_force: r(R::passive_fiber_strain_at_one_norm_force),
-            tendon_strain_at_one_norm_force: r(R::tendon_strain_at_one_norm_force),
-            activation_dynamics_smoothing: r(R::activation_dynamics_smoothing),
+            active_force_width_scale,
+            passive_fiber_strain_at_one_norm_force,
+            tendon_strain_at_one_norm_force,
+            activation_dynamics_smoothing,
         },
-        rtol: r(R::rtol),
+        rtol: v[r.rtol],
         ..OpenSimParams::new(set)
     }
 }
 
 /// The physics of the selected curve set, validated.
 fn physics_from(v: &Values) -> Result<Physics, Failure> {
-    let set = match v.integers[I::curves as usize] {
-        CURVES_CHAPTER => return Muscle::new(params_from(v)).map(Physics::Chapter).map_err(failure),
-        CURVES_THELEN2003 => CurveSet::Thelen2003,
-        CURVES_MILLARD2012 => CurveSet::Millard2012,
-        CURVES_DEGROOTE2016 => CurveSet::DeGroote2016,
-        k => return Err(Failure::Error(format!("invalid parameter curves = {k}: not a curve set ({})", curve_items()))),
+    let r = vrs();
+    let Some(set) = v.choice(r.curves)?.opensim() else {
+        return Muscle::new(params_from(v)?).map(Physics::Chapter).map_err(failure);
     };
-    if v.integers[I::contraction as usize] != 1 {
+    if v.choice(r.contraction)? != Contraction::Massless {
         return Err(Failure::Error(format!(
             "invalid parameter contraction = {}: OpenSim's {} is an equilibrium model without fibre mass; with curves = {} \
-             use contraction = 1 (massless)",
-            v.integers[I::contraction as usize],
+             use contraction = {} (massless)",
+            v.choice_value(r.contraction),
             set.class_name(),
-            v.integers[I::curves as usize]
+            v.choice_value(r.curves),
+            ContractionChoice::value(Contraction::Massless)
         )));
     }
     OpenSimMuscle::new(opensim_params_from(v, set)).map(Physics::OpenSim).map_err(failure)
 }
 
-/// "1 = chapter, 2 = thelen2003", for messages.
-fn curve_items() -> String {
-    let e = &description().enumerations[E_CURVES];
-    e.items.iter().enumerate().map(|(k, (n, _))| format!("{} = {n}", k + 1)).collect::<Vec<_>>().join(", ")
-}
-
 fn inputs_from(v: &Values) -> MuscleInputs {
-    MuscleInputs { u: v.reals[R::u as usize], l_mt: v.reals[R::l_mt as usize], v_mt: v.reals[R::v_mt as usize] }
+    let r = vrs();
+    MuscleInputs { u: v[r.u], l_mt: v[r.l_mt], v_mt: v[r.v_mt] }
 }
 
 /// Parameter mistakes cannot be mended by the master mid-run: errors. Physical trouble at run
@@ -879,23 +800,20 @@ fn failure(e: MuscleError) -> Failure {
     }
 }
 
-/// The outputs, in the order [`outputs_of`] gives them.
-const OUTPUTS: [R; 9] = [R::F_t, R::a, R::l_m, R::v_m, R::alpha, R::eps_t, R::F_t_norm, R::F_act, R::F_pas];
-
 /// The outputs of a state, checked finite, ready to be written (so a failure writes nothing).
-fn outputs_of(m: &Physics, s: &MuscleState, inputs: &MuscleInputs) -> Result<[(R, f64); 9], Failure> {
+fn outputs_of(m: &Physics, s: &MuscleState, inputs: &MuscleInputs) -> Result<[f64; 9], Failure> {
     let o = m.outputs(s, inputs).map_err(failure)?;
-    let x = [o.f_t, o.a, o.l_m, o.v_m, o.alpha, o.tendon_strain, o.f_t_norm, o.f_active, o.f_passive];
-    let out: [(R, f64); 9] = std::array::from_fn(|k| (OUTPUTS[k], x[k]));
-    if let Some((k, x)) = out.iter().find(|(_, x)| !x.is_finite()) {
-        return Err(Failure::Discard(format!("output {} is not finite ({})", description().variables[*k as usize].name, x)));
+    let out = [o.f_t, o.a, o.l_m, o.v_m, o.alpha, o.tendon_strain, o.f_t_norm, o.f_active, o.f_passive];
+    if let Some(k) = out.iter().position(|x| !x.is_finite()) {
+        let name = description().find(Space::Real, vrs().outputs[k].vr()).map(|v| v.name.as_ref()).unwrap_or("?");
+        return Err(Failure::Discard(format!("output {} is not finite ({})", name, out[k])));
     }
     Ok(out)
 }
 
-fn write(v: &mut Values, out: &[(R, f64); 9]) {
-    for &(k, x) in out {
-        v.reals[k as usize] = x;
+fn write(v: &mut Values, out: &[f64; 9]) {
+    for (&k, &x) in vrs().outputs.iter().zip(out) {
+        v[k] = x;
     }
 }
 
@@ -903,9 +821,17 @@ fn not_initialized() -> Failure {
     Failure::Error("the muscle is not initialized".into())
 }
 
+fn table() -> &'static (Description, Vrs) {
+    static T: UnloadCell<(Description, Vrs)> = UnloadCell::new();
+    T.get_or_init(build)
+}
+
 fn description() -> &'static Description {
-    static D: UnloadCell<Description> = UnloadCell::new();
-    D.get_or_init(build_description)
+    &table().0
+}
+
+pub fn vrs() -> &'static Vrs {
+    &table().1
 }
 
 impl Model for MuscleFmu {
@@ -920,7 +846,7 @@ impl Model for MuscleFmu {
     fn initialize(&mut self, v: &mut Values, _ctx: &Context) -> Result<(), Failure> {
         let m = physics_from(v)?;
         let inputs = inputs_from(v);
-        let s = m.equilibrium(v.reals[R::a_start as usize], &inputs).map_err(failure)?;
+        let s = m.equilibrium(v[vrs().a_start], &inputs).map_err(failure)?;
         let out = outputs_of(&m, &s, &inputs)?;
         write(v, &out);
         *self = MuscleFmu { muscle: Some(m), state: Some(s), end: None, warned_path_speed: false };
@@ -984,7 +910,7 @@ impl Model for MuscleFmu {
         // The outputs at +-FD_TAU along the state derivative, the path moving as over the step.
         let mut fd: Option<[f64; 9]> = None;
         let along = || -> Result<[f64; 9], Failure> {
-            let at = |tau: f64| -> Result<[(R, f64); 9], Failure> {
+            let at = |tau: f64| -> Result<[f64; 9], Failure> {
                 let i = now.at(&rates, tau);
                 let st = MuscleState {
                     a: (s.a + tau * d.da).clamp(0.0, 1.0),
@@ -998,24 +924,28 @@ impl Model for MuscleFmu {
             let (hi, lo) = (at(FD_TAU)?, at(-FD_TAU)?);
             let (hi2, lo2) = (at(0.5 * FD_TAU)?, at(-0.5 * FD_TAU)?);
             Ok(std::array::from_fn(|k| {
-                let (d1, d2) = ((hi[k].1 - lo[k].1) / (2.0 * FD_TAU), (hi2[k].1 - lo2[k].1) / FD_TAU);
+                let (d1, d2) = ((hi[k] - lo[k]) / (2.0 * FD_TAU), (hi2[k] - lo2[k]) / FD_TAU);
                 (4.0 * d2 - d1) / 3.0
             }))
         };
+        let outputs = &vrs().outputs;
         for (o, &(vr, _order)) in out.iter_mut().zip(requests) {
-            *o = match vr {
-                k if k == R::F_t as u32 => d.df_t,
-                k if k == R::F_t_norm as u32 => d.df_t / f0,
-                k if k == R::a as u32 => d.da,
-                k if k == R::l_m as u32 => d.dl_m,
-                k if k == R::v_m as u32 && with_mass => d.dv_m,
-                k => {
+            // (the layer passes Real outputs only)
+            let Some(k) = outputs.iter().position(|h| h.vr() == vr) else {
+                return Err(Failure::Error(format!("value reference {vr} is not an output")));
+            };
+            *o = match k {
+                F_T => d.df_t,
+                F_T_NORM => d.df_t / f0,
+                A => d.da,
+                L_M => d.dl_m,
+                V_M if with_mass => d.dv_m,
+                _ => {
                     let diff = match fd {
                         Some(x) => x,
                         None => *fd.insert(along()?),
                     };
-                    let pos = OUTPUTS.iter().position(|&r| r as u32 == k).expect("the layer passes outputs only");
-                    diff[pos]
+                    diff[k]
                 }
             };
         }
@@ -1048,9 +978,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn value_reference_enums_follow_the_table() {
-        // The enum order above is the table order.
-        assert_eq!(description().variables[R::F_pas as usize].name, "F_pas");
-        assert_eq!(description().by_name("contraction").unwrap().vr, I::contraction as u32);
+    fn the_outputs_are_in_the_order_outputs_of_gives_them() {
+        let names = vrs().outputs.map(|h| description().find(Space::Real, h.vr()).unwrap().name.to_string());
+        assert_eq!(names, ["F_t", "a", "l_m", "v_m", "alpha", "eps_t", "F_t_norm", "F_act", "F_pas"]);
+        assert_eq!(description().by_name("contraction").unwrap().vr, vrs().contraction.vr());
     }
 }
