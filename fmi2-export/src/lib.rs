@@ -11,7 +11,7 @@
 //! [`Choice`] ([`choice!`]), read back as their items ([`Values::choice`]).
 //!
 //! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
-//! [`description`] (the table's types) nothing but it; [`choice`] (enumerations as Rust enums) the
+//! [`description`] (the table's types) nothing but it; [`mod@choice`] (enumerations as Rust enums) the
 //! description's `Enumeration`; [`xml`] and [`html`] write from the description; [`guid`] hashes what
 //! [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe binaries' command line)
 //! use them; [`vr`] (the handles, and the typed access to the instance's [`Values`]) and [`table`] (the
