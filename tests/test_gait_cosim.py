@@ -6,18 +6,25 @@ reading of the stance tibia's loads, movesim.gait.tibia) under the fixed-step Ga
 values only (input order 0), must converge to GaitSkeleton with the same ten musculotendons inside (muscles =
 internal): the only difference is the master's coupling error, first order in the communication step h.
 
-Measured over 0.15 s at excitation 0.1 (h = 2, 1, 0.5, 0.25 ms), largest |co-sim - monolithic|:
-  joint angles  1.84, 1.05, 0.57, 0.30 deg   (worst: ankle_dorsiflexion_sw)
-  F_t/F0        0.148, 0.083, 0.048, 0.026   (worst: sw_dorsiflexors)
-Every one of the 17 quantities shrinks by 0.51-0.65 per halving (0.51-0.58 from 1 to 0.5 ms), and Richardson
-extrapolation 2 x(h/2) - x(h) leaves at most 0.40 of the h/2 error: the co-simulation tends to the monolithic
-model, not to something else. Tolerances below: those measured values at 1 ms with about 40 % margin.
+Measured over 0.15 s at excitation 0.1 against the monolithic run at 0.5 ms (h = 2, 1, 0.5, 0.25 ms), largest
+|co-sim - monolithic|:
+  joint angles  1.29, 0.75, 0.40, 0.21 deg       (worst: ankle_dorsiflexion_sw)
+  F_t/F0        0.044, 0.014, 0.0074, 0.0038     (worst: sw_dorsiflexors)
+Every one of the 17 quantities shrinks by 0.51-0.53 from 0.5 to 0.25 ms, and Richardson extrapolation
+2 x(h/2) - x(h) there leaves at most 0.40 of the h/2 error (the swing dorsiflexors; the others 0.03-0.15): the
+co-simulation tends to the monolithic model, not to something else. The study's pair is 0.5 / 0.25 ms, not 1 /
+0.5 ms: with Riener & Edrich's swing ankle (README, "The GaitSkeleton FMU") this run's swing foot, every muscle at
+0.1, dorsiflexes into the passive moment's steep end (26 deg, knee flexed), and from 1 to 0.5 ms the dorsiflexors'
+force and the contact extremes are not yet first order (Richardson left 0.74 of the error there, the contact
+extremes' error fell by 0.79 and 1.02). Tolerances below: the 0.5 ms values with about 40 % margin.
 
 The tibias' extremes (MPa) against those of the same two TibiaStress instances on the monolithic system's loads,
-largest |co-sim - monolithic| over the run at h = 1, 0.5 ms:
-  contact_max 1.77, 0.97   contact_min 2.45, 1.65   net_max 0.81, 0.42   net_min 0.91, 0.47
-ratios 0.51-0.67 per halving: first order as the loads. (Richardson extrapolation does not cancel the contact
-extremes' error: each extreme is the largest over 204 section points, whose site moves, not a smooth function.)
+largest |co-sim - monolithic| over the run at h = 2, 1, 0.5, 0.25 ms:
+  contact_max 1.63, 1.13, 0.90, 0.48   contact_min 0.67, 0.60, 0.61, 0.33
+  net_max 1.24, 0.67, 0.35, 0.18       net_min 1.48, 0.82, 0.43, 0.22
+ratios 0.51-0.54 from 0.5 to 0.25 ms: first order as the loads. (Richardson extrapolation cancels the contact
+extremes' error less well, 0.20-0.21 left: each extreme is the largest over 204 section points, whose site moves,
+not a smooth function.)
 """
 
 from __future__ import annotations
@@ -36,11 +43,11 @@ from movesim.gait.names import JOINTS, MUSCLES
 SCRIPT = ROOT / "scripts" / "gait_cosim.py"
 
 T_END = 0.15
-H = 1e-3
+H = 5e-4  # the study's step (module docstring: why not 1 ms)
 U = 0.1
-TOL_ANGLE_DEG = 1.5  # at h = 1 ms (measured 1.05 deg)
-TOL_F_NORM = 0.12  # at h = 1 ms (measured 0.083)
-TOL_STRESS_MPA = 3.5  # at h = 1 ms (measured 2.45, contact_min)
+TOL_ANGLE_DEG = 0.57  # at h = H (measured 0.40 deg)
+TOL_F_NORM = 0.0103  # at h = H (measured 0.0074)
+TOL_STRESS_MPA = 1.26  # at h = H (measured 0.90, contact_max)
 KEYS = JOINTS + [f"F_t_norm_{m}" for m in MUSCLES]
 
 
@@ -79,7 +86,7 @@ def test_starts_in_the_monolithic_state(runs):
 
 
 @pytest.mark.parametrize("key", KEYS)
-def test_agrees_with_monolithic_at_1ms(runs, key):
+def test_agrees_with_monolithic_at_h(runs, key):
     co, _, mono = runs
     tol = TOL_ANGLE_DEG if key in JOINTS else TOL_F_NORM
     assert err(co, mono, key) < tol
@@ -87,7 +94,7 @@ def test_agrees_with_monolithic_at_1ms(runs, key):
 
 @pytest.mark.parametrize("key", KEYS)
 def test_halving_the_step_halves_the_difference(runs, key):
-    """First-order master: the error ratio for h -> h/2 is about 1/2 (measured 0.51-0.58)."""
+    """First-order master: the error ratio for h -> h/2 is about 1/2 (measured 0.51-0.53)."""
     co, co_half, mono = runs
     e1, e2 = err(co, mono, key), err(co_half, mono, key, every=2)
     assert e1 > 0.0
@@ -109,7 +116,7 @@ def test_richardson_extrapolation_approaches_the_monolithic_model(runs, key):
 @pytest.mark.parametrize("key", gc.STRESS)
 def test_tibia_stresses_follow_the_monolithic_ones(runs, key):
     """Each TibiaStress extreme against the same instance on the monolithic system's loads: within TOL_STRESS_MPA at
-    1 ms, and the difference shrinks with h as the loads' does (first order, measured 0.51-0.67 per halving)."""
+    h = H, and the difference shrinks with h as the loads' does (first order, measured 0.51-0.54 per halving)."""
     co, co_half, mono = runs
     e1, e2 = err(co, mono, key), err(co_half, mono, key, every=2)
     assert 0.0 < e1 < TOL_STRESS_MPA
@@ -118,9 +125,9 @@ def test_tibia_stresses_follow_the_monolithic_ones(runs, key):
 
 def test_tibia_stresses_with_muscles_and_nm(runs):
     """The two TibiaStress instances, fed every step: finite, tension and compression at every point in both cases,
-    and different loads. Measured over this falling run (every excitation 0.1): with muscles (contact) 38.7 /
-    -53.5 MPa (tension / compression), NM (net joint moments) 119.4 / -136.9 MPa, and at every point the NM peak
-    |sigma| exceeds the with-muscles one (ratio at most 0.47): the muscles' torques as couples at the joints bend
+    and different loads. Measured over this falling run (every excitation 0.1): with muscles (contact) 38.6 /
+    -53.4 MPa (tension / compression), NM (net joint moments) 119.4 / -136.9 MPa, and at every point the NM peak
+    |sigma| exceeds the with-muscles one (ratio at most 0.39): the muscles' torques as couples at the joints bend
     the whole bone, while the muscles' forces mostly compress it, as at the walk's swing heel strike (README,
     Walking). The chapter has NM underestimating the stress; these balanced loads do not show that."""
     co, _, _ = runs
