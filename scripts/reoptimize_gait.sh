@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Re-optimise the gait excitations committed in data/gait_controls.json, from nothing but the model:
-#   bash scripts/reoptimize_gait.sh            # about 15-20 minutes on 2 cores; prints the wall time
+#   bash scripts/reoptimize_gait.sh            # 15-35 minutes on 2 cores (35 with other jobs running); prints the wall time
 # Phase 1: coarse controls (inverse dynamics, static optimisation, inverted musculotendon dynamics).
 # Phase 2: growing-horizon least squares with CMA-ES inside each stage (3 passes, each kept only if it
 #          lowers J), then CMA-ES on the whole half cycle (Dask, 2 workers, checkpointed: an interrupted run
