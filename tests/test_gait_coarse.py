@@ -65,24 +65,38 @@ def test_no_muscle_can_pitch_the_whole_body_about_the_toe(phase1):
     assert np.all(r.max(axis=1) - r.min(axis=1) < 1e-3 * (1.0 + np.abs(r).max(axis=1)))
 
 
-def test_terminal_swing_needs_a_plantarflexor_the_swing_leg_has_not(phase1):
-    """The README's account of the early swing heel strike: late in swing, with the swing heel still clear of the
-    ground, the reference needs a plantarflexing moment on the swing foot (Q8 > 0: the sign opposite to the
-    dorsiflexors' R8), which no muscle of the chapter's swing set can give: the dorsiflexors are the only swing
-    muscle on q8, and they pull the other way. So the forward run's swing foot stays dorsiflexed (gravity alone
-    turns it down) and the heel behind the ankle hangs lower than the reference's."""
-    inv, _ = phase1
+@pytest.fixture(scope="module")
+def chapter_swing_ankle():
+    return coarse.inverse_dynamics(0.01, swing_ankle="chapter")
+
+
+def _late_swing(inv):
+    """40-52 % of the cycle with the swing heel clear of the ground: Q8 there, and the percent."""
+    late = (inv.percent >= 40.0) & (inv.percent <= 52.0) & (inv.z_heel[:, 1] > coarse.CONTACT_HEIGHT)
+    return inv.Q[late, 7], inv.percent[late]
+
+
+def test_terminal_swing_needs_a_plantarflexor_the_swing_leg_has_not(chapter_swing_ankle, phase1):
+    """Why the swing ankle's passive moment is Riener & Edrich's (README, "The GaitSkeleton FMU"): with the chapter's
+    single-joint set there, late in swing, the swing heel still clear of the ground, the reference needs a
+    plantarflexing moment on the swing foot (Q8 > 0: the sign opposite to the dorsiflexors' R8), which no muscle of
+    the chapter's swing set can give: the dorsiflexors are the only swing muscle on q8, and they pull the other way.
+    With Riener & Edrich's moment (the default) what is left for the muscles there is dorsiflexing (Q8 < 0), which
+    the dorsiflexors can give."""
+    inv = chapter_swing_ankle
     names = coarse.MUSCLES
     df = names.index("sw_dorsiflexors")
     on_q8 = [m for k, m in enumerate(names) if np.abs(inv.R[:, k, 7]).max() > 1e-12]
     assert on_q8 == ["sw_dorsiflexors"], on_q8
     assert np.all(inv.R[:, df, 7] < 0.0)  # dorsiflexors: negative generalized force on q8
-    late = (inv.percent >= 40.0) & (inv.percent <= 52.0) & (inv.z_heel[:, 1] > coarse.CONTACT_HEIGHT)
-    q8 = inv.Q[late, 7]
-    print(f"\nswing foot, 40-52 % with the heel clear: Q8 from {q8.min():.2f} to {q8.max():.2f} N m "
-          f"(> 0 at {inv.percent[late][q8 > 0].min():.1f}-{inv.percent[late][q8 > 0].max():.1f} %)")
+    q8, pct = _late_swing(inv)
+    print(f"\nswing foot, 40-52 % with the heel clear, the chapter's swing ankle: Q8 from {q8.min():.2f} to {q8.max():.2f} "
+          f"N m (> 0 at {pct[q8 > 0].min():.1f}-{pct[q8 > 0].max():.1f} %)")
     assert q8.max() > 1.0  # N m: not round-off; the foot's weight alone turns it by 0.8 N m
     assert np.count_nonzero(q8 > 0) >= 3
+    q8_re, _ = _late_swing(phase1[0])
+    print(f"with Riener & Edrich's: Q8 from {q8_re.min():.2f} to {q8_re.max():.2f} N m")
+    assert len(q8_re) == len(q8) and q8_re.max() < 0.0
 
 
 def test_coarse_controls_are_valid_controls(tmp_path):

@@ -428,29 +428,35 @@ def order(e, k, i=0):
 
 
 def test_cosimulation_with_derivatives_at_1ms(study):
-    """Measured over 0.16 s at 1 ms: 0.042 deg and 0.0054 F_t/F0 with the derivatives, against 1.06 deg and 0.102
-    held (25x and 19x smaller). Tolerances: the measured values with about 40 % margin."""
+    """Measured over 0.16 s at 1 ms: 0.031 deg and 0.0030 F_t/F0 with the derivatives, against 0.75 deg and 0.015
+    held (25x and 4.9x smaller; with the chapter's swing ankle it was 0.042 / 0.0054 against 1.06 / 0.102, the held
+    force error then the swing dorsiflexors' at 26 deg of dorsiflexion, where Riener & Edrich's moment now holds the
+    foot). Tolerances: the measured values with about 40 % margin."""
     deg, f = study["derivatives"][2]
     held_deg, held_f = study["held"][2]
-    assert deg < 0.06 and f < 0.0075
-    assert deg < held_deg / 15.0 and f < held_f / 10.0
+    assert deg < 0.043 and f < 0.0042
+    assert deg < held_deg / 15.0 and f < held_f / 3.5
 
 
 def test_cosimulation_orders(study):
-    """Observed orders (joint angles / F_t/F0) from 4 to 2, 2 to 1, 1 to 0.5 ms: held 0.24 / 0.41, 0.76 / 0.88, 0.90 /
-    0.87 (errors 2.12, 1.80, 1.06, 0.57 deg; 0.249, 0.187, 0.102, 0.056): first order; with the derivatives 2.37 / 1.93,
-    2.06 / 2.05, 1.97 / 2.02 (errors 0.909, 0.176, 0.042, 0.011 deg; 0.084, 0.022, 0.0054, 0.0013): second order."""
+    """Observed orders (joint angles / F_t/F0) from 4 to 2, 2 to 1, 1 to 0.5 ms: held 0.29 / 1.97, 0.78 / 1.60, 0.90 /
+    0.91 (errors 1.58, 1.29, 0.75, 0.40 deg; 0.174, 0.044, 0.015, 0.0078): first order from 1 ms on; with the
+    derivatives 2.39 / 1.87, 2.04 / 2.27, 1.99 / 2.25 (errors 0.657, 0.125, 0.031, 0.0077 deg; 0.052, 0.014, 0.0030,
+    0.00062): second order. The held forces' error falls faster than first order down to 1 ms (1.97, 1.60): at 4 and
+    2 ms the swing dorsiflexors' force error comes from the steep end of Riener & Edrich's swing ankle, where this
+    run's foot dorsiflexes (26 deg); with the chapter's swing ankle the held orders were 0.41 / 0.88 / 0.87."""
     held, derivatives = study["held"], study["derivatives"]
     for k in (1, 2):
         for i in (0, 1):
-            assert 0.6 < order(held, k, i) < 1.3, (k, i, held)
+            if i == 0 or k == 2:
+                assert 0.6 < order(held, k, i) < 1.3, (k, i, held)
             assert 1.8 < order(derivatives, k, i) < 2.4, (k, i, derivatives)
     assert all(d[0] < h[0] and d[1] < h[1] for d, h in zip(derivatives, held))
 
 
 def test_the_secant_for_the_forces_is_second_order_too(study):
     """The skeleton's forces as the secant from t_n to t_n+1 (an interpolation, no output derivative of the muscles
-    needed): errors 0.48, 0.086, 0.020, 0.0047 deg (observed orders 2.48, 2.12, 2.08), about half those of the
+    needed): errors 0.42, 0.074, 0.014, 0.0031 deg (observed orders 2.52, 2.39, 2.20), about half those of the
     tangent carried back."""
     secant, derivatives = study["secant"], study["derivatives"]
     for k in (1, 2):
@@ -461,7 +467,7 @@ def test_the_secant_for_the_forces_is_second_order_too(study):
 def test_derivatives_must_describe_the_input_from_t_n(study):
     """The value at t_n+1 and its derivative set as if they described the input from t_n (the skeleton then sees
     F_t(t_n+1) + dF_t/dt (t - t_n): one step ahead) are first order and twice as far from the monolithic model as no
-    derivatives at all (measured 2.28 and 1.19 deg at 1 and 0.5 ms, against 1.06 and 0.57 held): a Gauss-Seidel
+    derivatives at all (measured 1.61 and 0.84 deg at 1 and 0.5 ms, against 0.75 and 0.40 held): a Gauss-Seidel
     master must anchor what it passes at the step's start (the tangent carried back, or the secant from t_n)."""
     late, held = study["derivatives at t_n+1"], study["held"][2:]
     assert 0.7 < order(late, 0) < 1.3

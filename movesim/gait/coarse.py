@@ -68,8 +68,9 @@ class InverseData:
     z_heel: np.ndarray        # (n, 2) m
 
 
-def inverse_dynamics(step: float = 0.005) -> InverseData:
-    d = _table(_run(["inverse", f"{step}"]))
+def inverse_dynamics(step: float = 0.005, swing_ankle: str | None = None) -> InverseData:
+    """The reference through the skeleton; swing_ankle: the GaitSkeleton's swing_ankle_passive (None: its default)."""
+    d = _table(_run(["inverse", f"{step}", *(["--swing-ankle", swing_ankle] if swing_ankle else [])]))
     n = len(d["t"])
     Q = np.column_stack([d[f"Q{i}"] for i in range(1, NQ + 1)])
     R = np.stack([np.column_stack([d[f"R_{m}_{i}"] for i in range(1, NQ + 1)]) for m in MUSCLES], axis=1)

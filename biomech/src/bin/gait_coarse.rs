@@ -4,8 +4,10 @@
 //! `biomech`; this binary only samples it and writes CSV to standard output.
 //!
 //! ```text
-//! gait_coarse inverse STEP           # the reference motion every STEP s over 14-62 %: inverse dynamics,
+//! gait_coarse inverse STEP [--swing-ankle riener_edrich|chapter]
+//!                                    # the reference motion every STEP s over 14-62 %: inverse dynamics,
 //!                                    # path lengths, speeds, moment arms and the force each actuator can give
+//!                                    # (the swing ankle's passive moment as the GaitSkeleton FMU's parameter)
 //! gait_coarse excitations FORCES.csv # F_t histories (columns t, F_t_<muscle>...) -> a, u, l_m/l0
 //! ```
 //!
@@ -17,7 +19,7 @@ use std::process::ExitCode;
 use biomech::gait::eom_generated as eom;
 use biomech::gait::model::{GaitModel, N_MUSCLES};
 use biomech::gait::reference;
-use biomech::gait::skeleton::{split, NQ};
+use biomech::gait::skeleton::{split, SwingAnklePassive, NQ};
 use biomech::muscle::{excitation_for_activation_rate, MuscleInputs};
 
 /// Short names of the actuators in the model's order, as the GaitSkeleton FMU spells them: the
@@ -33,8 +35,9 @@ fn short_names(m: &GaitModel) -> [String; N_MUSCLES] {
     })
 }
 
-fn inverse(step: f64) -> Result<String, String> {
-    let m = GaitModel::new().map_err(|e| format!("the gait model: {e}"))?;
+fn inverse(step: f64, swing_ankle: SwingAnklePassive) -> Result<String, String> {
+    let mut m = GaitModel::new().map_err(|e| format!("the gait model: {e}"))?;
+    m.skeleton.swing_ankle_passive = swing_ankle;
     let names = short_names(&m);
     let t_end = reference::half_cycle_duration();
     // a whole number of intervals ending exactly at 62 % (the step rounded to fit)
@@ -182,13 +185,23 @@ fn excitations(path: &str) -> Result<String, String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = "usage: gait_coarse inverse STEP [--swing-ankle riener_edrich|chapter] | gait_coarse excitations FORCES.csv";
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
-        ["inverse", step] => match step.parse::<f64>() {
-            Ok(h) if h > 0.0 && h.is_finite() => inverse(h),
-            _ => Err(format!("STEP must be a positive number of seconds, not {step:?}")),
-        },
+        ["inverse", step, rest @ ..] => {
+            let swing_ankle = match rest {
+                [] | ["--swing-ankle", "riener_edrich"] => Ok(SwingAnklePassive::RienerEdrich1999),
+                ["--swing-ankle", "chapter"] => Ok(SwingAnklePassive::Chapter),
+                ["--swing-ankle", other] => Err(format!("--swing-ankle must be riener_edrich or chapter, not {other:?}")),
+                _ => Err(usage.to_string()),
+            };
+            match (step.parse::<f64>(), swing_ankle) {
+                (_, Err(e)) => Err(e),
+                (Ok(h), Ok(sa)) if h > 0.0 && h.is_finite() => inverse(h, sa),
+                _ => Err(format!("STEP must be a positive number of seconds, not {step:?}")),
+            }
+        }
         ["excitations", path] => excitations(path),
-        _ => Err("usage: gait_coarse inverse STEP | gait_coarse excitations FORCES.csv".into()),
+        _ => Err(usage.into()),
     };
     match result {
         Ok(text) => {
