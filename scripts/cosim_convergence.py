@@ -1,6 +1,6 @@
 """The gait co-simulation converging to the monolithic model: coupling error against communication step.
 
-The SSP gait system (movesim.ssp: ten Musculotendon FMUs + GaitSkeleton + TibiaStress) run by the project's master
+The SSP gait system (movesim.ssp: ten Musculotendon FMUs + GaitSkeleton + two TibiaStress) run by the project's master
 (movesim.master) at h = 4, 2, 1, 0.5 ms, Gauss-Seidel and Jacobi, input order 0 (values only) and 1 (first
 derivatives where the FMUs declare them), each against GaitSkeleton with the same ten muscles inside (muscles =
 internal) on the same grid, all excitations 0.1. The error is the largest joint-angle difference (deg) and the

@@ -1,7 +1,7 @@
 """Write the gait co-simulation system as SSP 1.0: target/ssp/Gait.ssp (SystemStructure.ssd + the FMUs).
 
 GaitSkeleton (muscles = external) + one Musculotendon per muscle, configured from the skeleton's calculated
-parameters, + TibiaStress: components, connectors, connections and parameter values as movesim.ssp builds them
+parameters, + two TibiaStress (the contact and the net reading, movesim.gait.tibia): components, connectors, connections and parameter values as movesim.ssp builds them
 from the FMUs in target/fmu/ (run `cargo xtask fmu` first). The .ssd is checked against the SSP 1.0 schema
 (data/ssp-1.0-schema/) before the package is written.
 

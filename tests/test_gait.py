@@ -111,8 +111,9 @@ def com_velocities(q, qd, eps=1e-7):
     return [(ai - bi) / (2 * eps) for ai, bi in zip(a, b)]
 
 
-def mechanical_energy(q, qd, joints, z_heels):
-    """Kinetic + gravitational + passive-elastic + heel-spring energy, J."""
+def mechanical_energy(q, qd, joints, z_heels, swing_ankle=True):
+    """Kinetic + gravitational + passive-elastic + heel-spring energy, J (swing_ankle False: without the swing
+    ankle's passive-elastic term)."""
     v = com_velocities(q, qd)
     coms = points(np.asarray(q))[1]
     e = sum(0.5 * m * vi @ vi for m, vi in zip(SEG_MASS, v)) + sum(m * G * c[2] for m, c in zip(SEG_MASS, coms))
@@ -121,11 +122,20 @@ def mechanical_energy(q, qd, joints, z_heels):
         # stance segments turn about n2; the others about d2 in the plane listed by q4 (components in s1, s2, s3)
         w = (0.0, qd[k], 0.0) if k < 3 else (qd[3] * math.cos(q[k + 1]), qd[k + 1], qd[3] * math.sin(q[k + 1]))
         e += 0.5 * (ix * w[0] ** 2 + iy * w[1] ** 2 + iz * w[2] ** 2)
-    for th, name in zip(joints, JOINT_SET):
+    for j, (th, name) in enumerate(zip(joints, JOINT_SET)):
+        if j == 6 and not swing_ankle:
+            continue
         k1, k2, t2, k3, k4, t1 = PASSIVE[name]
         e += k1 / k2 * math.exp(-k2 * (th - t2)) + k3 / k4 * math.exp(-k4 * (t1 - th))
     e += sum(0.5 * K_HEEL * z**2 for z in z_heels if z < 0)
     return e
+
+
+def riener_edrich_ankle(a: float, k: float) -> float:
+    """Riener & Edrich's (1999) passive swing-ankle moment, N m, dorsiflexing positive, from the dorsiflexion a and
+    the knee flexion k (rad), written here from the paper's fit (degrees) independently of skeleton/passive.rs."""
+    a, k = math.degrees(a), math.degrees(k)
+    return math.exp(-7.9763 - 0.1949 * a + 0.0008 * k) - math.exp(2.1016 + 0.0843 * a - 0.0176 * k) + 1.792
 
 
 def passive_limit(name, moment=300.0):
@@ -295,32 +305,48 @@ def test_rtol_acts_and_results_converge_as_it_shrinks():
     assert errs[2] < 1e-8, errs
 
 
-@pytest.fixture(scope="module")
-def passive_run():
-    """0.5 s in external mode with every tendon force 0, from 14 %, rtol 1e-10 (for the energy balance)."""
+@pytest.fixture(scope="module", params=["chapter", "riener_edrich"])
+def passive_run(request):
+    """0.5 s in external mode with every tendon force 0, from 14 %, rtol 1e-10 (for the energy balance), with each
+    passive moment at the swing ankle."""
     s = Slave(NAME)
-    s.init(muscles="external", rtol=1e-10)
+    s.init(muscles="external", rtol=1e-10, swing_ankle_passive=request.param)
     names = [*QS, *QDS, *JOINTS, "z_heel_st", "z_heel_sw", "grf_st_z", "grf_sw_z"]
     rec = run(s, 0.5, names=names)
     everything = outputs(s)
     s.fmu.freeInstance()
-    return {"t": rec[:, 0], **{n: rec[:, i + 1] for i, n in enumerate(names)}, "last": everything}
+    return {"t": rec[:, 0], **{n: rec[:, i + 1] for i, n in enumerate(names)}, "last": everything,
+            "swing_ankle": request.param}
 
 
 def test_passive_run_stays_finite(passive_run):
-    assert all(np.all(np.isfinite(v)) for v in passive_run.values())
+    assert all(np.all(np.isfinite(v)) for k, v in passive_run.items() if k != "swing_ankle")
 
 
 def test_passive_run_energy_does_not_rise_before_the_swing_heel_lands(passive_run):
     """Gravity, the passive moments (damped) and the stance heel spring (damped): E = T + V_g + V_passive +
     V_heel can only fall. Checks the generated equations of motion, the passive moments' signs and the inertias
     against the energy written here. The window ends at the last sample with the swing heel more than 5 mm up
-    (it may touch within the following 1 ms step)."""
+    (it may touch within the following 1 ms step).
+
+    Riener & Edrich's swing-ankle moment depends on the knee angle too and has no potential (nothing acts back on
+    the knee), so with it V_passive leaves the swing ankle out and E subtracts the work that moment has done,
+    the integral of M(a, k) da along the run (trapezoidal over the 1 ms samples): E - W can only fall as well."""
     r = passive_run
     n = int(np.argmax(r["z_heel_sw"] < 0.005)) or len(r["t"])
     assert n > 300  # the swing heel is up for the first 0.3 s at least
-    e = np.array([mechanical_energy([r[k][i] for k in QS], [r[k][i] for k in QDS], [r[j][i] for j in JOINTS],
-                                    (r["z_heel_st"][i], r["z_heel_sw"][i])) for i in range(n)])
+    re = r["swing_ankle"] == "riener_edrich"
+    joints = [[r[j][i] for j in JOINTS] for i in range(n)]
+    e = np.array([mechanical_energy([r[k][i] for k in QS], [r[k][i] for k in QDS], joints[i],
+                                    (r["z_heel_st"][i], r["z_heel_sw"][i]), swing_ankle=not re) for i in range(n)])
+    if re:
+        a, k = r["ankle_dorsiflexion_sw"][:n], r["knee_flexion_sw"][:n]
+        m = np.array([riener_edrich_ankle(ai, ki) for ai, ki in zip(a, k)])
+        work = np.concatenate([[0.0], np.cumsum(0.5 * (m[1:] + m[:-1]) * np.diff(a))])
+        print(f"\nRiener & Edrich at the swing ankle: work {work.min():.3f}..{work.max():.3f} J, swing ankle "
+              f"{math.degrees(a.min()):.0f}..{math.degrees(a.max()):.0f} deg")
+        assert np.abs(work).max() > 0.05  # the moment does work here: the check is not vacuous
+        e = e - work
     rise = np.diff(e)
     assert rise.max() < 1e-3, f"energy rises by {rise.max():.3g} J at t = {r['t'][np.argmax(rise) + 1]:.3f} s"
     assert e[0] - e[-1] < 0.2 * e[0]

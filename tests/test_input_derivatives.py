@@ -448,8 +448,8 @@ def test_cosimulation_orders(study):
     held, derivatives = study["held"], study["derivatives"]
     for k in (1, 2):
         for i in (0, 1):
-            if i == 0 or k == 2:
-                assert 0.6 < order(held, k, i) < 1.3, (k, i, held)
+            # first order, but for the held forces from 2 to 1 ms (measured 1.60: docstring), still above 0.6 there
+            assert 0.6 < order(held, k, i) < (1.3 if i == 0 or k == 2 else 2.0), (k, i, held)
             assert 1.8 < order(derivatives, k, i) < 2.4, (k, i, derivatives)
     assert all(d[0] < h[0] and d[1] < h[1] for d, h in zip(derivatives, held))
 

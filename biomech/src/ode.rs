@@ -488,7 +488,8 @@ impl<const N: usize> SmallLu<N> {
 
 /// A Rosenbrock method from `t0` to `t1` with the step control of Hairer & Wanner (safety 0.9, growth in [0.2, 6],
 /// no growth after a rejection); the first trial step `*h_next`. The Jacobian and ∂f/∂t are
-/// finite differences (forward, increments √ε max(1e-5, |y_j|) as Hairer's RADAU5, √ε max(1e-6, |t|)),
+/// finite differences (forward, increments √ε max(1e-5, |y_j|), close to Hairer's RADAU5, whose are
+/// √(ε max(1e-5, |y_j|)); √ε max(1e-6, |t|)),
 /// made once per accepted point and kept for the retries after a rejection.
 fn rosenbrock<const N: usize, F: ODE<f64, [f64; N]>>(
     tab: &Rosenbrock,

@@ -697,7 +697,9 @@ q1..q3: stance foot, shank, thigh angles from the horizontal about y; q4: pelvic
 shank, foot angles in the tilted plane (see biomech/src/gait/mod.rs). Long segments are upright at q = pi/2, feet flat at q = 0. \
 The tibia outputs are in the frame of the TibiaStress FMU: origin at the stance knee centre, zeta towards the ankle centre, eta anterior, \
 xi = zeta x eta (lateral); connect tibia_F_knee_* to F_knee_*, tibia_muscle[k].* to muscle[k].* and so on. The joint reaction forces \
-are those of the skeleton with the muscles acting as joint torques (the chapter's case), so use TibiaStress's reactions = chapter. \
+are those of the skeleton with the muscles acting as joint torques: tibia_F_* with tibia_M_* are the chapter's reading (TibiaStress's \
+reactions = chapter); the balanced readings are tibia_contact_* with the muscle forces (with muscles) and tibia_F_* with tibia_net_M_* \
+(net joint moments, no muscle force), each with reactions = included and residual = distribute, as the project's SSP wires them. \
 Outputs are given after each step; the FMU state holds the ODE state and the integrator's step-size hint only (the model is rebuilt from the parameters).</p>\
 <p>Input derivatives (canInterpolateInputs, first order only; fmi2SetRealInputDerivatives): set at a communication point t_n, they hold \
 for the next step only; over it F_t_* (external) is max(0, F + dF (t - t_n)) and u_* (internal) clamp(u + du (t - t_n), 0, 1). \

@@ -13,7 +13,7 @@ tibia's loads, three readings"); each is one TibiaStress set-up:
   residual = distribute: the loads of a torque-driven inverse dynamics, balanced in the same way. The NM case.
 * chapter: the joint reaction forces and the passive moments (tibia_F_*, tibia_M_*) with the muscle forces,
   reactions = chapter (each attached muscle balanced by its R_k1, R_k2). These leave the muscles' torques on the
-  shank unbalanced (median 61 N m over the walk), so the residual is spread as a force and a couple per length
+  shank unbalanced (median 63 N m over the walk), so the residual is spread as a force and a couple per length
   (residual = uniform, the rule of before issue 14). Its NM (sigma_nm_*, the reaction forces alone) and its
   with-muscles case are drawn for comparison only.
 

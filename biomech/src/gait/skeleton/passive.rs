@@ -88,6 +88,10 @@ pub enum SwingAnklePassive {
 /// `M = e^(-7.9763 - 0.1949 a + 0.0008 k) - e^(2.1016 + 0.0843 a - 0.0176 k) + 1.792`, `a`, `k` in degrees.
 /// With the knee straight it is zero at 18 deg plantarflexion (the relaxed foot's rest) and -6.4 N m at 0 deg;
 /// with the knee flexed 60 deg it is zero near 5.5 deg plantarflexion. No damping: the caller adds the chapter's.
+///
+/// Not conservative: it depends on the knee angle, but nothing acts back on the knee (the gastrocnemius it stands in
+/// for would also flex it), so the passive field has no potential and a knee-ankle loop can do net work. Kept as the
+/// paper fits it, at the ankle only; the energy test of the passive skeleton (tests/test_gait.py) adds its work.
 pub fn riener_edrich_1999_ankle(theta_ankle: f64, theta_knee: f64) -> f64 {
     let (a, k) = (theta_ankle.to_degrees(), theta_knee.to_degrees());
     (-7.9763 - 0.1949 * a + 0.0008 * k).exp() - (2.1016 + 0.0843 * a - 0.0176 * k).exp() + 1.792

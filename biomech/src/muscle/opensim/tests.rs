@@ -119,7 +119,7 @@ fn millard_run(m: &OpenSimMuscle, a: f64, h: f64) -> (Vec<f64>, usize) {
 }
 
 /// Issue 11: the stiff steps (most of them at a = 0 and 5 ms) run Ros3 down to rtol 1e-7, and its error against a tight
-/// reference over the same steps (rtol 1e-9, so Radau5) falls with rtol and stays within 30 rtol F0.
+/// reference over the same steps (rtol 1e-9, so Radau5) falls with rtol and stays within 30 rtol (in N).
 #[test]
 fn the_stiff_steps_run_ros3_within_their_tolerance() {
     let with_rtol =
