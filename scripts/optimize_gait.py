@@ -80,8 +80,24 @@ def parser() -> Parser:
     ap.add_argument("--step", type=positive, default=1e-3, help="communication step, s (default 0.001)")
     ap.add_argument("--q-weight", type=q_weight, action="append", default=[], metavar="I=FACTOR",
                     help="scale the cost weight w_q of generalized coordinate qI (1..8) by FACTOR (repeatable)")
+    ap.add_argument("--parameter", type=fmu_parameter, action="append", default=[], metavar="NAME=VALUE",
+                    help="a GaitSkeleton parameter for every run, recorded in the controls (repeatable; default: those "
+                         "the start controls belong to)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap
+
+
+def fmu_parameter(text: str) -> tuple[str, str | float]:
+    """NAME=VALUE: an enumeration item or a number."""
+    import argparse
+
+    name, sep, value = text.partition("=")
+    if not sep or not name or not value:
+        raise argparse.ArgumentTypeError(f"not NAME=VALUE: {text!r}")
+    try:
+        return name, float(value)
+    except ValueError:
+        return name, value
 
 
 def q_weight(text: str) -> tuple[int, float]:
@@ -137,8 +153,11 @@ def main(argv=None) -> int:
     for i, f in a.q_weight:
         w_q[i - 1] *= f
     weights = replace(DEFAULT_WEIGHTS, w_q=tuple(w_q))
+    from movesim.gait.simulate import controls_parameters
+
+    parameters = dict(a.parameter) if a.parameter else controls_parameters(start)
     res = optimize(start, opts, step=a.step, workers=a.workers, scheduler=a.scheduler, checkpoint=checkpoint,
-                   weights=weights,
+                   weights=weights, parameters=parameters,
                    resume=a.resume, polish_iterations=a.polish_iterations, progress=not a.no_progress, model=model,
                    provenance=prov, horizon_stages=a.horizon_stages, stage_iterations=a.stage_iterations,
                    horizon_passes=a.horizon_passes, horizon_first=a.horizon_from,

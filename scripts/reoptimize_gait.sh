@@ -20,7 +20,8 @@ cargo build --release --quiet -p biomech --bin gait_coarse
 $PY scripts/gait_coarse.py --nodes 16 --out out/gait_controls_coarse.json
 $PY scripts/optimize_gait.py --controls out/gait_controls_coarse.json --out out/gait_controls_phase3.json \
     --horizon-stages 12 --horizon-passes 3 --stage-iterations 10 --stage-generations 15 \
-    --generations 10 --popsize 16 --sigma 0.003 --polish-iterations 5 --seed 1 "$@"
+    --generations 10 --popsize 16 --sigma 0.003 --polish-iterations 5 --seed 1 \
+    --parameter swing_ankle_passive=riener_edrich "$@"
 $PY scripts/optimize_gait.py --controls out/gait_controls_phase3.json --out "${OUT:-data/gait_controls.json}" \
     --generations 0 --polish-iterations 0 --refine-from-node 7 --refine-iterations 30 --q-weight 8=4 --seed 1
 echo "reoptimize_gait: wall time $(( $(date +%s) - start )) s"

@@ -372,3 +372,17 @@ def test_kill_in_the_refinement_and_resume_loses_no_step(tmp_path):
     assert np.array_equal(x1[:, 0], x0[:, 0])
     assert b.cost["J"] <= saved["cost"] <= saved["cost_before"]
     assert b.provenance["cost_before_refine"] == saved["cost_before"]
+
+
+def test_the_controls_record_the_parameters_they_were_optimised_with(tmp_path):
+    """optimize(parameters=...) runs every candidate with those GaitSkeleton parameters and records them in the
+    controls' model entry, which GaitSimulator then applies: the controls run the model they belong to."""
+    r = optimize(start_controls(0.1), CMAOptions(generations=1, popsize=4, seed=1), step=H, workers=1,
+                 polish_iterations=0, parameters={"swing_ankle_passive": "chapter"}, progress=False)
+    assert r.controls.model["parameters"] == {"swing_ankle_passive": "chapter"}
+    with GaitSimulator(COST_OUTPUTS, step=H) as sim, GaitSimulator(COST_OUTPUTS, step=H,
+                                                                   parameters={"swing_ankle_passive": "chapter"}) as ch:
+        bare = Controls.from_vector(r.controls.to_vector(), T, N_NODES)
+        own, chapter, default = sim.run(r.controls), ch.run(bare), sim.run(bare)
+    assert cost(own) == r.controls.cost["J"] == cost(chapter)
+    assert cost(default) != cost(own)  # the parameter matters over this run: the check above is not vacuous

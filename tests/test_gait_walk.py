@@ -189,6 +189,8 @@ def test_no_fmu_step_fails(res):
                 print(f"\nh = {h * 1e3:g} ms, {run}: stopped at {failed[0]:.4f} s, {growth[-1]:.1f} deg from the 1 ms walk")
                 assert growth[-1] > OTHER_WALK_DEG, (h, run, failed)
                 assert failed[0] > walk.COSIM_WINDOW
+                # the co-simulation of that other walk stops where that walk does, not on its own (a master's fault)
+                assert v["mono_failed"] is not None and abs(failed[0] - v["mono_failed"][0]) <= 2 * h, (h, run, failed)
             assert np.all(np.isfinite(np.column_stack([v[run][k] for k in v[run]]))), (h, run)
 
 
@@ -222,9 +224,15 @@ def test_muscles_raise_the_peak_stress(res, instant):
           f"ratio {pk['with'] / pk['nm']:.2f} (the chapter: NM underestimates by about an order of magnitude); the "
           f"chapter's NM {pk['nm_chapter']:.1f} MPa (with muscles over it {pk['with'] / pk['nm_chapter']:.2f}), its "
           f"reactions {pk['chapter']:.1f} MPa (over its NM {pk['chapter'] / pk['nm_chapter']:.2f})")
-    # the two cases differ along the bone, not just at one section
-    assert max(np.abs(p[f"contact_{c}"] - p[f"net_{c}"]).max() for c in walk.CORTICES) > 1.0
     assert pk["with"] > pk["nm"]
+
+
+@pytest.mark.parametrize("instant", ["heel_strike", "flat_foot"])
+def test_with_muscles_and_nm_differ_along_the_bone(res, instant):
+    """The two load cases of test_muscles_raise_the_peak_stress are different loads: their stresses differ along the
+    bone, not just at one section (kept apart from that strict xfail, so that it cannot be what fails there)."""
+    p = res.instants[instant]
+    assert max(np.abs(p[f"contact_{c}"] - p[f"net_{c}"]).max() for c in walk.CORTICES) > 1.0
 
 
 def test_the_chapters_nm_depends_on_its_rule(res):
@@ -288,6 +296,14 @@ def test_contact_and_net_loads_balance_the_tibia(res):
         f, m = out[name]
         assert f.max() < SHANK_INERTIAL_N and m.max() < SHANK_INERTIAL_NM, name
     assert np.median(out["chapter"][1]) > 2 * SHANK_INERTIAL_NM
+
+
+def test_tension_is_greater_at_flat_foot(res):
+    """The chapter: "generally greater tension at flat foot" (than at heel strike), with muscles (the contact reading).
+    Measured 12.5 against 6.6 MPa (with the chapter's swing ankle it was 12.3 against 19.2: not held then)."""
+    tm = {k: walk.peak_tension(p) for k, p in res.instants.items()}
+    print(f"\npeak tension with muscles: flat foot {tm['flat_foot']:.1f}, heel strike {tm['heel_strike']:.1f} MPa")
+    assert tm["flat_foot"] > tm["heel_strike"] > 0.0
 
 
 def test_stress_magnitudes_are_bone_like(res):
@@ -437,12 +453,18 @@ def test_the_chapters_swing_ankle_gives_its_walk_back():
     for it (data/gait_controls_chapter.json) give the cost the optimiser recorded for them, and their heel strike
     comes as early as the README says (the shortfall that led to Riener & Edrich's moment)."""
     from movesim.gait.cost import COST_OUTPUTS, CostWeights, cost_terms
-    from movesim.gait.simulate import GaitSimulator
+    from movesim.gait.simulate import GaitSimulator, ModelMismatch
 
     c = Controls.load(ROOT / "data" / "gait_controls_chapter.json")
+    assert c.model["parameters"] == {"swing_ankle_passive": "chapter"}
     names = list(dict.fromkeys([*COST_OUTPUTS, "cycle_percent", "q[4]", "q[8]"]))
-    with GaitSimulator(names, step=c.provenance["step"], parameters={"swing_ankle_passive": "chapter"}) as sim:
+    with GaitSimulator(names, step=c.provenance["step"]) as sim:  # the controls' own parameters apply
         rec = sim.run(c)
+    with GaitSimulator(names, parameters={"swing_ankle_passive": "riener_edrich"}) as other:
+        with pytest.raises(ModelMismatch, match="swing_ankle_passive"):
+            other.run(c)
+    with pytest.raises(ValueError, match="swing_ankle_passive"):  # the SSP system runs the defaults
+        walk.cosim_study(c, steps=(1e-3,), duration=0.01)
     j = cost_terms(rec, CostWeights(**c.cost["weights"]))["total"]
     assert j == pytest.approx(c.cost["J"], rel=1e-12, abs=0.0)
     ev = walk.events(rec)

@@ -636,6 +636,8 @@ def optimize(start: Controls, opts: CMAOptions, *, step: float = 1e-3, workers: 
     t0 = time.perf_counter()
     fmu = str(Path(fmu) if fmu is not None else DEFAULT_FMU)
     model = model or {k: v for k, v in describe_fmu(fmu, COST_OUTPUTS).items() if k != "default_duration"}
+    if parameters:  # the controls belong to the FMU with these parameters (GaitSimulator applies them)
+        model = {**model, "parameters": dict(parameters)}
     problem = Problem(start.duration, start.n_nodes, float(step), weights, float(specific_tension), fmu,
                       tuple(sorted((parameters or {}).items())))
     own = client is None

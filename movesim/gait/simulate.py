@@ -169,6 +169,30 @@ def describe_fmu(fmu=None, outputs=()) -> dict:
             "default_duration": float(de.stopTime) if de is not None and de.stopTime is not None else None}
 
 
+def controls_parameters(controls) -> dict:
+    """The FMU parameters a controls file says it belongs to ({name: value}, from its model entry; {} if none)."""
+    model = getattr(controls, "model", None)
+    params = model.get("parameters") if isinstance(model, dict) else None
+    return dict(params or {})
+
+
+def parameter_defaults(names, fmu=None) -> dict:
+    """The FMU's start values of the parameters `names`: item names for enumerations, numbers otherwise."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(Path(fmu) if fmu is not None else DEFAULT_FMU))
+    out = {}
+    for v in md.modelVariables:
+        if v.name in names:
+            items = enumeration_items(v) if v.type in ("Integer", "Enumeration") else {}
+            start = int(v.start) if items else float(v.start)
+            out[v.name] = next((k for k, i in items.items() if i == start), start)
+    missing = [n for n in names if n not in out]
+    if missing:
+        raise ModelMismatch(f"the FMU has no parameter {', '.join(missing)}")
+    return out
+
+
 class GaitSimulator:
     """Reusable forward runs of GaitSkeleton.fmu with the muscles inside.
 
@@ -271,6 +295,17 @@ class GaitSimulator:
         msgs = [m for s, _, m in self.log[since:] if s >= 2]
         return msgs[-1] if msgs else str(exc)
 
+    def _parameters_for(self, controls) -> dict:
+        """The simulator's parameters and those the controls belong to (controls_parameters); a clash is refused."""
+        params = dict(self.parameters)
+        for name, value in controls_parameters(controls).items():
+            if name not in self.vars:
+                raise ModelMismatch(f"the controls belong to a GaitSkeleton with parameter {name}, which this FMU lacks")
+            if name in params and params[name] != value:
+                raise ModelMismatch(f"the controls belong to {name} = {value!r}, the simulator was asked for {params[name]!r}")
+            params[name] = value
+        return params
+
     # runs -----------------------------------------------------------------------------------
     def run(self, controls: Controls, duration: float | None = None, step: float | None = None) -> dict:
         """One run over [0, duration] (default controls.duration); returns {"time": t, output: values}."""
@@ -295,7 +330,7 @@ class GaitSimulator:
             comp = fmu.component
             fmu.setupExperiment(startTime=0.0, stopTime=T)
             self._set_start("muscles", self._muscles_internal)
-            for name, value in self.parameters.items():
+            for name, value in self._parameters_for(controls).items():
                 self._set_start(name, value)
             self._u_np[:] = U[0]
             fmu.fmi2SetReal(comp, self._u_vr, 10, self._u_val)

@@ -329,6 +329,14 @@ def cosim_study(controls: Controls, steps=COSIM_STEPS, duration: float | None = 
     from the 1 ms one, over time, on the common points). With `stress` both systems carry the two TibiaStress
     instances of the SSP gait system (contact and net reading, cosim.STRESS) at every h, and "stress_diff" /
     "stress_diff_full" are the largest |co - mono| of each extreme (MPa) over the window / up to where both got."""
+    from movesim.gait.simulate import controls_parameters, parameter_defaults
+
+    # the SSP system runs GaitSkeleton at its defaults: controls made for other parameters are another model there
+    wanted = controls_parameters(controls)
+    defaults = parameter_defaults(list(wanted)) if wanted else {}
+    other = {k: v for k, v in wanted.items() if defaults.get(k) != v}
+    if other:
+        raise ValueError(f"the co-simulated system runs GaitSkeleton's defaults {defaults}; these controls belong to {other}")
     T = float(controls.duration if duration is None else duration)
     out = {}
     for h in steps:
