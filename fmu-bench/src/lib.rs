@@ -22,6 +22,24 @@ pub fn positive(flag: &str, v: std::ffi::OsString) -> Result<f64, Usage> {
     }
 }
 
+/// A flag's value that must be a positive whole number (--repeats).
+pub fn whole(flag: &str, v: std::ffi::OsString) -> Result<usize, Usage> {
+    let x = positive(flag, v)?;
+    if x.fract() != 0.0 {
+        return Err(usage(format!("{flag} must be a whole number")));
+    }
+    Ok(x as usize)
+}
+
+/// A `--set NAME=NUMBER` value: a variable name and a finite number.
+pub fn name_number(v: std::ffi::OsString) -> Result<(String, f64), Usage> {
+    let v = v.to_string_lossy().into_owned();
+    match v.split_once('=').map(|(k, x)| (k.trim(), x.trim().parse::<f64>())) {
+        Some((k, Ok(x))) if !k.is_empty() && x.is_finite() => Ok((k.to_string(), x)),
+        _ => Err(usage(format!("--set wants NAME=NUMBER, got {v:?}"))),
+    }
+}
+
 /// Parses the arguments and runs: --help prints `help`; a usage error or a failed run is one line on stderr,
 /// `prog: error: ...`, with exit code 2 or 1.
 pub fn main<A>(prog: &str, help: &str, parse: impl FnOnce() -> Result<A, Usage>, run: impl FnOnce(&A) -> Result<(), String>) -> ExitCode {

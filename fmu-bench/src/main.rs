@@ -25,7 +25,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use fmu_bench::{positive, usage, Usage};
+use fmu_bench::{name_number, positive, usage, whole, Usage};
 use std::rc::Rc;
 use std::time::Instant;
 
@@ -117,20 +117,8 @@ fn parse_args() -> Result<Args, Usage> {
             Long("step") => a.step = positive("--step", p.value().map_err(usage)?)?,
             Long("t-end") => a.t_end = positive("--t-end", p.value().map_err(usage)?)?,
             Long("rtol") => a.rtol = Some(positive("--rtol", p.value().map_err(usage)?)?),
-            Long("repeats") => {
-                let v = positive("--repeats", p.value().map_err(usage)?)?;
-                if v.fract() != 0.0 {
-                    return Err(usage("--repeats must be a whole number"));
-                }
-                a.repeats = v as usize;
-            }
-            Long("set") => {
-                let v = p.value().map_err(usage)?.to_string_lossy().into_owned();
-                match v.split_once('=').map(|(k, x)| (k.trim(), x.trim().parse::<f64>())) {
-                    Some((k, Ok(x))) if !k.is_empty() && x.is_finite() => a.sets.push((k.to_string(), x)),
-                    _ => return Err(usage(format!("--set wants NAME=NUMBER, got {v:?}"))),
-                }
-            }
+            Long("repeats") => a.repeats = whole("--repeats", p.value().map_err(usage)?)?,
+            Long("set") => a.sets.push(name_number(p.value().map_err(usage)?)?),
             Long("u-is-a") => a.u_is_a = true,
             Long("path-acceleration") => a.path_acceleration = true,
             Long("csv") => a.csv = Some(PathBuf::from(p.value().map_err(usage)?)),
