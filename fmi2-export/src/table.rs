@@ -143,6 +143,22 @@ mod tests {
     use crate::description::{Causality as C, Start, Type, Variability as V};
     use crate::{Choice, Failure, Values};
 
+    /// A model description holding the builder's table.
+    fn description(t: TableBuilder) -> crate::Description {
+        crate::Description {
+            model_name: "T",
+            model_identifier: "T",
+            description: "",
+            author: "",
+            version: "",
+            default_experiment: crate::DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
+            capabilities: crate::Capabilities::NONE,
+            enumerations: t.enumerations,
+            variables: t.variables,
+            guid_cache: Default::default(),
+        }
+    }
+
     crate::choice! {
         enum Mode = "Mode": "How" {
             Slow = "slow": "",
@@ -192,18 +208,7 @@ mod tests {
         let n = t.add(Var::integer("n", C::Parameter, V::Fixed, Some(3), ""));
         let on = t.add(Var::boolean("on", C::Parameter, V::Fixed, Some(true), ""));
         let level = t.add(Var::choice::<Level>("level", C::Output, V::Discrete, None, ""));
-        let d = crate::Description {
-            model_name: "T",
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "",
-            default_experiment: crate::DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
-            capabilities: crate::Capabilities::NONE,
-            enumerations: t.enumerations,
-            variables: t.variables,
-            guid_cache: Default::default(),
-        };
+        let d = description(t);
         d.validate().unwrap();
         let mut v = Values::from_start(&d);
         assert_eq!((v[x], v[n], v[on]), (1.5, 3, true));
@@ -234,18 +239,7 @@ mod tests {
         t.add(Var::choice::<Mode>("a", C::Parameter, V::Fixed, Some(Mode::Slow), ""));
         t.add(Var::choice::<OtherMode>("b", C::Parameter, V::Fixed, Some(OtherMode::Only), ""));
         assert_eq!(t.enumerations.len(), 2);
-        let d = crate::Description {
-            model_name: "T",
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "",
-            default_experiment: crate::DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
-            capabilities: crate::Capabilities::NONE,
-            enumerations: t.enumerations,
-            variables: t.variables,
-            guid_cache: Default::default(),
-        };
+        let d = description(t);
         assert_eq!(d.validate(), Err("enumeration type 'Mode' appears twice".to_string()));
     }
 }
