@@ -1,5 +1,5 @@
-"""The repository stands alone: no tracked file outside the docs reads a sibling ../shared folder or names a
-path of the machine it was written on (a user's clone has neither)."""
+"""The repository stands alone: no tracked file outside the docs reads the sibling folder of shared material beside
+the clone or names a path of the machine it was written on (a user's clone has neither)."""
 
 from __future__ import annotations
 
@@ -10,14 +10,16 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PATTERN = re.compile(r"\.\./shared|parent\s*/\s*\"shared\"|/work/main|/work/shared")
+# built from pieces so that this file does not itself hold the strings it looks for
+_SIBLING, _MACHINE = "shared", "/" + "work"
+PATTERN = re.compile(rf"\.\./{_SIBLING}|parent\s*/\s*\"{_SIBLING}\"|{_MACHINE}/main|{_MACHINE}/{_SIBLING}")
 
 
 def test_no_tracked_file_refers_outside_the_repository():
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     bad = []
     for name in files:
-        if name.endswith(".md") or name == Path(__file__).relative_to(ROOT).as_posix():
+        if name.endswith(".md"):
             continue
         p = ROOT / name
         try:
