@@ -14,7 +14,11 @@ from movesim.slave import ROOT, Slave
 
 NAME = "OcularPlant"
 H = 1e-4  # communication step [s]
-THRESHOLD = 30.0  # deg/s, Inchingolo 1985
+THRESHOLD = 30.0  # deg/s, REFERENCE-DATA.md's end of a saccade (the landing is measured there)
+# The main sequence's duration: onset to end at this fraction of the saccade's own peak velocity. Inchingolo's
+# published durations cannot be 30 deg/s-threshold ones (see `main_sequence_duration`); which criterion he used is
+# not in the project's material, so a relative one, 10 % of the peak, stands for "from onset to end".
+RELATIVE_THRESHOLD = 0.10
 REC = ("theta", "theta_dot", "F_t1", "F_t2", "a1", "a2", "l_m1", "l_m2", "n1_applied", "n2_applied")
 
 
@@ -87,6 +91,18 @@ def metrics(t, theta, vel, threshold=THRESHOLD):
     end = cross(j, j + 1)
     return dict(start=start, end=end, duration=end - start, peak_velocity=float(vel[k]), peak_time=float(t[k]),
                 max_excursion=float(theta.max()), final=float(theta[-1]))
+
+
+def main_sequence_duration(t, theta, vel, fraction=RELATIVE_THRESHOLD):
+    """The duration [s] compared with Inchingolo's main sequence: from onset to end at `fraction` of the peak velocity.
+
+    Why not the 30 deg/s threshold: with his own peak velocity 1000 A/(18 + 1.2 A), his duration 1.38 A + 35.5 ms
+    means peak x duration / A = 1.92 at 1 deg, 1.88 at 2, 1.64 at 10 and 1.37 at 40 deg, the peak-to-mean velocity
+    ratio of a whole bell-shaped profile. Above 30 deg/s a 1 deg saccade can last at most 33 ms (it covers at least
+    30 deg/s x the duration), not his 36.9 ms, and for bell-shaped profiles the time above a fixed threshold falls
+    short by a fraction that grows as the amplitude shrinks (at 1 deg 30 deg/s is 58 % of his peak, at 40 deg 5 %).
+    A threshold at a fixed fraction of the peak cuts the same part of the profile at every amplitude."""
+    return metrics(t, theta, vel, threshold=fraction * float(np.max(vel)))["duration"]
 
 
 def inchingolo(a):

@@ -3,7 +3,7 @@
 * out/fig6_saccade.png/.csv: a 10 deg saccade, theta(t), theta'(t), tendon forces F_t1, F_t2 [gf];
 * out/fig7_glissades.png/.csv: pulse-width and pulse-height mismatches (factors 0.7/1.3 and 0.8/1.2)
   against the matched pulse: position and velocity;
-* out/main_sequence.png/.csv: peak velocity, duration (30 deg/s threshold) and landing error of 1..40 deg
+* out/main_sequence.png/.csv: peak velocity, duration (above 30 deg/s, and from onset to end at 10 % of the peak velocity) and landing error of 1..40 deg
   saccades over Inchingolo et al. (1985), the duration line 2.2 A + 21 ms and the 20 deg peak velocities of
   normal subjects (data/main_sequence_published.csv);
 * out/fixation_tension.png/.csv: the tendon forces at rest over -45..45 deg against Collins et al. (1975)
@@ -47,7 +47,7 @@ def main() -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    from movesim.ocular import TENSION_SETS, collins_band, inchingolo, line_duration, metrics, run_fmu
+    from movesim.ocular import TENSION_SETS, collins_band, inchingolo, line_duration, main_sequence_duration, metrics, run_fmu
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -122,10 +122,11 @@ def main() -> int:
         vp, d = inchingolo(a)
         rows.append((a, mm["peak_velocity"], mm["duration"] * 1e3, float(np.interp(mm["end"], rr.t, rr.theta)) - a,
                      float(np.interp(0.3, rr.t, rr.theta)), rr.used["pulse_width_used"] * 1e3, rr.used["pulse_height_used"],
-                     float(vp), float(d) * 1e3, float(line_duration(a)) * 1e3))
+                     float(vp), float(d) * 1e3, float(line_duration(a)) * 1e3,
+                     main_sequence_duration(rr.t, rr.theta, rr.vel) * 1e3))
     write_csv(out / "main_sequence.csv", ["amplitude_deg", "peak_velocity_deg_s", "duration_ms", "landing_error_deg",
                                           "theta_at_0.3s_deg", "pulse_width_ms", "pulse_height", "inchingolo_peak_velocity_deg_s",
-                                          "inchingolo_duration_ms", "line_duration_ms"], rows)
+                                          "inchingolo_duration_ms", "line_duration_ms", "duration_10pct_peak_ms"], rows)
     arr = np.array(rows)
     aa = np.linspace(0.5, 42, 200)
     vp, d = inchingolo(aa)
@@ -140,7 +141,8 @@ def main() -> int:
     ax[1].plot(aa, d * 1e3, "k-", label="Inchingolo 1985: 1.38A + 35.5 ms")
     ax[1].plot(aa, line_duration(aa) * 1e3, "k--", label="line 2.2A + 21 ms (normal data)")
     ax[1].plot(aa, aa / 30.0 * 1e3, ":", color="0.5", label="A/(30°/s): longest possible above 30°/s")
-    ax[1].plot(arr[:, 0], arr[:, 2], "s", color="tab:red", label="FMU (30°/s threshold)")
+    ax[1].plot(arr[:, 0], arr[:, 2], "s", color="tab:red", mfc="none", label="FMU (30°/s threshold)")
+    ax[1].plot(arr[:, 0], arr[:, 10], "s", color="tab:red", label="FMU (onset to end at 10 % of the peak)")
     ax[1].set_ylabel("duration [ms]")
     ax[1].set_ylim(0, 130)
     ax[2].axhspan(-0.25, 0.25, color="0.9", label="±0.25° (test band)")

@@ -33,7 +33,7 @@ from fmpy.validation import validate_fmu
 from support import Slave, fmu_path
 
 from movesim.ocular import (H, NAME, PARAMS, REC, START_OUTPUTS, THRESHOLD, USED, Run, collins_band,  # noqa: F401
-                            inchingolo, metrics, published_main_sequences, run_fmu)
+                            inchingolo, main_sequence_duration, metrics, published_main_sequences, run_fmu)
 from movesim.ocular_reference import ChapterEyePlant, reference_for
 
 
@@ -79,11 +79,13 @@ def test_saccade_10deg(saccade10):
 
 @pytest.mark.parametrize("amp", [1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 40.0])
 def test_main_sequence(amp):
-    """The main sequence from the published curves in data/main_sequence_published.csv, by the 30 deg/s threshold
-    on the FMU's outputs: peak velocity within +-15 % of Inchingolo et al. 1985 (1000 A/(18 + 1.2 A)); duration within
-    +-15 % of Inchingolo's 1.38 A + 35.5 ms or of the line 2.2 A + 21 ms. At 1 deg neither holds and Inchingolo's
-    cannot: with his own 52 deg/s peak, a saccade above 30 deg/s for 36.9 ms would cover more than 1.1 deg; there the
-    duration is checked against that bound and against 0.7 of the line (the plant's is 25 % short of it). Landing:
+    """The main sequence from the published curves in data/main_sequence_published.csv, on the FMU's outputs: peak
+    velocity within +-15 % of Inchingolo et al. 1985 (1000 A/(18 + 1.2 A)); duration from onset to end at 10 % of the
+    peak velocity (`main_sequence_duration`) within +-15 % of Inchingolo's 1.38 A + 35.5 ms. The duration above the
+    30 deg/s threshold within +-15 % of Inchingolo's line or of the line 2.2 A + 21 ms from 2 deg on; at 1 deg neither
+    holds there and Inchingolo's cannot (with his own 52 deg/s peak, a saccade above 30 deg/s for 36.9 ms would cover
+    more than 1.1 deg, asserted on the published lines); at 1 deg that duration is checked against the bound and
+    against 0.7 of the line (the plant's is 25 % short of it). Landing:
     within 0.25 deg of A where the speed falls below 30 deg/s, no overshoot beyond 0.01 deg, within 0.05 deg of A 0.25 s
     after the onset (the slide and the slow mode still settling: within 0.005 deg at 0.5 s, biomech's test)."""
     ms = published_main_sequences()
@@ -97,6 +99,11 @@ def test_main_sequence(amp):
     print(f"A = {amp}: V = {m['peak_velocity']:.0f} deg/s ({vp:.0f}), D = {m['duration'] * 1e3:.1f} ms "
           f"({dur * 1e3:.1f}, line {line * 1e3:.1f}), at the end {at_end:.3f} deg")
     assert abs(m["peak_velocity"] / vp - 1) <= 0.15, (amp, m["peak_velocity"], vp)
+    d_rel = main_sequence_duration(r.t, r.theta, r.vel)
+    print(f"  onset to end at 10 % of the peak: {d_rel * 1e3:.1f} ms ({(d_rel / dur - 1) * 100:+.0f} % against Inchingolo)")
+    assert abs(d_rel / dur - 1) <= 0.15, (amp, d_rel, dur)
+    if amp == 1.0:  # the published pair is not a 30 deg/s-threshold one: covering A above 30 deg/s takes < A/30
+        assert dur > amp / THRESHOLD, (dur, amp / THRESHOLD)
     if amp >= 2.0:
         assert abs(m["duration"] / dur - 1) <= 0.15 or abs(m["duration"] / line - 1) <= 0.15, (amp, m["duration"], dur, line)
     else:
