@@ -59,6 +59,22 @@ def test_packaged_xml_is_the_committed_one():
     assert packaged == (ROOT / "modelDescription" / f"{NAME}.xml").read_text()
 
 
+def test_every_fmu_names_its_release_date():
+    """generationDateAndTime is the date declared with the version (fmi2-export's RELEASE), the same in all four FMUs,
+    an xs:dateTime in UTC, and read by FMPy (it showed None before)."""
+    from datetime import datetime
+
+    from fmpy import read_model_description
+
+    dates = {}
+    for name in ("Musculotendon", "OcularPlant", "GaitSkeleton", "TibiaStress"):
+        md = read_model_description(str(fmu_path(name)), validate=False)
+        dates[name] = (md.version, md.generationDateAndTime)
+        assert md.generationDateAndTime is not None and md.generationDateAndTime.endswith("Z"), (name, md.generationDateAndTime)
+        datetime.strptime(md.generationDateAndTime, "%Y-%m-%dT%H:%M:%SZ")
+    assert len(set(dates.values())) == 1, dates
+
+
 def so_path(slave: Slave) -> str:
     return os.path.join(slave.unzipdir, "binaries", "linux64", f"{NAME}.so")
 

@@ -304,6 +304,19 @@ impl std::hash::Hasher for NameHasher {
     }
 }
 
+/// The release that every FMU's `version` names (`[workspace.package] version` in Cargo.toml) and its date, the
+/// XML's `generationDateAndTime`.
+pub struct Release {
+    pub version: &'static str,
+    /// xs:dateTime in UTC.
+    pub date_and_time: &'static str,
+}
+
+/// A date declared with the version rather than the build's clock or the commit's: the XML, and the GUID that
+/// hashes it, stay the same from build to build and from commit to commit, and the committed
+/// modelDescription/*.xml stays current. Raise both together (a test compares `version` with Cargo's).
+pub const RELEASE: Release = Release { version: "0.1.0", date_and_time: "2026-12-15T00:00:00Z" };
+
 /// Log categories every FMU of ours declares (the names Reference-FMUs use).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "Calls of the FMI functions and model events"),
@@ -530,7 +543,17 @@ impl Variable {
 
 #[cfg(test)]
 mod tests {
-    use super::Enumeration;
+    use super::{Enumeration, RELEASE};
+
+    #[test]
+    fn the_release_date_belongs_to_the_workspace_version() {
+        assert_eq!(RELEASE.version, env!("CARGO_PKG_VERSION"), "raise RELEASE with the workspace version, and its date");
+        // xs:dateTime, UTC: YYYY-MM-DDThh:mm:ssZ
+        let d = RELEASE.date_and_time.as_bytes();
+        let digits = [0, 1, 2, 3, 5, 6, 8, 9, 11, 12, 14, 15, 17, 18];
+        assert!(d.len() == 20 && digits.iter().all(|&k| d[k].is_ascii_digit()), "{}", RELEASE.date_and_time);
+        assert!(d[4] == b'-' && d[7] == b'-' && d[10] == b'T' && d[13] == b':' && d[16] == b':' && d[19] == b'Z');
+    }
 
     #[test]
     fn enumeration_items_are_listed_with_their_values_from_one() {

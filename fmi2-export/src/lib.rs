@@ -340,9 +340,15 @@ macro_rules! export_fmi2 {
 }
 
 /// The test every FMU crate runs: the committed `modelDescription/<modelIdentifier>.xml` (beside the
-/// crate, in the workspace) is what the variable table generates now, and a GUID the description gives
+/// crate, in the workspace) is what the variable table generates now, its version is [`RELEASE`]'s, and a GUID the description gives
 /// ahead of time ([`DescriptionCache::ahead_of_time`]) is the table's.
 pub fn committed_model_description_is_current(d: &Description, crate_dir: &str) -> Result<(), String> {
+    if d.version != RELEASE.version {
+        return Err(format!(
+            "{} is version {}, but RELEASE (its generationDateAndTime) is {}",
+            d.model_identifier, d.version, RELEASE.version
+        ));
+    }
     let fresh = xml::model_description(d, d.guid());
     let path = std::path::Path::new(crate_dir).join("..").join("modelDescription").join(format!("{}.xml", d.model_identifier));
     match std::fs::read_to_string(&path) {

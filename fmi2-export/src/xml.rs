@@ -4,7 +4,7 @@
 //! fixed by the FMI 2.0 schema, and the only escaping needed is the five XML entities.
 
 use crate::capabilities::{LayerCapabilities, LAYER};
-use crate::description::{Causality, Description, Initial, Space, Start, Type, Variability, LOG_CATEGORIES, UNITS};
+use crate::description::{Causality, Description, Initial, Space, Start, Type, Variability, LOG_CATEGORIES, RELEASE, UNITS};
 use crate::markup::{esc, num};
 use std::fmt::Write as _;
 
@@ -25,12 +25,13 @@ pub fn write_model_description(w: &mut impl std::fmt::Write, d: &Description, gu
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         w,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="fmi2-export (this repository)" variableNamingConvention="structured">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="fmi2-export (this repository)" generationDateAndTime="{}" variableNamingConvention="structured">"#,
         esc(d.model_name),
         esc(guid),
         esc(d.description),
         esc(d.author),
-        esc(d.version)
+        esc(d.version),
+        RELEASE.date_and_time
     );
     // Capability flags (crate::capabilities): the layer's, the two the model declares among them in the
     // schema's order.
