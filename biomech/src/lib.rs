@@ -6,5 +6,6 @@ pub mod gait;
 pub mod muscle;
 pub mod ocular;
 pub mod ode;
+pub mod roots;
 pub mod stress;
 pub mod v3;

@@ -829,8 +829,7 @@ impl Muscle {
     ///
     /// Unknown F~_t in [0, F~_t(rupture)]: the residual F~_t - cos(alpha) F~_fibre (with
     /// mass: plus the inertial term) is scanned on a grid for the first sign change from
-    /// below, then refined by a safeguarded Illinois/bisection root finder (hand-written: a
-    /// one-dimensional bracketed root needs 20 lines, not a crate). A non-positive residual at
+    /// below, then refined to round-off by the crate's root finder ([`crate::roots`]). A non-positive residual at
     /// zero force means the fibre pushes (shortening faster than v0): the tendon is slack,
     /// F_t = 0. No sign change up to rupture is an error.
     pub fn equilibrium(&self, a: f64, inputs: &MuscleInputs) -> Result<MuscleState, MuscleError> {
@@ -885,7 +884,7 @@ impl Muscle {
                     ),
                 });
             };
-            solve_bracketed(|f| resid(f).0, a0, b0, ra, rb)
+            crate::roots::to_round_off(|f| resid(f).0, a0, b0, ra, rb)
         };
         let (_, l_m, v_m) = resid(ft);
         match p.contraction {
@@ -997,46 +996,6 @@ impl Muscle {
         };
         *state = self.complete_state(y_end, end.u, l_end, end.v_mt, last)?;
         Ok((used, stats))
-    }
-}
-
-/// Safeguarded Illinois (modified regula falsi) with bisection fallback on a bracket
-/// `f(a) < 0 <= f(b)`.
-pub(crate) fn solve_bracketed(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> f64 {
-    let mut side = 0i32;
-    for _ in 0..200 {
-        let width = b - a;
-        if width.abs() <= 1e-15 * (1.0 + b.abs()) {
-            break;
-        }
-        let mut c = (a * fb - b * fa) / (fb - fa);
-        if !(c > a && c < b && c.is_finite()) {
-            c = 0.5 * (a + b);
-        }
-        let fc = f(c);
-        if fc == 0.0 {
-            return c;
-        }
-        if (fc < 0.0) == (fa < 0.0) {
-            a = c;
-            fa = fc;
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            b = c;
-            fb = fc;
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    if fa.abs() < fb.abs() {
-        a
-    } else {
-        b
     }
 }
 

@@ -223,17 +223,9 @@ fn hermite_stop(y0: &X, k0: &X, y1: &X, k1: &X, h: f64) -> f64 {
         let (s2, s3) = (s * s, s * s * s);
         (2.0 * s3 - 3.0 * s2 + 1.0) * f0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * f1 + (s3 - s2) * m1
     };
-    // bisection on the velocity's sign change in [0, 1]
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..50 {
-        let mid = 0.5 * (lo + hi);
-        if (herm(mid, v0, v1, a0, a1) > 0.0) == (v0 > 0.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    herm(0.5 * (lo + hi), p0, p1, d0, d1)
+    // the velocity's sign change in [0, 1] (the caller's step has v0 > 0 >= v1; were it not so, the step's end)
+    let s = crate::roots::bracketed(|s| herm(s, v0, v1, a0, a1), 0.0, 1.0, 1e-15).unwrap_or(1.0);
+    herm(s, p0, p1, d0, d1)
 }
 
 /// The trajectory of the pulse phase, kept for every trial: the state after each accepted step.

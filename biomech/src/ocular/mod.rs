@@ -76,7 +76,7 @@
 //! # Pulse-slide-step rule ([`OcularPlant::pulse_step_for`])
 //!
 //! Step levels: exact static equilibrium at the target with symmetric reciprocal innervation
-//! `n0 ± s` (floor 0), s by bisection. Pulse: the saccadic burst `B(A) = A/(25° + A)`, which saturates
+//! `n0 ± s` (floor 0), s a root of the torque balance. Pulse: the saccadic burst `B(A) = A/(25° + A)`, which saturates
 //! with the amplitude as the burst neurons' firing rate does (Van Gisbergen, Robinson & Gielen 1981),
 //! raises the agonist to `s_ag + B (1 − s_ag)` and inhibits the antagonist to `s_ant (1 − B)` (fully as
 //! B → 1, Enderle & Zhou 2010). Slide: after the pulse the agonist dips `0.2 (pulse − s_ag)` below its

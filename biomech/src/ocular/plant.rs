@@ -105,56 +105,6 @@ fn path_sign(i: usize) -> f64 {
     }
 }
 
-/// Bisection on a bracketing interval (f(lo), f(hi) of opposite sign). Returns the root to
-/// `xtol` or after 200 halvings; robust for the monotone residuals used here.
-pub(crate) fn bisect(f: impl FnMut(f64) -> f64, lo: f64, hi: f64, xtol: f64) -> Result<f64, String> {
-    bisect_limited(f, lo, hi, xtol, 200).map(|(x, _)| x)
-}
-
-/// As [`bisect`] with at most `max_iter` halvings: returns the root and whether it met
-/// `xtol` (false: the halvings ran out first, the root is the midpoint of the last bracket).
-pub(crate) fn bisect_limited(
-    mut f: impl FnMut(f64) -> f64,
-    mut lo: f64,
-    mut hi: f64,
-    xtol: f64,
-    max_iter: usize,
-) -> Result<(f64, bool), String> {
-    let (mut flo, fhi) = (f(lo), f(hi));
-    if !(flo.is_finite() && fhi.is_finite()) {
-        return Err(format!("residual is not finite at the bracket ends ({flo}, {fhi})"));
-    }
-    if flo == 0.0 {
-        return Ok((lo, true));
-    }
-    if fhi == 0.0 {
-        return Ok((hi, true));
-    }
-    if flo.signum() == fhi.signum() {
-        return Err(format!("no sign change on [{lo}, {hi}]: residuals {flo}, {fhi}"));
-    }
-    for _ in 0..max_iter {
-        let mid = 0.5 * (lo + hi);
-        let fm = f(mid);
-        if !fm.is_finite() {
-            return Err(format!("residual is not finite at {mid}"));
-        }
-        if fm == 0.0 {
-            return Ok((mid, true));
-        }
-        if fm.signum() == flo.signum() {
-            lo = mid;
-            flo = fm;
-        } else {
-            hi = mid;
-        }
-        if (hi - lo).abs() <= xtol {
-            return Ok((0.5 * (lo + hi), true));
-        }
-    }
-    Ok((0.5 * (lo + hi), (hi - lo).abs() <= xtol))
-}
-
 /// The horizontal eye plant: validated parameters and the curves fitted once from them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OcularPlant {
@@ -349,7 +299,7 @@ impl OcularPlant {
             });
         }
         let g = |l: f64| self.tendon_force_at_stretch(i, path - l) - self.passive_force(i, l) - self.active_force(i, l, 0.0, a);
-        let l = bisect(g, lo, path, 1e-13 * path)
+        let l = crate::roots::bracketed(g, lo, path, 1e-13 * path)
             .map_err(|e| OcularError::NoEquilibrium { why: format!("muscle {} at θ = {theta} deg, a = {a}: {e}", i + 1) })?;
         Ok((l, self.tendon_force_at_stretch(i, path - l)))
     }
@@ -371,7 +321,7 @@ impl OcularPlant {
 
     /// Static equilibrium for constant innervations `n`: a = n, all velocities zero, each
     /// muscle balanced against its tendon on its path, and θ solved from
-    /// `F_t1(θ) − F_t2(θ) = K_g θ` (strictly decreasing in θ) by bisection on ±60°.
+    /// `F_t1(θ) − F_t2(θ) = K_g θ` (strictly decreasing in θ) on ±60° ([`crate::roots`]).
     pub fn equilibrium(&self, n: [f64; 2]) -> Result<OcularState, OcularError> {
         for (i, &v) in n.iter().enumerate() {
             if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
@@ -383,7 +333,7 @@ impl OcularPlant {
             }
         }
         let mut err = None;
-        let theta = bisect(
+        let theta = crate::roots::bracketed(
             |th| match self.torque_residual(th, n) {
                 Ok(r) => r,
                 Err(e) => {
@@ -412,7 +362,7 @@ impl OcularPlant {
     /// Tonic innervation that holds the eye at θ [deg] (the step of a pulse-step):
     /// symmetric reciprocal innervation about the primary level n0, the muscle pulling
     /// towards θ at `n0 + s`, the other at `max(n0 − s, 0)`, with `s >= 0` solved by
-    /// bisection so that `F_t1 − F_t2 = K_g θ` at θ (the torque grows with s).
+    /// root finding ([`crate::roots`]) so that `F_t1 − F_t2 = K_g θ` at θ (the torque grows with s).
     pub fn tonic_innervation(&self, theta: f64) -> Result<[f64; 2], OcularError> {
         if !(theta.is_finite() && theta.abs() <= 60.0) {
             return Err(OcularError::InvalidInput { name: "theta", value: theta, why: "gaze must be finite and within ±60 deg".into() });
@@ -427,7 +377,7 @@ impl OcularPlant {
         };
         let dir = if ag == 0 { 1.0 } else { -1.0 };
         let mut err = None;
-        let s = bisect(
+        let s = crate::roots::bracketed(
             |s| match self.torque_residual(theta, levels(s)) {
                 Ok(r) => dir * r,
                 Err(e) => {

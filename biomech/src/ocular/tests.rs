@@ -1,5 +1,5 @@
-use super::plant::bisect;
 use super::*;
+use crate::roots::bracketed as bisect;
 
 fn plant() -> OcularPlant {
     OcularPlant::new(OcularParams::default()).unwrap()

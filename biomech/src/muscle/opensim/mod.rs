@@ -31,7 +31,6 @@ use self::degroote::{DeGrooteActivation, MAX_NORM_TENDON_FORCE};
 pub use self::millard::{Millard2012Constants, Millard2012Curves};
 use self::pennation::FixedWidthPennation;
 pub use self::thelen::{Thelen2003Constants, Thelen2003Curves};
-use super::model::solve_bracketed;
 use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState};
 use crate::ode::{integrate, OdeMethod, OdeOptions};
 
@@ -564,7 +563,7 @@ impl OpenSimMuscle {
                     return Err(MuscleError::NoEquilibrium { why: format!("non-finite force balance at l_m = {l} m") });
                 }
                 if r < 0.0 && hi.1 >= 0.0 {
-                    l_m = solve_bracketed(resid, l, hi.0, r, hi.1);
+                    l_m = crate::roots::to_round_off(resid, l, hi.0, r, hi.1);
                     break;
                 }
                 hi = (l, r);
