@@ -39,14 +39,16 @@ NAMES = ["TibiaStress", "OcularPlant", "Musculotendon", "GaitSkeleton"]
 VALGRIND, CC = shutil.which("valgrind"), shutil.which("cc")
 
 # Instructions of fmi2Instantiate and of fmi2ExitInitializationMode on a fresh library (measured when the
-# bounds were set: TibiaStress 2.0M and 7.6M, OcularPlant 0.02M and 3.8M, Musculotendon 1.4M and 0.02M,
-# GaitSkeleton 10M and 2.9M). The bounds of the FMUs whose set-up issue 11 did not change are loose: they
-# catch a set-up of the order of 100 ms, not a few milliseconds.
+# bounds were set: TibiaStress 2.0M and 7.6M, OcularPlant 0.02M and 3.8M, Musculotendon 0.07M and 0.03M,
+# GaitSkeleton 0.86M and 0.35M; the last two were 1.4M / 0.02M and 10M / 2.9M before their GUIDs were committed
+# ahead of time and GaitSkeleton's reference series and muscle-length fit were computed ahead of time,
+# biomech::gait::ahead_of_time). Each bound is 4 to 17 times today's count: a return to the GUID hashed or
+# the fit run in every load fails.
 BOUNDS = {
     "TibiaStress": (10e6, 20e6),
     "OcularPlant": (5e6, 20e6),
-    "Musculotendon": (50e6, 50e6),
-    "GaitSkeleton": (50e6, 50e6),
+    "Musculotendon": (0.5e6, 0.5e6),
+    "GaitSkeleton": (4e6, 2e6),
 }
 
 

@@ -290,7 +290,7 @@ fn build() -> (Description, Vrs) {
         capabilities: Capabilities { input_derivative_order: 1, max_output_derivative_order: 1 },
         enumerations: t.enumerations,
         variables: t.variables,
-        guid_cache: Default::default(),
+        guid_cache: fmi2_export::DescriptionCache::ahead_of_time(fmi2_export::committed_guid!("GaitSkeleton")),
     };
     let vrs = Vrs {
         f_t,

@@ -51,6 +51,7 @@
 //! * [`reference`]: the reference motion `x_des` (the subject01 IK as a Fourier series over one
 //!   cycle) and the default start state at 14 % of the cycle.
 //! * [`muscles`]: the musculotendon geometry (origins, insertions, moment arms).
+mod ahead_of_time;
 #[rustfmt::skip] // generated: a rerun must reproduce it byte for byte
 pub mod eom_generated;
 pub mod model;

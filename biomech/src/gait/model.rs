@@ -15,7 +15,7 @@
 //! with their attachment points.
 
 use super::eom_generated as eom;
-use super::muscles::{fit_to_reference, gait_muscles, GaitMuscle, Leg, LengthFit};
+use super::muscles::{gait_muscles, GaitMuscle, Leg, LengthFit};
 use super::muscles::{Frame, Joint, SegmentLengths, SegmentPoses};
 use super::skeleton::{join, joint_angles, split, Evaluation, GaitError, Skeleton, J_ST_ANKLE, J_ST_KNEE, NQ, NX};
 use crate::muscle::{ActiveForceLength, Contraction, ForceVelocity, Muscle, MuscleError, MuscleInputs, MuscleParams, MuscleState};
@@ -153,7 +153,7 @@ pub struct GaitModel {
     pub skeleton: Skeleton,
     pub lengths: SegmentLengths,
     /// The actuators, their tendon slack lengths (and, where needed, optimal fibre lengths)
-    /// fitted to this skeleton along the reference motion ([`fit_to_reference`]).
+    /// fitted to this skeleton along the reference motion ([`super::muscles::fit_to_reference`], ahead of time).
     pub geometry: Vec<GaitMuscle>,
     /// What the fit changed, per actuator (the source values and the fibre ranges).
     pub length_fits: Vec<LengthFit>,
@@ -197,7 +197,7 @@ impl GaitModel {
         let skeleton = Skeleton::default();
         let lengths = SegmentLengths::winter();
         let mut geometry = gait_muscles(&lengths);
-        let length_fits = fit_to_reference(&mut geometry, &lengths);
+        let length_fits = super::ahead_of_time::length_fits(&mut geometry, &lengths);
         let actuators = geometry
             .iter()
             .map(|m| Muscle::new(actuator_params(m)).map_err(|error| ModelError::Muscle { muscle: m.name, error }))

@@ -190,10 +190,11 @@ fn basis(omega: f64, tau: f64) -> [f64; N_COEFFICIENTS] {
     v
 }
 
-/// The series fitted to [`cycle_samples`], once per process.
+/// The series fitted to [`cycle_samples`], computed ahead of time (`gait::ahead_of_time`, whose test holds it
+/// equal to [`Series::fit`]`(&cycle_samples())` bit for bit).
 pub fn series() -> &'static Series {
     static S: OnceLock<Series> = OnceLock::new();
-    S.get_or_init(|| Series::fit(&cycle_samples()))
+    S.get_or_init(super::ahead_of_time::series)
 }
 
 /// The reference state `[q, dq/dt]` at simulation time `t` (s; 0 at 14 % of the cycle): the
