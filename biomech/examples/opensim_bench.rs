@@ -13,12 +13,10 @@ use std::time::Instant;
 use biomech::muscle::opensim::{CurveSet, OpenSimMuscle, OpenSimParams};
 use biomech::muscle::{InputRates, MuscleInputs};
 
-/// Millard 2013 path: l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t), its speed and acceleration.
+/// Millard 2013 path ([`biomech::muscle::millard2013::path`]), its speed and acceleration.
 fn path(m: &OpenSimMuscle, t: f64) -> (f64, f64, f64) {
     let p = m.params();
-    let w = 2.0 * std::f64::consts::PI;
-    let (s, c) = (w * t).sin_cos();
-    (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * s, 0.5 * p.l0 * w * c, -0.5 * p.l0 * w * w * s)
+    biomech::muscle::millard2013::path(p.l0, p.alpha0, p.l_ts, t)
 }
 
 /// One simulated second; returns F_t at the communication points.

@@ -29,7 +29,7 @@ use fmu_bench::{name_number, positive, usage, whole, Usage};
 use std::rc::Rc;
 use std::time::Instant;
 
-use biomech::muscle::excitation_for_activation;
+use biomech::muscle::{excitation_for_activation, millard2013, MuscleParams};
 use ssp_master::fmu::{Fmu, Library, Slave, RUN_FUNCTIONS};
 use ssp_master::logger::{self, Echo};
 use ssp_master::ssd::ValueType;
@@ -140,25 +140,17 @@ fn parse_args() -> Result<Args, Usage> {
 // ---------------------------------------------------------------------------------------------
 // The benchmark.
 
-/// Generic muscle of the Millard 2013 benchmark.
-const F0: f64 = 1.0;
-const L0: f64 = 0.02;
-const LTS: f64 = 0.20;
-const TAU_C: f64 = 0.1; // vmax = 10 l0/s
-
-fn alpha0() -> f64 {
-    30f64.to_radians()
-}
-
+/// The generic muscle of the Millard 2013 benchmark and its path ([`biomech::muscle::millard2013`]): (l_mt, v_mt).
 fn path(t: f64) -> (f64, f64) {
-    let w = 2.0 * std::f64::consts::PI;
-    (L0 * alpha0().cos() + LTS + 0.5 * L0 * (w * t).sin(), 0.5 * L0 * w * (w * t).cos())
+    let p = MuscleParams::default();
+    let (l, v, _) = millard2013::path(p.l0, p.alpha0, p.l_ts, t);
+    (l, v)
 }
 
 /// The path's acceleration d(v_mt)/dt.
 fn path_acceleration(t: f64) -> f64 {
-    let w = 2.0 * std::f64::consts::PI;
-    -0.5 * L0 * w * w * (w * t).sin()
+    let p = MuscleParams::default();
+    millard2013::path(p.l0, p.alpha0, p.l_ts, t).2
 }
 
 /// Excitation whose steady-state activation is `a` ([`excitation_for_activation`]), full
@@ -248,12 +240,13 @@ fn run_one(lib: &Rc<Library>, vrs: &Vrs, sets: &Sets, beta: f64, a: f64, contrac
     let (iv, ix): (Vec<u32>, Vec<i32>) = sets.1.iter().copied().unzip();
     s.set_integer(&iv, &ix, 0.0).map_err(e)?;
     let (l, v) = path(0.0);
+    let generic = MuscleParams::default();
     let mut params: Vec<(u32, f64)> = vec![
-        (vrs.f0, F0),
-        (vrs.l0, L0),
-        (vrs.alpha0, alpha0()),
-        (vrs.l_ts, LTS),
-        (vrs.tau_c, TAU_C),
+        (vrs.f0, generic.f0),
+        (vrs.l0, generic.l0),
+        (vrs.alpha0, generic.alpha0),
+        (vrs.l_ts, generic.l_ts),
+        (vrs.tau_c, generic.tau_c),
         (vrs.a_start, a),
         (vrs.u, if args.u_is_a { a } else { steady_excitation(a, beta) }),
         (vrs.l_mt, l),

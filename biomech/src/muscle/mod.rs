@@ -18,6 +18,7 @@
 
 pub mod curves;
 mod error;
+pub mod millard2013;
 mod model;
 pub mod opensim;
 pub mod spline;

@@ -9,10 +9,10 @@ fn muscle(contraction: Contraction) -> Muscle {
     Muscle::new(params(contraction)).unwrap()
 }
 
-/// Millard 2013 benchmark path: l0 cos(alpha0) + l_ts + 0.5 l0 sin(2 pi t).
+/// Millard 2013 benchmark path ([`crate::muscle::millard2013::path`]) and its speed.
 fn path(p: &MuscleParams, t: f64) -> (f64, f64) {
-    let w = 2.0 * std::f64::consts::PI;
-    (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * (w * t).sin(), 0.5 * p.l0 * w * (w * t).cos())
+    let (l, v, _) = crate::muscle::millard2013::path(p.l0, p.alpha0, p.l_ts, t);
+    (l, v)
 }
 
 fn iso_inputs(p: &MuscleParams, u: f64) -> MuscleInputs {

@@ -97,11 +97,7 @@ fn a_short_path_leaves_the_tendon_slack() {
 /// many steps `choose_method` put on each method.
 fn millard_run(m: &OpenSimMuscle, a: f64, h: f64) -> (Vec<f64>, usize) {
     let p = m.params().clone();
-    let w = 2.0 * std::f64::consts::PI;
-    let path = |t: f64| {
-        let (s, c) = (w * t).sin_cos();
-        (p.l0 * p.alpha0.cos() + p.l_ts + 0.5 * p.l0 * s, 0.5 * p.l0 * w * c, -0.5 * p.l0 * w * w * s)
-    };
+    let path = |t: f64| crate::muscle::millard2013::path(p.l0, p.alpha0, p.l_ts, t);
     let (l, v, _) = path(0.0);
     let mut s = m.equilibrium(a, &MuscleInputs { u: a, l_mt: l, v_mt: v }).unwrap();
     let n = (1.0 / h).round() as usize;
