@@ -70,6 +70,14 @@ impl Values {
         }
     }
 
+    /// `self = o.clone()`, reusing `self`'s buffers (no allocation once they are large enough).
+    fn copy_from(&mut self, o: &Values) {
+        self.reals.clone_from(&o.reals);
+        self.integers.clone_from(&o.integers);
+        self.booleans.clone_from(&o.booleans);
+        self.input_derivatives.clone_from(&o.input_derivatives);
+    }
+
     pub fn from_start(d: &Description) -> Values {
         let [nr, ni, nb] = d.counts();
         let mut v = Values { reals: vec![0.0; nr], integers: vec![0; ni], booleans: vec![false; nb], input_derivatives: vec![] };
@@ -256,6 +264,64 @@ pub struct Instance<M: Model> {
     pub core: Core<M>,
     pub logger: Logger,
     pub resource_dir: Option<PathBuf>,
+    /// The description's table indexed by value reference, built once per instance.
+    lookup: Lookup,
+    /// The copy of the values the outputs are computed into before they are committed
+    /// ([`Instance::refresh`]), kept so that a refresh allocates nothing.
+    scratch: Values,
+}
+
+/// The description's variables by value reference, and the Reals a model computes: what every
+/// fmi2Get/fmi2Set/fmi2DoStep looks up, indexed instead of searched. Not part of the FMU state.
+struct Lookup {
+    /// For each space, the index in `Description::variables` of each value reference (dense).
+    index: [Box<[u32]>; 3],
+    /// The value references of the computed Reals (outputs, calculated parameters, locals), in table
+    /// order: the values [`non_finite`] checks.
+    computed_reals: Box<[u32]>,
+    /// The same as runs of consecutive value references, [start, end).
+    computed_runs: Box<[(u32, u32)]>,
+}
+
+/// Whether a model computes the variable's value (so a read needs the outputs current).
+fn computed(causality: Causality) -> bool {
+    matches!(causality, Causality::Output | Causality::CalculatedParameter | Causality::Local)
+}
+
+impl Lookup {
+    /// From a validated description (dense value references per space).
+    fn new(d: &Description) -> Lookup {
+        let mut index: [Vec<u32>; 3] = Default::default();
+        let mut computed_reals = Vec::new();
+        for (k, var) in d.variables.iter().enumerate() {
+            let s = var.space() as usize;
+            debug_assert_eq!(var.vr as usize, index[s].len(), "value references are dense in table order");
+            index[s].push(k as u32);
+            if var.ty == Type::Real && computed(var.causality) {
+                computed_reals.push(var.vr);
+            }
+        }
+        let mut sorted = computed_reals.clone();
+        sorted.sort_unstable();
+        let mut computed_runs: Vec<(u32, u32)> = Vec::new();
+        for r in sorted {
+            match computed_runs.last_mut() {
+                Some(run) if run.1 == r => run.1 = r + 1,
+                _ => computed_runs.push((r, r + 1)),
+            }
+        }
+        Lookup {
+            index: index.map(Vec::into_boxed_slice),
+            computed_reals: computed_reals.into_boxed_slice(),
+            computed_runs: computed_runs.into_boxed_slice(),
+        }
+    }
+
+    /// The variable of value reference `vr` in `space`, if there is one.
+    #[inline]
+    fn var<'d>(&self, d: &'d Description, space: Space, vr: u32) -> Option<&'d crate::description::Variable> {
+        self.index[space as usize].get(vr as usize).map(|&k| &d.variables[k as usize])
+    }
 }
 
 /// Magic and version of serialized FMU states. The layout: magic (8 bytes), the body's length
@@ -322,14 +388,15 @@ impl<M: Model> Instance<M> {
         }
         let ctx = Context { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.core.time };
         let core = &mut self.core;
-        let mut v = core.values.clone();
+        let v = &mut self.scratch;
+        v.copy_from(&core.values);
         match core.state {
-            State::InitializationMode => core.model.initialize(&mut v, &ctx)?,
-            State::StepComplete => core.model.update_outputs(&mut v, &ctx)?,
+            State::InitializationMode => core.model.initialize(v, &ctx)?,
+            State::StepComplete => core.model.update_outputs(v, &ctx)?,
             _ => {}
         }
-        non_finite::<M>(&v)?;
-        core.values = v;
+        non_finite::<M>(&self.lookup, v)?;
+        std::mem::swap(&mut core.values, v);
         core.dirty = false;
         Ok(())
     }
@@ -350,22 +417,23 @@ impl<M: Model> Instance<M> {
 }
 
 /// A model's NaN is an error, never a value passed on: the first computed Real (output,
-/// calculated parameter, local) of `v` that is not finite.
-fn non_finite<M: Model>(v: &Values) -> Result<(), Failure> {
-    // Runs after every step: one pass over the values; the table is read only to name the culprit
-    // (parameters and inputs are finite, fmi2SetReal refuses anything else).
-    if v.reals.iter().all(|x| x.is_finite()) {
+/// calculated parameter, local) of `v` that is not finite. (Parameters and inputs are finite:
+/// fmi2SetReal refuses anything else; so only the computed ones are looked at.)
+fn non_finite<M: Model>(lookup: &Lookup, v: &Values) -> Result<(), Failure> {
+    // The common case, every one finite, by runs of consecutive value references without a branch
+    // per value; then the first culprit searched for its name.
+    let run_is_finite = |&(a, b): &(u32, u32)| {
+        v.reals.get(a as usize..b as usize).is_none_or(|xs| xs.iter().fold(0u64, |bad, x| bad | !x.is_finite() as u64) == 0)
+    };
+    if lookup.computed_runs.iter().all(run_is_finite) {
         return Ok(());
     }
-    let d = M::description();
-    match d
-        .variables
-        .iter()
-        .filter(|x| x.ty == Type::Real && matches!(x.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local))
-        .find(|x| !v.reals[x.vr as usize].is_finite())
-    {
-        Some(x) => Err(Failure::Error(format!("the model computed {} = {} (not a finite number)", x.name, v.reals[x.vr as usize]))),
+    match lookup.computed_reals.iter().map(|&r| r as usize).find(|&r| v.reals.get(r).is_some_and(|x| !x.is_finite())) {
         None => Ok(()),
+        Some(r) => {
+            let name = lookup.var(M::description(), Space::Real, r as u32).map(|x| x.name.as_ref()).unwrap_or("?");
+            Err(Failure::Error(format!("the model computed {} = {} (not a finite number)", name, v.reals[r])))
+        }
     }
 }
 
@@ -457,7 +525,7 @@ pub unsafe fn instantiate<M: Model>(
     }
     let name = cstr(instance_name);
     let logger = Logger::new(f.logger, f.componentEnvironment, name.unwrap_or(""), logging_on != fmi2False);
-    let checked = catch_unwind(AssertUnwindSafe(|| -> Option<(Core<M>, Option<PathBuf>)> {
+    let checked = catch_unwind(AssertUnwindSafe(|| -> Option<(Core<M>, Option<PathBuf>, Lookup)> {
         match name {
             None => {
                 logger.status(fmi2Error, "fmi2Instantiate: instanceName is NULL or not UTF-8");
@@ -506,13 +574,14 @@ pub unsafe fn instantiate<M: Model>(
                 }
             },
         };
-        Some((Core::new(), resource_dir))
+        Some((Core::new(), resource_dir, Lookup::new(d)))
     }));
     match checked {
-        Ok(Some((core, resource_dir))) => {
+        Ok(Some((core, resource_dir, lookup))) => {
             logger.event("fmi2Instantiate");
             crate::statics::instance_created();
-            Box::into_raw(Box::new(Instance::<M> { core, logger, resource_dir })) as fmi2Component
+            let scratch = core.values.clone();
+            Box::into_raw(Box::new(Instance::<M> { core, logger, resource_dir, lookup, scratch })) as fmi2Component
         }
         Ok(None) => std::ptr::null_mut(),
         Err(e) => {
@@ -655,17 +724,13 @@ unsafe fn get<M: Model, T: Copy>(
             return inst.error(&format!("{}: {}", fname, e));
         }
         let d = M::description();
-        let n = d.counts()[space as usize];
         let mut needs_outputs = false;
         for k in 0..nvr {
             let r = *vr.add(k);
-            if r as usize >= n {
+            let Some(var) = inst.lookup.var(d, space, r) else {
                 return inst.error(&format!("{}: unknown value reference {}", fname, r));
-            }
-            let var = d.find(space, r).expect("dense table");
-            if matches!(var.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local) {
-                needs_outputs = true;
-            }
+            };
+            needs_outputs |= computed(var.causality);
         }
         let mut status = fmi2OK;
         if needs_outputs {
@@ -738,14 +803,13 @@ unsafe fn set<M: Model, T: Copy>(
             return inst.error(&format!("{}: {}", fname, e));
         }
         let d = M::description();
-        let n = d.counts()[space as usize];
-        let mut checked = Vec::with_capacity(nvr);
+        // First every value is checked, then (the same checks, pure, passed) every value stored:
+        // nothing to collect, so no allocation.
         for k in 0..nvr {
             let r = *vr.add(k);
-            if r as usize >= n {
+            let Some(var) = inst.lookup.var(d, space, r) else {
                 return inst.error(&format!("{}: unknown value reference {}", fname, r));
-            }
-            let var = d.find(space, r).expect("dense table");
+            };
             if !inst.settable(var.causality, var.variability) {
                 return inst.error(&format!(
                     "{}: '{}' ({:?}, {:?}) cannot be set in state {}",
@@ -756,13 +820,15 @@ unsafe fn set<M: Model, T: Copy>(
                     inst.core.state.name()
                 ));
             }
-            match check(var, *vals.add(k)) {
-                Ok(x) => checked.push((r as usize, x)),
-                Err(e) => return inst.error(&format!("{}: '{}': {}", fname, var.name, e)),
+            if let Err(e) = check(var, *vals.add(k)) {
+                return inst.error(&format!("{}: '{}': {}", fname, var.name, e));
             }
         }
-        for (r, x) in checked {
-            write(&mut inst.core.values, r, x);
+        for k in 0..nvr {
+            let r = *vr.add(k);
+            if let Some(Ok(x)) = inst.lookup.var(d, space, r).map(|var| check(var, *vals.add(k))) {
+                write(&mut inst.core.values, r as usize, x);
+            }
         }
         if nvr > 0 {
             inst.core.dirty = true;
@@ -998,8 +1064,12 @@ pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Stat
 }
 
 /// Checks the arrays and `(vr, order)` pairs of the two derivative functions against the table:
-/// every value reference a Real variable of `causality`, every order in `1..=max`. Returns the pairs.
-unsafe fn derivative_requests<M: Model>(
+/// every value reference a Real variable of `causality`, every order in `1..=max`. On success the
+/// pairs are `(*vr.add(k), *order.add(k) as u32)` for k < nvr (read from the arrays again: nothing
+/// collected, no allocation).
+#[allow(clippy::too_many_arguments)]
+unsafe fn check_derivative_requests<M: Model>(
+    lookup: &Lookup,
     fname: &str,
     causality: Causality,
     max: u32,
@@ -1007,19 +1077,16 @@ unsafe fn derivative_requests<M: Model>(
     nvr: usize,
     order: *const fmi2Integer,
     values_null: bool,
-) -> Result<Vec<(u32, u32)>, String> {
+) -> Result<(), String> {
     if nvr > 0 && (vr.is_null() || order.is_null() || values_null) {
         return Err(format!("{}: vr, order or value array is NULL but nvr > 0", fname));
     }
     let d = M::description();
-    let n = d.counts()[Space::Real as usize];
-    let mut requests = Vec::with_capacity(nvr);
     for k in 0..nvr {
         let (r, o) = (*vr.add(k), *order.add(k));
-        if r as usize >= n {
+        let Some(var) = lookup.var(d, Space::Real, r) else {
             return Err(format!("{}: unknown value reference {} (of a Real)", fname, r));
-        }
-        let var = d.find(Space::Real, r).expect("dense table");
+        };
         if var.causality != causality {
             let what = if causality == Causality::Input { "a Real input" } else { "a Real output" };
             return Err(format!("{}: '{}' ({:?}) is not {}", fname, var.name, var.causality, what));
@@ -1027,9 +1094,8 @@ unsafe fn derivative_requests<M: Model>(
         if !(1..=max as fmi2Integer).contains(&o) {
             return Err(format!("{}: order {} of '{}' is not in 1..={} (0 is the value itself)", fname, o, var.name, max));
         }
-        requests.push((r, o as u32));
     }
-    Ok(requests)
+    Ok(())
 }
 
 /// # Safety
@@ -1048,27 +1114,28 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
         if max == 0 {
             return inst.error(&format!("{}: not supported by this FMU (canInterpolateInputs=\"false\")", F));
         }
-        let requests = match derivative_requests::<M>(F, Causality::Input, max, vr, nvr, order, value.is_null()) {
-            Ok(r) => r,
-            Err(e) => return inst.error(&e),
-        };
-        let mut checked = Vec::with_capacity(nvr);
-        for (k, &(r, o)) in requests.iter().enumerate() {
+        if let Err(e) = check_derivative_requests::<M>(&inst.lookup, F, Causality::Input, max, vr, nvr, order, value.is_null()) {
+            return inst.error(&e);
+        }
+        for k in 0..nvr {
             let x = *value.add(k);
             if !x.is_finite() {
-                let name = &M::description().find(Space::Real, r).expect("checked").name;
+                let (r, o) = (*vr.add(k), *order.add(k));
+                let name = inst.lookup.var(M::description(), Space::Real, r).map(|v| v.name.as_ref()).unwrap_or("?");
                 return inst.error(&format!("{}: derivative of order {} of '{}': {} is not a finite number", F, o, name, x));
             }
-            checked.push((r, o, x));
         }
         // The outputs at this point do not depend on the derivatives (they shape the input from here
         // on), so the outputs stay current.
-        for (r, o, x) in checked {
-            inst.core.values.set_input_derivative(r, o, x);
+        for k in 0..nvr {
+            inst.core.values.set_input_derivative(*vr.add(k), *order.add(k) as u32, *value.add(k));
         }
         fmi2OK
     })
 }
+
+/// How many output derivatives one call computes without a heap buffer.
+const DERIVATIVES_ON_STACK: usize = 32;
 
 /// # Safety
 /// FMI contract. The derivatives at the slave's current time, from the model; refused where the model
@@ -1086,24 +1153,36 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
         if max == 0 {
             return inst.error(&format!("{}: not supported by this FMU (maxOutputDerivativeOrder=\"0\")", F));
         }
-        let requests = match derivative_requests::<M>(F, Causality::Output, max, vr, nvr, order, value.is_null()) {
-            Ok(r) => r,
-            Err(e) => return inst.error(&e),
-        };
-        if requests.is_empty() {
+        if let Err(e) = check_derivative_requests::<M>(&inst.lookup, F, Causality::Output, max, vr, nvr, order, value.is_null()) {
+            return inst.error(&e);
+        }
+        if nvr == 0 {
             return fmi2OK;
+        }
+        // The requests and the results on the stack up to DERIVATIVES_ON_STACK of them (a call per
+        // step in a master that extrapolates with them: no allocation), on the heap beyond.
+        let (mut requests_stack, mut out_stack) = ([(0u32, 0u32); DERIVATIVES_ON_STACK], [0.0; DERIVATIVES_ON_STACK]);
+        let (mut requests_heap, mut out_heap) = (Vec::new(), Vec::new());
+        let (requests, out) = if nvr <= DERIVATIVES_ON_STACK {
+            (&mut requests_stack[..nvr], &mut out_stack[..nvr])
+        } else {
+            requests_heap.resize(nvr, (0, 0));
+            out_heap.resize(nvr, 0.0);
+            (&mut requests_heap[..], &mut out_heap[..])
+        };
+        for (k, q) in requests.iter_mut().enumerate() {
+            *q = (*vr.add(k), *order.add(k) as u32);
         }
         // The derivatives belong to the outputs as they are now: bring those up to date first.
         if let Err(f) = inst.refresh() {
             return inst.failure(f, F);
         }
-        let mut out = vec![0.0; requests.len()];
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: inst.core.time };
-        if let Err(f) = inst.core.model.output_derivatives(&inst.core.values, &requests, &mut out, &ctx) {
+        if let Err(f) = inst.core.model.output_derivatives(&inst.core.values, requests, out, &ctx) {
             return inst.failure(f, F);
         }
         if let Some((k, &(r, o))) = requests.iter().enumerate().find(|(k, _)| !out[*k].is_finite()) {
-            let name = &M::description().find(Space::Real, r).expect("checked").name;
+            let name = inst.lookup.var(M::description(), Space::Real, r).map(|v| v.name.as_ref()).unwrap_or("?");
             return inst
                 .error(&format!("{}: the model computed the derivative of order {} of {} = {} (not a finite number)", F, o, name, out[k]));
         }
@@ -1144,7 +1223,7 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
         let core = &mut inst.core;
         let r = core.model.do_step(&mut core.values, t, h, &ctx);
-        let r = r.and_then(|()| non_finite::<M>(&inst.core.values));
+        let r = r.and_then(|()| non_finite::<M>(&inst.lookup, &inst.core.values));
         let core = &mut inst.core;
         // Input derivatives hold for this one step (Values::input_derivative), whatever its outcome.
         core.values.input_derivatives.clear();

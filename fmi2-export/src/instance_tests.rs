@@ -935,3 +935,68 @@ fn the_guid_is_read_from_a_model_description_at_compile_time() {
     let xml = crate::xml::model_description(d, d.guid());
     assert_eq!(std::str::from_utf8(&crate::guid::guid_in(xml.as_bytes())).unwrap(), d.guid());
 }
+
+// --- the cost of a communication step --------------------------------------------------------
+
+/// Counts the heap allocations of each thread (the unit tests run on several at once), for
+/// [`a_communication_step_allocates_nothing`].
+struct CountingAllocator;
+
+thread_local! {
+    static ALLOCATIONS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+fn allocations() -> u64 {
+    ALLOCATIONS.try_with(|n| n.get()).unwrap_or(0)
+}
+
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, l: std::alloc::Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+        std::alloc::System.alloc(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: std::alloc::Layout) {
+        std::alloc::System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: std::alloc::Layout, size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+        std::alloc::System.realloc(p, l, size)
+    }
+}
+
+#[global_allocator]
+static COUNTING: CountingAllocator = CountingAllocator;
+
+/// What a master does at every communication point (set the inputs and their derivatives, step, read
+/// the outputs and their derivatives) costs the layer no heap allocation: the values are looked up by
+/// value reference, checked in place and the outputs computed into a buffer the instance keeps (issue
+/// 11; before, the cycle below allocated nine times: the checked values of fmi2SetReal and the requests
+/// and checked values of fmi2SetRealInputDerivatives, a copy of the values per output refresh, the requests
+/// and results of each fmi2GetRealOutputDerivatives). The toy model allocates nothing itself, so what is
+/// counted is the layer's.
+#[test]
+fn a_communication_step_allocates_nothing() {
+    let h = Harness::in_state(State::StepComplete);
+    let cycle = |k: u32| {
+        // (away from the toy's u = 7 and 13, its NaN and its panic)
+        let u = 0.5 + 1e-3 * k as f64;
+        assert_eq!(h.set(U, u), fmi2OK);
+        assert_eq!(h.set_du(U, 1, 0.5), fmi2OK);
+        assert_eq!(h.get(Y).0, fmi2OK);
+        assert_eq!(h.dy(Y, 1).0, fmi2OK);
+        assert_eq!(h.step(1e-3), fmi2OK);
+        assert_eq!(h.get(Y).0, fmi2OK);
+        assert_eq!(h.dy(Y, 1).0, fmi2OK);
+    };
+    // the first cycle may size the instance's buffers
+    cycle(0);
+    let before = allocations();
+    for k in 1..=100 {
+        cycle(k);
+    }
+    assert_eq!(allocations() - before, 0, "heap allocations in 100 communication steps");
+    // the count itself works: a refused call formats its message
+    let before = allocations();
+    assert_eq!(h.set(99, 0.0), fmi2Error);
+    assert!(allocations() > before);
+}

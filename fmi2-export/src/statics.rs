@@ -32,6 +32,8 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
     }
 
     /// The value, built by `f` on the first call. A panic in `f` leaves the cell empty.
+    /// (The built case inline, one load: every FMI call reads its tables through here.)
+    #[inline]
     pub fn get_or_init(&'static self, f: impl FnOnce() -> T) -> &'static T {
         let p = self.value.load(Ordering::Acquire);
         if !p.is_null() {
@@ -39,6 +41,12 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
             // code of the library runs.
             return unsafe { &*p };
         }
+        self.build(f)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn build(&'static self, f: impl FnOnce() -> T) -> &'static T {
         let _guard = self.init.lock().unwrap_or_else(|e| e.into_inner());
         let p = self.value.load(Ordering::Acquire);
         if !p.is_null() {
