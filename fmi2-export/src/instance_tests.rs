@@ -27,7 +27,7 @@ fn toy_description(model_identifier: &'static str, capabilities: Capabilities) -
         model_identifier,
         description: "test model",
         author: "tests",
-        version: "0",
+        version: crate::RELEASE.version,
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 1e-3 },
         capabilities,
         enumerations: vec![],
