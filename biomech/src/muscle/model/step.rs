@@ -1,0 +1,227 @@
+//! One communication step: the integration method chosen per step, the integrators' right-hand sides.
+
+use super::*;
+
+impl Muscle {
+    /// Integration method for a step of length `h` from normalised state `y`.
+    ///
+    /// `params.method = Some(m)` forces `m`. Otherwise (automatic):
+    /// - with mass: Radau5 always. The fibre has a fast eigenvalue
+    ///   ~ -(B_m + F0 a f_l f_v'/v0) cos^2(alpha)/M_m, ~ -1e5..-1e6 1/s for the default muscle,
+    ///   next to the slow tendon one: stiff; Radau5 is L-stable, order 5, and for 3 states
+    ///   its dense linear algebra costs little.
+    /// - massless: the eigenvalue of dF_t/dt, ~ -K_t v0/(l_ts cos^2 a f_l f_v'), is modest at
+    ///   high activation but reaches ~ -1e5 1/s at a = a_min on the eccentric plateau of
+    ///   the SIMM curve. It is estimated from that formula at the step's start, together
+    ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
+    ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
+    ///   Not the Rosenbrock method Ros3, which the OpenSim sets use for their stiff steps
+    ///   (issue 11, measured on the Millard benchmark at a = a_min): here it takes ~16
+    ///   right-hand sides per 1 ms step against Radau5's ~14 and, although ~30 % fewer
+    ///   instructions (no Newton iteration, no heap matrices), 3-10 % more wall time at 1 and 5
+    ///   ms steps: this model's right-hand side (spline inverse of f_v) is dear, so the count of
+    ///   evaluations decides. (The OpenSim sets' right-hand side is several times cheaper, and
+    ///   there Ros3 is 1.2-2.9x faster.) Why a = a_min costs about twice the high activations: not
+    ///   the communication points' path jumps (with the path's acceleration given they are ~500x
+    ///   smaller and the count stays), but Radau5 itself, set up afresh every step (its initialisation
+    ///   with a finite-difference Jacobian, heap matrices, allocations: ~15 k of ~23 k instructions a
+    ///   step, the right-hand sides ~8 k); a stiff solver whose workspace and Jacobian live in the
+    ///   instance is the lever (issue 11).
+    ///
+    /// For the massless model it also returns the right-hand side at the step's start that
+    /// the estimate needed, so that the integrator's first evaluation reuses it.
+    fn choose_method(&self, u: f64, l_mt: f64, v_mt: f64, y: [f64; 3], h: f64) -> (OdeMethod, Option<MasslessEval>) {
+        let p = &self.params;
+        match p.contraction {
+            Contraction::WithMass => (p.method.unwrap_or(OdeMethod::Radau5), None),
+            Contraction::Massless => {
+                let e = self.massless_eval(u, l_mt, v_mt, y[0], y[1]);
+                if let Some(m) = p.method {
+                    return (m, Some(e));
+                }
+                let lam_f = self.massless_stiffness(&e, y[0], y[1]);
+                let lam_a = (p.beta + (1.0 - p.beta) * u) / p.tau_act;
+                if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
+                    (OdeMethod::Dopri5, Some(e))
+                } else {
+                    (OdeMethod::Radau5, Some(e))
+                }
+            }
+        }
+    }
+
+    /// |d(dF~_t/dt)/dF~_t| of the massless model, from the dominant term
+    /// K~_t v0/(l_ts cos^2(alpha) a f_l f_v'(v~)) (geometry terms neglected), from the
+    /// right-hand side `e` at (a, ft).
+    fn massless_stiffness(&self, e: &MasslessEval, a: f64, ft: f64) -> f64 {
+        let p = &self.params;
+        let (_, dfv) = self.fv.eval_with_derivative(e.v_m / self.v0);
+        let act = self.a_eff(a) * self.fl_eff(e.l_m / p.l0);
+        self.tendon.stiffness_at_force(ft.max(0.0)) * self.v0 / (p.l_ts * e.cos_a * e.cos_a * act * dfv)
+    }
+
+    /// Integrates one communication step from `t` to `t + h` with the excitation held and
+    /// the path length extrapolated linearly, l_mt(tau) = l_mt + v_mt (tau - t). On error the
+    /// state is left unchanged.
+    pub fn advance(&self, state: &mut MuscleState, t: f64, h: f64, inputs: &MuscleInputs) -> Result<(), MuscleError> {
+        self.advance_with_stats(state, t, h, inputs).map(|_| ())
+    }
+
+    /// [`Self::advance`] with inputs that change over the step at `rates` ([`InputRates`]: the
+    /// excitation linear, the path quadratic). Zero rates are [`Self::advance`] exactly.
+    pub fn advance_interpolated(
+        &self,
+        state: &mut MuscleState,
+        t: f64,
+        h: f64,
+        inputs: &MuscleInputs,
+        rates: &InputRates,
+    ) -> Result<(), MuscleError> {
+        self.advance_with_rates(state, t, h, inputs, rates).map(|_| ())
+    }
+
+    /// [`Self::advance`], returning the integrator's method and statistics (for benchmarks).
+    pub fn advance_with_stats(
+        &self,
+        state: &mut MuscleState,
+        t: f64,
+        h: f64,
+        inputs: &MuscleInputs,
+    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
+        self.advance_with_rates(state, t, h, inputs, &InputRates::default())
+    }
+
+    fn advance_with_rates(
+        &self,
+        state: &mut MuscleState,
+        t: f64,
+        h: f64,
+        inputs: &MuscleInputs,
+        rates: &InputRates,
+    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
+        if !t.is_finite() {
+            return Err(MuscleError::InvalidInput { name: "t", value: t, why: "time must be finite [s]".into() });
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(MuscleError::InvalidInput { name: "h", value: h, why: "step size must be positive and finite [s]".into() });
+        }
+        let u = self.check_inputs(inputs)?;
+        if !(rates.du.is_finite() && rates.a_mt.is_finite()) {
+            let (name, value) = if rates.du.is_finite() { ("a_mt", rates.a_mt) } else { ("du", rates.du) };
+            return Err(MuscleError::InvalidInput { name, value, why: "input rates must be finite".into() });
+        }
+        let start = MuscleInputs { u, ..*inputs };
+        let end = start.at(rates, h);
+        if !(end.l_mt.is_finite() && end.v_mt.is_finite()) {
+            return Err(MuscleError::InvalidInput {
+                name: "l_mt",
+                value: end.l_mt,
+                why: format!("the path extrapolated over the step of {h} s is not finite (speed {} m/s)", end.v_mt),
+            });
+        }
+        let l_end = end.l_mt;
+        self.check_path(l_end)?;
+        let y = self.check_state(&self.conform(state, inputs.l_mt)?)?;
+        let p = &self.params;
+        let (method, first) = self.choose_method(u, inputs.l_mt, inputs.v_mt, y, h);
+        let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
+        // On a solver failure, retry once with Radau5 at 100x tighter tolerances: the one
+        // failure seen (Radau5 step-size collapse where v_m crosses 0 on the Hill curve,
+        // whose curvature jumps there, in an undamped light fibre) is cured by that, and an
+        // explicit method that met unexpected stiffness is replaced by the implicit one.
+        let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
+        let fail = |why: OdeError| MuscleError::Integration { why };
+        let (y_end, used, stats, last) = match p.contraction {
+            Contraction::Massless => {
+                let y0 = [y[0], y[1]];
+                let ode =
+                    MasslessOde { m: self, inputs: start, rates: *rates, t0: t, start: first.map(|e| (y0, e)), last: Cell::new(None) };
+                let mut z = y0;
+                let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
+                    Ok(st) => (method, st),
+                    Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
+                };
+                let last = ode.last.get().map(|(l, z, e)| LastEval::Massless(l, z, e));
+                ([z[0], z[1], 0.0], used, stats, last)
+            }
+            Contraction::WithMass => {
+                let ode = MassOde { m: self, inputs: start, rates: *rates, t0: t, last: Cell::new(None) };
+                let mut z = y;
+                let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
+                    Ok(st) => (method, st),
+                    Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
+                };
+                let last = ode.last.get().map(|(l, z, e)| LastEval::Mass(l, z, e));
+                (z, used, stats, last)
+            }
+        };
+        *state = self.complete_state(y_end, end.u, l_end, end.v_mt, last)?;
+        Ok((used, stats))
+    }
+}
+
+/// The right-hand side an integrator evaluated last: (path length, state, evaluation).
+#[derive(Debug, Clone, Copy)]
+pub(super) enum LastEval {
+    Massless(f64, [f64; 2], MasslessEval),
+    Mass(f64, [f64; 3], MassEval),
+}
+
+/// The massless model's right-hand side over one communication step.
+///
+/// Both memos exist because each communication step is a fresh integration (the crate's
+/// `init` evaluates at the start, and both methods evaluate at the accepted end point): the
+/// evaluation at the start was already made by `choose_method`, and the one at the end is
+/// what `complete_state` needs. The right-hand side is a pure function, so a memo hit
+/// returns exactly what evaluating again would.
+struct MasslessOde<'a> {
+    m: &'a Muscle,
+    /// The inputs at t0 (excitation clamped) and how they change from there.
+    inputs: MuscleInputs,
+    rates: InputRates,
+    t0: f64,
+    /// The evaluation at (t0, y0), if already made.
+    start: Option<([f64; 2], MasslessEval)>,
+    /// The last evaluation made.
+    last: Cell<Option<(f64, [f64; 2], MasslessEval)>>,
+}
+
+impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
+    #[inline]
+    fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        let e = match self.start {
+            Some((y0, e)) if t == self.t0 && *y == y0 => e,
+            _ => {
+                let i = self.inputs.at(&self.rates, t - self.t0);
+                let e = self.m.massless_eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
+                self.last.set(Some((i.l_mt, *y, e)));
+                e
+            }
+        };
+        dy[0] = e.da;
+        dy[1] = e.dft;
+    }
+}
+
+/// The with-mass model's right-hand side over one communication step (the last evaluation
+/// memoised for `complete_state`, as for [`MasslessOde`]).
+struct MassOde<'a> {
+    m: &'a Muscle,
+    inputs: MuscleInputs,
+    rates: InputRates,
+    t0: f64,
+    last: Cell<Option<(f64, [f64; 3], MassEval)>>,
+}
+
+impl ODE<f64, [f64; 3]> for MassOde<'_> {
+    #[inline]
+    fn diff(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        let i = self.inputs.at(&self.rates, t - self.t0);
+        let e = self.m.mass_eval(i.u, i.l_mt, i.v_mt, y[0], y[1], y[2]);
+        self.last.set(Some((i.l_mt, *y, e)));
+        dy[0] = e.da;
+        dy[1] = e.dl;
+        dy[2] = e.dv;
+    }
+}
