@@ -5,21 +5,24 @@
 //! points for it, and [`xml::model_description`] writes its `modelDescription.xml` from the same
 //! table, [`html::documentation_html`] its documentation page.
 //!
-//! The table is built with typed declarations ([`Var`]) added to a [`TableBuilder`], which gives back a
-//! handle of each variable's type ([`vr::Real`], [`vr::Integer`], [`vr::Boolean`], [`vr::Choice`]); the
-//! model reads and writes its [`Values`] by those handles. Enumerations are Rust enums implementing
-//! [`Choice`] ([`choice!`]), read back as their items ([`Values::choice`]).
+//! An FMU declares its variables once, with [`variables!`]: a struct whose fields are handles of each
+//! variable's type ([`vr::Real`], [`vr::Integer`], [`vr::Boolean`], [`vr::Choice`]), each with its typed
+//! declaration ([`Var`]: causality, variability, start, unit, min/max, description); the macro's `declare`
+//! adds them to a [`TableBuilder`] in field order and returns the struct of handles, by which the model
+//! reads and writes its [`Values`]. Enumerations are Rust enums implementing [`Choice`] ([`choice!`]),
+//! read back as their items ([`Values::choice`]).
 //!
 //! The modules depend one way: [`capabilities`] (the `<CoSimulation>` flags) imports nothing of the crate,
 //! [`description`] (the table's types) nothing but it; [`mod@choice`] (enumerations as Rust enums) the
 //! description's `Enumeration`; [`xml`] and [`html`] write from the description; [`guid`] hashes what
 //! [`xml`] writes; [`instance`] (the entry points) and [`describe`] (the describe binaries' command line)
-//! use them; [`vr`] (the handles, and the typed access to the instance's [`Values`]) and [`table`] (the
-//! builder) sit beside them, used by the FMU crates only.
+//! use them; [`vr`] (the handles, and the typed access to the instance's [`Values`]), [`table`] (the
+//! builder) and [`declare`] (the declaration macro over it) sit beside them, used by the FMU crates only.
 
 pub mod abi;
 pub mod capabilities;
 pub mod choice;
+pub mod declare;
 pub mod describe;
 pub mod description;
 pub mod guid;
@@ -36,6 +39,7 @@ pub mod vr;
 pub mod xml;
 
 pub use choice::Choice;
+pub use declare::{family, Declare};
 pub use description::*;
 pub use instance::{Context, Failure, Instance, Model, Values};
 pub use table::{TableBuilder, Var};

@@ -26,54 +26,32 @@ fmi2_export::choice! {
     }
 }
 
-/// Value references by meaning.
-pub struct Vrs {
-    pub n: [vr::Real; 2],
-    pub neural_input: vr::Choice<NeuralInput>,
-    pub pulse_step: vr::Choice<PulseStepSource>,
-    pub amplitude: vr::Real,
-    pub onset: vr::Real,
-    pub pulse_width_factor: vr::Real,
-    pub pulse_height_factor: vr::Real,
-    pub pulse_width: vr::Real,
-    pub pulse_height: vr::Real,
-    pub step: [vr::Real; 2],
-    pub antagonist_pulse: vr::Real,
-    pub burst_half_amplitude: vr::Real,
-    pub slide_fraction: vr::Real,
-    pub slide_tau: vr::Real,
-    pub j_g: vr::Real,
-    pub b_g: vr::Real,
-    pub k_g: vr::Real,
-    pub f0: vr::Real,
-    pub mass: vr::Real,
-    pub b_pm: vr::Real,
-    pub tau_act: vr::Real,
-    pub tau_deact: vr::Real,
-    pub primary_innervation: vr::Real,
-    // calculated parameters: the pulse-step in use
-    pub used_width: vr::Real,
-    pub used_height: vr::Real,
-    pub used_step: [vr::Real; 2],
-    pub used_antagonist: vr::Real,
-    pub used_slide: vr::Real,
-    // outputs
-    pub theta: vr::Real,
-    pub theta_dot: vr::Real,
-    pub f_t: [vr::Real; 2],
-    pub a: [vr::Real; 2],
-    pub l_m: [vr::Real; 2],
-    pub v_m: [vr::Real; 2],
-    pub n_applied: [vr::Real; 2],
+/// A fixed parameter of start `start` within [min, max].
+fn par(name: &'static str, start: f64, unit: &'static str, min: Option<f64>, max: Option<f64>, desc: &'static str) -> Var<vr::Real> {
+    Var::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max)
 }
 
-fn build() -> (Description, Vrs) {
-    let d = OcularParams::default();
-    let m = &d.muscles[0];
-    let mut t = TableBuilder::default();
-    let par = |name, start: f64, unit, min, max, desc| Var::real(name, C::Parameter, V::Fixed, Some(start), unit, desc).range(min, max);
-    let n = [
-        t.add(
+/// A parameter whose bounds are `factor` below and above its published value.
+fn scaled(name: &'static str, start: f64, unit: &'static str, published: f64, factor: f64, desc: &'static str) -> Var<vr::Real> {
+    par(name, start, unit, Some(published / factor), Some(published * factor), desc)
+}
+
+fn calc(name: &'static str, unit: &'static str, desc: &'static str) -> Var<vr::Real> {
+    Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc)
+}
+
+fn out(name: &'static str, unit: &'static str, desc: &'static str) -> Var<vr::Real> {
+    Var::real(name, C::Output, V::Continuous, None, unit, desc)
+}
+
+/// Enderle & Zhou's (2010) activation time constant, s: the reference of `tau_act`'s bounds.
+const ENDERLE_TAU_ACT: f64 = 9e-3;
+
+fmi2_export::variables! {
+    /// The variable table, declared once: value references by meaning, in table order, with their
+    /// variables (defaults from `d`).
+    pub struct Vrs(d: &OcularParams) {
+        pub n: [vr::Real; 2] = [
             Var::real(
                 "n1",
                 C::Input,
@@ -83,8 +61,6 @@ fn build() -> (Description, Vrs) {
                 "Innervation of the lateral rectus (agonist of an abducting saccade), used when neural_input = inputs",
             )
             .range(Some(0.0), Some(1.0)),
-        ),
-        t.add(
             Var::real(
                 "n2",
                 C::Input,
@@ -94,233 +70,228 @@ fn build() -> (Description, Vrs) {
                 "Innervation of the medial rectus (antagonist), used when neural_input = inputs",
             )
             .range(Some(0.0), Some(1.0)),
+        ],
+        pub neural_input: vr::Choice<NeuralInput> =
+            Var::choice("neural_input", C::Parameter, V::Fixed, Some(NeuralInput::PulseStep), "Where the innervations come from"),
+        pub pulse_step: vr::Choice<PulseStepSource> = Var::choice(
+            "pulse_step",
+            C::Parameter,
+            V::Fixed,
+            Some(PulseStepSource::Rule),
+            "How the internal pulse-step is set (neural_input = pulse_step)",
         ),
-    ];
-    let neural_input = t.add(Var::choice::<NeuralInput>(
-        "neural_input",
-        C::Parameter,
-        V::Fixed,
-        Some(NeuralInput::PulseStep),
-        "Where the innervations come from",
-    ));
-    let pulse_step = t.add(Var::choice::<PulseStepSource>(
-        "pulse_step",
-        C::Parameter,
-        V::Fixed,
-        Some(PulseStepSource::Rule),
-        "How the internal pulse-step is set (neural_input = pulse_step)",
-    ));
-    // Pulse-step parameters: innervations are normalised to [0, 1]; a pulse is at most
-    // biomech's MAX_PULSE_WIDTH = 0.5 s (the longest saccades last ~150 ms); the amplitude is
-    // the gaze range the plant holds (|A| <= MAX_GAZE_DEG = 45 deg: the human horizontal range, where
-    // Collins measured fixation tensions; the main sequence is tested to 40 deg); the mismatch factors
-    // go to 5 (a product beyond 0.5 s or an innervation beyond 1 is refused at initialization); the
-    // onset is simulation time, bounded only so that a mistyped value is caught.
-    let gaze = biomech::ocular::params::MAX_GAZE_DEG;
-    let amplitude = t.add(par(
-        "amplitude",
-        10.0,
-        "deg",
-        Some(-gaze),
-        Some(gaze),
-        "Saccade amplitude A from the primary position (pulse_step = rule; 0.5 <= |A| <= 45: the plant holds gaze within +-45 deg, \
-         the human horizontal range; main sequence tested from 1 to 40 deg); positive abducts",
-    ));
-    let onset = t.add(par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"));
-    let pulse_width_factor = t.add(par(
-        "pulse_width_factor",
-        1.0,
-        "1",
-        Some(0.0),
-        Some(5.0),
-        "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)",
-    ));
-    let pulse_height_factor = t.add(par(
-        "pulse_height_factor",
-        1.0,
-        "1",
-        Some(0.0),
-        Some(5.0),
-        "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)",
-    ));
-    let pulse_width = t.add(par("pulse_width", 0.018, "s", Some(0.0), Some(0.5), "Pulse width (pulse_step = explicit)"));
-    let pulse_height = t.add(par(
-        "pulse_height",
-        EXPLICIT_PULSE_HEIGHT,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Agonist innervation during the pulse (pulse_step = explicit)",
-    ));
-    let step = [
-        t.add(par(
-            "step1",
+        // Pulse-step parameters: innervations are normalised to [0, 1]; a pulse is at most
+        // biomech's MAX_PULSE_WIDTH = 0.5 s (the longest saccades last ~150 ms); the amplitude is
+        // the gaze range the plant holds (|A| <= MAX_GAZE_DEG = 45 deg: the human horizontal range, where
+        // Collins measured fixation tensions; the main sequence is tested to 40 deg); the mismatch factors
+        // go to 5 (a product beyond 0.5 s or an innervation beyond 1 is refused at initialization); the
+        // onset is simulation time, bounded only so that a mistyped value is caught.
+        pub amplitude: vr::Real = par(
+            "amplitude",
+            10.0,
+            "deg",
+            Some(-biomech::ocular::params::MAX_GAZE_DEG),
+            Some(biomech::ocular::params::MAX_GAZE_DEG),
+            "Saccade amplitude A from the primary position (pulse_step = rule; 0.5 <= |A| <= 45: the plant holds gaze within +-45 deg, \
+             the human horizontal range; main sequence tested from 1 to 40 deg); positive abducts",
+        ),
+        pub onset: vr::Real = par("onset", d.rule.onset, "s", Some(0.0), Some(100.0), "Pulse onset time"),
+        pub pulse_width_factor: vr::Real = par(
+            "pulse_width_factor",
+            1.0,
+            "1",
+            Some(0.0),
+            Some(5.0),
+            "Pulse-width mismatch: the rule's width times this (1: matched; Figure 7 glissades)",
+        ),
+        pub pulse_height_factor: vr::Real = par(
+            "pulse_height_factor",
+            1.0,
+            "1",
+            Some(0.0),
+            Some(5.0),
+            "Pulse-height mismatch: the rule's height times this (1: matched; the product must stay <= 1)",
+        ),
+        pub pulse_width: vr::Real = par("pulse_width", 0.018, "s", Some(0.0), Some(0.5), "Pulse width (pulse_step = explicit)"),
+        pub pulse_height: vr::Real = par(
+            "pulse_height",
+            EXPLICIT_PULSE_HEIGHT,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Agonist innervation during the pulse (pulse_step = explicit)",
+        ),
+        pub step: [vr::Real; 2] = [
+            par(
+                "step1",
+                d.primary_innervation,
+                "1",
+                Some(0.0),
+                Some(1.0),
+                "Lateral rectus innervation after the pulse (pulse_step = explicit)",
+            ),
+            par(
+                "step2",
+                d.primary_innervation,
+                "1",
+                Some(0.0),
+                Some(1.0),
+                "Medial rectus innervation after the pulse (pulse_step = explicit)",
+            ),
+        ],
+        pub antagonist_pulse: vr::Real = par(
+            "antagonist_pulse",
+            0.0,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Antagonist innervation during the pulse (pulse_step = explicit; 0: inhibited, Enderle & Zhou 2010)",
+        ),
+        pub burst_half_amplitude: vr::Real = par(
+            "burst_half_amplitude",
+            d.rule.burst_half_amplitude,
+            "deg",
+            Some(1.0),
+            Some(200.0),
+            "Rule: amplitude at which the saccadic burst B(A) = A/(A_half + A) is half saturated (burst neurons, Van Gisbergen \
+             et al. 1981); the agonist pulse is s_ag + B (1 - s_ag), the antagonist's s_ant (1 - B). 25 deg: calibrated to the \
+             main sequence",
+        ),
+        pub slide_fraction: vr::Real = par(
+            "slide_fraction",
+            d.rule.slide_fraction,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Rule: depth of the agonist's slide below its step at the end of the pulse, a fraction of the pulse's excess over the \
+             step (0: plain pulse-step; the eye then creeps onto the target)",
+        ),
+        pub slide_tau: vr::Real =
+            par("slide_tau", d.rule.slide_tau, "s", Some(1e-3), Some(0.5), "Rule: time constant of the slide's recovery to the step"),
+        // Bounds of the plant parameters: every one is a factor of its published value, wide
+        // enough for every published set and for parameter studies, narrow enough that the plant
+        // stays a human eye (and the pulse-width search of the initialization within its budget,
+        // biomech::ocular::sim::PULSE_WIDTH_STEP_BUDGET, which still ends anything beyond it in
+        // fmi2Error). The stiffest direction is the muscle-mass mode, time constant
+        // M/(g (F0 (1 + 1/A)/v0 + B_pm rho)) = 4.5e-5 s by default: M/10, F0 x10 and B_pm x10 at
+        // once (with J_g/10 and the shortest time constants) need 10 times the default's work, and
+        // M = 6.5e-6 g (4e4 times shorter, the fuzz finding of issue 13) is refused here.
+        pub j_g: vr::Real = scaled(
+            "J_g",
+            d.j_g,
+            "gf.s2/deg",
+            d.j_g,
+            10.0,
+            "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm). Bounds 1/10 to 10 times that: \
+             a 7.5 g globe of 12 mm radius (2/5 m r^2) is within a factor 2 of it",
+        ),
+        pub b_g: vr::Real = scaled(
+            "B_g",
+            d.b_g,
+            "gf.s/deg",
+            d.b_g,
+            100.0,
+            "Globe viscosity B_g (Bahill 1980: 3.1 N s/m). Bounds 1/100 to 100 times that: the published values differ \
+             10 times (Enderle & Zhou 2010: 0.327 N s/m)",
+        ),
+        pub k_g: vr::Real = scaled(
+            "K_g",
+            d.k_g,
+            "gf/deg",
+            d.k_g,
+            100.0,
+            "Globe elasticity K_g (Bahill 1980: 25 N/m; Enderle & Zhou 2010: 16.34 N/m). Bounds 1/100 to 100 times Bahill's",
+        ),
+        pub f0: vr::Real = scaled(
+            "F0",
+            d.muscles[0].f0,
+            "gf",
+            d.muscles[0].f0,
+            10.0,
+            "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N). Bounds 1/10 to 10 times that \
+             (15-1500 gf; at 1/10 no innervation holds the eye 10 deg out)",
+        ),
+        pub mass: vr::Real = scaled(
+            "M",
+            d.muscles[0].mass,
+            "g",
+            d.muscles[0].mass,
+            10.0,
+            "Mass of each rectus M (density 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0). Bounds 1/10 to 10 times that \
+             (0.025-2.5 g; MRI volumes of the human horizontal recti, about 0.7 cm3 (Clark & Demer 2016), weigh 0.7 g); \
+             the muscle-mass mode's time constant is proportional to M, and below 1/10 the plant gets too stiff for the \
+             explicit integrator (initialization would end in its work budget)",
+        ),
+        pub b_pm: vr::Real = scaled(
+            "B_pm",
+            d.muscles[0].b_pm,
+            "gf.s/deg",
+            d.muscles[0].b_pm,
+            100.0,
+            "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m). Bounds 1/100 to 100 times that \
+             (Enderle's agonist viscosity, 5.6 N s/m, is 11 times it)",
+        ),
+        // Time constants: 1/10 to 10 times Enderle & Zhou's (2010) 9 ms activation and 5.4 ms
+        // deactivation (the default activation, 18 ms, is calibrated at twice theirs).
+        pub tau_act: vr::Real = scaled(
+            "tau_act",
+            d.tau_act,
+            "s",
+            ENDERLE_TAU_ACT,
+            10.0,
+            "Activation time constant tau_1 (rising innervation; calibrated to the main sequence, twice Enderle & Zhou's \
+             2010 9 ms). Bounds 1/10 to 10 times theirs",
+        ),
+        pub tau_deact: vr::Real = scaled(
+            "tau_deact",
+            d.tau_deact,
+            "s",
+            d.tau_deact,
+            10.0,
+            "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms). Bounds 1/10 to 10 times that",
+        ),
+        // Innervations are normalised firing rates, [0, 1] by definition (0 and 1 themselves are
+        // refused at initialization for the primary level: the eye could not be held).
+        pub primary_innervation: vr::Real = par(
+            "primary_innervation",
             d.primary_innervation,
             "1",
             Some(0.0),
             Some(1.0),
-            "Lateral rectus innervation after the pulse (pulse_step = explicit)",
-        )),
-        t.add(par(
-            "step2",
-            d.primary_innervation,
+            "Innervation of both recti at the primary position (chapter: 0.17; normalised, 0 < n < 1)",
+        ),
+        // calculated parameters: the pulse-step in use
+        pub used_width: vr::Real =
+            calc("pulse_width_used", "s", "Pulse width in use (from the rule, with its mismatch factor, or explicit)"),
+        pub used_height: vr::Real = calc("pulse_height_used", "1", "Agonist pulse height in use"),
+        pub used_step: [vr::Real; 2] = [
+            calc("step1_used", "1", "Lateral rectus step innervation in use"),
+            calc("step2_used", "1", "Medial rectus step innervation in use"),
+        ],
+        pub used_antagonist: vr::Real = calc("antagonist_pulse_used", "1", "Antagonist innervation during the pulse in use"),
+        pub used_slide: vr::Real = calc(
+            "slide_used",
             "1",
-            Some(0.0),
-            Some(1.0),
-            "Medial rectus innervation after the pulse (pulse_step = explicit)",
-        )),
-    ];
-    let antagonist_pulse = t.add(par(
-        "antagonist_pulse",
-        0.0,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Antagonist innervation during the pulse (pulse_step = explicit; 0: inhibited, Enderle & Zhou 2010)",
-    ));
-    let burst_half_amplitude = t.add(par(
-        "burst_half_amplitude",
-        d.rule.burst_half_amplitude,
-        "deg",
-        Some(1.0),
-        Some(200.0),
-        "Rule: amplitude at which the saccadic burst B(A) = A/(A_half + A) is half saturated (burst neurons, Van Gisbergen \
-         et al. 1981); the agonist pulse is s_ag + B (1 - s_ag), the antagonist's s_ant (1 - B). 25 deg: calibrated to the \
-         main sequence",
-    ));
-    let slide_fraction = t.add(par(
-        "slide_fraction",
-        d.rule.slide_fraction,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Rule: depth of the agonist's slide below its step at the end of the pulse, a fraction of the pulse's excess over the \
-         step (0: plain pulse-step; the eye then creeps onto the target)",
-    ));
-    let slide_tau =
-        t.add(par("slide_tau", d.rule.slide_tau, "s", Some(1e-3), Some(0.5), "Rule: time constant of the slide's recovery to the step"));
-    // A parameter whose bounds are `factor` below and above its published value.
-    let scaled = |name, start: f64, unit, published: f64, factor: f64, desc| {
-        par(name, start, unit, Some(published / factor), Some(published * factor), desc)
-    };
-    // Bounds of the plant parameters: every one is a factor of its published value, wide
-    // enough for every published set and for parameter studies, narrow enough that the plant
-    // stays a human eye (and the pulse-width search of the initialization within its budget,
-    // biomech::ocular::sim::PULSE_WIDTH_STEP_BUDGET, which still ends anything beyond it in
-    // fmi2Error). The stiffest direction is the muscle-mass mode, time constant
-    // M/(g (F0 (1 + 1/A)/v0 + B_pm rho)) = 4.5e-5 s by default: M/10, F0 x10 and B_pm x10 at
-    // once (with J_g/10 and the shortest time constants) need 10 times the default's work, and
-    // M = 6.5e-6 g (4e4 times shorter, the fuzz finding of issue 13) is refused here.
-    let j_g = t.add(scaled(
-        "J_g",
-        d.j_g,
-        "gf.s2/deg",
-        d.j_g,
-        10.0,
-        "Globe inertia J_g (Bahill 1980, Enderle & Zhou 2010: 2.2e-3 N s2/m at r = 11 mm). Bounds 1/10 to 10 times that: \
-         a 7.5 g globe of 12 mm radius (2/5 m r^2) is within a factor 2 of it",
-    ));
-    let b_g = t.add(scaled(
-        "B_g",
-        d.b_g,
-        "gf.s/deg",
-        d.b_g,
-        100.0,
-        "Globe viscosity B_g (Bahill 1980: 3.1 N s/m). Bounds 1/100 to 100 times that: the published values differ \
-         10 times (Enderle & Zhou 2010: 0.327 N s/m)",
-    ));
-    let k_g = t.add(scaled(
-        "K_g",
-        d.k_g,
-        "gf/deg",
-        d.k_g,
-        100.0,
-        "Globe elasticity K_g (Bahill 1980: 25 N/m; Enderle & Zhou 2010: 16.34 N/m). Bounds 1/100 to 100 times Bahill's",
-    ));
-    let f0 = t.add(scaled(
-        "F0",
-        m.f0,
-        "gf",
-        m.f0,
-        10.0,
-        "Maximal active tension of each rectus (UPAT lateral rectus, 1.471 N). Bounds 1/10 to 10 times that \
-         (15-1500 gf; at 1/10 no innervation holds the eye 10 deg out)",
-    ));
-    let mass = t.add(scaled(
-        "M",
-        m.mass,
-        "g",
-        m.mass,
-        10.0,
-        "Mass of each rectus M (density 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0). Bounds 1/10 to 10 times that \
-         (0.025-2.5 g; MRI volumes of the human horizontal recti, about 0.7 cm3 (Clark & Demer 2016), weigh 0.7 g); \
-         the muscle-mass mode's time constant is proportional to M, and below 1/10 the plant gets too stiff for the \
-         explicit integrator (initialization would end in its work budget)",
-    ));
-    let b_pm = t.add(scaled(
-        "B_pm",
-        m.b_pm,
-        "gf.s/deg",
-        m.b_pm,
-        100.0,
-        "Passive muscle viscosity B_pm (Enderle & Zhou 2010, 0.5 N s/m). Bounds 1/100 to 100 times that \
-         (Enderle's agonist viscosity, 5.6 N s/m, is 11 times it)",
-    ));
-    // Time constants: 1/10 to 10 times Enderle & Zhou's (2010) 9 ms activation and 5.4 ms
-    // deactivation (the default activation, 18 ms, is calibrated at twice theirs).
-    const ENDERLE_TAU_ACT: f64 = 9e-3;
-    let tau_act = t.add(scaled(
-        "tau_act",
-        d.tau_act,
-        "s",
-        ENDERLE_TAU_ACT,
-        10.0,
-        "Activation time constant tau_1 (rising innervation; calibrated to the main sequence, twice Enderle & Zhou's \
-         2010 9 ms). Bounds 1/10 to 10 times theirs",
-    ));
-    let tau_deact = t.add(scaled(
-        "tau_deact",
-        d.tau_deact,
-        "s",
-        d.tau_deact,
-        10.0,
-        "Deactivation time constant tau_2 (falling innervation; Enderle & Zhou 2010: 5.4 ms). Bounds 1/10 to 10 times that",
-    ));
-    // Innervations are normalised firing rates, [0, 1] by definition (0 and 1 themselves are
-    // refused at initialization for the primary level: the eye could not be held).
-    let primary_innervation = t.add(par(
-        "primary_innervation",
-        d.primary_innervation,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Innervation of both recti at the primary position (chapter: 0.17; normalised, 0 < n < 1)",
-    ));
-    let calc = |name, unit, desc| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, desc);
-    let used_width = t.add(calc("pulse_width_used", "s", "Pulse width in use (from the rule, with its mismatch factor, or explicit)"));
-    let used_height = t.add(calc("pulse_height_used", "1", "Agonist pulse height in use"));
-    let used_step = [
-        t.add(calc("step1_used", "1", "Lateral rectus step innervation in use")),
-        t.add(calc("step2_used", "1", "Medial rectus step innervation in use")),
-    ];
-    let used_antagonist = t.add(calc("antagonist_pulse_used", "1", "Antagonist innervation during the pulse in use"));
-    let used_slide = t.add(calc(
-        "slide_used",
-        "1",
-        "Agonist slide in use: its innervation minus its step at the end of the pulse (decays with slide_tau; 0 when explicit)",
-    ));
-    let out = |name, unit, desc| Var::real(name, C::Output, V::Continuous, None, unit, desc);
-    let theta = t.add(out("theta", "deg", "Horizontal eye position theta (abduction positive)"));
-    let theta_dot = t.add(out("theta_dot", "deg/s", "Eye velocity"));
-    let f_t = [t.add(out("F_t1", "gf", "Lateral rectus tendon force")), t.add(out("F_t2", "gf", "Medial rectus tendon force"))];
-    let a = [t.add(out("a1", "1", "Lateral rectus activation")), t.add(out("a2", "1", "Medial rectus activation"))];
-    let l_m = [t.add(out("l_m1", "mm", "Lateral rectus muscle length")), t.add(out("l_m2", "mm", "Medial rectus muscle length"))];
-    let v_m =
-        [t.add(out("v_m1", "mm/s", "Lateral rectus lengthening speed")), t.add(out("v_m2", "mm/s", "Medial rectus lengthening speed"))];
-    let n_applied = [
-        t.add(out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[n[0]])),
-        t.add(out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[n[1]])),
-    ];
+            "Agonist slide in use: its innervation minus its step at the end of the pulse (decays with slide_tau; 0 when explicit)",
+        ),
+        // outputs
+        pub theta: vr::Real = out("theta", "deg", "Horizontal eye position theta (abduction positive)"),
+        pub theta_dot: vr::Real = out("theta_dot", "deg/s", "Eye velocity"),
+        pub f_t: [vr::Real; 2] = [out("F_t1", "gf", "Lateral rectus tendon force"), out("F_t2", "gf", "Medial rectus tendon force")],
+        pub a: [vr::Real; 2] = [out("a1", "1", "Lateral rectus activation"), out("a2", "1", "Medial rectus activation")],
+        pub l_m: [vr::Real; 2] = [out("l_m1", "mm", "Lateral rectus muscle length"), out("l_m2", "mm", "Medial rectus muscle length")],
+        pub v_m: [vr::Real; 2] =
+            [out("v_m1", "mm/s", "Lateral rectus lengthening speed"), out("v_m2", "mm/s", "Medial rectus lengthening speed")],
+        pub n_applied: [vr::Real; 2] = [
+            out("n1_applied", "1", "Lateral rectus innervation driving the plant now").depends(&[n[0]]),
+            out("n2_applied", "1", "Medial rectus innervation driving the plant now").depends(&[n[1]]),
+        ],
+    }
+}
+
+fn build() -> (Description, Vrs) {
+    let mut t = TableBuilder::default();
+    let vrs = Vrs::declare(&mut t, &OcularParams::default());
     let desc = Description {
         model_name: "OcularPlant",
         model_identifier: "OcularPlant",
@@ -333,43 +304,6 @@ fn build() -> (Description, Vrs) {
         enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: fmi2_export::DescriptionCache::ahead_of_time(fmi2_export::committed_guid!("OcularPlant")),
-    };
-    let vrs = Vrs {
-        n,
-        neural_input,
-        pulse_step,
-        amplitude,
-        onset,
-        pulse_width_factor,
-        pulse_height_factor,
-        pulse_width,
-        pulse_height,
-        step,
-        antagonist_pulse,
-        burst_half_amplitude,
-        slide_fraction,
-        slide_tau,
-        j_g,
-        b_g,
-        k_g,
-        f0,
-        mass,
-        b_pm,
-        tau_act,
-        tau_deact,
-        primary_innervation,
-        used_width,
-        used_height,
-        used_step,
-        used_antagonist,
-        used_slide,
-        theta,
-        theta_dot,
-        f_t,
-        a,
-        l_m,
-        v_m,
-        n_applied,
     };
     (desc, vrs)
 }
