@@ -70,60 +70,6 @@ impl Curves {
     }
 }
 
-/// Value references by meaning, in table order.
-pub struct Vrs {
-    // inputs
-    pub u: vr::Real,
-    pub l_mt: vr::Real,
-    pub v_mt: vr::Real,
-    // parameters of the chapter's model
-    pub f0: vr::Real,
-    pub l0: vr::Real,
-    pub alpha0: vr::Real,
-    pub l_ts: vr::Real,
-    pub tau_c: vr::Real,
-    pub tau_act: vr::Real,
-    pub beta: vr::Real,
-    pub mass: vr::Real,
-    pub b_m: vr::Real,
-    pub a_min: vr::Real,
-    pub a_start: vr::Real,
-    pub hill_a: vr::Real,
-    pub f_v_max: vr::Real,
-    pub rtol: vr::Real,
-    /// The outputs, in the order [`outputs_of`] gives them: F_t, a, l_m, v_m, alpha, eps_t, F_t_norm, F_act, F_pas.
-    pub outputs: [vr::Real; 9],
-    pub active_force_length: vr::Choice<ActiveForceLengthChoice>,
-    pub force_velocity: vr::Choice<ForceVelocityChoice>,
-    pub contraction: vr::Choice<ContractionChoice>,
-    pub curves: vr::Choice<Curves>,
-    // parameters of the OpenSim curve sets (after the outputs, so that the value references of
-    // before they existed stay)
-    pub fmax_tendon_strain: vr::Real,
-    pub fmax_muscle_strain: vr::Real,
-    pub kshape_active: vr::Real,
-    pub kshape_passive: vr::Real,
-    pub af: vr::Real,
-    pub flen: vr::Real,
-    pub fv_linear_extrap_threshold: vr::Real,
-    pub activation_time_constant: vr::Real,
-    pub deactivation_time_constant: vr::Real,
-    pub minimum_activation: vr::Real,
-    pub maximum_pennation_angle: vr::Real,
-    /// Millard2012EquilibriumMuscle's, in the order of [`MILLARD`].
-    pub millard: [vr::Real; 17],
-    /// DeGrooteFregly2016Muscle's: active_force_width_scale, passive_fiber_strain_at_one_norm_force,
-    /// tendon_strain_at_one_norm_force, activation_dynamics_smoothing.
-    pub degroote: [vr::Real; 4],
-}
-
-/// The indices of F_t, a, l_m, v_m and F_t_norm in [`Vrs::outputs`].
-const F_T: usize = 0;
-const A: usize = 1;
-const L_M: usize = 2;
-const V_M: usize = 3;
-const F_T_NORM: usize = 6;
-
 /// Millard2012EquilibriumMuscle's parameters, in the order of [`Millard2012Constants`]'s fields
 /// ([`millard_starts`], [`millard_constants`]): (FMU name = OpenSim's property path, min, max, what it
 /// is). Start values: OpenSim's defaults (`Millard2012Constants::default`).
@@ -238,308 +184,346 @@ fn real(
     Var::real(name, causality, variability, start, unit, description).range(min, max).depends(depends_on)
 }
 
+fmi2_export::variables! {
+    /// The outputs, in table order. [`Outputs::with`] pairs each with its value.
+    pub struct Outputs(on_l_mt: &[vr::Real]) {
+        pub f_t: vr::Real = out("F_t", "N", "Tendon force F_t", on_l_mt),
+        pub a: vr::Real = out("a", "1", "Activation a", &[]),
+        pub l_m: vr::Real = out("l_m", "m", "Fibre length l_m", on_l_mt),
+        pub v_m: vr::Real = out("v_m", "m/s", "Fibre velocity dl_m/dt, lengthening positive", on_l_mt),
+        pub alpha: vr::Real = out("alpha", "rad", "Pennation angle alpha", on_l_mt),
+        pub eps_t: vr::Real = out("eps_t", "1", "Tendon strain (l_t - l_ts)/l_ts", on_l_mt),
+        pub f_t_norm: vr::Real = out("F_t_norm", "1", "Normalised tendon force F_t/F0", on_l_mt),
+        pub f_act: vr::Real = out(
+            "F_act",
+            "N",
+            "Active fibre force a F0 f_l f_v; curves = chapter: F0 max(a, a_min) max(f_l, 0.1) f_v in both contraction models",
+            on_l_mt,
+        ),
+        pub f_pas: vr::Real = out(
+            "F_pas",
+            "N",
+            "Passive fibre force F_pe (plus B_m v_m with mass). curves = chapter: the chapter's exponential-linear form (2.1.1) \
+             fitted to the SIMM passive data, slack 1.1345 l0, k_e 7.1384, k_l 0.21585 F0/l0, linear from 1.6461 l0 (not the \
+             SIMM spline); the OpenSim sets: their class's passive curve",
+            on_l_mt,
+        ),
+    }
+
+    /// The variable table, declared once: value references by meaning, in table order, with their
+    /// variables (defaults from the physics' default parameters).
+    pub struct Vrs(p: &MuscleParams, th: &Thelen2003Constants, os: &OpenSimParams, g: &DeGroote2016Constants) {
+        pub u: vr::Real = real(
+            "u",
+            C::Input,
+            V::Continuous,
+            Some(0.0),
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Neural excitation u (chapter 2.1), in [0, 1]; held over a step, or linear with its derivative (clamped to [0, 1])",
+            &[],
+        ),
+        pub l_mt: vr::Real = real(
+            "l_mt",
+            C::Input,
+            V::Continuous,
+            Some(p.l0 * p.alpha0.cos() + p.l_ts),
+            "m",
+            Some(0.0),
+            None,
+            "Musculotendon path length l_mt; extrapolated over a step with v_mt (and v_mt's derivative, if set); \
+             its derivative, if set, is the path speed in place of v_mt",
+            &[],
+        ),
+        pub v_mt: vr::Real = real(
+            "v_mt",
+            C::Input,
+            V::Continuous,
+            Some(0.0),
+            "m/s",
+            None,
+            None,
+            "Musculotendon path speed dl_mt/dt, lengthening positive; its derivative, if set, is the path acceleration",
+            &[],
+        ),
+        pub f0: vr::Real = par("F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"),
+        pub l0: vr::Real = par("l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"),
+        pub alpha0: vr::Real =
+            par("alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"),
+        pub l_ts: vr::Real = par("l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"),
+        pub tau_c: vr::Real = par(
+            "tau_c",
+            p.tau_c,
+            "s",
+            Some(0.0),
+            None,
+            "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s); the OpenSim sets' max_contraction_velocity \
+             is 1/tau_c in l0/s (their default 10 l0/s)",
+        ),
+        pub tau_act: vr::Real =
+            par("tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1; curves = chapter only)"),
+        pub beta: vr::Real = par(
+            "beta",
+            p.beta,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1; curves = chapter only)",
+        ),
+        pub mass: vr::Real = par(
+            "mass",
+            p.mass,
+            "kg",
+            Some(0.0),
+            None,
+            "Muscle mass M_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: \
+             1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0",
+        ),
+        pub b_m: vr::Real = par(
+            "B_m",
+            p.b_m,
+            "N.s/m",
+            Some(0.0),
+            None,
+            "Passive fibre viscosity B_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: \
+             0.1 F0/v0 (Millard et al. 2013)",
+        ),
+        pub a_min: vr::Real = par(
+            "a_min",
+            p.a_min,
+            "1",
+            Some(0.0),
+            Some(0.5),
+            "Activation floor: the contractile element sees max(a, a_min) (curves = chapter only; the OpenSim sets use \
+             minimum_activation). \
+             The massless model needs it (f_v^-1 divides by a: > 0 there); the with-mass model applies it too, so that both \
+             contraction models are the same muscle (a = 0 gives a_min F0 f_l f_v of active force in both); 0 drops it there",
+        ),
+        pub a_start: vr::Real = par(
+            "a_start",
+            0.0,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs",
+        ),
+        pub hill_a: vr::Real = par(
+            "hill_A",
+            0.25,
+            "1",
+            Some(1e-3),
+            Some(10.0),
+            "Hill's a/F0 of the hyperbola (curves = chapter, force_velocity = hill only; Hill 1938, Zajac 1989: 0.25)",
+        ),
+        pub f_v_max: vr::Real = par(
+            "f_v_max",
+            1.8,
+            "1",
+            Some(1.0),
+            Some(3.0),
+            "Eccentric force limit over F0 (curves = chapter, force_velocity = hill only; chapter: about 1.8)",
+        ),
+        pub rtol: vr::Real = par("rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"),
+        // Outputs computed from the fibre geometry depend directly on the path length input.
+        pub outputs: Outputs = fmi2_export::family(|t| Outputs::declare(t, &[l_mt])),
+        pub active_force_length: vr::Choice<ActiveForceLengthChoice> = Var::choice(
+            "active_force_length",
+            C::Parameter,
+            V::Fixed,
+            Some(ActiveForceLength::Spline),
+            "Active force-length curve f_l (curves = chapter only)",
+        ),
+        pub force_velocity: vr::Choice<ForceVelocityChoice> = Var::choice(
+            "force_velocity",
+            C::Parameter,
+            V::Fixed,
+            Some(ForceVelocityChoice::Spline),
+            "Force-velocity curve f_v (curves = chapter only)",
+        ),
+        pub contraction: vr::Choice<ContractionChoice> = Var::choice(
+            "contraction",
+            C::Parameter,
+            V::Fixed,
+            Some(Contraction::Massless),
+            "Contraction model (the OpenSim sets are massless only)",
+        ),
+        pub curves: vr::Choice<Curves> = Var::choice(
+            "curves",
+            C::Parameter,
+            V::Fixed,
+            Some(Curves::Chapter),
+            "Curve set: the chapter's model, or an OpenSim 4.6 muscle's curves, pennation, activation dynamics and initial \
+             equilibrium (states activation and fibre length)",
+        ),
+        pub fmax_tendon_strain: vr::Real = par(
+            "FmaxTendonStrain",
+            th.fmax_tendon_strain,
+            "1",
+            Some(1e-3),
+            Some(0.5),
+            "Thelen2003Muscle FmaxTendonStrain: tendon strain at F0 (curves = thelen2003 only; OpenSim: 0.04)",
+        ),
+        pub fmax_muscle_strain: vr::Real = par(
+            "FmaxMuscleStrain",
+            th.fmax_muscle_strain,
+            "1",
+            Some(1e-2),
+            Some(5.0),
+            "Thelen2003Muscle FmaxMuscleStrain: passive fibre strain at F0 (curves = thelen2003 only; OpenSim: 0.6)",
+        ),
+        pub kshape_active: vr::Real = par(
+            "KshapeActive",
+            th.kshape_active,
+            "1",
+            Some(1e-2),
+            Some(10.0),
+            "Thelen2003Muscle KshapeActive: width of the Gaussian active force-length curve exp(-(l_m/l0 - 1)^2/KshapeActive) \
+             (curves = thelen2003 only; OpenSim: 0.45)",
+        ),
+        pub kshape_passive: vr::Real = par(
+            "KshapePassive",
+            th.kshape_passive,
+            "1",
+            Some(1e-2),
+            Some(100.0),
+            "Thelen2003Muscle KshapePassive: exponential shape of the passive force-length curve (curves = thelen2003 only; OpenSim: 5)",
+        ),
+        pub af: vr::Real = par(
+            "Af",
+            th.af,
+            "1",
+            Some(1e-3),
+            Some(10.0),
+            "Thelen2003Muscle Af: force-velocity shape factor (curves = thelen2003 only; OpenSim: 0.25)",
+        ),
+        pub flen: vr::Real = par(
+            "Flen",
+            th.flen,
+            "1",
+            Some(1.0),
+            Some(3.0),
+            "Thelen2003Muscle Flen: eccentric force limit over a f_l F0, > 1 (curves = thelen2003 only; OpenSim: 1.4)",
+        ),
+        pub fv_linear_extrap_threshold: vr::Real = par(
+            "fv_linear_extrap_threshold",
+            th.fv_linear_extrap_threshold,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Thelen2003Muscle fv_linear_extrap_threshold: fraction of Flen beyond which the force-velocity inverse is extended \
+             linearly, in (1/Flen, 1) (curves = thelen2003 only; OpenSim: 0.95)",
+        ),
+        pub activation_time_constant: vr::Real = par(
+            "activation_time_constant",
+            0.0,
+            "s",
+            Some(0.0),
+            Some(10.0),
+            "OpenSim activation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.015 s, millard2012: \
+             0.010 s, degroote2016: 0.015 s). \
+             curves = chapter ignores it (it uses tau_act, beta)",
+        ),
+        pub deactivation_time_constant: vr::Real = par(
+            "deactivation_time_constant",
+            0.0,
+            "s",
+            Some(0.0),
+            Some(10.0),
+            "OpenSim deactivation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.050 s, \
+             millard2012: 0.040 s, degroote2016: 0.060 s). \
+             curves = chapter ignores it (it uses tau_act, beta)",
+        ),
+        pub minimum_activation: vr::Real = par(
+            "minimum_activation",
+            os.minimum_activation,
+            "1",
+            Some(0.0),
+            Some(0.99),
+            "OpenSim minimum_activation: the fibre sees max(a, minimum_activation), and an excitation below it is raised to it \
+             (OpenSim requires min_control >= minimum_activation); thelen2003 and undamped millard2012 need >= 0.01 \
+             (OpenSim: 0.01 for both). degroote2016: the fibre sees max(a, minimum_activation), the excitation is \
+             not raised (OpenSim's DeGrooteFregly2016Muscle has no minimum and divides by a). \
+             curves = chapter ignores it (it uses a_min)",
+        ),
+        pub maximum_pennation_angle: vr::Real = par(
+            "maximum_pennation_angle",
+            os.maximum_pennation_angle,
+            "rad",
+            Some(0.0),
+            Some(std::f64::consts::FRAC_PI_2),
+            "OpenSim maximum_pennation_angle, between alpha0 and pi/2: the shortest fibre is l0 sin(alpha0)/sin of it \
+             (OpenSim: acos(0.1)); degroote2016 (OpenSim's has no maximum) ends the run with a discard beyond it. \
+             curves = chapter ignores it (its maximum is acos(0.1) too)",
+        ),
+        /// Millard2012EquilibriumMuscle's, in the order of [`MILLARD`].
+        pub millard: [vr::Real; 17] = {
+            let starts = millard_starts();
+            std::array::from_fn(|k| {
+                let (name, min, max, what) = MILLARD[k];
+                let d = format!("Millard2012EquilibriumMuscle {name}: {what} (curves = millard2012 only)");
+                Var::real(name, C::Parameter, V::Fixed, Some(starts[k]), "1", d).range(Some(min), Some(max))
+            })
+        },
+        /// DeGrooteFregly2016Muscle's, in the order of DeGroote2016Constants's fields (opensim_params_from).
+        pub degroote: [vr::Real; 4] = [
+            (
+                "active_force_width_scale",
+                g.active_force_width_scale,
+                1.0,
+                10.0,
+                "widens the active force-length curve about l0, >= 1 (OpenSim: 1)",
+            ),
+            ("passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, 1e-2, 5.0, "(OpenSim: 0.6)"),
+            ("tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, 1e-3, 0.5, "(OpenSim: 0.049)"),
+            (
+                "activation_dynamics_smoothing",
+                g.activation_dynamics_smoothing,
+                1e-3,
+                1e3,
+                "steepness of the tanh switch between the activation and deactivation time constants (OpenSim: 0.1, the published \
+                 model's; OpenSim recommends 10)",
+            ),
+        ]
+        .map(|(name, start, min, max, what)| {
+            let d = format!("DeGrooteFregly2016Muscle {name}: {what} (curves = degroote2016 only)");
+            Var::real(name, C::Parameter, V::Fixed, Some(start), "1", d).range(Some(min), Some(max))
+        }),
+    }
+}
+
+impl Outputs {
+    /// Each output's handle with its value in `o`: the one list that pairs them (writing, the finite check
+    /// and the output derivatives go through it, so no output is known by a position).
+    fn with(&self, o: &MuscleOutputs) -> [(vr::Real, f64); 9] {
+        [
+            (self.f_t, o.f_t),
+            (self.a, o.a),
+            (self.l_m, o.l_m),
+            (self.v_m, o.v_m),
+            (self.alpha, o.alpha),
+            (self.eps_t, o.tendon_strain),
+            (self.f_t_norm, o.f_t_norm),
+            (self.f_act, o.f_active),
+            (self.f_pas, o.f_passive),
+        ]
+    }
+}
+
+/// A fixed parameter of start `start` within [min, max].
+fn par(name: &'static str, start: f64, unit: &'static str, min: Option<f64>, max: Option<f64>, d: &'static str) -> Var<vr::Real> {
+    real(name, C::Parameter, V::Fixed, Some(start), unit, min, max, d, &[])
+}
+
+/// A continuous output depending directly on the Real inputs `dep`.
+fn out(name: &'static str, unit: &'static str, d: &'static str, dep: &[vr::Real]) -> Var<vr::Real> {
+    real(name, C::Output, V::Continuous, None, unit, None, None, d, dep)
+}
+
 fn build() -> (Description, Vrs) {
-    let p = MuscleParams::default();
-    let par = |name, start: f64, unit, min: Option<f64>, max: Option<f64>, d| {
-        real(name, C::Parameter, V::Fixed, Some(start), unit, min, max, d, &[])
-    };
-    let out = |name, unit, d, dep: &[vr::Real]| real(name, C::Output, V::Continuous, None, unit, None, None, d, dep);
-    let l_mt0 = p.l0 * p.alpha0.cos() + p.l_ts;
-    let th = Thelen2003Constants::default();
-    let os = OpenSimParams::new(CurveSet::Thelen2003);
     let mut t = TableBuilder::default();
-    let u = t.add(real(
-        "u",
-        C::Input,
-        V::Continuous,
-        Some(0.0),
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Neural excitation u (chapter 2.1), in [0, 1]; held over a step, or linear with its derivative (clamped to [0, 1])",
-        &[],
-    ));
-    let l_mt = t.add(real(
-        "l_mt",
-        C::Input,
-        V::Continuous,
-        Some(l_mt0),
-        "m",
-        Some(0.0),
-        None,
-        "Musculotendon path length l_mt; extrapolated over a step with v_mt (and v_mt's derivative, if set); \
-         its derivative, if set, is the path speed in place of v_mt",
-        &[],
-    ));
-    let v_mt = t.add(real(
-        "v_mt",
-        C::Input,
-        V::Continuous,
-        Some(0.0),
-        "m/s",
-        None,
-        None,
-        "Musculotendon path speed dl_mt/dt, lengthening positive; its derivative, if set, is the path acceleration",
-        &[],
-    ));
-    let f0 = t.add(par("F0", p.f0, "N", Some(0.0), None, "Maximal isometric active fibre force F0"));
-    let l0 = t.add(par("l0", p.l0, "m", Some(0.0), None, "Optimal fibre length l0"));
-    let alpha0 =
-        t.add(par("alpha0", p.alpha0, "rad", Some(0.0), Some(1.5), "Pennation angle at l_m = l0 (constant width l_w = l0 sin alpha0)"));
-    let l_ts = t.add(par("l_ts", p.l_ts, "m", Some(0.0), None, "Tendon slack length l_ts"));
-    let tau_c = t.add(par(
-        "tau_c",
-        p.tau_c,
-        "s",
-        Some(0.0),
-        None,
-        "Time scale tau_c: maximum shortening speed v0 = l0/tau_c (chapter: 0.1 s); the OpenSim sets' max_contraction_velocity \
-         is 1/tau_c in l0/s (their default 10 l0/s)",
-    ));
-    let tau_act =
-        t.add(par("tau_act", p.tau_act, "s", Some(0.0), None, "Activation time constant tau_act (chapter 2.1; curves = chapter only)"));
-    let beta = t.add(par(
-        "beta",
-        p.beta,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Ratio of activation to deactivation rate beta, 0 < beta < 1 (chapter 2.1; curves = chapter only)",
-    ));
-    let mass = t.add(par(
-        "mass",
-        p.mass,
-        "kg",
-        Some(0.0),
-        None,
-        "Muscle mass M_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 1060 kg/m3 x PCSA (F0 / 0.3 MPa) x l0",
-    ));
-    let b_m = t.add(par(
-        "B_m",
-        p.b_m,
-        "N.s/m",
-        Some(0.0),
-        None,
-        "Passive fibre viscosity B_m (contraction = with_mass only, so curves = chapter only); default for the default muscle: 0.1 F0/v0 (Millard et al. 2013)",
-    ));
-    let a_min = t.add(par(
-        "a_min",
-        p.a_min,
-        "1",
-        Some(0.0),
-        Some(0.5),
-        "Activation floor: the contractile element sees max(a, a_min) (curves = chapter only; the OpenSim sets use minimum_activation). \
-         The massless model needs it (f_v^-1 divides by a: > 0 there); the with-mass model applies it too, so that both \
-         contraction models are the same muscle (a = 0 gives a_min F0 f_l f_v of active force in both); 0 drops it there",
-    ));
-    let a_start = t.add(par(
-        "a_start",
-        0.0,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Activation at the start time; the initial fibre/tendon state is the static equilibrium for it and the start inputs",
-    ));
-    let hill_a = t.add(par(
-        "hill_A",
-        0.25,
-        "1",
-        Some(1e-3),
-        Some(10.0),
-        "Hill's a/F0 of the hyperbola (curves = chapter, force_velocity = hill only; Hill 1938, Zajac 1989: 0.25)",
-    ));
-    let f_v_max = t.add(par(
-        "f_v_max",
-        1.8,
-        "1",
-        Some(1.0),
-        Some(3.0),
-        "Eccentric force limit over F0 (curves = chapter, force_velocity = hill only; chapter: about 1.8)",
-    ));
-    let rtol = t.add(par("rtol", p.rtol, "1", Some(1e-12), Some(1e-2), "Relative tolerance of the step integrator"));
-    // Outputs computed from the fibre geometry depend directly on the path length input.
-    let on_l_mt = [l_mt];
-    let f_t = t.add(out("F_t", "N", "Tendon force F_t", &on_l_mt));
-    let a = t.add(out("a", "1", "Activation a", &[]));
-    let l_m = t.add(out("l_m", "m", "Fibre length l_m", &on_l_mt));
-    let v_m = t.add(out("v_m", "m/s", "Fibre velocity dl_m/dt, lengthening positive", &on_l_mt));
-    let alpha = t.add(out("alpha", "rad", "Pennation angle alpha", &on_l_mt));
-    let eps_t = t.add(out("eps_t", "1", "Tendon strain (l_t - l_ts)/l_ts", &on_l_mt));
-    let f_t_norm = t.add(out("F_t_norm", "1", "Normalised tendon force F_t/F0", &on_l_mt));
-    let f_act = t.add(out(
-        "F_act",
-        "N",
-        "Active fibre force a F0 f_l f_v; curves = chapter: F0 max(a, a_min) max(f_l, 0.1) f_v in both contraction models",
-        &on_l_mt,
-    ));
-    let f_pas = t.add(out(
-        "F_pas",
-        "N",
-        "Passive fibre force F_pe (plus B_m v_m with mass). curves = chapter: the chapter's exponential-linear form (2.1.1) \
-         fitted to the SIMM passive data, slack 1.1345 l0, k_e 7.1384, k_l 0.21585 F0/l0, linear from 1.6461 l0 (not the \
-         SIMM spline); the OpenSim sets: their class's passive curve",
-        &on_l_mt,
-    ));
-    let active_force_length = t.add(Var::choice::<ActiveForceLengthChoice>(
-        "active_force_length",
-        C::Parameter,
-        V::Fixed,
-        Some(ActiveForceLength::Spline),
-        "Active force-length curve f_l (curves = chapter only)",
-    ));
-    let force_velocity = t.add(Var::choice::<ForceVelocityChoice>(
-        "force_velocity",
-        C::Parameter,
-        V::Fixed,
-        Some(ForceVelocityChoice::Spline),
-        "Force-velocity curve f_v (curves = chapter only)",
-    ));
-    let contraction = t.add(Var::choice::<ContractionChoice>(
-        "contraction",
-        C::Parameter,
-        V::Fixed,
-        Some(Contraction::Massless),
-        "Contraction model (the OpenSim sets are massless only)",
-    ));
-    let curves = t.add(Var::choice::<Curves>(
-        "curves",
-        C::Parameter,
-        V::Fixed,
-        Some(Curves::Chapter),
-        "Curve set: the chapter's model, or an OpenSim 4.6 muscle's curves, pennation, activation dynamics and initial \
-         equilibrium (states activation and fibre length)",
-    ));
-    let fmax_tendon_strain = t.add(par(
-        "FmaxTendonStrain",
-        th.fmax_tendon_strain,
-        "1",
-        Some(1e-3),
-        Some(0.5),
-        "Thelen2003Muscle FmaxTendonStrain: tendon strain at F0 (curves = thelen2003 only; OpenSim: 0.04)",
-    ));
-    let fmax_muscle_strain = t.add(par(
-        "FmaxMuscleStrain",
-        th.fmax_muscle_strain,
-        "1",
-        Some(1e-2),
-        Some(5.0),
-        "Thelen2003Muscle FmaxMuscleStrain: passive fibre strain at F0 (curves = thelen2003 only; OpenSim: 0.6)",
-    ));
-    let kshape_active = t.add(par(
-        "KshapeActive",
-        th.kshape_active,
-        "1",
-        Some(1e-2),
-        Some(10.0),
-        "Thelen2003Muscle KshapeActive: width of the Gaussian active force-length curve exp(-(l_m/l0 - 1)^2/KshapeActive) \
-         (curves = thelen2003 only; OpenSim: 0.45)",
-    ));
-    let kshape_passive = t.add(par(
-        "KshapePassive",
-        th.kshape_passive,
-        "1",
-        Some(1e-2),
-        Some(100.0),
-        "Thelen2003Muscle KshapePassive: exponential shape of the passive force-length curve (curves = thelen2003 only; OpenSim: 5)",
-    ));
-    let af = t.add(par(
-        "Af",
-        th.af,
-        "1",
-        Some(1e-3),
-        Some(10.0),
-        "Thelen2003Muscle Af: force-velocity shape factor (curves = thelen2003 only; OpenSim: 0.25)",
-    ));
-    let flen = t.add(par(
-        "Flen",
-        th.flen,
-        "1",
-        Some(1.0),
-        Some(3.0),
-        "Thelen2003Muscle Flen: eccentric force limit over a f_l F0, > 1 (curves = thelen2003 only; OpenSim: 1.4)",
-    ));
-    let fv_linear_extrap_threshold = t.add(par(
-        "fv_linear_extrap_threshold",
-        th.fv_linear_extrap_threshold,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Thelen2003Muscle fv_linear_extrap_threshold: fraction of Flen beyond which the force-velocity inverse is extended \
-         linearly, in (1/Flen, 1) (curves = thelen2003 only; OpenSim: 0.95)",
-    ));
-    let activation_time_constant = t.add(par(
-        "activation_time_constant",
-        0.0,
-        "s",
-        Some(0.0),
-        Some(10.0),
-        "OpenSim activation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.015 s, millard2012: \
-         0.010 s, degroote2016: 0.015 s). \
-         curves = chapter ignores it (it uses tau_act, beta)",
-    ));
-    let deactivation_time_constant = t.add(par(
-        "deactivation_time_constant",
-        0.0,
-        "s",
-        Some(0.0),
-        Some(10.0),
-        "OpenSim deactivation_time_constant; 0 (the start value) = the selected set's default (thelen2003: 0.050 s, \
-         millard2012: 0.040 s, degroote2016: 0.060 s). \
-         curves = chapter ignores it (it uses tau_act, beta)",
-    ));
-    let minimum_activation = t.add(par(
-        "minimum_activation",
-        os.minimum_activation,
-        "1",
-        Some(0.0),
-        Some(0.99),
-        "OpenSim minimum_activation: the fibre sees max(a, minimum_activation), and an excitation below it is raised to it \
-         (OpenSim requires min_control >= minimum_activation); thelen2003 and undamped millard2012 need >= 0.01 \
-         (OpenSim: 0.01 for both). degroote2016: the fibre sees max(a, minimum_activation), the excitation is \
-         not raised (OpenSim's DeGrooteFregly2016Muscle has no minimum and divides by a). \
-         curves = chapter ignores it (it uses a_min)",
-    ));
-    let maximum_pennation_angle = t.add(par(
-        "maximum_pennation_angle",
-        os.maximum_pennation_angle,
-        "rad",
-        Some(0.0),
-        Some(std::f64::consts::FRAC_PI_2),
-        "OpenSim maximum_pennation_angle, between alpha0 and pi/2: the shortest fibre is l0 sin(alpha0)/sin of it \
-         (OpenSim: acos(0.1)); degroote2016 (OpenSim's has no maximum) ends the run with a discard beyond it. \
-         curves = chapter ignores it (its maximum is acos(0.1) too)",
-    ));
-    let starts = millard_starts();
-    let millard = std::array::from_fn(|k| {
-        let (name, min, max, what) = MILLARD[k];
-        let d = format!("Millard2012EquilibriumMuscle {name}: {what} (curves = millard2012 only)");
-        t.add(Var::real(name, C::Parameter, V::Fixed, Some(starts[k]), "1", d).range(Some(min), Some(max)))
-    });
-    let g = DeGroote2016Constants::default();
-    // In the order of DeGroote2016Constants's fields (opensim_params_from).
-    let degroote = [
-        (
-            "active_force_width_scale",
-            g.active_force_width_scale,
-            1.0,
-            10.0,
-            "widens the active force-length curve about l0, >= 1 (OpenSim: 1)",
-        ),
-        ("passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, 1e-2, 5.0, "(OpenSim: 0.6)"),
-        ("tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, 1e-3, 0.5, "(OpenSim: 0.049)"),
-        (
-            "activation_dynamics_smoothing",
-            g.activation_dynamics_smoothing,
-            1e-3,
-            1e3,
-            "steepness of the tanh switch between the activation and deactivation time constants (OpenSim: 0.1, the published \
-             model's; OpenSim recommends 10)",
-        ),
-    ]
-    .map(|(name, start, min, max, what)| {
-        let d = format!("DeGrooteFregly2016Muscle {name}: {what} (curves = degroote2016 only)");
-        t.add(Var::real(name, C::Parameter, V::Fixed, Some(start), "1", d).range(Some(min), Some(max)))
-    });
+    let (th, os, g) = (Thelen2003Constants::default(), OpenSimParams::new(CurveSet::Thelen2003), DeGroote2016Constants::default());
+    let vrs = Vrs::declare(&mut t, &MuscleParams::default(), &th, &os, &g);
     let d = Description {
         model_name: "Musculotendon",
         model_identifier: "Musculotendon",
@@ -553,43 +537,6 @@ fn build() -> (Description, Vrs) {
         enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: Default::default(),
-    };
-    let vrs = Vrs {
-        u,
-        l_mt,
-        v_mt,
-        f0,
-        l0,
-        alpha0,
-        l_ts,
-        tau_c,
-        tau_act,
-        beta,
-        mass,
-        b_m,
-        a_min,
-        a_start,
-        hill_a,
-        f_v_max,
-        rtol,
-        outputs: [f_t, a, l_m, v_m, alpha, eps_t, f_t_norm, f_act, f_pas],
-        active_force_length,
-        force_velocity,
-        contraction,
-        curves,
-        fmax_tendon_strain,
-        fmax_muscle_strain,
-        kshape_active,
-        kshape_passive,
-        af,
-        flen,
-        fv_linear_extrap_threshold,
-        activation_time_constant,
-        deactivation_time_constant,
-        minimum_activation,
-        maximum_pennation_angle,
-        millard,
-        degroote,
     };
     (d, vrs)
 }
@@ -800,20 +747,19 @@ fn failure(e: MuscleError) -> Failure {
     }
 }
 
-/// The outputs of a state, checked finite, ready to be written (so a failure writes nothing).
-fn outputs_of(m: &Physics, s: &MuscleState, inputs: &MuscleInputs) -> Result<[f64; 9], Failure> {
-    let o = m.outputs(s, inputs).map_err(failure)?;
-    let out = [o.f_t, o.a, o.l_m, o.v_m, o.alpha, o.tendon_strain, o.f_t_norm, o.f_active, o.f_passive];
-    if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-        let name = description().find(Space::Real, vrs().outputs[k].vr()).map(|v| v.name.as_ref()).unwrap_or("?");
-        return Err(Failure::Discard(format!("output {} is not finite ({})", name, out[k])));
+/// The outputs of a state with their handles, checked finite, ready to be written (so a failure writes nothing).
+fn outputs_of(m: &Physics, s: &MuscleState, inputs: &MuscleInputs) -> Result<[(vr::Real, f64); 9], Failure> {
+    let out = vrs().outputs.with(&m.outputs(s, inputs).map_err(failure)?);
+    if let Some(&(h, x)) = out.iter().find(|(_, x)| !x.is_finite()) {
+        let name = description().find(Space::Real, h.vr()).map(|v| v.name.as_ref()).unwrap_or("?");
+        return Err(Failure::Discard(format!("output {} is not finite ({})", name, x)));
     }
     Ok(out)
 }
 
-fn write(v: &mut Values, out: &[f64; 9]) {
-    for (&k, &x) in vrs().outputs.iter().zip(out) {
-        v[k] = x;
+fn write(v: &mut Values, out: &[(vr::Real, f64); 9]) {
+    for &(h, x) in out {
+        v[h] = x;
     }
 }
 
@@ -908,9 +854,9 @@ impl Model for MuscleFmu {
         let f0 = m.f0();
         let with_mass = m.with_mass();
         // The outputs at +-FD_TAU along the state derivative, the path moving as over the step.
-        let mut fd: Option<[f64; 9]> = None;
-        let along = || -> Result<[f64; 9], Failure> {
-            let at = |tau: f64| -> Result<[f64; 9], Failure> {
+        let mut fd: Option<[(vr::Real, f64); 9]> = None;
+        let along = || -> Result<[(vr::Real, f64); 9], Failure> {
+            let at = |tau: f64| -> Result<[(vr::Real, f64); 9], Failure> {
                 let i = now.at(&rates, tau);
                 let st = MuscleState {
                     a: (s.a + tau * d.da).clamp(0.0, 1.0),
@@ -924,28 +870,29 @@ impl Model for MuscleFmu {
             let (hi, lo) = (at(FD_TAU)?, at(-FD_TAU)?);
             let (hi2, lo2) = (at(0.5 * FD_TAU)?, at(-0.5 * FD_TAU)?);
             Ok(std::array::from_fn(|k| {
-                let (d1, d2) = ((hi[k] - lo[k]) / (2.0 * FD_TAU), (hi2[k] - lo2[k]) / FD_TAU);
-                (4.0 * d2 - d1) / 3.0
+                let (d1, d2) = ((hi[k].1 - lo[k].1) / (2.0 * FD_TAU), (hi2[k].1 - lo2[k].1) / FD_TAU);
+                (hi[k].0, (4.0 * d2 - d1) / 3.0)
             }))
         };
-        let outputs = &vrs().outputs;
-        for (o, &(vr, _order)) in out.iter_mut().zip(requests) {
+        let o = &vrs().outputs;
+        for (x, &(vr, _order)) in out.iter_mut().zip(requests) {
             // (the layer passes Real outputs only)
-            let Some(k) = outputs.iter().position(|h| h.vr() == vr) else {
+            if description().find(Space::Real, vr).map(|v| v.causality) != Some(C::Output) {
                 return Err(Failure::Error(format!("value reference {vr} is not an output")));
-            };
-            *o = match k {
-                F_T => d.df_t,
-                F_T_NORM => d.df_t / f0,
-                A => d.da,
-                L_M => d.dl_m,
-                V_M if with_mass => d.dv_m,
+            }
+            *x = match vr {
+                _ if vr == o.f_t.vr() => d.df_t,
+                _ if vr == o.f_t_norm.vr() => d.df_t / f0,
+                _ if vr == o.a.vr() => d.da,
+                _ if vr == o.l_m.vr() => d.dl_m,
+                _ if vr == o.v_m.vr() && with_mass => d.dv_m,
                 _ => {
                     let diff = match fd {
                         Some(x) => x,
                         None => *fd.insert(along()?),
                     };
-                    diff[k]
+                    let dx = diff.iter().find(|(h, _)| h.vr() == vr).map(|&(_, dx)| dx);
+                    dx.ok_or_else(|| Failure::Error(format!("output {vr} has no value (Outputs::with leaves it out)")))?
                 }
             };
         }
@@ -978,9 +925,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_outputs_are_in_the_order_outputs_of_gives_them() {
-        let names = vrs().outputs.map(|h| description().find(Space::Real, h.vr()).unwrap().name.to_string());
-        assert_eq!(names, ["F_t", "a", "l_m", "v_m", "alpha", "eps_t", "F_t_norm", "F_act", "F_pas"]);
+    fn every_real_output_is_paired_with_a_value_once() {
+        let v = Values::from_start(description());
+        let (m, i) = (physics_from(&v).unwrap(), inputs_from(&v));
+        let o = m.outputs(&m.equilibrium(0.0, &i).unwrap(), &i).unwrap();
+        let mut paired: Vec<u32> = vrs().outputs.with(&o).map(|(h, _)| h.vr()).to_vec();
+        paired.sort();
+        let outputs: Vec<u32> = description().variables.iter().filter(|v| v.causality == C::Output).map(|v| v.vr).collect();
+        assert_eq!(paired, outputs);
         assert_eq!(description().by_name("contraction").unwrap().vr, vrs().contraction.vr());
+        assert_eq!(description().by_name("F_t_norm").unwrap().vr, vrs().outputs.f_t_norm.vr());
     }
 }
