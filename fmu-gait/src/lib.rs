@@ -58,65 +58,59 @@ fmi2_export::choice! {
     }
 }
 
-/// Value references by meaning.
-pub struct Vrs {
-    pub f_t: [vr::Real; N_MUSCLES],
-    pub excitation: [vr::Real; N_MUSCLES],
-    pub muscles: vr::Choice<MuscleForces>,
-    pub swing_ankle_passive: vr::Choice<SwingAnkleChoice>,
-    pub rtol: vr::Real,
-    /// Per actuator: F0, l0, alpha0, l_ts (calculated parameters, to configure muscle FMUs).
-    pub actuator: [[vr::Real; 4]; N_MUSCLES],
-    pub q_start: [vr::Real; NQ],
-    pub u_start: [vr::Real; NQ],
-    pub q: [vr::Real; NQ],
-    pub u: [vr::Real; NQ],
-    pub joint: [vr::Real; 7],
-    pub z_heel: [vr::Real; 2],
-    pub grf_st: [vr::Real; 3],
-    pub grf_sw: [vr::Real; 3],
-    pub l_mt: [vr::Real; N_MUSCLES],
-    pub v_mt: [vr::Real; N_MUSCLES],
-    pub f_t_norm: [vr::Real; N_MUSCLES],
-    pub tibia_f_knee: [vr::Real; 3],
-    pub tibia_m_knee: [vr::Real; 3],
-    pub tibia_f_ankle: [vr::Real; 3],
-    pub tibia_m_ankle: [vr::Real; 3],
-    pub tibia_muscle_f: [[vr::Real; 3]; N_TIBIA_MUSCLES],
-    pub tibia_muscle_r: [[vr::Real; 3]; N_TIBIA_MUSCLES],
-    pub tibia_r: [[vr::Real; 3]; 3],
-    /// The tibia's joint loads as contact (muscles as forces) and as net joint moments
-    /// (biomech::gait::model::TibiaLoads): F_knee, M_knee, F_ankle, M_ankle; the net forces are tibia_F_*.
-    pub tibia_contact: [[vr::Real; 3]; 4],
-    pub tibia_net_m: [[vr::Real; 3]; 2],
-    pub q_ref: [vr::Real; NQ],
-    pub u_ref: [vr::Real; NQ],
-    pub cycle_percent: vr::Real,
-    pub z_heel_ref: [vr::Real; 2],
-    pub l_m: [vr::Real; N_MUSCLES],
-    pub l_m_norm: [vr::Real; N_MUSCLES],
-    pub activation: [vr::Real; N_MUSCLES],
+fn out(name: String, unit: &'static str, d: String) -> Var<vr::Real> {
+    Var::real(name, C::Output, V::Continuous, None, unit, d)
 }
 
-fn build() -> (Description, Vrs) {
-    // The default model, for the calculated parameters' descriptions and start values.
-    let gm = &GaitModel::new().expect("the gait model's built-in parameters are valid");
-    let x0 = reference::start_state();
-    let mut t = TableBuilder::default();
-    let f_t = MUSCLES.map(|m| {
-        t.add(Var::real(
-            format!("F_t_{m}"),
-            C::Input,
-            V::Continuous,
-            Some(0.0),
-            "N",
-            format!(
-                "Tendon force of {m} (muscles = external): finite and >= 0; held over a step, or linear with its derivative (kept >= 0)"
-            ),
-        ))
-    });
-    let excitation = MUSCLES.map(|m| {
-        t.add(
+fn calc(name: String, unit: &'static str, d: String) -> Var<vr::Real> {
+    Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d)
+}
+
+/// A vector output in the tibia frame, `tibia_<what>_<axis>`, depending directly on the tendon forces `f_t`.
+fn tib(what: &str, unit: &'static str, d: &str, f_t: &[vr::Real]) -> [Var<vr::Real>; 3] {
+    AXES.map(|ax| out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(f_t))
+}
+
+/// A ground reaction force output, `grf_<leg>_<axis>`, depending directly on the tendon forces `f_t`.
+fn grf(leg: &str, d: &str, f_t: &[vr::Real]) -> [Var<vr::Real>; 3] {
+    ["x", "y", "z"].map(|ax| out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(f_t))
+}
+
+fmi2_export::variables! {
+    /// One attached muscle's force on the stance tibia and its attachment point (slot `k`, from 0, of
+    /// muscle `who`), in table order.
+    pub struct TibiaMuscle(k: usize, who: &str, f_t: &[vr::Real]) {
+        pub force: [vr::Real; 3] = AXES.map(|ax| {
+            out(
+                format!("tibia_muscle[{}].F_{ax}", k + 1),
+                "N",
+                format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1),
+            )
+            .depends(f_t)
+        }),
+        pub point: [vr::Real; 3] = AXES.map(|ax| {
+            let d = format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1);
+            out(format!("tibia_muscle[{}].r_{ax}", k + 1), "m", d)
+        }),
+    }
+
+    /// The variable table, declared once: value references by meaning, in table order, with their variables
+    /// (calculated parameters' descriptions and start values from the default model `gm` and the reference's
+    /// start state `x0`).
+    pub struct Vrs(gm: &GaitModel, x0: &[f64; NX]) {
+        pub f_t: [vr::Real; N_MUSCLES] = MUSCLES.map(|m| {
+            Var::real(
+                format!("F_t_{m}"),
+                C::Input,
+                V::Continuous,
+                Some(0.0),
+                "N",
+                format!(
+                    "Tendon force of {m} (muscles = external): finite and >= 0; held over a step, or linear with its derivative (kept >= 0)"
+                ),
+            )
+        }),
+        pub excitation: [vr::Real; N_MUSCLES] = MUSCLES.map(|m| {
             Var::real(
                 format!("u_{m}"),
                 C::Input,
@@ -124,158 +118,218 @@ fn build() -> (Description, Vrs) {
                 Some(0.0),
                 "1",
                 format!(
-                    "Neural excitation of {m} (muscles = internal); held over a step, or linear with its derivative (clamped to [0, 1])"
+                    "Neural excitation of {m} (muscles = internal); held over a step, or linear with its derivative (clamped to \
+                     [0, 1])"
                 ),
             )
-            .range(Some(0.0), Some(1.0)),
-        )
-    });
-    let muscles = t.add(Var::choice::<MuscleForces>(
-        "muscles",
-        C::Parameter,
-        V::Fixed,
-        Some(MuscleForces::External),
-        "Where the muscle forces come from",
-    ));
-    let swing_ankle_passive = t.add(Var::choice::<SwingAnkleChoice>(
-        "swing_ankle_passive",
-        C::Parameter,
-        V::Fixed,
-        Some(SwingAnklePassive::RienerEdrich1999),
-        "The passive moment at the swing ankle, whose leg has no plantarflexor",
-    ));
-    let rtol = t.add(Var::real("rtol", C::Parameter, V::Fixed, Some(gm.ode.rtol), "1", "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the integrator's step").range(Some(1e-12), Some(1e-2)));
-    // The actuators' scale parameters, so a master can set up ten Musculotendon FMUs to match.
-    let actuator = MUSCLES.enumerate_map(|k, m| {
-        let (g, f) = (&gm.geometry[k], &gm.length_fits[k]);
-        let calc = |name: String, unit: &'static str, d: String| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
-        [
-            t.add(calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source))),
-            t.add(calc(format!("l0_{m}"), "m", format!("Optimal fibre length l0 of {m} (source table: {} m; scaled only if the path excursion along the reference needs it)", f.l0_source))),
-            t.add(calc(format!("alpha0_{m}"), "rad", format!("Pennation angle alpha0 of {m}"))),
-            t.add(calc(format!("l_ts_{m}"), "m", format!("Tendon slack length l_ts of {m}, fitted to this skeleton: fibre range along the reference (14-62 %) centred on l0 at 0.25 F0 (source table: {} m)", f.l_ts_source))),
-        ]
-    });
-    let q_start: [vr::Real; NQ] = std::array::from_fn(|i| {
-        t.add(Var::real(format!("q_start[{}]", i + 1), C::Parameter, V::Fixed, Some(x0[i]), "rad", format!("Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier series, at 14 % of the cycle)", i + 1)))
-    });
-    let u_start: [vr::Real; NQ] = std::array::from_fn(|i| {
-        t.add(Var::real(
-            format!("qd_start[{}]", i + 1),
+            .range(Some(0.0), Some(1.0))
+        }),
+        pub muscles: vr::Choice<MuscleForces> =
+            Var::choice("muscles", C::Parameter, V::Fixed, Some(MuscleForces::External), "Where the muscle forces come from"),
+        pub swing_ankle_passive: vr::Choice<SwingAnkleChoice> = Var::choice(
+            "swing_ankle_passive",
             C::Parameter,
             V::Fixed,
-            Some(x0[NQ + i]),
-            "rad/s",
-            format!("Generalized speed dq{}/dt at the start", i + 1),
-        ))
-    });
-    let out = |name: String, unit: &'static str, d: String| Var::real(name, C::Output, V::Continuous, None, unit, d);
-    let q: [vr::Real; NQ] = std::array::from_fn(|i| {
-        t.add(out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1)))
-    });
-    let u: [vr::Real; NQ] =
-        std::array::from_fn(|i| t.add(out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))));
-    let joint = JOINTS.map(|j| t.add(out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))));
-    let z_heel = [
-        t.add(out("z_heel_st".into(), "m", "Height of the stance heel above the ground".into())),
-        t.add(out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into())),
-    ];
-    let grf = |t: &mut TableBuilder, leg: &str, d: &str| -> [vr::Real; 3] {
-        ["x", "y", "z"].map(|ax| t.add(out(format!("grf_{leg}_{ax}"), "N", format!("{d}, {ax} (x forward, y left, z up)")).depends(&f_t)))
-    };
-    let grf_st = grf(&mut t, "st", "Ground reaction force on the stance foot (toe pin and heel spring)");
-    let grf_sw = grf(&mut t, "sw", "Ground reaction force on the swing foot (heel spring and friction)");
-    let l_mt = MUSCLES.map(|m| t.add(out(format!("l_mt_{m}"), "m", format!("Musculotendon path length of {m}"))));
-    let v_mt = MUSCLES.map(|m| t.add(out(format!("v_mt_{m}"), "m/s", format!("Musculotendon path speed of {m} (lengthening positive)"))));
-    let f_t_norm = MUSCLES.enumerate_map(|k, m| {
-        t.add(
-            out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0))
-                .depends(&f_t),
+            Some(SwingAnklePassive::RienerEdrich1999),
+            "The passive moment at the swing ankle, whose leg has no plantarflexor",
+        ),
+        pub rtol: vr::Real = Var::real(
+            "rtol",
+            C::Parameter,
+            V::Fixed,
+            Some(gm.ode.rtol),
+            "1",
+            "Relative tolerance of the step integrator (Dormand-Prince 5(4), steps within each communication step); the absolute \
+             tolerance is 0.01 rtol (rad, rad/s, N). Above ~1e-5 a 1 ms communication step, not the tolerance, bounds the \
+             integrator's step",
         )
-    });
-    let tib = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [vr::Real; 3] {
-        AXES.map(|ax| t.add(out(format!("tibia_{what}_{ax}"), unit, format!("{d}, {ax} component in the tibia frame")).depends(&f_t)))
-    };
-    let tibia_f_knee = tib(&mut t, "F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre");
-    let tibia_m_knee = tib(
-        &mut t,
-        "M_knee",
-        "N.m",
-        "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
-    );
-    let tibia_f_ankle = tib(&mut t, "F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre");
-    let tibia_m_ankle = tib(
-        &mut t,
-        "M_ankle",
-        "N.m",
-        "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
-    );
-    let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
-    let tibia_muscle: [_; N_TIBIA_MUSCLES] = std::array::from_fn(|k| {
-        let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
-        let force = AXES.map(|ax| {
-            t.add(
-                out(
-                    format!("tibia_muscle[{}].F_{ax}", k + 1),
-                    "N",
-                    format!("Force on the stance tibia of attached muscle {} {who}, {ax} component", k + 1),
-                )
-                .depends(&f_t),
+        .range(Some(1e-12), Some(1e-2)),
+        /// Per actuator: F0, l0, alpha0, l_ts (calculated parameters, so a master can set up ten
+        /// Musculotendon FMUs to match).
+        pub actuator: [[vr::Real; 4]; N_MUSCLES] = MUSCLES.enumerate_map(|k, m| {
+            let (g, f) = (&gm.geometry[k], &gm.length_fits[k]);
+            [
+                calc(format!("F0_{m}"), "N", format!("Maximal isometric force F0 of {m} ({})", g.source)),
+                calc(
+                    format!("l0_{m}"),
+                    "m",
+                    format!(
+                        "Optimal fibre length l0 of {m} (source table: {} m; scaled only if the path excursion along the reference \
+                         needs it)",
+                        f.l0_source
+                    ),
+                ),
+                calc(format!("alpha0_{m}"), "rad", format!("Pennation angle alpha0 of {m}")),
+                calc(
+                    format!("l_ts_{m}"),
+                    "m",
+                    format!(
+                        "Tendon slack length l_ts of {m}, fitted to this skeleton: fibre range along the reference (14-62 %) centred \
+                         on l0 at 0.25 F0 (source table: {} m)",
+                        f.l_ts_source
+                    ),
+                ),
+            ]
+        }),
+        pub q_start: [vr::Real; NQ] = std::array::from_fn(|i| {
+            Var::real(
+                format!("q_start[{}]", i + 1),
+                C::Parameter,
+                V::Fixed,
+                Some(x0[i]),
+                "rad",
+                format!(
+                    "Generalized coordinate q{} at the start (default: the reference motion, OpenSim subject01 IK as a Fourier \
+                     series, at 14 % of the cycle)",
+                    i + 1
+                ),
             )
-        });
-        let point = AXES.map(|ax| {
-            t.add(out(
-                format!("tibia_muscle[{}].r_{ax}", k + 1),
-                "m",
-                format!("Attachment point of muscle {} {who} in the tibia frame, {ax}", k + 1),
-            ))
-        });
-        (force, point)
-    });
-    let (tibia_muscle_f, tibia_muscle_r) = (tibia_muscle.map(|m| m.0), tibia_muscle.map(|m| m.1));
-    let tibia_r: [[vr::Real; 3]; 3] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            t.add(out(
-                format!("tibia_R[{},{}]", i + 1, j + 1),
-                "1",
-                format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]),
-            ))
-        })
-    });
-    let tibia_contact = [
-        ("contact_F_knee", "N", "Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on the foot"),
-        ("contact_M_knee", "N.m", "Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model's couple beyond the muscle forces, the hinge's off-axis moment"),
-        ("contact_F_ankle", "N", "Ankle joint contact force on the stance tibia: the reaction force plus the muscles' pull on the foot"),
-        ("contact_M_ankle", "N.m", "Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge's off-axis moment"),
-    ]
-    .map(|(w, u, d)| tib(&mut t, w, u, d));
-    let tibia_net_m = [
-        ("net_M_knee", "Knee net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with tibia_F_knee)"),
-        ("net_M_ankle", "Ankle net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with tibia_F_ankle)"),
-    ]
-    .map(|(w, d)| tib(&mut t, w, "N.m", d));
-    // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
-    let q_ref: [vr::Real; NQ] = std::array::from_fn(|i| {
-        t.add(out(
-            format!("q_ref[{}]", i + 1),
-            "rad",
-            format!(
-                "Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; biomech/src/gait/reference.rs)",
-                i + 1
+        }),
+        pub u_start: [vr::Real; NQ] = std::array::from_fn(|i| {
+            Var::real(
+                format!("qd_start[{}]", i + 1),
+                C::Parameter,
+                V::Fixed,
+                Some(x0[NQ + i]),
+                "rad/s",
+                format!("Generalized speed dq{}/dt at the start", i + 1),
+            )
+        }),
+        pub q: [vr::Real; NQ] = std::array::from_fn(|i| {
+            out(format!("q[{}]", i + 1), "rad", format!("Generalized coordinate q{} (chapter Figure 8; see the documentation)", i + 1))
+        }),
+        pub u: [vr::Real; NQ] =
+            std::array::from_fn(|i| out(format!("qd[{}]", i + 1), "rad/s", format!("Generalized speed dq{}/dt", i + 1))),
+        pub joint: [vr::Real; 7] =
+            JOINTS.map(|j| out(j.to_string(), "rad", format!("Joint angle {j} (Figure 11; flexion and dorsiflexion positive)"))),
+        pub z_heel: [vr::Real; 2] = [
+            out("z_heel_st".into(), "m", "Height of the stance heel above the ground".into()),
+            out("z_heel_sw".into(), "m", "Height of the swing heel above the ground".into()),
+        ],
+        pub grf_st: [vr::Real; 3] = grf("st", "Ground reaction force on the stance foot (toe pin and heel spring)", &f_t),
+        pub grf_sw: [vr::Real; 3] = grf("sw", "Ground reaction force on the swing foot (heel spring and friction)", &f_t),
+        pub l_mt: [vr::Real; N_MUSCLES] = MUSCLES.map(|m| out(format!("l_mt_{m}"), "m", format!("Musculotendon path length of {m}"))),
+        pub v_mt: [vr::Real; N_MUSCLES] =
+            MUSCLES.map(|m| out(format!("v_mt_{m}"), "m/s", format!("Musculotendon path speed of {m} (lengthening positive)"))),
+        pub f_t_norm: [vr::Real; N_MUSCLES] = MUSCLES.enumerate_map(|k, m| {
+            out(format!("F_t_norm_{m}"), "1", format!("Normalised tendon force F_t/F0 of {m} (F0 = {} N)", gm.geometry[k].f0)).depends(&f_t)
+        }),
+        pub tibia_f_knee: [vr::Real; 3] = tib("F_knee", "N", "Knee joint reaction force on the stance tibia at the knee centre", &f_t),
+        pub tibia_m_knee: [vr::Real; 3] = tib(
+            "M_knee",
+            "N.m",
+            "Knee joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
+            &f_t,
+        ),
+        pub tibia_f_ankle: [vr::Real; 3] = tib("F_ankle", "N", "Ankle joint reaction force on the stance tibia at the ankle centre", &f_t),
+        pub tibia_m_ankle: [vr::Real; 3] = tib(
+            "M_ankle",
+            "N.m",
+            "Ankle joint moment on the stance tibia (the passive ligament moment; muscles act through their forces): the chapter's reading",
+            &f_t,
+        ),
+        /// The attached muscles (slots past the model's attachments are unused: zero force, a point on the axis).
+        pub tibia_muscle: [TibiaMuscle; N_TIBIA_MUSCLES] = fmi2_export::family(|t| {
+            let names: Vec<&str> = gm.tibia_attachments.iter().map(|a| MUSCLES[a.muscle]).collect();
+            std::array::from_fn(|k| {
+                let who = names.get(k).map(|n| format!("({n})")).unwrap_or_else(|| "(unused: zero)".into());
+                TibiaMuscle::declare(t, k, &who, &f_t)
+            })
+        }),
+        pub tibia_r: [[vr::Real; 3]; 3] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                out(
+                    format!("tibia_R[{},{}]", i + 1, j + 1),
+                    "1",
+                    format!("Orientation of the tibia frame: component {} of the {} axis in the ground frame", ["x", "y", "z"][i], AXES[j]),
+                )
+            })
+        }),
+        /// The tibia's joint loads as contact (muscles as forces) and as net joint moments
+        /// (biomech::gait::model::TibiaLoads): F_knee, M_knee, F_ankle, M_ankle; the net forces are tibia_F_*.
+        pub tibia_contact: [[vr::Real; 3]; 4] = [
+            (
+                "contact_F_knee",
+                "N",
+                "Knee joint contact force on the stance tibia: the reaction force less the pulls of the attached muscles and of those on \
+                 the foot",
             ),
-        ))
-    });
-    let u_ref: [vr::Real; NQ] =
-        std::array::from_fn(|i| t.add(out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))));
-    let cycle_percent = t.add(out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()));
-    let z_heel_ref = [
-        t.add(out("z_heel_st_ref".into(), "m", "Height of the stance heel above the ground in the reference pose q_ref (this model's segments)".into())),
-        t.add(out("z_heel_sw_ref".into(), "m", "Height of the swing heel above the ground in the reference pose q_ref (this model's segments; below 0 where the subject's longer double-support loop does not close on them)".into())),
-    ];
-    let fibre = "muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs";
-    let l_m = MUSCLES.map(|m| t.add(out(format!("l_m_{m}"), "m", format!("Fibre length of {m} ({fibre})"))));
-    let l_m_norm = MUSCLES.map(|m| t.add(out(format!("l_m_norm_{m}"), "1", format!("Normalised fibre length l_m/l0 of {m} ({fibre})"))));
-    let activation = MUSCLES.map(|m| t.add(out(format!("a_{m}"), "1", format!("Activation of {m} ({fibre})"))));
+            (
+                "contact_M_knee",
+                "N.m",
+                "Knee joint moment on the stance tibia with the muscles as forces: passive, the knee model's couple beyond the muscle \
+                 forces, the hinge's off-axis moment",
+            ),
+            (
+                "contact_F_ankle",
+                "N",
+                "Ankle joint contact force on the stance tibia: the reaction force plus the muscles' pull on the foot",
+            ),
+            (
+                "contact_M_ankle",
+                "N.m",
+                "Ankle joint moment on the stance tibia with the muscles as forces on the foot: passive and the hinge's off-axis moment",
+            ),
+        ]
+        .map(|(w, u, d)| tib(w, u, d, &f_t)),
+        pub tibia_net_m: [[vr::Real; 3]; 2] = [
+            (
+                "net_M_knee",
+                "Knee net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with \
+                 tibia_F_knee)",
+            ),
+            (
+                "net_M_ankle",
+                "Ankle net joint moment on the stance tibia: passive, the muscles' torques and the hinge's off-axis moment (with \
+                 tibia_F_ankle)",
+            ),
+        ]
+        .map(|(w, d)| tib(w, "N.m", d, &f_t)),
+        // The reference motion (the optimiser's x_des) at the FMU's time, t = 0 at 14 % of the cycle.
+        pub q_ref: [vr::Real; NQ] = std::array::from_fn(|i| {
+            out(
+                format!("q_ref[{}]", i + 1),
+                "rad",
+                format!(
+                    "Reference q{} at this time (subject01 IK as a Fourier series, t = 0 at 14 % of the cycle; \
+                     biomech/src/gait/reference.rs)",
+                    i + 1
+                ),
+            )
+        }),
+        pub u_ref: [vr::Real; NQ] =
+            std::array::from_fn(|i| out(format!("qd_ref[{}]", i + 1), "rad/s", format!("Reference dq{}/dt at this time", i + 1))),
+        pub cycle_percent: vr::Real =
+            out("cycle_percent".into(), "1", "Percent of the right leg's gait cycle at this time (14 at t = 0)".into()),
+        pub z_heel_ref: [vr::Real; 2] = [
+            out(
+                "z_heel_st_ref".into(),
+                "m",
+                "Height of the stance heel above the ground in the reference pose q_ref (this model's segments)".into(),
+            ),
+            out(
+                "z_heel_sw_ref".into(),
+                "m",
+                "Height of the swing heel above the ground in the reference pose q_ref (this model's segments; below 0 where the \
+                 subject's longer double-support loop does not close on them)"
+                    .into(),
+            ),
+        ],
+        pub l_m: [vr::Real; N_MUSCLES] = MUSCLES.map(|m| out(format!("l_m_{m}"), "m", format!("Fibre length of {m} ({FIBRE})"))),
+        pub l_m_norm: [vr::Real; N_MUSCLES] =
+            MUSCLES.map(|m| out(format!("l_m_norm_{m}"), "1", format!("Normalised fibre length l_m/l0 of {m} ({FIBRE})"))),
+        pub activation: [vr::Real; N_MUSCLES] = MUSCLES.map(|m| out(format!("a_{m}"), "1", format!("Activation of {m} ({FIBRE})"))),
+    }
+}
+
+/// Where the fibre outputs come from (their descriptions).
+const FIBRE: &str = "muscles = internal; 0 with muscles = external, whose fibres are in the Musculotendon FMUs";
+
+fn build() -> (Description, Vrs) {
+    // The default model, for the calculated parameters' descriptions and start values.
+    let gm = &GaitModel::new().expect("the gait model's built-in parameters are valid");
+    let mut t = TableBuilder::default();
+    let vrs = Vrs::declare(&mut t, gm, &reference::start_state());
     let d = Description {
         model_name: "GaitSkeleton",
         model_identifier: "GaitSkeleton",
@@ -291,41 +345,6 @@ fn build() -> (Description, Vrs) {
         enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: Default::default(),
-    };
-    let vrs = Vrs {
-        f_t,
-        excitation,
-        muscles,
-        swing_ankle_passive,
-        rtol,
-        actuator,
-        q_start,
-        u_start,
-        q,
-        u,
-        joint,
-        z_heel,
-        grf_st,
-        grf_sw,
-        l_mt,
-        v_mt,
-        f_t_norm,
-        tibia_f_knee,
-        tibia_m_knee,
-        tibia_f_ankle,
-        tibia_m_ankle,
-        tibia_muscle_f,
-        tibia_muscle_r,
-        tibia_r,
-        tibia_contact,
-        tibia_net_m,
-        q_ref,
-        u_ref,
-        cycle_percent,
-        z_heel_ref,
-        l_m,
-        l_m_norm,
-        activation,
     };
     (d, vrs)
 }
@@ -503,7 +522,7 @@ fn outputs_at(m: &GaitModel, internal: bool, time: f64, state: &[f64], inputs: &
         put(v, o.tibia_f_ankle[i], r.tibia.ankle_force[i]);
         put(v, o.tibia_m_ankle[i], r.tibia.ankle_moment[i]);
         for k in 0..N_TIBIA_MUSCLES {
-            put(v, o.tibia_muscle_f[k][i], r.tibia.muscle_force[k][i]);
+            put(v, o.tibia_muscle[k].force[i], r.tibia.muscle_force[k][i]);
             // unused slots: a point on the axis inside the bone (a valid input for TibiaStress)
             let p = if k < m.tibia_attachments.len() {
                 r.tibia.muscle_point[k][i]
@@ -512,7 +531,7 @@ fn outputs_at(m: &GaitModel, internal: bool, time: f64, state: &[f64], inputs: &
             } else {
                 0.0
             };
-            put(v, o.tibia_muscle_r[k][i], p);
+            put(v, o.tibia_muscle[k].point[i], p);
         }
         for j in 0..3 {
             put(v, o.tibia_r[i][j], r.tibia.orientation[i][j]);
