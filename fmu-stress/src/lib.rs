@@ -10,8 +10,8 @@ use biomech::stress::{
 };
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
-    vr, Causality as C, Context, DefaultExperiment, Description, DescriptionCache, Failure, Model, TableBuilder, Text, Values, Var,
-    Variability as V,
+    vr, Causality as C, Context, Declare, DefaultExperiment, Description, DescriptionCache, Failure, Model, TableBuilder, Text, Values,
+    Var, Variability as V,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::Mutex;
@@ -77,44 +77,6 @@ fmi2_export::choice! {
 /// whose principal axes are not eta and xi (I_eta_xi = -1.2e-7 m^4), in m.
 const DEFAULT_POLYGON: [[f64; 2]; 6] = [[0.0, 0.0], [0.060, 0.0], [0.060, 0.020], [0.020, 0.020], [0.020, 0.040], [0.0, 0.040]];
 
-/// Value references of the table, by meaning.
-pub struct Vrs {
-    pub knee_force: [vr::Real; 3],
-    pub knee_moment: [vr::Real; 3],
-    pub ankle_force: [vr::Real; 3],
-    pub ankle_moment: [vr::Real; 3],
-    /// Per muscle: force (ζ, η, ξ), attachment (ζ, η, ξ).
-    pub muscle_force: [[vr::Real; 3]; N_MUSCLES],
-    pub muscle_point: [[vr::Real; 3]; N_MUSCLES],
-    pub length: vr::Real,
-    pub knee_couple_fraction: vr::Real,
-    pub attachment_tolerance: vr::Real,
-    pub residual_force_tol: vr::Real,
-    pub residual_moment_tol: vr::Real,
-    pub n_sections: vr::Integer,
-    pub side: vr::Choice<SideChoice>,
-    pub reactions: vr::Choice<Reactions>,
-    pub residual: vr::Choice<Residual>,
-    pub section: vr::Choice<Section>,
-    pub polygon_n: vr::Integer,
-    /// (eta, xi) of each vertex of the outer contour and of the hole.
-    pub polygon: [[vr::Real; 2]; N_POLYGON],
-    pub hole_n: vr::Integer,
-    pub hole: [[vr::Real; 2]; N_POLYGON],
-    pub zeta: Vec<vr::Real>,
-    pub area: Vec<vr::Real>,
-    pub i_eta: Vec<vr::Real>,
-    pub i_xi: Vec<vr::Real>,
-    pub i_eta_xi: Vec<vr::Real>,
-    /// [section][cortex]
-    pub sigma: Vec<[vr::Real; 4]>,
-    pub tau_zeta_eta: Vec<[vr::Real; 4]>,
-    pub tau_zeta_xi: Vec<[vr::Real; 4]>,
-    pub sigma_nm: Vec<[vr::Real; 4]>,
-    /// (σ, ζ, cortex) of the largest tensile and compressive stress, with and without muscles.
-    pub peaks: [(vr::Real, vr::Real, vr::Choice<CortexChoice>); 4],
-}
-
 /// The Real inputs: knee and ankle force and moment, and per muscle its force and attachment point.
 const N_INPUTS: usize = 4 * 3 + N_MUSCLES * 6;
 /// Their value references (the inputs come first in the table), on which every output depends.
@@ -137,69 +99,160 @@ fn cat(parts: &[&str]) -> String {
     s
 }
 
-fn build() -> (Description, Vrs) {
-    let mut t = TableBuilder::default();
-    t.variables.reserve(2300);
-    let input = |name: String, unit, d: String| Var::real(name, C::Input, V::Continuous, Some(0.0), unit, d);
-    let vec_inputs = |t: &mut TableBuilder, what: &str, unit: &'static str, d: &str| -> [vr::Real; 3] {
-        AXES.map(|ax| t.add(input(format!("{what}_{ax}"), unit, format!("{d}, {ax} component (tibia frame)"))))
+/// A Real input of the tibia frame, start `start`.
+fn input(name: String, start: f64, unit: &'static str, d: String) -> Var<vr::Real> {
+    Var::real(name, C::Input, V::Continuous, Some(start), unit, d)
+}
+
+/// A vector input `<what>_<axis>`, start 0.
+fn vec_input(what: &str, unit: &'static str, d: &str) -> [Var<vr::Real>; 3] {
+    AXES.map(|ax| input(format!("{what}_{ax}"), 0.0, unit, format!("{d}, {ax} component (tibia frame)")))
+}
+
+fn par(name: &'static str, start: f64, unit: &'static str, min: Option<f64>, max: Option<f64>, d: &'static str) -> Var<vr::Real> {
+    Var::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max)
+}
+
+/// Vertex `k` (from 0) of a ring of the section = polygon, (eta, xi).
+fn vertex(ring: &str, k: usize, start: [f64; 2], what: &str) -> [Var<vr::Real>; 2] {
+    std::array::from_fn(|a| {
+        let ax = ["eta", "xi"][a];
+        Var::real(
+            format!("{ring}[{}].{ax}", k + 1),
+            C::Parameter,
+            V::Fixed,
+            Some(start[a]),
+            "m",
+            format!("Vertex {} of the {what} (section = polygon), {ax} coordinate in the tibia frame", k + 1),
+        )
+    })
+}
+
+fn calc(name: String, unit: &'static str, d: &'static str) -> Var<vr::Real> {
+    Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d)
+}
+
+/// An output; every one depends on all the inputs.
+fn out(name: String, unit: &'static str, d: Text) -> Var<vr::Real> {
+    Var::real(name, C::Output, V::Continuous, None, unit, d).depends_on_static(&INPUT_VRS)
+}
+
+/// The stress `what` at the four cortices of every section, `<what>_<cortex>[k]` (`num[k]` is k as text).
+fn per_cortex<'a>(num: &'a [String], what: &'a str, d: [&'static str; 4]) -> impl Declare<Handles = Vec<[vr::Real; 4]>> + 'a {
+    // (added as they are made: an array of four declarations moved into the table afterwards costs TibiaStress's
+    // fmi2Instantiate a tenth more instructions)
+    fmi2_export::family(move |t| {
+        (1..=N_MAX)
+            .map(|k| {
+                let k = num[k].as_str();
+                std::array::from_fn(|c| t.add(out(cat(&[what, "_", CORTEX[c], "[", k, "]"]), "MPa", Text::Borrowed(d[c]))))
+            })
+            .collect()
+    })
+}
+
+/// The description of an output at each cortex, in CORTEX's order.
+macro_rules! at_cortices {
+    ($d:literal) => {
+        [
+            concat!($d, " at the anterior cortex of the section"),
+            concat!($d, " at the posterior cortex of the section"),
+            concat!($d, " at the medial cortex of the section"),
+            concat!($d, " at the lateral cortex of the section"),
+        ]
     };
-    let knee_force = vec_inputs(&mut t, "F_knee", "N", "Knee joint reaction force on the tibia at the knee centre C_1 (the chapter's F_b)");
-    let knee_moment = vec_inputs(&mut t, "M_knee", "N.m", "Knee joint reaction moment on the tibia");
-    let ankle_force =
-        vec_inputs(&mut t, "F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)");
-    let ankle_moment = vec_inputs(&mut t, "M_ankle", "N.m", "Ankle joint reaction moment on the tibia");
-    let muscles: [_; N_MUSCLES] = std::array::from_fn(|k| {
-        let force =
-            vec_inputs(&mut t, &format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)");
+}
+
+/// A [`Peak`] of the literal name `$name`, whose site is `site_<name>` (a literal: a choice's handle holds
+/// its name for messages).
+macro_rules! peak {
+    ($t:ident, $name:literal, $d:literal) => {
+        Peak::declare($t, $name, concat!("site_", $name), $d)
+    };
+}
+
+fmi2_export::variables! {
+    /// Muscle slot `k` (from 0): its force and attachment point inputs, in table order.
+    pub struct MuscleSlot(k: usize) {
+        pub force: [vr::Real; 3] =
+            vec_input(&format!("muscle[{}].F", k + 1), "N", "Force of a muscle on the tibia (zero: the muscle is left out)"),
         // A default attachment on the axis, inside the bone, so an unused slot is valid.
-        let z0 = 0.1 * (k + 1) as f64;
-        let point = std::array::from_fn(|a| {
+        pub point: [vr::Real; 3] = std::array::from_fn(|a| {
             let ax = AXES[a];
-            let start = if a == 0 { z0 } else { 0.0 };
-            t.add(Var::real(
+            let start = if a == 0 { 0.1 * (k + 1) as f64 } else { 0.0 };
+            input(
                 format!("muscle[{}].r_{ax}", k + 1),
-                C::Input,
-                V::Continuous,
-                Some(start),
+                start,
                 "m",
                 format!("Attachment point A_k of muscle {}, {ax} coordinate (tibia frame, from the knee centre)", k + 1),
-            ))
-        });
-        (force, point)
-    });
-    let (muscle_force, muscle_point) = (muscles.map(|m| m.0), muscles.map(|m| m.1));
-    let par = |name, start, unit, min, max, d| Var::real(name, C::Parameter, V::Fixed, Some(start), unit, d).range(min, max);
-    let length = t.add(par(
-        "length",
-        biomech::stress::tibia::DEFAULT_LENGTH,
-        "m",
-        Some(0.0),
-        None,
-        "Tibia length L, knee centre C_1 to ankle centre C_n (default: the shank of the 76 kg model, REFERENCE-DATA.md section 3)",
-    ));
-    let knee_couple_fraction = t.add(par(
-        "knee_couple_fraction",
-        1.0,
-        "1",
-        Some(0.0),
-        Some(1.0),
-        "Share of each muscle's balancing couple R_k2 taken at the knee (the rest at the ankle); reactions = chapter only",
-    ));
-    let attachment_tolerance = t.add(par(
-        "attachment_tolerance",
-        0.03,
-        "m",
-        Some(0.0),
-        Some(0.1),
-        "How far an attachment may lie outside the bone's outer contour (2-D gait models put origins on the line of action)",
-    ));
-    let residual_force_tol =
-        t.add(par("residual_force_tol", 1.0, "N", Some(0.0), None, "Net force on the bone accepted by residual = reject"));
-    let residual_moment_tol =
-        t.add(par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"));
-    let n_sections = t.add(
-        Var::integer(
+            )
+        }),
+    }
+
+    /// The geometry of section `k` (its number as text, from 1): calculated parameters, in table order.
+    /// Their names are put together by concatenation (format! cost a third of a millisecond here, in every
+    /// fmi2Instantiate of a master that loads the library per instance), their descriptions are static (the
+    /// section is the name's index).
+    pub struct SectionGeometry(k: &str) {
+        pub zeta: vr::Real =
+            calc(cat(&["zeta[", k, "]"]), "m", "Position of the section from the knee centre (sections past n_sections repeat the last)"),
+        pub area: vr::Real = calc(
+            cat(&["A[", k, "]"]),
+            "m2",
+            "Area A of the section (the cortex; the whole equivalent section with section = published)",
+        ),
+        pub i_eta: vr::Real = calc(cat(&["I_eta[", k, "]"]), "m4", "Second moment I_eta of the section about its centroidal eta axis"),
+        pub i_xi: vr::Real = calc(cat(&["I_xi[", k, "]"]), "m4", "Second moment I_xi of the section about its centroidal xi axis"),
+        pub i_eta_xi: vr::Real = calc(cat(&["I_eta_xi[", k, "]"]), "m4", "Product of inertia I_eta_xi of the section"),
+    }
+
+    /// A peak stress `name` on the bone: its value, where along the bone, at which cortex (`site`).
+    pub struct Peak(name: &str, site: &'static str, d: &str) {
+        pub sigma: vr::Real = out(name.to_string(), "MPa", d.to_string().into()),
+        pub zeta: vr::Real = out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}").into()),
+        pub site: vr::Choice<CortexChoice> =
+            Var::choice(site, C::Output, V::Discrete, None, format!("Where: cortex of {name}")).depends_on_static(&INPUT_VRS),
+    }
+
+    /// The variable table, declared once: value references by meaning, in table order, with their variables
+    /// (`num[k]` is k as text, for the per-section names).
+    pub struct Vrs(num: &[String]) {
+        pub knee_force: [vr::Real; 3] =
+            vec_input("F_knee", "N", "Knee joint reaction force on the tibia at the knee centre C_1 (the chapter's F_b)"),
+        pub knee_moment: [vr::Real; 3] = vec_input("M_knee", "N.m", "Knee joint reaction moment on the tibia"),
+        pub ankle_force: [vr::Real; 3] =
+            vec_input("F_ankle", "N", "Ankle joint reaction force on the tibia at the ankle centre C_n (-F_b when collinear)"),
+        pub ankle_moment: [vr::Real; 3] = vec_input("M_ankle", "N.m", "Ankle joint reaction moment on the tibia"),
+        pub muscles: [MuscleSlot; N_MUSCLES] = fmi2_export::family(|t| std::array::from_fn(|k| MuscleSlot::declare(t, k))),
+        pub length: vr::Real = par(
+            "length",
+            biomech::stress::tibia::DEFAULT_LENGTH,
+            "m",
+            Some(0.0),
+            None,
+            "Tibia length L, knee centre C_1 to ankle centre C_n (default: the shank of the 76 kg model, REFERENCE-DATA.md section 3)",
+        ),
+        pub knee_couple_fraction: vr::Real = par(
+            "knee_couple_fraction",
+            1.0,
+            "1",
+            Some(0.0),
+            Some(1.0),
+            "Share of each muscle's balancing couple R_k2 taken at the knee (the rest at the ankle); reactions = chapter only",
+        ),
+        pub attachment_tolerance: vr::Real = par(
+            "attachment_tolerance",
+            0.03,
+            "m",
+            Some(0.0),
+            Some(0.1),
+            "How far an attachment may lie outside the bone's outer contour (2-D gait models put origins on the line of action)",
+        ),
+        pub residual_force_tol: vr::Real =
+            par("residual_force_tol", 1.0, "N", Some(0.0), None, "Net force on the bone accepted by residual = reject"),
+        pub residual_moment_tol: vr::Real =
+            par("residual_moment_tol", 0.1, "N.m", Some(0.0), None, "Net moment about C_1 accepted by residual = reject"),
+        pub n_sections: vr::Integer = Var::integer(
             "n_sections",
             C::Parameter,
             V::Fixed,
@@ -207,37 +260,30 @@ fn build() -> (Description, Vrs) {
             "Number N of cross sections, evenly spaced from the knee to the ankle centre",
         )
         .range(Some(2.0), Some(N_MAX as f64)),
-    );
-    let side = t.add(Var::choice::<SideChoice>(
-        "side",
-        C::Parameter,
-        V::Fixed,
-        Some(Side::Right),
-        "Which tibia (names the medial and lateral cortex)",
-    ));
-    let reactions = t.add(Var::choice::<Reactions>(
-        "reactions",
-        C::Parameter,
-        V::Fixed,
-        Some(Reactions::Chapter),
-        "How the joint loads relate to the muscle forces",
-    ));
-    let residual = t.add(Var::choice::<Residual>(
-        "residual",
-        C::Parameter,
-        V::Fixed,
-        Some(Residual::Distribute),
-        "What to do with a net force/moment left on the bone (its weight and inertia)",
-    ));
-    let section = t.add(Var::choice::<Section>(
-        "section",
-        C::Parameter,
-        V::Fixed,
-        Some(Section::Parametric),
-        "The cross-sections: the parametric tibia, one polygon all along the bone, or the published adult tibia",
-    ));
-    let polygon_n = t.add(
-        Var::integer(
+        pub side: vr::Choice<SideChoice> =
+            Var::choice("side", C::Parameter, V::Fixed, Some(Side::Right), "Which tibia (names the medial and lateral cortex)"),
+        pub reactions: vr::Choice<Reactions> = Var::choice(
+            "reactions",
+            C::Parameter,
+            V::Fixed,
+            Some(Reactions::Chapter),
+            "How the joint loads relate to the muscle forces",
+        ),
+        pub residual: vr::Choice<Residual> = Var::choice(
+            "residual",
+            C::Parameter,
+            V::Fixed,
+            Some(Residual::Distribute),
+            "What to do with a net force/moment left on the bone (its weight and inertia)",
+        ),
+        pub section: vr::Choice<Section> = Var::choice(
+            "section",
+            C::Parameter,
+            V::Fixed,
+            Some(Section::Parametric),
+            "The cross-sections: the parametric tibia, one polygon all along the bone, or the published adult tibia",
+        ),
+        pub polygon_n: vr::Integer = Var::integer(
             "polygon_n",
             C::Parameter,
             V::Fixed,
@@ -245,98 +291,40 @@ fn build() -> (Description, Vrs) {
             "Vertices of the section = polygon outer contour (the first polygon_n of polygon[k])",
         )
         .range(Some(3.0), Some(N_POLYGON as f64)),
-    );
-    let vertex = |t: &mut TableBuilder, ring: &str, k: usize, start: [f64; 2], what: &str| -> [vr::Real; 2] {
-        std::array::from_fn(|a| {
-            let ax = ["eta", "xi"][a];
-            t.add(Var::real(
-                format!("{ring}[{}].{ax}", k + 1),
-                C::Parameter,
-                V::Fixed,
-                Some(start[a]),
-                "m",
-                format!("Vertex {} of the {what} (section = polygon), {ax} coordinate in the tibia frame", k + 1),
-            ))
-        })
-    };
-    let polygon: [_; N_POLYGON] =
-        std::array::from_fn(|k| vertex(&mut t, "polygon", k, DEFAULT_POLYGON.get(k).copied().unwrap_or([0.0; 2]), "outer contour"));
-    let hole_n = t.add(
-        Var::integer("hole_n", C::Parameter, V::Fixed, Some(0), "Vertices of the hole of the section = polygon (0: a solid section)")
-            .range(Some(0.0), Some(N_POLYGON as f64)),
-    );
-    let hole: [_; N_POLYGON] = std::array::from_fn(|k| vertex(&mut t, "hole", k, [0.0; 2], "hole"));
-
-    // About 2,100 of the table's 2,245 variables are the per-section ones below: their names are put
-    // together by concatenation (format! cost a third of a millisecond here, in every fmi2Instantiate of a
-    // master that loads the library per instance), their descriptions are static (the section is the
-    // name's index) and their dependencies one static list.
-    let num: Vec<String> = (0..=N_MAX).map(|k| k.to_string()).collect();
-    let calc = |name: String, unit, d: &'static str| Var::real(name, C::CalculatedParameter, V::Fixed, None, unit, d);
-    let (mut zeta, mut area, mut i_eta, mut i_xi, mut i_eta_xi) = (vec![], vec![], vec![], vec![], vec![]);
-    for k in 1..=N_MAX {
-        let k = num[k].as_str();
-        zeta.push(t.add(calc(
-            cat(&["zeta[", k, "]"]),
-            "m",
-            "Position of the section from the knee centre (sections past n_sections repeat the last)",
-        )));
-        area.push(t.add(calc(
-            cat(&["A[", k, "]"]),
-            "m2",
-            "Area A of the section (the cortex; the whole equivalent section with section = published)",
-        )));
-        i_eta.push(t.add(calc(cat(&["I_eta[", k, "]"]), "m4", "Second moment I_eta of the section about its centroidal eta axis")));
-        i_xi.push(t.add(calc(cat(&["I_xi[", k, "]"]), "m4", "Second moment I_xi of the section about its centroidal xi axis")));
-        i_eta_xi.push(t.add(calc(cat(&["I_eta_xi[", k, "]"]), "m4", "Product of inertia I_eta_xi of the section")));
-    }
-    let all_inputs: Vec<u32> = t.variables.iter().filter(|v| v.causality == C::Input).map(|v| v.vr).collect();
-    assert_eq!(all_inputs, INPUT_VRS, "the inputs come first in the table");
-    let out = |name: String, unit, d: Text| Var::real(name, C::Output, V::Continuous, None, unit, d).depends_on_static(&INPUT_VRS);
-    let per_cortex = |t: &mut TableBuilder, what: &str, d: [&'static str; 4]| -> Vec<[vr::Real; 4]> {
-        (1..=N_MAX)
-            .map(|k| {
-                let k = num[k].as_str();
-                std::array::from_fn(|c| t.add(out(cat(&[what, "_", CORTEX[c], "[", k, "]"]), "MPa", Text::Borrowed(d[c]))))
-            })
-            .collect()
-    };
-    /// The description of an output at each cortex, in CORTEX's order.
-    macro_rules! at_cortices {
-        ($d:literal) => {
+        /// (eta, xi) of each vertex of the outer contour and of the hole.
+        pub polygon: [[vr::Real; 2]; N_POLYGON] =
+            std::array::from_fn(|k| vertex("polygon", k, DEFAULT_POLYGON.get(k).copied().unwrap_or([0.0; 2]), "outer contour")),
+        pub hole_n: vr::Integer =
+            Var::integer("hole_n", C::Parameter, V::Fixed, Some(0), "Vertices of the hole of the section = polygon (0: a solid section)")
+                .range(Some(0.0), Some(N_POLYGON as f64)),
+        pub hole: [[vr::Real; 2]; N_POLYGON] = std::array::from_fn(|k| vertex("hole", k, [0.0; 2], "hole")),
+        // About 2,100 of the table's 2,245 variables are the per-section ones below.
+        pub sections: Vec<SectionGeometry> = fmi2_export::family(|t| (1..=N_MAX).map(|k| SectionGeometry::declare(t, &num[k])).collect()),
+        /// [section][cortex]
+        pub sigma: Vec<[vr::Real; 4]> = per_cortex(num, "sigma", at_cortices!("Axial normal stress sigma_zeta (tension positive)")),
+        pub tau_zeta_eta: Vec<[vr::Real; 4]> =
+            per_cortex(num, "tau_zeta_eta", at_cortices!("Shear stress tau_zeta_eta (transverse shear plus torsion)")),
+        pub tau_zeta_xi: Vec<[vr::Real; 4]> =
+            per_cortex(num, "tau_zeta_xi", at_cortices!("Shear stress tau_zeta_xi (transverse shear plus torsion)")),
+        pub sigma_nm: Vec<[vr::Real; 4]> =
+            per_cortex(num, "sigma_nm", at_cortices!("Axial normal stress without muscle forces (the chapter's NM case)")),
+        /// The largest tensile and compressive stress, with and without muscles.
+        pub peaks: [Peak; 4] = fmi2_export::family(|t| {
             [
-                concat!($d, " at the anterior cortex of the section"),
-                concat!($d, " at the posterior cortex of the section"),
-                concat!($d, " at the medial cortex of the section"),
-                concat!($d, " at the lateral cortex of the section"),
+                peak!(t, "sigma_max", "Largest tensile axial stress on the bone (most positive sigma_zeta)"),
+                peak!(t, "sigma_min", "Largest compressive axial stress on the bone (most negative sigma_zeta)"),
+                peak!(t, "sigma_nm_max", "Largest tensile axial stress without muscle forces (NM)"),
+                peak!(t, "sigma_nm_min", "Largest compressive axial stress without muscle forces (NM)"),
             ]
-        };
+        }),
     }
-    let sigma = per_cortex(&mut t, "sigma", at_cortices!("Axial normal stress sigma_zeta (tension positive)"));
-    let tau_zeta_eta = per_cortex(&mut t, "tau_zeta_eta", at_cortices!("Shear stress tau_zeta_eta (transverse shear plus torsion)"));
-    let tau_zeta_xi = per_cortex(&mut t, "tau_zeta_xi", at_cortices!("Shear stress tau_zeta_xi (transverse shear plus torsion)"));
-    let sigma_nm = per_cortex(&mut t, "sigma_nm", at_cortices!("Axial normal stress without muscle forces (the chapter's NM case)"));
-    // (the site's name is a literal: a choice's handle holds its name for messages)
-    let peak = |t: &mut TableBuilder, name: &str, site: &'static str, d: &str| {
-        let s = t.add(out(name.to_string(), "MPa", d.to_string().into()));
-        let z = t.add(out(format!("zeta_{name}"), "m", format!("Where: position along the bone of {name}").into()));
-        let c = t.add(
-            Var::choice::<CortexChoice>(site, C::Output, V::Discrete, None, format!("Where: cortex of {name}"))
-                .depends_on_static(&INPUT_VRS),
-        );
-        (s, z, c)
-    };
-    macro_rules! peak {
-        ($name:literal, $d:literal) => {
-            peak(&mut t, $name, concat!("site_", $name), $d)
-        };
-    }
-    let peaks = [
-        peak!("sigma_max", "Largest tensile axial stress on the bone (most positive sigma_zeta)"),
-        peak!("sigma_min", "Largest compressive axial stress on the bone (most negative sigma_zeta)"),
-        peak!("sigma_nm_max", "Largest tensile axial stress without muscle forces (NM)"),
-        peak!("sigma_nm_min", "Largest compressive axial stress without muscle forces (NM)"),
-    ];
+}
+
+fn build() -> (Description, Vrs) {
+    let mut t = TableBuilder::default();
+    t.variables.reserve(2300);
+    let num: Vec<String> = (0..=N_MAX).map(|k| k.to_string()).collect();
+    let vrs = Vrs::declare(&mut t, &num);
     let d = Description {
         model_name: "TibiaStress",
         model_identifier: "TibiaStress",
@@ -349,38 +337,6 @@ fn build() -> (Description, Vrs) {
         enumerations: t.enumerations,
         variables: t.variables,
         guid_cache: DescriptionCache::ahead_of_time(fmi2_export::committed_guid!("TibiaStress")),
-    };
-    let vrs = Vrs {
-        knee_force,
-        knee_moment,
-        ankle_force,
-        ankle_moment,
-        muscle_force,
-        muscle_point,
-        length,
-        knee_couple_fraction,
-        attachment_tolerance,
-        residual_force_tol,
-        residual_moment_tol,
-        n_sections,
-        side,
-        reactions,
-        residual,
-        section,
-        polygon_n,
-        polygon,
-        hole_n,
-        hole,
-        zeta,
-        area,
-        i_eta,
-        i_xi,
-        i_eta_xi,
-        sigma,
-        tau_zeta_eta,
-        tau_zeta_xi,
-        sigma_nm,
-        peaks,
     };
     (d, vrs)
 }
@@ -449,8 +405,8 @@ fn loads_from(v: &Values) -> TibiaLoads {
     let muscles = (0..N_MUSCLES)
         .map(|k| MuscleLoad {
             name: format!("muscle[{}]", k + 1),
-            attachment: vec3(v, &r.muscle_point[k]),
-            force: vec3(v, &r.muscle_force[k]),
+            attachment: vec3(v, &r.muscles[k].point),
+            force: vec3(v, &r.muscles[k].force),
         })
         .filter(|m| m.force != Vec3::default())
         .collect();
@@ -494,15 +450,15 @@ impl StressFmu {
                 out[r.sigma_nm[k][c]] = snm.cortex[c].sigma_mpa;
             }
         }
-        let put = |out: &mut Values, (s, z, c): (vr::Real, vr::Real, vr::Choice<CortexChoice>), e: biomech::stress::Extreme| {
-            out[s] = e.sigma_mpa;
-            out[z] = e.zeta;
-            out.set_choice(c, e.site);
+        let put = |out: &mut Values, p: &Peak, e: biomech::stress::Extreme| {
+            out[p.sigma] = e.sigma_mpa;
+            out[p.zeta] = e.zeta;
+            out.set_choice(p.site, e.site);
         };
-        put(&mut out, r.peaks[0], with.peak_tension);
-        put(&mut out, r.peaks[1], with.peak_compression);
-        put(&mut out, r.peaks[2], nm.peak_tension);
-        put(&mut out, r.peaks[3], nm.peak_compression);
+        put(&mut out, &r.peaks[0], with.peak_tension);
+        put(&mut out, &r.peaks[1], with.peak_compression);
+        put(&mut out, &r.peaks[2], nm.peak_tension);
+        put(&mut out, &r.peaks[3], nm.peak_compression);
         *v = out;
         Ok(())
     }
@@ -513,11 +469,12 @@ fn geometry_outputs(v: &mut Values, result: &StressResult) {
     let last = result.sections.len() - 1;
     for k in 0..N_MAX {
         let s = &result.sections[k.min(last)];
-        v[r.zeta[k]] = s.zeta;
-        v[r.area[k]] = s.area;
-        v[r.i_eta[k]] = s.i_eta;
-        v[r.i_xi[k]] = s.i_xi;
-        v[r.i_eta_xi[k]] = s.i_eta_xi;
+        let g = &r.sections[k];
+        v[g.zeta] = s.zeta;
+        v[g.area] = s.area;
+        v[g.i_eta] = s.i_eta;
+        v[g.i_xi] = s.i_xi;
+        v[g.i_eta_xi] = s.i_eta_xi;
     }
 }
 
@@ -589,3 +546,18 @@ centre C_n (at zeta = length); eta anterior; xi = zeta x eta (lateral on a right
 attachment points in m. Stresses in MPa, tension positive. The outputs are the stresses of the loads on the inputs at each communication \
 point (no state). Sections past n_sections repeat the last (ankle) section. See biomech/src/stress for the equations and the tibia shape and \
 its sources.</p>";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every output's dependencies are INPUT_VRS, the value references of the first N_INPUTS variables: so
+    /// the inputs must come first in the declaration, and be all of them (checked here, not in every
+    /// fmi2Instantiate).
+    #[test]
+    fn the_inputs_come_first_in_the_table() {
+        let inputs: Vec<u32> = table().0.variables.iter().filter(|v| v.causality == C::Input).map(|v| v.vr).collect();
+        assert_eq!(inputs, INPUT_VRS);
+        assert!(table().0.variables[..N_INPUTS].iter().all(|v| v.causality == C::Input));
+    }
+}
