@@ -876,24 +876,24 @@ impl Model for MuscleFmu {
         };
         let o = &vrs().outputs;
         for (x, &(vr, _order)) in out.iter_mut().zip(requests) {
-            // (the layer passes Real outputs only)
-            if description().find(Space::Real, vr).map(|v| v.causality) != Some(C::Output) {
-                return Err(Failure::Error(format!("value reference {vr} is not an output")));
-            }
-            *x = match vr {
-                _ if vr == o.f_t.vr() => d.df_t,
-                _ if vr == o.f_t_norm.vr() => d.df_t / f0,
-                _ if vr == o.a.vr() => d.da,
-                _ if vr == o.l_m.vr() => d.dl_m,
-                _ if vr == o.v_m.vr() && with_mass => d.dv_m,
-                _ => {
-                    let diff = match fd {
-                        Some(x) => x,
-                        None => *fd.insert(along()?),
-                    };
-                    let dx = diff.iter().find(|(h, _)| h.vr() == vr).map(|&(_, dx)| dx);
-                    dx.ok_or_else(|| Failure::Error(format!("output {vr} has no value (Outputs::with leaves it out)")))?
-                }
+            *x = if vr == o.f_t.vr() {
+                d.df_t
+            } else if vr == o.f_t_norm.vr() {
+                d.df_t / f0
+            } else if vr == o.a.vr() {
+                d.da
+            } else if vr == o.l_m.vr() {
+                d.dl_m
+            } else if vr == o.v_m.vr() && with_mass {
+                d.dv_m
+            } else {
+                let diff = match fd {
+                    Some(x) => x,
+                    None => *fd.insert(along()?),
+                };
+                // (the layer passes Real outputs only, and every one is in the list)
+                let dx = diff.iter().find(|(h, _)| h.vr() == vr).map(|&(_, dx)| dx);
+                dx.ok_or_else(|| Failure::Error(format!("value reference {vr} is not an output")))?
             };
         }
         Ok(())
