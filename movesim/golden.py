@@ -2,8 +2,10 @@
 
 A change that is meant to change an FMU's behaviour re-records the fingerprints (scripts/record_default_experiments.py)
 and says so in its commit; any other change must leave them as they are (tests/test_default_experiments.py). The
-fingerprint of an FMU is the SHA-256 of every output at every communication point (float64, the outputs in their
-order in the model description), with the last row's values of a few outputs to show what moved when it differs.
+fingerprint of a run is the SHA-256 of every output, Real, Integer and Boolean, at every communication point (as
+float64, the outputs in their order in the model description), with the last row's values of a few outputs to show
+what moved when it differs. Bit for bit holds for one toolchain and platform: the pinned venv, this rustc, this
+glibc's libm (a different libm or compiler may move the last bits, and then the fingerprints are re-recorded there).
 """
 
 from __future__ import annotations
@@ -24,7 +26,6 @@ CASES = {
     "GaitSkeleton": ({}, {"F_t_st_soleus": 300.0, "F_t_sw_dorsiflexors": 20.0}),
     "TibiaStress": ({}, {"F_knee_zeta": -800.0, "F_ankle_zeta": 760.0, "F_knee_xi": 50.0, "M_knee_eta": 15.0, "M_ankle_eta": -10.0}),
 }
-FMUS = tuple(CASES)
 GOLDEN = ROOT / "tests" / "golden" / "default_experiments.json"
 SHOWN = 6  # outputs whose last values are kept beside the hash
 
@@ -39,7 +40,7 @@ def fingerprint(name: str, values: dict) -> dict:
 
     path = str(fmu_path(name))
     md = read_model_description(path, validate=False)
-    outputs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Integer", "Boolean")]
     r = simulate_fmu(path, output=outputs, start_values=values, validate=False)
     data = np.column_stack([np.asarray(r[k], dtype=np.float64) for k in outputs])
     return {

@@ -14,7 +14,7 @@ from movesim.slave import ROOT, Slave
 
 NAME = "OcularPlant"
 H = 1e-4  # communication step [s]
-THRESHOLD = 30.0  # deg/s, REFERENCE-DATA.md's end of a saccade (the landing is measured there)
+THRESHOLD = 30.0  # deg/s, the end of a saccade in the project's reference data (the landing is measured there)
 # The main sequence's duration: onset to end at this fraction of the saccade's own peak velocity. Inchingolo's
 # published durations cannot be 30 deg/s-threshold ones (see `main_sequence_duration`); which criterion he used is
 # not in the project's material, so a relative one, 10 % of the peak, stands for "from onset to end".

@@ -9,7 +9,10 @@ import pytest
 from movesim.golden import CASES, case_name, fingerprint, recorded
 
 
-@pytest.mark.parametrize("name, values", [(n, v) for n, cases in CASES.items() for v in cases], ids=lambda x: x if isinstance(x, str) else "")
+CASE_LIST = [(n, v) for n, cases in CASES.items() for v in cases]
+
+
+@pytest.mark.parametrize("name, values", CASE_LIST, ids=[case_name(n, v) for n, v in CASE_LIST])
 def test_default_experiment_is_unchanged(name, values):
     want = recorded()[case_name(name, values)]
     got = fingerprint(name, values)

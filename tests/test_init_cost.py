@@ -40,10 +40,10 @@ VALGRIND, CC = shutil.which("valgrind"), shutil.which("cc")
 
 # Instructions of fmi2Instantiate and of fmi2ExitInitializationMode on a fresh library (measured when the
 # bounds were set: TibiaStress 2.0M and 7.6M, OcularPlant 0.02M and 3.8M, Musculotendon 0.07M and 0.03M,
-# GaitSkeleton 0.86M and 0.35M; the last two were 1.4M / 0.02M and 10M / 2.9M before their GUIDs were committed
+# GaitSkeleton 1.47M and 0.87M; the last two were 1.4M / 0.02M and 10M / 2.9M before their GUIDs were committed
 # ahead of time and GaitSkeleton's reference series and muscle-length fit were computed ahead of time,
-# biomech::gait::ahead_of_time). Each bound is 4 to 17 times today's count: a return to the GUID hashed or
-# the fit run in every load fails.
+# biomech::gait::ahead_of_time). The bounds of those two are 2.3 to 25 times today's counts: a return to the GUID
+# hashed or the fit run in every load fails.
 BOUNDS = {
     "TibiaStress": (10e6, 20e6),
     "OcularPlant": (5e6, 20e6),

@@ -6,9 +6,10 @@ What is checked, and against what:
 * a 10 deg saccade against REFERENCE-DATA.md section 2: duration by the 30 deg/s threshold in
   40-60 ms, peak velocity in 330-500 deg/s, final position within 0.5 deg of the target;
 * the main sequence at 1, 2, 5, 10, 15, 20, 30, 40 deg (data/main_sequence_published.csv): peak velocity
-  within +-15 % of Inchingolo 1985's 1000 A/(18 + 1.2 A) deg/s, duration within +-15 % of his
-  1.38 A + 35.5 ms or of the line 2.2 A + 21 ms (see `test_main_sequence` for 1 deg), and the eye within
-  0.25 deg of the target where its speed falls below 30 deg/s;
+  within +-15 % of Inchingolo 1985's 1000 A/(18 + 1.2 A) deg/s; duration onset to end at 10 % of the peak
+  velocity within +-15 % of his 1.38 A + 35.5 ms, and the duration above 30 deg/s within +-15 % of his line or
+  of the line 2.2 A + 21 ms (see `test_main_sequence` for 1 deg); the eye within 0.25 deg of the target where
+  its speed falls below 30 deg/s;
 * fixation tensions over -45..45 deg against Collins et al. 1975 (data/collins1975_fixation_tension.csv),
   and the chapter's 20 gt at primary with the "chapter" tension set;
 * Figure 7 (pulse-width and pulse-height mismatch, Bahill 1975): overshoot with glissadic return
@@ -102,8 +103,6 @@ def test_main_sequence(amp):
     d_rel = main_sequence_duration(r.t, r.theta, r.vel)
     print(f"  onset to end at 10 % of the peak: {d_rel * 1e3:.1f} ms ({(d_rel / dur - 1) * 100:+.0f} % against Inchingolo)")
     assert abs(d_rel / dur - 1) <= 0.15, (amp, d_rel, dur)
-    if amp == 1.0:  # the published pair is not a 30 deg/s-threshold one: covering A above 30 deg/s takes < A/30
-        assert dur > amp / THRESHOLD, (dur, amp / THRESHOLD)
     if amp >= 2.0:
         assert abs(m["duration"] / dur - 1) <= 0.15 or abs(m["duration"] / line - 1) <= 0.15, (amp, m["duration"], dur, line)
     else:
@@ -111,6 +110,15 @@ def test_main_sequence(amp):
     assert abs(at_end - amp) <= 0.25, (amp, at_end)
     assert m["max_excursion"] - amp <= 0.01, (amp, m["max_excursion"])
     assert abs(r.theta[-1] - amp) < 0.05, (amp, r.theta[-1])  # 0.25 s after the onset
+
+
+def test_inchingolos_durations_are_not_30_deg_s_threshold_ones():
+    """The published pair (data/main_sequence_published.csv) itself: above 30 deg/s a saccade covers at least 30 deg/s
+    x its duration, so a 1 deg one lasts less than 1/30 s there, and Inchingolo's 1 deg duration is longer (why the
+    main sequence's duration is measured onset to end at 10 % of the peak, `main_sequence_duration`)."""
+    ms = published_main_sequences()
+    a_d, b_d = ms[("inchingolo", "duration")]
+    assert (a_d * 1.0 + b_d) * 1e-3 > 1.0 / THRESHOLD
 
 
 @pytest.mark.parametrize("amp", [2.0, 10.0, 40.0])

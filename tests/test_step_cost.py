@@ -4,8 +4,9 @@ fmu-bench (the in-process runner of scripts/bench_muscle.py and wp_muscle.py) ru
 packaged FMU under valgrind's callgrind, collecting only inside the four calls a master makes per step
 (fmi2SetReal of l_mt and v_mt, fmi2SetRealInputDerivatives of v_mt, fmi2DoStep, fmi2GetReal of F_t). From that total
 the model's own work (its Model::do_step and Model::update_outputs, inclusive) is taken away; what is left is the
-layer: the state checks, the value lookups and checks, the refresh of the outputs, the non-finite check. The count is
-the same on any machine and under any load.
+layer: the state checks, the value lookups and checks, the refresh of the outputs, the non-finite check. The count does not
+depend on the load; it moves a little with the compiler and with the libc's choice of memcpy/memset for the CPU,
+far less than the bound's margin.
 
 Measured when the bound was set: 1.2 k instructions per step (thelen2003, a = 0.5, 1 ms steps); before issue 11's
 rework of the layer 5.3 k (the table searched for each value reference, every value collected into a fresh Vec, all

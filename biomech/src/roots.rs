@@ -1,5 +1,7 @@
-//! The crate's one root finder for a bracketed scalar equation: Illinois (modified regula falsi), with a
-//! bisection step wherever the secant point leaves the bracket.
+//! The root finder of the muscles' and the eye's bracketed scalar equations: Illinois (modified regula
+//! falsi), with a bisection step wherever the secant point leaves the bracket. (Not through it, on purpose:
+//! the gait table's build-time tendon-slack bisection, which converges to the last bit and which the walk's
+//! recorded cost is held to; DeGroote's equilibrium, which follows OpenSim's own bisection.)
 //!
 //! Written here rather than taken from a crate: the roots it serves (the muscle's force balance on a fibre
 //! bracket, the eye's static equilibria) are on brackets found by the model, with residuals that fail (a
@@ -30,7 +32,8 @@ impl fmt::Display for RootError {
 impl std::error::Error for RootError {}
 
 /// Illinois iterations on the bracket [a, b] with residuals `fa`, `fb` of opposite sign (either order), until
-/// `done(a, b)` or `max_iter` evaluations; returns the bracket end with the smaller |f| and whether `done` held.
+/// `done(a, b)` or `max_iter` evaluations; returns the bracket end with the smaller |f| (as the iteration holds
+/// it: Illinois may have halved the kept end's residual) and whether `done` held.
 /// A residual `f` refuses with `Err` (passed on at once).
 pub(crate) fn illinois<E>(
     mut f: impl FnMut(f64) -> Result<f64, E>,

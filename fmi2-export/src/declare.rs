@@ -9,10 +9,12 @@
 //! field cannot be left out of the table nor a variable out of the struct.
 //!
 //! A field is declared by anything that implements [`Declare`]: a [`crate::Var`] (one handle), an array or a
-//! `Vec` of declarations (an array or `Vec` of handles, added in index order), a struct declared by the
-//! macro, and the explicit escape hatch [`family`]: a closure given the table, for the generated families
-//! whose variables interleave (a section's five geometry variables, then the next section's) or that call a
-//! nested struct's `declare`. Later fields may use the handles of earlier ones (an output's dependencies).
+//! `Vec` of declarations (an array or `Vec` of handles, added in index order), and the explicit escape hatch
+//! [`family`]: a closure given the table. A nested struct declared by the macro is a field through
+//! [`family`] (`family(|t| Inner::declare(t, ..))`: the macro gives a struct its `declare`, not an
+//! `impl Declare`), as is a generated family whose variables interleave (a section's five geometry
+//! variables, then the next section's). Later fields may use the handles of earlier ones (an output's
+//! dependencies).
 
 use crate::table::{TableBuilder, Var};
 use crate::vr::Handle;

@@ -826,8 +826,11 @@ unsafe fn set<M: Model, T: Copy>(
         }
         for k in 0..nvr {
             let r = *vr.add(k);
-            if let Some(Ok(x)) = inst.lookup.var(d, space, r).map(|var| check(var, *vals.add(k))) {
-                write(&mut inst.core.values, r as usize, x);
+            match inst.lookup.var(d, space, r).map(|var| check(var, *vals.add(k))) {
+                Some(Ok(x)) => write(&mut inst.core.values, r as usize, x),
+                // The first pass checked every value and the check is pure, so this is a broken invariant,
+                // reported rather than skipped.
+                _ => return inst.error(&format!("{}: internal error: value reference {} passed its check once, not twice", fname, r)),
             }
         }
         if nvr > 0 {

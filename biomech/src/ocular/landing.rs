@@ -223,7 +223,8 @@ fn hermite_stop(y0: &X, k0: &X, y1: &X, k1: &X, h: f64) -> f64 {
         let (s2, s3) = (s * s, s * s * s);
         (2.0 * s3 - 3.0 * s2 + 1.0) * f0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * f1 + (s3 - s2) * m1
     };
-    // the velocity's sign change in [0, 1] (the caller's step has v0 > 0 >= v1; were it not so, the step's end)
+    // the velocity's sign change in [0, 1] (the caller's step has dir v0 > 0 >= dir v1, either sign of the
+    // saccade; were it not so, the step's end)
     let s = crate::roots::bracketed(|s| herm(s, v0, v1, a0, a1), 0.0, 1.0, 1e-15).unwrap_or(1.0);
     herm(s, p0, p1, d0, d1)
 }

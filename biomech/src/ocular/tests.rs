@@ -1,5 +1,5 @@
 use super::*;
-use crate::roots::bracketed as bisect;
+use crate::roots::bracketed;
 
 fn plant() -> OcularPlant {
     OcularPlant::new(OcularParams::default()).unwrap()
@@ -305,7 +305,7 @@ fn pulse_height_and_width_errors_give_glissades_figure_7() {
     // position is the target), the pulse is mismatched: too long / too short (width
     // error, height correct) or too high / too low (height error, width correct). We
     // compare the two errors at the SAME peak overshoot (0.5 deg): each error is solved by
-    // bisection so that max θ − 10° = 0.5° (a full-height burst, 1.0 instead of 0.8,
+    // root finding so that max θ − 10° = 0.5° (a full-height burst, 1.0 instead of 0.8,
     // overshoots by about 0.65°, so 0.5° is reachable by both errors).
     let pl = plant();
     let a = 10.0;
@@ -314,14 +314,14 @@ fn pulse_height_and_width_errors_give_glissades_figure_7() {
     assert!(o0.abs() < 0.05, "nominal overshoot {o0}");
     let target_overshoot = 0.5;
     let with_height = |h: f64| PulseStep { pulse: [h, nominal.pulse[1]], ..nominal };
-    let w_err = bisect(
+    let w_err = bracketed(
         |w| overshoot_and_peak(&pl, &nominal.with_width(w).unwrap(), a).0 - target_overshoot,
         nominal.width,
         2.0 * nominal.width,
         1e-6,
     )
     .unwrap();
-    let h_err = bisect(|h| overshoot_and_peak(&pl, &with_height(h), a).0 - target_overshoot, nominal.pulse[0], 1.0, 1e-6).unwrap();
+    let h_err = bracketed(|h| overshoot_and_peak(&pl, &with_height(h), a).0 - target_overshoot, nominal.pulse[0], 1.0, 1e-6).unwrap();
     let (ow, vw, tw) = overshoot_and_peak(&pl, &nominal.with_width(w_err).unwrap(), a);
     let (oh, vh, th) = overshoot_and_peak(&pl, &with_height(h_err), a);
     eprintln!(
