@@ -8,7 +8,8 @@ layer: the state checks, the value lookups and checks, the refresh of the output
 depend on the load; it moves a little with the compiler and with the libc's choice of memcpy/memset for the CPU,
 far less than the bound's margin.
 
-Measured when the bound was set: 1.2 k instructions per step (thelen2003, a = 0.5, 1 ms steps); before issue 11's
+Measured when the bound was set: 1.2 k instructions per step (thelen2003, a = 0.5, 1 ms steps; 1.4 k since fmi2DoStep
+steps in a copy of the values, committed on success); before issue 11's
 rework of the layer 5.3 k (the table searched for each value reference, every value collected into a fresh Vec, all
 values copied into a fresh allocation per output refresh). The bound, 2.5 k, fails a return to that.
 """

@@ -1224,10 +1224,17 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior:
             }
         }
         let ctx = Context { logger: &inst.logger, resource_dir: inst.resource_dir.as_deref(), time: t };
+        // Stepped in a copy of the values, committed on success: after a discard or an error the master reads the
+        // values of the last successful time, never what a failed step left half-written (or a non-finite one).
         let core = &mut inst.core;
-        let r = core.model.do_step(&mut core.values, t, h, &ctx);
-        let r = r.and_then(|()| non_finite::<M>(&inst.lookup, &inst.core.values));
+        let v = &mut inst.scratch;
+        v.copy_from(&core.values);
+        let r = core.model.do_step(v, t, h, &ctx);
+        let r = r.and_then(|()| non_finite::<M>(&inst.lookup, v));
         let core = &mut inst.core;
+        if r.is_ok() {
+            std::mem::swap(&mut core.values, &mut inst.scratch);
+        }
         // Input derivatives hold for this one step (Values::input_derivative), whatever its outcome.
         core.values.input_derivatives.clear();
         match r {

@@ -66,7 +66,14 @@ impl Model for Toy {
             panic!("thirteen");
         }
         if u < 0.0 {
+            // a model that has written an output before it finds it cannot step
+            v.reals[Y as usize] = -999.0;
             return Err(Failure::Discard("u < 0".into()));
+        }
+        if u == 50.0 {
+            // a model bug: a non-finite output reported as a success
+            v.reals[Y as usize] = f64::NAN;
+            return Ok(());
         }
         let du = v.input_derivative(U, 1).unwrap_or(0.0);
         self.y += h * k * (u + 0.5 * du * h);
@@ -704,6 +711,35 @@ fn output_derivatives_are_answered_in_every_state_of_the_mask() {
     let h = Harness::in_state(State::Error);
     assert_eq!(h.dy(Y, 1).0, fmi2OK);
     assert_eq!(h.state(), State::Error);
+}
+
+#[test]
+fn a_failed_step_leaves_the_values_of_the_last_successful_time() {
+    // Discard: the step's half-written output is not what the master reads afterwards.
+    let h = Harness::new();
+    unsafe {
+        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.set(U, 2.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2OK);
+        assert_eq!(h.set(U, -1.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2Discard);
+        assert_eq!(h.state(), State::StepFailed);
+        assert_eq!(h.get(Y), (fmi2OK, 1.0));
+    }
+    // Error from a non-finite output: in the error state (reads allowed for debugging) no NaN is handed out.
+    let h = Harness::new();
+    unsafe {
+        assert_eq!(enter_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(exit_initialization_mode::<Toy>(h.c), fmi2OK);
+        assert_eq!(h.set(U, 2.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2OK);
+        assert_eq!(h.set(U, 50.0), fmi2OK);
+        assert_eq!(h.step(0.5), fmi2Error);
+        assert_eq!(h.state(), State::Error);
+        let (status, y) = h.get(Y);
+        assert!(status == fmi2Error || (status == fmi2OK && y == 1.0), "{status} {y}");
+    }
 }
 
 #[test]
