@@ -47,7 +47,9 @@ impl OdeMethod {
     /// costs a fraction of the crate's Radau5, but its steps shrink as rtol^(1/3) against Radau5's
     /// (order 5) rtol^(1/5). Measured by callgrind on the Millard benchmark at a = a_min (issue 11):
     /// chapter model, 1 ms steps, Ros3/Radau5 instructions 0.69 at rtol 1e-6, 0.89 at 1e-7, 1.0 at
-    /// 1e-8; the Thelen2003 set at 5 ms steps 0.58, 0.96, 1.52.
+    /// 1e-8; the Thelen2003 set at 5 ms steps 0.58, 0.96, 1.52. The chapter model (1 ms, a = a_min) with
+    /// its analytic Jacobian ([`integrate_with_jacobian`]), Ros3 / Radau5 wall time: 0.75 at 1e-6, 0.90 at 1e-7,
+    /// 1.03 at 1e-8.
     pub fn stiff_for(rtol: f64) -> Self {
         if rtol >= 1e-7 {
             OdeMethod::Ros3
@@ -82,7 +84,8 @@ pub struct OdeStats {
     pub rejected: usize,
     /// Right-hand-side evaluations counted by the method (not those of Jacobians).
     pub f_evals: usize,
-    /// Jacobian evaluations (finite differences: N right-hand sides for Radau5, N + 1 with ∂f/∂t for Ros3).
+    /// Jacobian evaluations (finite differences: N right-hand sides for Radau5, N + 1 with ∂f/∂t for Ros3; none
+    /// with an analytic Jacobian, [`integrate_with_jacobian`]).
     pub jacobians: usize,
 }
 
@@ -302,7 +305,24 @@ pub fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
     y: &mut [f64; N],
     opts: &OdeOptions,
 ) -> Result<OdeStats, OdeError> {
-    integrate_with(ode, t0, t1, y, opts, &mut 0.0, 1.0)
+    integrate_with(ode, t0, t1, y, opts, &mut 0.0, 1.0, None)
+}
+
+/// An analytic Jacobian for the Rosenbrock methods: `(∂f/∂y, ∂f/∂t)` at `(t, y)`, given `f(t, y)`
+/// (evaluated just before, at the same point), `J[r][c] = ∂f_r/∂y_c`.
+pub type JacobianFn<'a, const N: usize> = dyn Fn(f64, &[f64; N], &[f64; N]) -> ([[f64; N]; N], [f64; N]) + 'a;
+
+/// As [`integrate`], with an analytic Jacobian `jac` ([`JacobianFn`]) for `Ros3` and `Rodas3` in place of
+/// their finite differences (N + 1 right-hand sides a Jacobian); the other methods do not use it.
+pub fn integrate_with_jacobian<const N: usize, F: ODE<f64, [f64; N]>>(
+    ode: &F,
+    jac: &JacobianFn<'_, N>,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+) -> Result<OdeStats, OdeError> {
+    integrate_with(ode, t0, t1, y, opts, &mut 0.0, 1.0, Some(jac))
 }
 
 /// As [`integrate`], with a step-size hint carried from one call to the next: on entry
@@ -323,7 +343,7 @@ pub fn integrate_hinted<const N: usize, F: ODE<f64, [f64; N]>>(
     opts: &OdeOptions,
     h_hint: &mut f64,
 ) -> Result<OdeStats, OdeError> {
-    integrate_with(ode, t0, t1, y, opts, h_hint, STRETCH)
+    integrate_with(ode, t0, t1, y, opts, h_hint, STRETCH, None)
 }
 
 fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
@@ -334,6 +354,7 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     opts: &OdeOptions,
     h_hint: &mut f64,
     stretch: f64,
+    jac: Option<&JacobianFn<'_, N>>,
 ) -> Result<OdeStats, OdeError> {
     if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
         return Err(OdeError::BadInterval { t0, t1 });
@@ -374,8 +395,8 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
             (s.rtol, s.atol, s.h_max, s.h0, s.max_steps) = (r.into(), a.into(), h_max, h0, n);
             drive(&mut s, ode, t0, t1, y, n, stretch, &mut h_next)
         }
-        OdeMethod::Ros3 => rosenbrock(&ROS3, ode, t0, t1, y, opts, stretch, &mut h_next),
-        OdeMethod::Rodas3 => rosenbrock(&RODAS3, ode, t0, t1, y, opts, stretch, &mut h_next),
+        OdeMethod::Ros3 => rosenbrock(&ROS3, ode, jac, t0, t1, y, opts, stretch, &mut h_next),
+        OdeMethod::Rodas3 => rosenbrock(&RODAS3, ode, jac, t0, t1, y, opts, stretch, &mut h_next),
     }?;
     *h_hint = h_next;
     Ok(stats)
@@ -490,10 +511,12 @@ impl<const N: usize> SmallLu<N> {
 /// no growth after a rejection); the first trial step `*h_next`. The Jacobian and ∂f/∂t are
 /// finite differences (forward, increments √ε max(1e-5, |y_j|), close to Hairer's RADAU5, whose are
 /// √(ε max(1e-5, |y_j|)); √ε max(1e-6, |t|)),
-/// made once per accepted point and kept for the retries after a rejection.
+/// made once per accepted point and kept for the retries after a rejection; or `jac`'s, if given (then
+/// counted in `OdeStats::jacobians` as well, but without right-hand sides).
 fn rosenbrock<const N: usize, F: ODE<f64, [f64; N]>>(
     tab: &Rosenbrock,
     ode: &F,
+    jac_fn: Option<&JacobianFn<'_, N>>,
     t0: f64,
     t1: f64,
     y: &mut [f64; N],
@@ -532,6 +555,10 @@ fn rosenbrock<const N: usize, F: ODE<f64, [f64; N]>>(
             h_free = h;
         }
         let (j, ft) = *jac.get_or_insert_with(|| {
+            stats.jacobians += 1;
+            if let Some(jf) = jac_fn {
+                return jf(t, &yv, &f0);
+            }
             let mut j = [[0.0; N]; N];
             for c in 0..N {
                 let d = sqrt_eps * yv[c].abs().max(1e-5);
@@ -548,7 +575,6 @@ fn rosenbrock<const N: usize, F: ODE<f64, [f64; N]>>(
             for r in 0..N {
                 ft[r] = (fp[r] - f0[r]) / dt;
             }
-            stats.jacobians += 1;
             (j, ft)
         });
         let g = 1.0 / (h * tab.gamma);

@@ -228,6 +228,23 @@ impl ActiveForceLengthCurve {
         })
     }
 
+    /// `f_l(l~)` and its derivative (0 where the value is clamped at 0), for an analytic Jacobian.
+    #[inline]
+    pub fn eval_with_derivative(&self, l: f64) -> (f64, f64) {
+        let (f, d) = match self {
+            ActiveForceLengthCurve::Spline(s) => s.eval_with_derivative(l),
+            ActiveForceLengthCurve::Parabola => {
+                let d = (l - 1.0) / 0.5;
+                (1.0 - d * d, -4.0 * d)
+            }
+        };
+        if f > 0.0 {
+            (f, d)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
     /// `f_l(l~)`. The natural spline rings slightly below zero next to its zero-valued
     /// knots; the value is clamped at 0 (a fibre cannot push actively).
     #[inline]

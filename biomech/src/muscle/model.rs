@@ -13,7 +13,7 @@ use super::curves::{
     ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
 use super::MuscleError;
-use crate::ode::{integrate, OdeError, OdeMethod, OdeOptions, OdeStats};
+use crate::ode::{integrate, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions, OdeStats};
 
 /// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.
 const U_TOL: f64 = 1e-9;
@@ -266,6 +266,64 @@ impl Muscle {
             dft = 0.0;
         }
         MasslessEval { da: activation_rate(u, a, p.tau_act, p.beta), dft, eps, l_t, l_m, cos_a, v_m, f_pe }
+    }
+
+    /// The massless model's Jacobian at the evaluation `e = massless_eval(u, l_mt, v_mt, a, ft)`:
+    /// `J[r][c] = ∂(da/dt, dF~_t/dt)_r/∂(a, F~_t)_c` and the partial derivatives in time through the inputs,
+    /// `du` = du/dt and `a_mt` = dv_mt/dt (dl_mt/dt = v_mt). By the chain rule through the same pieces as
+    /// (2.2.8) (tendon strain from F~_t, fibre projection x = l_mt − l_t, l_m = √(x² + l_w²), f_v⁻¹ with
+    /// slope 1/f_v'), each clamp of the right-hand side taken as constant on its clamped side. Costs two
+    /// spline evaluations (f_l and f_v with their slopes) and an exponential instead of the Rosenbrock
+    /// methods' three further right-hand sides by finite differences (issue 11).
+    fn massless_jacobian(
+        &self,
+        u: f64,
+        du: f64,
+        l_mt: f64,
+        v_mt: f64,
+        a_mt: f64,
+        a: f64,
+        ft: f64,
+        e: &MasslessEval,
+    ) -> ([[f64; 2]; 2], [f64; 2]) {
+        let p = &self.params;
+        let (tau, beta) = (p.tau_act, p.beta);
+        let row_a = [-(beta + (1.0 - beta) * u) / tau, 0.0];
+        let da_dt = (1.0 - (1.0 - beta) * a) / tau * du;
+        // A slack tendon whose rate is projected to 0: the rate is constant there.
+        if ft <= 0.0 && e.dft == 0.0 {
+            return ([row_a, [0.0, 0.0]], [da_dt, 0.0]);
+        }
+        let ftp = ft.max(0.0);
+        let t = &self.tendon;
+        let k = t.stiffness_at_force(ftp);
+        let dk = if ftp > 0.0 && ftp < t.f_c { t.k_e } else { 0.0 };
+        let cos_a = e.cos_a;
+        let at_min = l_mt - e.l_t <= self.x_min;
+        // d(l~)/dx and d(cos alpha)/dx; both 0 with the fibre held at its minimum length.
+        let (dln_dx, dcos_dx) = if at_min { (0.0, 0.0) } else { (cos_a / p.l0, (1.0 - cos_a * cos_a) / e.l_m) };
+        let ln = e.l_m / p.l0;
+        let a_eff = self.a_eff(a);
+        let da_eff = if a > p.a_min && a < 1.0 { 1.0 } else { 0.0 };
+        let (fl, dfl) = self.fl.eval_with_derivative(ln);
+        let (fl_eff, dfl_eff) = if fl > p.fl_min { (fl, dfl) } else { (p.fl_min, 0.0) };
+        let act = a_eff * fl_eff;
+        // f_v's argument g and its partial derivatives (in F~_t with the geometry held, in x, in a)
+        let g = (ftp / cos_a - e.f_pe) / act;
+        let dg_df = 1.0 / (cos_a * act);
+        let dg_dx = (-ftp / (cos_a * cos_a) * dcos_dx - self.passive.stiffness(ln) * dln_dx - g * a_eff * dfl_eff * dln_dx) / act;
+        let dg_da = -g * da_eff * fl_eff / act;
+        // dv_m/dg = v0/f_v'(v~); 0 where v_m is held at 0 (minimum length, not shortening)
+        let dvm_dg = if at_min && e.v_m == 0.0 { 0.0 } else { self.v0 / self.fv.eval_with_derivative(e.v_m / self.v0).1 };
+        // w = v_mt − v_m/cos(alpha): its partial derivatives
+        let dw_dx = -dvm_dg * dg_dx / cos_a + e.v_m / (cos_a * cos_a) * dcos_dx;
+        let dw_df = -dvm_dg * dg_df / cos_a;
+        let dw_da = -dvm_dg * dg_da / cos_a;
+        let w = v_mt - e.v_m / cos_a;
+        let dx_df = -p.l_ts / k;
+        let kl = k / p.l_ts;
+        let dft_df = if ft > 0.0 { dk / p.l_ts * w + kl * (dw_df + dw_dx * dx_df) } else { 0.0 };
+        ([row_a, [kl * dw_da, dft_df]], [da_dt, kl * (dw_dx * v_mt + a_mt)])
     }
 
     /// With-mass model (2.2.7) in normalised states `ln = l_m/l0`, `vn = v_m/v0`; the

@@ -15,19 +15,19 @@ impl Muscle {
     ///   the SIMM curve. It is estimated from that formula at the step's start, together
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
-    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise Radau5.
-    ///   Not the Rosenbrock method Ros3, which the OpenSim sets use for their stiff steps
-    ///   (issue 11, measured on the Millard benchmark at a = a_min): here it takes ~16
-    ///   right-hand sides per 1 ms step against Radau5's ~14 and, although ~30 % fewer
-    ///   instructions (no Newton iteration, no heap matrices), 3-10 % more wall time at 1 and 5
-    ///   ms steps: this model's right-hand side (spline inverse of f_v) is dear, so the count of
-    ///   evaluations decides. (The OpenSim sets' right-hand side is several times cheaper, and
-    ///   there Ros3 is 1.2-2.9x faster.) Why a = a_min costs about twice the high activations: not
-    ///   the communication points' path jumps (with the path's acceleration given they are ~500x
-    ///   smaller and the count stays), but Radau5 itself, set up afresh every step (its initialisation
-    ///   with a finite-difference Jacobian, heap matrices, allocations: ~15 k of ~23 k instructions a
-    ///   step, the right-hand sides ~8 k); a stiff solver whose workspace and Jacobian live in the
-    ///   instance is the lever (issue 11).
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the stiff method of
+    ///   `OdeMethod::stiff_for(rtol)`: the Rosenbrock method Ros3 down to rtol 1e-7, Radau5 below,
+    ///   as the OpenSim sets. Ros3 gets the analytic Jacobian and ∂f/∂t ([`Muscle::massless_jacobian`]),
+    ///   no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
+    ///   right-hand sides and 2.7 Jacobians per step against Radau5's 14.4 right-hand sides with its
+    ///   finite-difference Jacobians, which were more than half of Ros3's evaluations before, when it took as
+    ///   much wall time as Radau5 or 3-10 % more; now 13.9 M against 26.3 M instructions per simulated second,
+    ///   2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N). At 1e-8 the two take the same
+    ///   time (3.3 / 3.2 ms), at 1e-7 Ros3 still less (3.0 / 3.4 ms). a = a_min still costs ~1.4x the
+    ///   high activations (10.3 M, 1.75 ms on Dopri5): Ros3 takes ~4.5 trial steps per 1 ms (the
+    ///   tolerance on the small F_t there is ~40x tighter in newtons than at a = 1, and the first trial,
+    ///   the whole interval, is rejected), and neither the 4th-order ROS4 (same trial count, 3.3 ms) nor
+    ///   splitting the rest of the interval evenly after a rejection (more accepted steps, 2.7 ms) helped.
     ///
     /// For the massless model it also returns the right-hand side at the step's start that
     /// the estimate needed, so that the integrator's first evaluation reuses it.
@@ -45,7 +45,7 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    (OdeMethod::Radau5, Some(e))
+                    (OdeMethod::stiff_for(p.rtol), Some(e))
                 }
             }
         }
@@ -135,10 +135,18 @@ impl Muscle {
         let (y_end, used, stats, last) = match p.contraction {
             Contraction::Massless => {
                 let y0 = [y[0], y[1]];
-                let ode =
-                    MasslessOde { m: self, inputs: start, rates: *rates, t0: t, start: first.map(|e| (y0, e)), last: Cell::new(None) };
+                let ode = MasslessOde {
+                    m: self,
+                    inputs: start,
+                    rates: *rates,
+                    t0: t,
+                    start: first.map(|e| (y0, e)),
+                    last: Cell::new(None),
+                    last_t: Cell::new(f64::NAN),
+                };
+                let jac = |t: f64, y: &[f64; 2], _: &[f64; 2]| ode.jacobian(t, y);
                 let mut z = y0;
-                let (used, stats) = match integrate(&ode, t, t + h, &mut z, &opts) {
+                let (used, stats) = match integrate_with_jacobian(&ode, &jac, t, t + h, &mut z, &opts) {
                     Ok(st) => (method, st),
                     Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
                 };
@@ -183,8 +191,28 @@ struct MasslessOde<'a> {
     t0: f64,
     /// The evaluation at (t0, y0), if already made.
     start: Option<([f64; 2], MasslessEval)>,
-    /// The last evaluation made.
+    /// The last evaluation made, and its time.
     last: Cell<Option<(f64, [f64; 2], MasslessEval)>>,
+    last_t: Cell<f64>,
+}
+
+impl MasslessOde<'_> {
+    /// The analytic Jacobian and ∂f/∂t at (t, y) ([`Muscle::massless_jacobian`]), from the evaluation the
+    /// Rosenbrock method has just made there (the memo at the start, or the last one).
+    fn jacobian(&self, t: f64, y: &[f64; 2]) -> ([[f64; 2]; 2], [f64; 2]) {
+        let tau = t - self.t0;
+        let i = self.inputs.at(&self.rates, tau);
+        let e = match (self.start, self.last.get()) {
+            (Some((y0, e)), _) if t == self.t0 && *y == y0 => e,
+            (_, Some((_, z, e))) if self.last_t.get() == t && z == *y => e,
+            _ => self.m.massless_eval(i.u, i.l_mt, i.v_mt, y[0], y[1]),
+        };
+        // du/dt where the excitation is not clamped
+        let r = &self.rates;
+        let u_free = self.inputs.u + r.du * tau;
+        let du = if r.du != 0.0 && u_free > 0.0 && u_free < 1.0 { r.du } else { 0.0 };
+        self.m.massless_jacobian(i.u, du, i.l_mt, i.v_mt, r.a_mt, y[0], y[1], &e)
+    }
 }
 
 impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
@@ -196,6 +224,7 @@ impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
                 let i = self.inputs.at(&self.rates, t - self.t0);
                 let e = self.m.massless_eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
                 self.last.set(Some((i.l_mt, *y, e)));
+                self.last_t.set(t);
                 e
             }
         };

@@ -377,8 +377,9 @@ fn input_rates_make_a_step_follow_its_inputs() {
     }
 }
 
-/// Right-hand sides per communication step over the Millard benchmark at 1 ms (Jacobians counted as
-/// their finite-difference evaluations) and the share of steps on each method.
+/// Right-hand sides per communication step over the Millard benchmark at 1 ms (Radau5's Jacobians counted as
+/// their two finite-difference evaluations; the Rosenbrock methods' Jacobian is analytic here and needs none)
+/// and the share of steps on a stiff method.
 fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
     let (p, h, n) = (m.params(), 1e-3, 1000);
     let u = excitation_for_activation(a, p.beta);
@@ -390,31 +391,29 @@ fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
         let (l, v) = path(p, t);
         let (used, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
         let per_jacobian = match used {
-            OdeMethod::Ros3 | OdeMethod::Rodas3 => 3,
+            OdeMethod::Ros3 | OdeMethod::Rodas3 => 0,
             _ => 2,
         };
         rhs += st.f_evals + per_jacobian * st.jacobians;
         stiff += (used != OdeMethod::Dopri5) as usize;
+        assert!(m.params().method.is_some() || matches!(used, OdeMethod::Dopri5 | OdeMethod::Ros3), "{used:?}");
         forces.push(s.f_t);
     }
     (rhs as f64 / n as f64, stiff as f64 / n as f64, forces)
 }
 
-/// Issue 11: at zero activation (a = a_min) the massless model is stiff. The Rosenbrock method Ros3 (used
-/// by the OpenSim sets' stiff steps; here offered as `method = Ros3`, the automatic choice keeps Radau5,
-/// see `Muscle::choose_method`) must integrate it with an error no larger than Radau5's, below the
-/// benchmark's coupling error (~1e-5 F0), at no more than 18 right-hand sides per 1 ms step (measured 17.0, Jacobians counted as 3).
+/// Issue 11: at zero activation (a = a_min) the massless model is stiff, and its stiff steps run Ros3 with the
+/// analytic Jacobian (`Muscle::choose_method`, `OdeMethod::stiff_for` at the default rtol 1e-6). Its error must be no
+/// larger than Radau5's (which those steps ran before), below the benchmark's coupling error (~1e-5 F0), at no more
+/// than 9 right-hand sides per 1 ms step (measured 8.0, against Radau5's 14.4 with its Jacobians).
 #[test]
 fn ros3_integrates_the_stiff_massless_model_at_radau5s_accuracy() {
     let auto = muscle(Contraction::Massless);
-    let ros3 = Muscle::new(MuscleParams { method: Some(OdeMethod::Ros3), ..params(Contraction::Massless) }).unwrap();
     let radau = Muscle::new(MuscleParams { method: Some(OdeMethod::Radau5), ..params(Contraction::Massless) }).unwrap();
     let a = auto.params().a_min;
-    let (n_auto, stiff, f_auto) = benchmark_cost(&ros3, a);
+    let (n_auto, stiff, f_auto) = benchmark_cost(&auto, a);
     let (n_radau, _, f_radau) = benchmark_cost(&radau, a);
-    assert!(stiff == 1.0 && n_auto <= 18.0, "{n_auto} right-hand sides per step ({stiff} on Ros3)");
-    let (_, stiff_auto, _) = benchmark_cost(&auto, a);
-    assert!(stiff_auto > 0.5, "only {stiff_auto} of the automatic steps were stiff");
+    assert!(stiff > 0.5 && n_auto <= 9.0, "{n_auto} right-hand sides per step ({stiff} stiff)");
     // integrator error: against Dop853 at rtol 1e-11 (explicit: stable at this stiffness with many short
     // steps, no Newton iteration to stop early) over the same communication steps, so the same coupling
     let tight =
@@ -422,11 +421,60 @@ fn ros3_integrates_the_stiff_massless_model_at_radau5s_accuracy() {
     let (_, _, f_ref) = benchmark_cost(&tight, a);
     let err = |f: &[f64]| f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     let (e_auto, e_radau) = (err(&f_auto), err(&f_radau));
-    eprintln!("integrator error at a = a_min: Ros3 {e_auto:e} N, Radau5 {e_radau:e} N");
+    eprintln!("integrator error at a = a_min: automatic (Ros3) {e_auto:e} N, Radau5 {e_radau:e} N");
     // (here 2.0e-6 N against Radau5's 6.8e-6 N)
     assert!(e_auto < 1e-5 * auto.params().f0 && e_auto <= e_radau, "integrator error {e_auto} N (Radau5: {e_radau} N)");
     // and at high activation the automatic choice stays on Dopri5's single step
     let (n_one, stiff_one, _) = benchmark_cost(&auto, 1.0);
     assert!(stiff_one == 0.0 && n_one <= 7.0, "{n_one} right-hand sides, {stiff_one} stiff");
-    eprintln!("a = a_min: Ros3 {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); automatic, a = 1: {n_one:.2}");
+    eprintln!("a = a_min: automatic {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); a = 1: {n_one:.2}");
+}
+
+/// Issue 11: the massless model's analytic Jacobian and ∂f/∂t (for the Rosenbrock methods) against central
+/// differences of the right-hand side, over activations, tendon forces on the exponential and the linear
+/// piece, fibres lengthening and shortening, and changing inputs (excitation ramp, path acceleration).
+#[test]
+fn the_massless_jacobian_matches_finite_differences() {
+    let m = muscle(Contraction::Massless);
+    let p = m.params().clone();
+    let l_c = p.l0 * p.alpha0.cos() + p.l_ts;
+    let mut checked = 0;
+    for &(u, du) in &[(0.02, 0.0), (0.3, 20.0), (0.9, -15.0)] {
+        for &a in &[0.05, 0.4, 0.95] {
+            for &ft in &[0.01, 0.15, 0.6] {
+                for &(dl, v_mt, a_mt) in &[(0.0, 0.0, 0.0), (0.002, 0.05, 3.0), (-0.001, -0.08, -2.0)] {
+                    let inputs = MuscleInputs { u, l_mt: l_c + dl + p.l_ts * m.tendon_curve().length(ft), v_mt };
+                    let rates = InputRates { du, a_mt };
+                    let f = |tau: f64, a: f64, ft: f64| {
+                        let i = inputs.at(&rates, tau);
+                        let e = m.massless_eval(i.u, i.l_mt, i.v_mt, a, ft);
+                        [e.da, e.dft]
+                    };
+                    let e = m.massless_eval(u, inputs.l_mt, v_mt, a, ft);
+                    let (j, jt) = m.massless_jacobian(u, du, inputs.l_mt, v_mt, a_mt, a, ft, &e);
+                    let central = |g: &dyn Fn(f64) -> [f64; 2], d: f64| {
+                        let (p, q) = (g(d), g(-d));
+                        [(p[0] - q[0]) / (2.0 * d), (p[1] - q[1]) / (2.0 * d)]
+                    };
+                    let d_a = central(&|d| f(0.0, a + d, ft), 1e-6);
+                    let d_f = central(&|d| f(0.0, a, ft + d), 1e-6 * ft);
+                    let d_t = central(&|d| f(d, a, ft), 1e-7);
+                    for (name, analytic, fd) in [("d/da", [j[0][0], j[1][0]], d_a), ("d/dF_t", [j[0][1], j[1][1]], d_f), ("d/dt", jt, d_t)]
+                    {
+                        for r in 0..2 {
+                            let scale = fd[r].abs().max(1e-3 * (j[1][1].abs() + 1.0));
+                            assert!(
+                                (analytic[r] - fd[r]).abs() <= 1e-5 * scale,
+                                "u {u} a {a} F~_t {ft} path {dl} {v_mt} {a_mt}: {name} row {r}: analytic {} vs {}",
+                                analytic[r],
+                                fd[r]
+                            );
+                        }
+                    }
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 81);
 }
