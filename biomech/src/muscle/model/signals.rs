@@ -25,6 +25,24 @@ pub struct InputRates {
     pub a_mt: f64,
 }
 
+impl InputRates {
+    /// The checks every muscle's step makes of its time, step size and these rates (the chapter's muscle and the
+    /// OpenSim sets alike), before its own checks of the inputs.
+    pub(crate) fn check_step(&self, t: f64, h: f64) -> Result<(), MuscleError> {
+        if !t.is_finite() {
+            return Err(MuscleError::InvalidInput { name: "t", value: t, why: "time must be finite [s]".into() });
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(MuscleError::InvalidInput { name: "h", value: h, why: "step size must be positive and finite [s]".into() });
+        }
+        if !(self.du.is_finite() && self.a_mt.is_finite()) {
+            let (name, value) = if self.du.is_finite() { ("a_mt", self.a_mt) } else { ("du", self.du) };
+            return Err(MuscleError::InvalidInput { name, value, why: "input rates must be finite".into() });
+        }
+        Ok(())
+    }
+}
+
 impl MuscleInputs {
     /// The inputs at `tau` into a step over which they change at `rates` (for zero rates the
     /// expressions of before rates existed, so that nothing changes in the last bit).

@@ -638,17 +638,8 @@ impl OpenSimMuscle {
         inputs: &MuscleInputs,
         rates: &InputRates,
     ) -> Result<(), MuscleError> {
-        if !t.is_finite() {
-            return Err(MuscleError::InvalidInput { name: "t", value: t, why: "time must be finite [s]".into() });
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(MuscleError::InvalidInput { name: "h", value: h, why: "step size must be positive and finite [s]".into() });
-        }
+        rates.check_step(t, h)?;
         let u = self.check_inputs(inputs)?;
-        if !(rates.du.is_finite() && rates.a_mt.is_finite()) {
-            let (name, value) = if rates.du.is_finite() { ("a_mt", rates.a_mt) } else { ("du", rates.du) };
-            return Err(MuscleError::InvalidInput { name, value, why: "input rates must be finite".into() });
-        }
         let start = MuscleInputs { u, ..*inputs };
         let end = start.at(rates, h);
         if !(end.l_mt.is_finite() && end.l_mt > 0.0 && end.v_mt.is_finite()) {
