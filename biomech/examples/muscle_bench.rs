@@ -10,12 +10,12 @@
 //!   --repeats N       timed runs per case, median reported (default 5)
 //!   --rtol R          integrator relative tolerance (default: the model's default)
 //!   --derivatives D   the path's derivatives each step: 0 values only (default), 1 its acceleration, 2 its jerk
-//!                     too (`Muscle::advance_cubic_hinted`, as the FMU with fmi2SetRealInputDerivatives)
+//!                     too (`Muscle::advance` with second rates, as the FMU with fmi2SetRealInputDerivatives)
 //!   --accuracy        also report max |F_t error| against a reference at a tenth of the step: rtol 1e-10 with
 //!                     the same derivatives; with --derivatives 2 Dop853 at rtol 1e-11 (the path then exact to
 //!                     ~1e-10 N per step, and no Radau5, whose error floor with a time-varying path is ~1e-7 N)
 //!   --no-hint         the stiff steps try their whole interval first (no step-size hint carried over, as before
-//!                     `Muscle::advance_interpolated_hinted`)
+//!                     `Muscle::advance` had `h_stiff`)
 //! ```
 //!
 //! For instruction counts, run one repeat under callgrind and collect only `simulate`:
@@ -27,7 +27,7 @@
 use std::time::Instant;
 
 use biomech::muscle::opensim::SecondRates;
-use biomech::muscle::{excitation_for_activation, Contraction, InputRates, Muscle, MuscleInputs, MuscleParams};
+use biomech::muscle::{excitation_for_activation, Contraction, InputRates, Muscle, MuscleInputs, MuscleParams, StepInputs};
 use biomech::ode::OdeMethod;
 
 struct Args {
@@ -126,19 +126,16 @@ fn simulate(m: &Muscle, a: f64, h: f64, hint: bool, derivatives: u32) -> Run {
         let t = i as f64 * h;
         let (l, v) = path(p, t);
         let inputs = MuscleInputs { u, l_mt: l, v_mt: v };
-        let (used, st) = if derivatives > 0 {
+        let step = if derivatives > 0 {
             // the path's acceleration and its jerk (the sinusoid's: -(2 pi)^2 v)
             let acc = biomech::muscle::millard2013::path(p.l0, p.alpha0, p.l_ts, t).2;
             let jerk = if derivatives == 2 { -(2.0 * std::f64::consts::PI).powi(2) * v } else { 0.0 };
-            let rates = InputRates { du: 0.0, a_mt: acc };
-            let second = SecondRates { d2u: 0.0, j_mt: jerk };
-            m.advance_cubic_hinted_with_stats(&mut s, &mut h_stiff, t, h, &inputs, &rates, &second)
-        } else if hint {
-            m.advance_hinted_with_stats(&mut s, &mut h_stiff, t, h, &inputs)
+            StepInputs { start: inputs, rates: InputRates { du: 0.0, a_mt: acc }, second: SecondRates { d2u: 0.0, j_mt: jerk } }
         } else {
-            m.advance_with_stats(&mut s, t, h, &inputs)
-        }
-        .expect("advance");
+            StepInputs::held(inputs)
+        };
+        // (with input derivatives the hint is always carried, as the FMU does)
+        let (used, st) = m.advance(&mut s, (hint || derivatives > 0).then_some(&mut h_stiff), t, h, &step).expect("advance");
         run.evals += st.f_evals;
         run.jacobians += st.jacobians;
         run.steps += st.accepted + st.rejected;

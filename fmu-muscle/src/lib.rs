@@ -7,7 +7,7 @@ use biomech::muscle::opensim::{
 };
 use biomech::muscle::{
     ActiveForceLength, Contraction, ForceVelocity, InputRates, Muscle, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs,
-    MuscleParams, MuscleState,
+    MuscleParams, MuscleState, StepInputs,
 };
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{
@@ -594,7 +594,7 @@ impl Physics {
     ) -> Result<MuscleOutputs, MuscleError> {
         match self {
             Physics::Chapter(m) => {
-                m.advance_cubic_hinted(s, h_hint, t, h, i, r, second)?;
+                m.advance(s, Some(h_hint), t, h, &StepInputs { start: *i, rates: *r, second: *second })?;
                 m.outputs(s, at_end)
             }
             Physics::OpenSim(m) => m.advance_cubic_hinted(s, h_hint, t, h, i, r, second),
@@ -629,7 +629,7 @@ pub struct MuscleFmu {
     muscle: Option<Physics>,
     state: Option<MuscleState>,
     /// The integrator's step-size hint carried across communication steps [s]: the chapter muscle's for its stiff
-    /// steps (`Muscle::advance_cubic_hinted`), the OpenSim sets' for every step (`OpenSimMuscle::advance_cubic_hinted`).
+    /// steps (`Muscle::advance`'s `h_stiff`), the OpenSim sets' for every step (`OpenSimMuscle::advance_cubic_hinted`).
     /// State of the simulation, so that a restored FMU state or a reset repeats a run bit for bit.
     h_hint: f64,
     /// The inputs at the current time and their rates as the last step ended with them (the path

@@ -6,12 +6,12 @@
 //! Units are SI throughout: N, m, m/s, s, rad. Fibre velocity is **lengthening positive**.
 //!
 //! ```
-//! use biomech::muscle::{Muscle, MuscleParams, MuscleInputs};
+//! use biomech::muscle::{Muscle, MuscleInputs, MuscleParams, StepInputs};
 //! let m = Muscle::new(MuscleParams::default()).unwrap();
 //! let p = m.params();
 //! let inputs = MuscleInputs { u: 0.5, l_mt: p.l0 * p.alpha0.cos() + p.l_ts, v_mt: 0.0 };
 //! let mut s = m.equilibrium(0.5, &inputs).unwrap();
-//! m.advance(&mut s, 0.0, 0.01, &inputs).unwrap();
+//! m.advance(&mut s, None, 0.0, 0.01, &StepInputs::held(inputs)).unwrap();
 //! let out = m.outputs(&s, &inputs).unwrap();
 //! assert!(out.f_t > 0.0 && out.f_t < p.f0);
 //! ```
@@ -29,5 +29,5 @@ pub use curves::{
 pub use error::MuscleError;
 pub use model::{
     activation_rate, excitation_for_activation, excitation_for_activation_rate, steady_activation, Contraction, InputRates, InverseSample,
-    Muscle, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleParams, MuscleState,
+    Muscle, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleParams, MuscleState, StepInputs,
 };

@@ -600,7 +600,7 @@ mod step;
 pub use activation::{activation_rate, excitation_for_activation, excitation_for_activation_rate, steady_activation};
 pub use inverse::InverseSample;
 pub use params::{Contraction, MuscleParams};
-pub use signals::{InputRates, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleState};
+pub use signals::{InputRates, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleState, StepInputs};
 use step::LastEval;
 
 #[cfg(test)]

@@ -57,6 +57,35 @@ impl MuscleInputs {
     }
 }
 
+/// The inputs over one communication step: their values at its start and how they change over it (first and
+/// second rates: a master's input derivatives). [`StepInputs::held`] is the step without input derivatives: u
+/// held, the path extrapolated linearly with v_mt.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInputs {
+    /// The inputs at the step's start.
+    pub start: MuscleInputs,
+    pub rates: InputRates,
+    pub second: SecondRates,
+}
+
+impl StepInputs {
+    /// `start` held over the step (the path extrapolated with v_mt).
+    pub fn held(start: MuscleInputs) -> Self {
+        Self { start, rates: InputRates::default(), second: SecondRates::default() }
+    }
+
+    /// `start` changing at the first `rates` only.
+    pub fn with_rates(start: MuscleInputs, rates: InputRates) -> Self {
+        Self { start, rates, second: SecondRates::default() }
+    }
+}
+
+impl From<MuscleInputs> for StepInputs {
+    fn from(start: MuscleInputs) -> Self {
+        Self::held(start)
+    }
+}
+
 /// State of one actuator. All four fields are always kept consistent by this module:
 /// - massless: the states are `a` and `f_t`; `l_m`, `v_m` are derived (refreshed by
 ///   `equilibrium` and `advance`, ignored on input);

@@ -28,7 +28,7 @@ impl Muscle {
     ///   tolerance on the small F_t there is ~40x tighter in newtons than at a = 1, and the first trial,
     ///   the whole interval, is rejected), and neither the 4th-order ROS4 (same trial count, 3.3 ms) nor
     ///   splitting the rest of the interval evenly after a rejection (more accepted steps, 2.7 ms) helped.
-    ///   The step-size hint ([`Self::advance_interpolated_hinted`], as the FMU steps) takes it to 3.8 trials,
+    ///   The step-size hint ([`Self::advance`]'s `h_stiff`, as the FMU steps) takes it to 3.8 trials,
     ///   7.4 right-hand sides and 13.2 M instructions (1.3x the high activations): what is left is accuracy, ~2.7
     ///   accepted steps of order 3 per 1 ms at the absolute tolerance on the small force.
     ///
@@ -64,126 +64,29 @@ impl Muscle {
         self.tendon.stiffness_at_force(ft.max(0.0)) * self.v0 / (p.l_ts * e.cos_a * e.cos_a * act * dfv)
     }
 
-    /// Integrates one communication step from `t` to `t + h` with the excitation held and
-    /// the path length extrapolated linearly, l_mt(tau) = l_mt + v_mt (tau - t). On error the
-    /// state is left unchanged.
-    pub fn advance(&self, state: &mut MuscleState, t: f64, h: f64, inputs: &MuscleInputs) -> Result<(), MuscleError> {
-        self.advance_with_stats(state, t, h, inputs).map(|_| ())
-    }
-
-    /// [`Self::advance`] with inputs that change over the step at `rates` ([`InputRates`]: the
-    /// excitation linear, the path quadratic). Zero rates are [`Self::advance`] exactly.
-    pub fn advance_interpolated(
+    /// Integrates one communication step from `t` to `t + h` under `step`'s inputs ([`StepInputs`]: held, the
+    /// excitation constant and the path extrapolated linearly with v_mt; with rates, u linear and the path quadratic;
+    /// with second rates as well, u quadratic and the path cubic), and returns the method used and the integrator's
+    /// statistics. Zero rates are the held step exactly (the expressions of before rates existed).
+    ///
+    /// `h_stiff`: a step-size hint [s] carried from one communication step to the next, for the stiff steps only
+    /// ([`crate::ode::integrate_hinted`]): on a stiff step it is the first trial step and is overwritten with the
+    /// controller's proposal for what follows; a non-stiff step sets it to 0 (the next stiff step then tries its
+    /// whole interval first, as a step without a hint, `None`, always does). Why: at a = a_min Ros3 needs ~4.5
+    /// trials per 1 ms step and the first, the whole interval, is rejected on most of them. The hint is part of the
+    /// simulation's state (an FMU keeps it in its serialized state). Non-stiff steps are bit for bit those
+    /// without it.
+    ///
+    /// On error the state and the hint are left unchanged.
+    pub fn advance(
         &self,
         state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-    ) -> Result<(), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, rates, &SecondRates::default(), None).map(|_| ())
-    }
-
-    /// [`Self::advance_interpolated`] with the inputs' second derivatives over the step as well ([`SecondRates`]:
-    /// the excitation quadratic, the path cubic, as the OpenSim sets' `advance_cubic`). With both zero, bit for bit
-    /// [`Self::advance_interpolated`].
-    pub fn advance_cubic(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
-    ) -> Result<(), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, rates, second, None).map(|_| ())
-    }
-
-    /// [`Self::advance_interpolated`] with a step-size hint `h_stiff` [s] carried from one communication
-    /// step to the next, for the stiff steps only ([`crate::ode::integrate_hinted`]): on a stiff step it
-    /// is the first trial step and is overwritten with the controller's proposal for what follows; a
-    /// non-stiff step sets it to 0 (the next stiff step then tries its whole interval first, as
-    /// [`Self::advance_interpolated`] always does). Why: at a = a_min Ros3 needs ~4.5 trials per 1 ms step
-    /// and the first, the whole interval, is rejected on most of them. The hint is part of the
-    /// simulation's state (an FMU keeps it in its serialized state); on error it is left unchanged.
-    /// Non-stiff steps are bit for bit those of [`Self::advance_interpolated`].
-    pub fn advance_interpolated_hinted(
-        &self,
-        state: &mut MuscleState,
-        h_stiff: &mut f64,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-    ) -> Result<(), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, rates, &SecondRates::default(), Some(h_stiff)).map(|_| ())
-    }
-
-    /// [`Self::advance_interpolated_hinted`] with the inputs' second derivatives ([`Self::advance_cubic`]), as the FMU
-    /// steps. With both second rates zero, bit for bit [`Self::advance_interpolated_hinted`].
-    #[allow(clippy::too_many_arguments)]
-    pub fn advance_cubic_hinted(
-        &self,
-        state: &mut MuscleState,
-        h_stiff: &mut f64,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
-    ) -> Result<(), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, rates, second, Some(h_stiff)).map(|_| ())
-    }
-
-    /// [`Self::advance_interpolated_hinted`] with held inputs, returning the method and statistics (benchmarks).
-    pub fn advance_hinted_with_stats(
-        &self,
-        state: &mut MuscleState,
-        h_stiff: &mut f64,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, &InputRates::default(), &SecondRates::default(), Some(h_stiff))
-    }
-
-    /// [`Self::advance_cubic_hinted`], returning the method and statistics (benchmarks).
-    #[allow(clippy::too_many_arguments)]
-    pub fn advance_cubic_hinted_with_stats(
-        &self,
-        state: &mut MuscleState,
-        h_stiff: &mut f64,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
-    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, rates, second, Some(h_stiff))
-    }
-
-    /// [`Self::advance`], returning the integrator's method and statistics (for benchmarks).
-    pub fn advance_with_stats(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-    ) -> Result<(OdeMethod, OdeStats), MuscleError> {
-        self.advance_with_rates(state, t, h, inputs, &InputRates::default(), &SecondRates::default(), None)
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn advance_with_rates(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
         h_stiff: Option<&mut f64>,
+        t: f64,
+        h: f64,
+        step: &StepInputs,
     ) -> Result<(OdeMethod, OdeStats), MuscleError> {
+        let (inputs, rates, second) = (&step.start, &step.rates, &step.second);
         rates.check_step(t, h)?;
         second.check()?;
         let u = self.check_inputs(inputs)?;

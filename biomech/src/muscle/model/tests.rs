@@ -45,7 +45,7 @@ fn activation_matches_closed_form_for_constant_excitation() {
             let mut s = m.equilibrium(a0, &inputs).unwrap();
             let (h, n) = (0.005, 20);
             for k in 0..n {
-                m.advance(&mut s, k as f64 * h, h, &inputs).unwrap();
+                m.advance(&mut s, None, k as f64 * h, h, &StepInputs::held(inputs)).unwrap();
             }
             let t = h * n as f64;
             let rate = (p.beta + (1.0 - p.beta) * u) / p.tau_act;
@@ -129,7 +129,7 @@ fn zero_activation_is_passive_only_and_finite() {
     let mm = muscle(Contraction::Massless);
     let mut s = mm.equilibrium(0.0, &inputs).unwrap();
     for k in 0..50 {
-        mm.advance(&mut s, k as f64 * 0.01, 0.01, &inputs).unwrap();
+        mm.advance(&mut s, None, k as f64 * 0.01, 0.01, &StepInputs::held(inputs)).unwrap();
     }
     let o = mm.outputs(&s, &inputs).unwrap();
     assert!(o.f_t.is_finite() && o.v_m.is_finite() && s.a.is_finite());
@@ -137,7 +137,7 @@ fn zero_activation_is_passive_only_and_finite() {
     // slack path at zero activation: F_t = 0 (tendon slack), no NaN
     let slack = MuscleInputs { l_mt: iso_inputs(&p, 0.0).l_mt - 0.3 * p.l0, ..inputs };
     let mut s = mm.equilibrium(0.0, &slack).unwrap();
-    mm.advance(&mut s, 0.0, 0.01, &slack).unwrap();
+    mm.advance(&mut s, None, 0.0, 0.01, &StepInputs::held(slack)).unwrap();
     // (passive force is zero at this length; only the floors' a_min fl F0 remains)
     assert!(s.f_t.is_finite() && s.f_t >= 0.0 && s.f_t <= 0.01 * mm.params().f0 * 1.0001);
 }
@@ -153,7 +153,7 @@ fn run_benchmark(m: &Muscle, a: f64, h: f64) -> Vec<f64> {
         let t = k as f64 * h;
         let (l, v) = path(p, t);
         let inputs = MuscleInputs { u, l_mt: l, v_mt: v };
-        m.advance(&mut s, t, h, &inputs).unwrap();
+        m.advance(&mut s, None, t, h, &StepInputs::held(inputs)).unwrap();
         let (l1, v1) = path(p, t + h);
         let o = m.outputs(&s, &MuscleInputs { u, l_mt: l1, v_mt: v1 }).unwrap();
         assert!(o.f_t.is_finite() && o.l_m.is_finite() && o.v_m.is_finite());
@@ -228,13 +228,13 @@ fn bad_inputs_are_reported_not_panicked() {
         for u in [-0.1, 1.1, f64::NAN, f64::INFINITY] {
             is_input(m.equilibrium(0.5, &MuscleInputs { u, ..ok }).unwrap_err(), "u");
             let mut s2 = s;
-            is_input(m.advance(&mut s2, 0.0, 0.01, &MuscleInputs { u, ..ok }).unwrap_err(), "u");
+            is_input(m.advance(&mut s2, None, 0.0, 0.01, &StepInputs::held(MuscleInputs { u, ..ok })).unwrap_err(), "u");
             assert_eq!(s2, s, "state must be unchanged on error");
         }
         // within rounding: clamped
         let mut s2 = s;
-        m.advance(&mut s2, 0.0, 0.01, &MuscleInputs { u: 1.0 + 1e-10, ..ok }).unwrap();
-        m.advance(&mut s2, 0.01, 0.01, &MuscleInputs { u: -1e-10, ..ok }).unwrap();
+        m.advance(&mut s2, None, 0.0, 0.01, &StepInputs::held(MuscleInputs { u: 1.0 + 1e-10, ..ok })).unwrap();
+        m.advance(&mut s2, None, 0.01, 0.01, &StepInputs::held(MuscleInputs { u: -1e-10, ..ok })).unwrap();
         // non-finite path
         is_input(m.outputs(&s, &MuscleInputs { l_mt: f64::NAN, ..ok }).unwrap_err(), "l_mt");
         is_input(m.derivatives(&s, &MuscleInputs { v_mt: f64::INFINITY, ..ok }).unwrap_err(), "v_mt");
@@ -243,13 +243,13 @@ fn bad_inputs_are_reported_not_panicked() {
         assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
         assert!(e.to_string().contains("shorter"));
         let mut s2 = s;
-        let e = m.advance(&mut s2, 0.0, 1.0, &MuscleInputs { v_mt: -(ok.l_mt - p.l_ts), ..ok }).unwrap_err();
+        let e = m.advance(&mut s2, None, 0.0, 1.0, &StepInputs::held(MuscleInputs { v_mt: -(ok.l_mt - p.l_ts), ..ok })).unwrap_err();
         assert!(matches!(e, MuscleError::PathTooShort { .. }), "{e}");
         // bad step and time
         let mut s2 = s;
-        is_input(m.advance(&mut s2, 0.0, 0.0, &ok).unwrap_err(), "h");
-        is_input(m.advance(&mut s2, 0.0, f64::NAN, &ok).unwrap_err(), "h");
-        is_input(m.advance(&mut s2, f64::INFINITY, 0.01, &ok).unwrap_err(), "t");
+        is_input(m.advance(&mut s2, None, 0.0, 0.0, &StepInputs::held(ok)).unwrap_err(), "h");
+        is_input(m.advance(&mut s2, None, 0.0, f64::NAN, &StepInputs::held(ok)).unwrap_err(), "h");
+        is_input(m.advance(&mut s2, None, f64::INFINITY, 0.01, &StepInputs::held(ok)).unwrap_err(), "t");
         // bad state
         is_input(m.outputs(&MuscleState { a: 2.0, ..s }, &ok).unwrap_err(), "a");
         is_input(m.outputs(&MuscleState { a: f64::NAN, ..s }, &ok).unwrap_err(), "a");
@@ -281,7 +281,7 @@ fn huge_and_odd_inputs_never_panic() {
                 for u in [0.0, 0.5, 1.0] {
                     let inputs = MuscleInputs { u, l_mt, v_mt };
                     if let Ok(mut s) = m.equilibrium(u, &inputs) {
-                        let _ = m.advance(&mut s, 0.0, 0.01, &inputs);
+                        let _ = m.advance(&mut s, None, 0.0, 0.01, &StepInputs::held(inputs));
                         let _ = m.outputs(&s, &inputs);
                         let _ = m.derivatives(&s, &inputs);
                         assert!(s.a.is_finite() && s.f_t.is_finite());
@@ -315,43 +315,9 @@ fn every_solver_choice_integrates_both_models() {
             let (l, v) = path(&p, 0.0);
             let inputs = MuscleInputs { u: 1.0, l_mt: l, v_mt: v };
             let mut s = m.equilibrium(1.0, &inputs).unwrap();
-            let r = m.advance(&mut s, 0.0, 0.01, &inputs);
+            let r = m.advance(&mut s, None, 0.0, 0.01, &StepInputs::held(inputs));
             assert!(r.is_ok(), "{method:?} {contraction:?}: {r:?}");
             assert!(s.f_t.is_finite() && s.f_t > 0.0, "{method:?} {contraction:?}");
-        }
-    }
-}
-
-/// Zero input rates are the step without them, bit for bit (the FMU's results without input
-/// derivatives must not change), and zero second rates are the step with the first rates alone, with and without
-/// the stiff steps' hint (a = a_min: stiff steps; u = 0.7: explicit ones).
-#[test]
-fn zero_input_rates_are_the_plain_step_exactly() {
-    for contraction in [Contraction::Massless, Contraction::WithMass] {
-        let m = muscle(contraction);
-        let p = m.params().clone();
-        for (u, a) in [(0.7, 0.2), (0.0, p.a_min)] {
-            let (l, v) = path(&p, 0.1);
-            let inputs = MuscleInputs { u, l_mt: l, v_mt: v };
-            let s0 = m.equilibrium(a, &inputs).unwrap();
-            let (mut a, mut b) = (s0, s0);
-            let (mut c, mut d, mut e, mut f) = ((s0, 0.0), (s0, 0.0), s0, s0);
-            let rates = InputRates { du: 5.0, a_mt: -3.0 };
-            for k in 0..20 {
-                let t = k as f64 * 2e-3;
-                let (l, v) = path(&p, 0.1 + t);
-                let i = MuscleInputs { u, l_mt: l, v_mt: v };
-                m.advance(&mut a, t, 2e-3, &i).unwrap();
-                m.advance_interpolated(&mut b, t, 2e-3, &i, &InputRates::default()).unwrap();
-                assert_eq!(a, b, "{contraction:?} step {k}");
-                m.advance_interpolated_hinted(&mut c.0, &mut c.1, t, 2e-3, &i, &rates).unwrap();
-                m.advance_cubic_hinted(&mut d.0, &mut d.1, t, 2e-3, &i, &rates, &SecondRates::default()).unwrap();
-                assert!(c.0 == d.0 && c.1.to_bits() == d.1.to_bits(), "{contraction:?} u {u} step {k}: {c:?} {d:?}");
-                m.advance_interpolated(&mut e, t, 2e-3, &i, &rates).unwrap();
-                m.advance_cubic(&mut f, t, 2e-3, &i, &rates, &SecondRates::default()).unwrap();
-                assert_eq!(e, f, "{contraction:?} u {u} step {k}");
-            }
-            assert!(c.0 != a, "the first rates act");
         }
     }
 }
@@ -376,11 +342,11 @@ fn input_rates_make_a_step_follow_its_inputs() {
             let n = 200;
             for k in 0..n {
                 let t = k as f64 * h / n as f64;
-                m.advance_interpolated(&mut fine, t, h / n as f64, &at(t), &rates).unwrap();
+                m.advance(&mut fine, None, t, h / n as f64, &StepInputs::with_rates(at(t), rates)).unwrap();
             }
             let (mut held, mut ramp) = (s0, s0);
-            m.advance(&mut held, 0.0, h, &at(0.0)).unwrap();
-            m.advance_interpolated(&mut ramp, 0.0, h, &at(0.0), &rates).unwrap();
+            m.advance(&mut held, None, 0.0, h, &StepInputs::held(at(0.0))).unwrap();
+            m.advance(&mut ramp, None, 0.0, h, &StepInputs::with_rates(at(0.0), rates)).unwrap();
             assert!((ramp.l_mt - fine.l_mt).abs() < 1e-15, "the path's end: {} vs {}", ramp.l_mt, fine.l_mt);
             ((held.f_t - fine.f_t).abs(), (ramp.f_t - fine.f_t).abs())
         };
@@ -422,11 +388,11 @@ fn second_rates_make_a_step_follow_a_cubic_path() {
             let mut fine = s0;
             for k in 0..n {
                 let t = k as f64 * h / n as f64;
-                m.advance_interpolated(&mut fine, t, h / n as f64, &at(t), &rates(t)).unwrap();
+                m.advance(&mut fine, None, t, h / n as f64, &StepInputs::with_rates(at(t), rates(t))).unwrap();
             }
             let (mut first, mut cubic) = (s0, s0);
-            m.advance_interpolated(&mut first, 0.0, h, &at(0.0), &rates(0.0)).unwrap();
-            m.advance_cubic(&mut cubic, 0.0, h, &at(0.0), &rates(0.0), &second).unwrap();
+            m.advance(&mut first, None, 0.0, h, &StepInputs::with_rates(at(0.0), rates(0.0))).unwrap();
+            m.advance(&mut cubic, None, 0.0, h, &StepInputs { start: at(0.0), rates: rates(0.0), second }).unwrap();
             assert!((cubic.l_mt - at(h).l_mt).abs() < 1e-15, "the path's end: {} vs {}", cubic.l_mt, at(h).l_mt);
             let f_t = |s: &MuscleState| m.outputs(s, &at(h)).unwrap().f_t;
             let (e_first, e_cubic) = ((f_t(&first) - f_t(&fine)).abs(), (f_t(&cubic) - f_t(&fine)).abs());
@@ -449,7 +415,7 @@ fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
     for k in 0..n {
         let t = k as f64 * h;
         let (l, v) = path(p, t);
-        let (used, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+        let (used, st) = m.advance(&mut s, None, t, h, &StepInputs::held(MuscleInputs { u, l_mt: l, v_mt: v })).unwrap();
         let per_jacobian = match used {
             OdeMethod::Ros3 | OdeMethod::Rodas3 => 0,
             _ => 2,
@@ -555,7 +521,7 @@ fn the_massless_jacobian_matches_finite_differences() {
     assert_eq!(checked, 162);
 }
 
-/// The Millard benchmark at 1 ms with the stiff steps' hint carried over (`advance_hinted_with_stats`): F_t at the
+/// The Millard benchmark at 1 ms with the stiff steps' hint carried over (`Muscle::advance` with `h_stiff`): F_t at the
 /// communication points, integrator steps (accepted + rejected) per communication step, and the hint after each.
 fn hinted_run(m: &Muscle, a: f64, from: Option<(usize, MuscleState, f64)>) -> (Vec<f64>, f64, Vec<(MuscleState, f64)>) {
     let (p, h, n) = (m.params(), 1e-3, 1000);
@@ -566,7 +532,7 @@ fn hinted_run(m: &Muscle, a: f64, from: Option<(usize, MuscleState, f64)>) -> (V
     for k in k0..n {
         let t = k as f64 * h;
         let (l, v) = path(p, t);
-        let (_, st) = m.advance_hinted_with_stats(&mut s, &mut hint, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+        let (_, st) = m.advance(&mut s, Some(&mut hint), t, h, &StepInputs::held(MuscleInputs { u, l_mt: l, v_mt: v })).unwrap();
         steps += st.accepted + st.rejected;
         forces.push(s.f_t);
         states.push((s, hint));
@@ -574,7 +540,7 @@ fn hinted_run(m: &Muscle, a: f64, from: Option<(usize, MuscleState, f64)>) -> (V
     (forces, steps as f64 / (n - k0) as f64, states)
 }
 
-/// Issue 11: the stiff steps' step-size hint (`Muscle::advance_interpolated_hinted`). At a = a_min it saves trial
+/// Issue 11: the stiff steps' step-size hint (`Muscle::advance`'s `h_stiff`). At a = a_min it saves trial
 /// steps (measured 4.53 -> 3.82 per 1 ms step) at the same integrator error; at a = 1 (no stiff step) it changes
 /// nothing in the last bit; a run restored from a saved (state, hint) repeats the rest bit for bit; a failed step
 /// leaves the hint as it was.
@@ -591,7 +557,7 @@ fn the_stiff_steps_hint_saves_trials_and_is_state() {
         for k in 0..1000 {
             let t = k as f64 * h;
             let (l, v) = path(p, t);
-            let (_, st) = m.advance_with_stats(&mut s, t, h, &MuscleInputs { u, l_mt: l, v_mt: v }).unwrap();
+            let (_, st) = m.advance(&mut s, None, t, h, &StepInputs::held(MuscleInputs { u, l_mt: l, v_mt: v })).unwrap();
             n += st.accepted + st.rejected;
         }
         n as f64 / 1000.0
@@ -623,13 +589,12 @@ fn the_stiff_steps_hint_saves_trials_and_is_state() {
     let (mut s, mut hint) = states[399];
     let before = (s, hint);
     let bad = MuscleInputs { u: 0.0, l_mt: 0.5 * m.min_path_length(), v_mt: 0.0 };
-    assert!(m.advance_interpolated_hinted(&mut s, &mut hint, 0.4, 1e-3, &bad, &InputRates::default()).is_err());
+    assert!(m.advance(&mut s, Some(&mut hint), 0.4, 1e-3, &StepInputs::held(bad)).is_err());
     assert_eq!((s, hint), before);
     let limited = Muscle::new(MuscleParams { max_steps: 1, ..params(Contraction::Massless) }).unwrap();
     let (p, u) = (m.params(), excitation_for_activation(a, m.params().beta));
     let (l, v) = path(p, 0.4);
-    let r =
-        limited.advance_interpolated_hinted(&mut s, &mut hint, 0.4, 1e-3, &MuscleInputs { u, l_mt: l, v_mt: v }, &InputRates::default());
+    let r = limited.advance(&mut s, Some(&mut hint), 0.4, 1e-3, &StepInputs::held(MuscleInputs { u, l_mt: l, v_mt: v }));
     assert!(matches!(r, Err(MuscleError::Integration { .. })), "{r:?}");
     assert_eq!((s, hint), before);
 }
