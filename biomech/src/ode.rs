@@ -89,6 +89,19 @@ pub struct OdeStats {
     pub jacobians: usize,
 }
 
+impl std::ops::Add for OdeStats {
+    type Output = OdeStats;
+    /// The work of two integrations together.
+    fn add(self, o: OdeStats) -> OdeStats {
+        OdeStats {
+            accepted: self.accepted + o.accepted,
+            rejected: self.rejected + o.rejected,
+            f_evals: self.f_evals + o.f_evals,
+            jacobians: self.jacobians + o.jacobians,
+        }
+    }
+}
+
 /// A right-hand side `y' = f(t, y)` that can fail (a state outside the model's domain).
 pub trait TryRhs<const N: usize> {
     type Error;
@@ -358,6 +371,104 @@ pub fn integrate_hinted_with_jacobian<const N: usize, F: ODE<f64, [f64; N]>>(
     h_hint: &mut f64,
 ) -> Result<OdeStats, OdeError> {
     integrate_with(ode, t0, t1, y, opts, h_hint, STRETCH, Some(jac))
+}
+
+/// Switching functions of a piecewise-smooth right-hand side at `(t, y)`: it is smooth wherever none of them
+/// changes sign (a tendon going slack at F_t = 0, a passive force setting in at l~_m = x_s, ...).
+pub type SwitchFn<'a, const N: usize, const K: usize> = dyn Fn(f64, &[f64; N]) -> [f64; K] + 'a;
+
+/// A switching function that moves by less than this between two points does not count as crossed: a state that
+/// sits on a kink (rounding noise around it) is not a crossing at every step.
+const SWITCH_NOISE: f64 = 1e-12;
+
+/// Whether a switching function changes sign from `ga` to `gb` (by more than rounding noise).
+pub fn crosses<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> bool {
+    first_crossing(ga, gb).is_some()
+}
+
+/// The fraction of the way from `ga` to `gb` at which the first switching function to change sign crosses zero
+/// (linear interpolation), if any does.
+fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<f64> {
+    let mut first: Option<f64> = None;
+    for (a, b) in ga.iter().zip(gb) {
+        if (*a >= 0.0) != (*b >= 0.0) && (a - b).abs() > SWITCH_NOISE {
+            let theta = (a / (a - b)).clamp(0.0, 1.0);
+            first = Some(first.map_or(theta, |f| f.min(theta)));
+        }
+    }
+    first
+}
+
+/// Integrates from `t0` to `t1` with [`integrate_with_jacobian`], stopping at the kinks of a piecewise-smooth right-hand
+/// side (where a switching function of `switches` changes sign) and going on from each, up to `max_kinks` of them.
+/// Why: the Rosenbrock methods' error estimate takes the Jacobian at the step's start, which is wrong past a kink for
+/// the method and its embedded one alike, so a step across a kink is accepted with an error that does not follow the
+/// tolerance (the chapter's muscle at a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-7,
+/// from the two steps where the passive force sets in). A kink found between the ends of an integration is located
+/// by the Illinois variant of regula falsi on its switching function, each trial an integration from the last point
+/// before it, to 1e-4 of the interval (at most 30 trials); the short piece across it is then one integration. The
+/// other integrators' estimates see a kink and reject steps at it; they need none of this. Returns the statistics of
+/// all the work (the trials too). On success `y` is the state at `t1`; on error `y` is unchanged.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; N]>>(
+    ode: &F,
+    jac: &JacobianFn<'_, N>,
+    t0: f64,
+    t1: f64,
+    y: &mut [f64; N],
+    opts: &OdeOptions,
+    switches: &SwitchFn<'_, N, K>,
+    max_kinks: usize,
+) -> Result<OdeStats, OdeError> {
+    let t_tol = 1e-4 * (t1 - t0);
+    let mut total = OdeStats::default();
+    let (mut a, mut ya) = (t0, *y);
+    let mut ga = switches(a, &ya);
+    let mut kinks = 0;
+    loop {
+        let mut yb = ya;
+        total = total + integrate_with_jacobian(ode, jac, a, t1, &mut yb, opts)?;
+        let gb = switches(t1, &yb);
+        let crossing = first_crossing(&ga, &gb);
+        if crossing.is_none() || kinks == max_kinks {
+            *y = yb;
+            return Ok(total);
+        }
+        kinks += 1;
+        // Bracket (lo, hi] around the first crossing: at lo (state y_lo) no switching function has changed sign
+        // since a, at hi one has. Illinois: a side kept twice in a row has its function value halved.
+        let (mut lo, mut y_lo, mut g_lo) = (a, ya, ga);
+        let (mut hi, mut g_hi) = (t1, gb);
+        let mut kept = 0i32;
+        for _ in 0..30 {
+            if hi - lo <= t_tol {
+                break;
+            }
+            let Some(theta) = first_crossing(&g_lo, &g_hi) else { break };
+            let tm = (lo + theta * (hi - lo)).clamp(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo));
+            let mut ym = y_lo;
+            total = total + integrate_with_jacobian(ode, jac, lo, tm, &mut ym, opts)?;
+            let gm = switches(tm, &ym);
+            if first_crossing(&g_lo, &gm).is_some() {
+                (hi, g_hi) = (tm, gm);
+                kept = if kept > 0 { kept + 1 } else { 1 };
+                if kept >= 2 {
+                    g_lo.iter_mut().for_each(|g| *g *= 0.5);
+                }
+            } else {
+                (lo, y_lo, g_lo) = (tm, ym, gm);
+                kept = if kept < 0 { kept - 1 } else { -1 };
+                if kept <= -2 {
+                    g_hi.iter_mut().for_each(|g| *g *= 0.5);
+                }
+            }
+        }
+        // across the kink in one short integration, and on from there
+        let mut y_hi = y_lo;
+        total = total + integrate_with_jacobian(ode, jac, lo, hi, &mut y_hi, opts)?;
+        (a, ya) = (hi, y_hi);
+        ga = switches(a, &ya);
+    }
 }
 
 fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
@@ -1255,6 +1366,48 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// y' = 1 + k max(y - 1, 0), y(0) = 0: y = t up to t = 1, then 1 + (e^(k (t - 1)) - 1)/k; the slope of f jumps at
+    /// y = 1 (the Jacobian 0 below, k above). A Rosenbrock integration across it (its Jacobian taken before the kink)
+    /// is accepted with an error that does not fall with rtol; stopped at the kink (`integrate_across_kinks`, the
+    /// switching function y - 1) the error follows rtol. An integration that crosses nothing is the plain one, bit for bit.
+    #[test]
+    fn rosenbrock_steps_stop_at_a_kink_of_the_right_hand_side() {
+        let k = 5.0;
+        let ode = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = 1.0 + k * (y[0] - 1.0).max(0.0);
+        struct Kinked<F>(F);
+        impl<F: Fn(f64, &[f64; 1], &mut [f64; 1])> ODE<f64, [f64; 1]> for Kinked<F> {
+            fn diff(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
+                (self.0)(t, y, dy)
+            }
+        }
+        let ode = Kinked(ode);
+        let jac = |_t: f64, y: &[f64; 1], _f: &[f64; 1]| ([[if y[0] > 1.0 { k } else { 0.0 }]], [0.0]);
+        let switches = |_t: f64, y: &[f64; 1]| [y[0] - 1.0];
+        let (t0, t1) = (0.37, 1.5);
+        let exact = 1.0 + ((k * (t1 - 1.0)).exp() - 1.0) / k;
+        for method in [OdeMethod::Ros3, OdeMethod::Rodas3] {
+            let mut last = f64::INFINITY;
+            for rtol in [1e-5, 1e-7, 1e-9] {
+                let opts = OdeOptions { method, rtol, atol: rtol, ..Default::default() };
+                let (mut plain, mut stopped) = ([t0], [t0]);
+                integrate_with_jacobian(&ode, &jac, t0, t1, &mut plain, &opts).unwrap();
+                let st = integrate_across_kinks(&ode, &jac, t0, t1, &mut stopped, &opts, &switches, 4).unwrap();
+                let (e_plain, e_stop) = ((plain[0] - exact).abs(), (stopped[0] - exact).abs());
+                eprintln!("{method:?} rtol {rtol:e}: across the kink {e_plain:e}, stopped at it {e_stop:e} ({st:?})");
+                assert!(e_stop < 20.0 * rtol * exact && e_stop < last, "{method:?} rtol {rtol}: {e_stop:e}");
+                // (Ros3's own estimate does not see this kink at all; Rodas3's does)
+                assert!(method != OdeMethod::Ros3 || e_plain > 100.0 * e_stop, "{e_plain:e}");
+                last = e_stop;
+            }
+        }
+        // nothing crossed: the plain integration
+        let opts = OdeOptions { method: OdeMethod::Ros3, rtol: 1e-7, atol: 1e-7, ..Default::default() };
+        let (mut plain, mut stopped) = ([0.0], [0.0]);
+        integrate_with_jacobian(&ode, &jac, 0.0, 0.9, &mut plain, &opts).unwrap();
+        integrate_across_kinks(&ode, &jac, 0.0, 0.9, &mut stopped, &opts, &switches, 4).unwrap();
+        assert_eq!(plain[0].to_bits(), stopped[0].to_bits());
     }
 
     #[test]

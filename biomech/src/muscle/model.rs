@@ -15,7 +15,9 @@ use super::curves::{
 // One type for the inputs' second derivatives over a step, the OpenSim sets' and this model's alike.
 use super::opensim::SecondRates;
 use super::MuscleError;
-use crate::ode::{integrate, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions, OdeStats};
+use crate::ode::{
+    integrate, integrate_across_kinks, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions, OdeStats,
+};
 
 /// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.
 const U_TOL: f64 = 1e-9;
@@ -226,6 +228,24 @@ impl Muscle {
         let l = l_m.max(self.l_m_min);
         let x = (l * l - self.l_w * self.l_w).max(0.0).sqrt();
         (l, x / l, x)
+    }
+
+    /// The massless right-hand side's switching functions at the state (a, F~_t) on path length `l_mt`
+    /// ([`crate::ode::SwitchFn`]): it is smooth wherever none changes sign. The tendon's kinks (slack at F~_t = 0,
+    /// where its rate is projected and its stiffness jumps; the end of the toe at F~_c), the passive fibre curve's (its
+    /// slope jumps at slack, x_s; its curvature at x_c) and the fibre held at its shortest (projection x_min). Not
+    /// a_eff = max(a, a_min): a held at a_min sits on that kink. Without the force-velocity inverse, so cheaper than
+    /// a right-hand side.
+    fn massless_switches(&self, l_mt: f64, ft: f64) -> [f64; 5] {
+        let l_t = self.params.l_ts * (1.0 + self.tendon.length(ft.max(0.0)));
+        let (l_m, _, _) = self.fibre_from_projection(l_mt - l_t);
+        self.switches_of(l_mt, ft, l_t, l_m)
+    }
+
+    /// [`Self::massless_switches`] from the tendon and fibre lengths (those of an evaluation made at that state).
+    fn switches_of(&self, l_mt: f64, ft: f64, l_t: f64, l_m: f64) -> [f64; 5] {
+        let ln = l_m / self.params.l0;
+        [ft, ft - self.tendon.f_c, ln - self.passive.x_s, ln - self.passive.x_c, l_mt - l_t - self.x_min]
     }
 
     #[inline]

@@ -134,7 +134,32 @@ impl Muscle {
                     _ => integrate_with_jacobian(&ode, &jac, t, t + h, &mut z, &opts),
                 };
                 let (used, stats) = match first {
-                    Ok(st) => (method, st),
+                    Ok(mut st) => {
+                        // A Rosenbrock step whose ends lie on different sides of a kink of the curves crossed it unseen
+                        // (`integrate_across_kinks`; at a = a_min the passive force setting in: 2.0e-6 N of error on the
+                        // Millard benchmark at every rtol from 1e-5 to 1e-7, all of it in the two steps that cross
+                        // l~_m = x_s): again, stopping at the kink. If that fails, the first result stands.
+                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Rodas3) {
+                            let switches = |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[1]);
+                            // at the ends from the evaluations made there (the start's always, the end's mostly)
+                            let g0 = match &ode.start {
+                                Some((_, e)) => self.switches_of(start.l_mt, y0[1], e.l_t, e.l_m),
+                                None => switches(t, &y0),
+                            };
+                            let g1 = match ode.last.get() {
+                                Some((l, zl, e)) if zl == z && ode.last_t.get() == t + h => self.switches_of(l, z[1], e.l_t, e.l_m),
+                                _ => switches(t + h, &z),
+                            };
+                            if crate::ode::crosses(&g0, &g1) {
+                                let mut z2 = y0;
+                                if let Ok(more) = integrate_across_kinks(&ode, &jac, t, t + h, &mut z2, &opts, &switches, 4) {
+                                    z = z2;
+                                    st = st + more;
+                                }
+                            }
+                        }
+                        (method, st)
+                    }
                     Err(_) => {
                         hint = 0.0;
                         (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?)

@@ -521,6 +521,30 @@ fn the_massless_jacobian_matches_finite_differences() {
     assert_eq!(checked, 162);
 }
 
+/// Issue 11: at a = a_min on the Millard benchmark the fibre passes the passive curve's slack length twice (t = 0.054 and
+/// 0.45 s, where its slope jumps from 0 to k_l), and a Ros3 step across it was accepted with an error that no rtol moved
+/// (2.05e-6 N from rtol 1e-5 to 1e-9, all of it from those two steps). Stopped at the kink, the integrator error against
+/// Dop853 at rtol 1e-11 (same communication steps, the hint carried as the FMU does) follows rtol: 2.5e-7 / 1.9e-7 /
+/// 2.1e-8 N at 1e-5 / 1e-6 / 1e-7. (Without the hint, whole-interval first trials, 7.7e-7 N remain at rtol 1e-7 from
+/// one step at t = 0.161 s where no curve has a kink: not understood.)
+#[test]
+fn rosenbrock_steps_stop_at_the_passive_curves_kink() {
+    let a = muscle(Contraction::Massless).params().a_min;
+    let tight =
+        Muscle::new(MuscleParams { rtol: 1e-11, atol: 1e-13, method: Some(OdeMethod::Dop853), ..params(Contraction::Massless) }).unwrap();
+    let (_, _, f_ref) = benchmark_cost(&tight, a);
+    let f0 = muscle(Contraction::Massless).params().f0;
+    let mut last = f64::INFINITY;
+    for (rtol, bound) in [(1e-5, 5e-7), (1e-7, 1e-7)] {
+        let m = Muscle::new(MuscleParams { rtol, method: Some(OdeMethod::Ros3), ..params(Contraction::Massless) }).unwrap();
+        let (f, _, _) = hinted_run(&m, a, None);
+        let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        eprintln!("Ros3 at rtol {rtol:e}, a = a_min: integrator error {err:e} N");
+        assert!(err < bound * f0 && err < last, "rtol {rtol}: {err:e} N");
+        last = err;
+    }
+}
+
 /// The Millard benchmark at 1 ms with the stiff steps' hint carried over (`Muscle::advance` with `h_stiff`): F_t at the
 /// communication points, integrator steps (accepted + rejected) per communication step, and the hint after each.
 fn hinted_run(m: &Muscle, a: f64, from: Option<(usize, MuscleState, f64)>) -> (Vec<f64>, f64, Vec<(MuscleState, f64)>) {
