@@ -15,9 +15,9 @@ impl Muscle {
     ///   the SIMM curve. It is estimated from that formula at the step's start, together
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
-    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the stiff method of
-    ///   `OdeMethod::stiff_for(rtol)`: the Rosenbrock method Ros3 down to rtol 1e-7, Radau5 below,
-    ///   as the OpenSim sets. Ros3 gets the analytic Jacobian and ∂f/∂t ([`Muscle::massless_jacobian`]),
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3 at every
+    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7, `OdeMethod::stiff_for`), its steps
+    ///   stopped at the curves' kinks (`crate::ode::integrate_across_kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t ([`Muscle::massless_jacobian`]),
     ///   no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
     ///   right-hand sides and 2.7 Jacobians per step against Radau5's 14.4 right-hand sides with its
     ///   finite-difference Jacobians, which were more than half of Ros3's evaluations before, when it took as
@@ -48,7 +48,10 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    (OdeMethod::stiff_for(p.rtol), Some(e))
+                    // Ros3 at every rtol, not `OdeMethod::stiff_for`'s Radau5 below 1e-7: with its steps stopped at the
+                    // curves' kinks its error follows rtol (a = a_min, Millard benchmark, 1 ms: 2.0e-8 N at rtol 1e-8),
+                    // where the crate's Radau5 stopped at 6.8e-6 N at rtol 1e-8 and 1e-9.
+                    (OdeMethod::Ros3, Some(e))
                 }
             }
         }
