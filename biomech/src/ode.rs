@@ -386,29 +386,33 @@ pub fn crosses<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> bool {
     first_crossing(ga, gb).is_some()
 }
 
-/// The fraction of the way from `ga` to `gb` at which the first switching function to change sign crosses zero
-/// (linear interpolation), if any does.
-fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<f64> {
-    let mut first: Option<f64> = None;
-    for (a, b) in ga.iter().zip(gb) {
+/// The switching function that changes sign first from `ga` to `gb` (by linear interpolation), if any does.
+fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<usize> {
+    let mut first: Option<(usize, f64)> = None;
+    for (k, (a, b)) in ga.iter().zip(gb).enumerate() {
         if (*a >= 0.0) != (*b >= 0.0) && (a - b).abs() > SWITCH_NOISE {
-            let theta = (a / (a - b)).clamp(0.0, 1.0);
-            first = Some(first.map_or(theta, |f| f.min(theta)));
+            let theta = a / (a - b);
+            if first.is_none_or(|(_, f)| theta < f) {
+                first = Some((k, theta));
+            }
         }
     }
-    first
+    first.map(|(k, _)| k)
 }
 
-/// Integrates from `t0` to `t1` with [`integrate_with_jacobian`], stopping at the kinks of a piecewise-smooth right-hand
-/// side (where a switching function of `switches` changes sign) and going on from each, up to `max_kinks` of them.
-/// Why: the Rosenbrock methods' error estimate takes the Jacobian at the step's start, which is wrong past a kink for
-/// the method and its embedded one alike, so a step across a kink is accepted with an error that does not follow the
-/// tolerance (the chapter's muscle at a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-7,
-/// from the two steps where the passive force sets in). A kink found between the ends of an integration is located
-/// by the Illinois variant of regula falsi on its switching function, each trial an integration from the last point
-/// before it, to 1e-4 of the interval (at most 30 trials); the short piece across it is then one integration. The
-/// other integrators' estimates see a kink and reject steps at it; they need none of this. Returns the statistics of
-/// all the work (the trials too). On success `y` is the state at `t1`; on error `y` is unchanged.
+/// Integrates from `t0` to `t1` with [`integrate_with_jacobian`] (any method; the Rosenbrock ones use `jac`), stopping
+/// at the kinks of a piecewise-smooth right-hand side (where a switching function of `switches` changes sign) and
+/// going on from each, up to `max_kinks` of them. Why: the Rosenbrock methods' error estimate takes the Jacobian at the
+/// step's start, which is wrong past a kink for the method and its embedded one alike, so a step across a kink is
+/// accepted with an error that does not follow the tolerance (the chapter's muscle at a = a_min: 2.0e-6 N on the
+/// Millard benchmark at every rtol from 1e-5 to 1e-9, from the two steps where the passive force sets in). An explicit
+/// method's estimate sees a kink and shrinks its steps there, but at tight tolerances its error still stops short
+/// (Dopri5 on the same muscle: 3.2e-7 N at rtol 1e-9; 1.1e-8 N stopped at the kink). A kink found between the ends
+/// of an integration is located by [`crate::roots::illinois`] on its switching function, each residual an
+/// integration from the last kink (or `t0`), to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across
+/// it still left 4e-7 on the closed-form test at rtol 1e-9); the integration then ends 1e-8 of the interval past it,
+/// on the far side, and goes on from there. Returns the statistics of all the work
+/// (the residuals' integrations too). On success `y` is the state at `t1`; on error `y` is unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; N]>>(
     ode: &F,
@@ -420,7 +424,7 @@ pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; 
     switches: &SwitchFn<'_, N, K>,
     max_kinks: usize,
 ) -> Result<OdeStats, OdeError> {
-    let t_tol = 1e-4 * (t1 - t0);
+    let t_tol = 1e-8 * (t1 - t0);
     let mut total = OdeStats::default();
     let (mut a, mut ya) = (t0, *y);
     let mut ga = switches(a, &ya);
@@ -429,44 +433,24 @@ pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; 
         let mut yb = ya;
         total = total + integrate_with_jacobian(ode, jac, a, t1, &mut yb, opts)?;
         let gb = switches(t1, &yb);
-        let crossing = first_crossing(&ga, &gb);
-        if crossing.is_none() || kinks == max_kinks {
+        let Some(k) = first_crossing(&ga, &gb).filter(|_| kinks < max_kinks) else {
             *y = yb;
             return Ok(total);
-        }
+        };
         kinks += 1;
-        // Bracket (lo, hi] around the first crossing: at lo (state y_lo) no switching function has changed sign
-        // since a, at hi one has. Illinois: a side kept twice in a row has its function value halved.
-        let (mut lo, mut y_lo, mut g_lo) = (a, ya, ga);
-        let (mut hi, mut g_hi) = (t1, gb);
-        let mut kept = 0i32;
-        for _ in 0..30 {
-            if hi - lo <= t_tol {
-                break;
-            }
-            let Some(theta) = first_crossing(&g_lo, &g_hi) else { break };
-            let tm = (lo + theta * (hi - lo)).clamp(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo));
-            let mut ym = y_lo;
-            total = total + integrate_with_jacobian(ode, jac, lo, tm, &mut ym, opts)?;
-            let gm = switches(tm, &ym);
-            if first_crossing(&g_lo, &gm).is_some() {
-                (hi, g_hi) = (tm, gm);
-                kept = if kept > 0 { kept + 1 } else { 1 };
-                if kept >= 2 {
-                    g_lo.iter_mut().for_each(|g| *g *= 0.5);
-                }
-            } else {
-                (lo, y_lo, g_lo) = (tm, ym, gm);
-                kept = if kept < 0 { kept - 1 } else { -1 };
-                if kept <= -2 {
-                    g_hi.iter_mut().for_each(|g| *g *= 0.5);
-                }
-            }
+        let residual = |tm: f64| {
+            let mut ym = ya;
+            total = total + integrate_with_jacobian(ode, jac, a, tm, &mut ym, opts)?;
+            Ok(switches(tm, &ym)[k])
+        };
+        let (root, _) = crate::roots::illinois(residual, a, t1, ga[k], gb[k], |lo, hi| (hi - lo).abs() <= t_tol, 30)?;
+        let t_past = (root + t_tol).min(t1);
+        total = total + integrate_with_jacobian(ode, jac, a, t_past, &mut ya, opts)?;
+        if t_past >= t1 {
+            *y = ya;
+            return Ok(total);
         }
-        // across the kink in one short integration, and on from there
-        let mut y_hi = y_lo;
-        total = total + integrate_with_jacobian(ode, jac, lo, hi, &mut y_hi, opts)?;
-        (a, ya) = (hi, y_hi);
+        a = t_past;
         ga = switches(a, &ya);
     }
 }

@@ -138,19 +138,23 @@ impl Muscle {
                 };
                 let (used, stats) = match first {
                     Ok(mut st) => {
-                        // A Rosenbrock step whose ends lie on different sides of a kink of the curves crossed it unseen
-                        // (`integrate_across_kinks`; at a = a_min the passive force setting in: 2.0e-6 N of error on the
-                        // Millard benchmark at every rtol from 1e-5 to 1e-7, all of it in the two steps that cross
-                        // l~_m = x_s): again, stopping at the kink. If that fails, the first result stands.
-                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Rodas3) {
+                        // A step whose ends lie on different sides of a kink of the curves crossed it unseen or nearly
+                        // (`integrate_across_kinks`; at a = a_min the passive force setting in, on the Millard benchmark:
+                        // Ros3 2.0e-6 N of error at every rtol from 1e-5 to 1e-9, Dopri5 3.2e-7 N at rtol 1e-9, all of
+                        // it from the two steps that cross l~_m = x_s): again, stopping at the kink. If that fails,
+                        // the first result stands. (Not for a forced Dop853 or Radau5, the references.)
+                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Rodas3 | OdeMethod::Dopri5) {
                             let switches = |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[1]);
                             // at the ends from the evaluations made there (the start's always, the end's mostly)
                             let g0 = match &ode.start {
                                 Some((_, e)) => self.switches_of(start.l_mt, y0[1], e.l_t, e.l_m),
                                 None => switches(t, &y0),
                             };
+                            // (Dopri5's last stage is at the end state but summed in another order: equal to rounding,
+                            // which moves a switching function by far less than `crosses` counts.)
+                            let near = |a: &[f64; 2]| a.iter().zip(&z).all(|(p, q)| (p - q).abs() <= 1e-13 * q.abs().max(1e-3));
                             let g1 = match ode.last.get() {
-                                Some((l, zl, e)) if zl == z && ode.last_t.get() == t + h => self.switches_of(l, z[1], e.l_t, e.l_m),
+                                Some((l, zl, e)) if near(&zl) && ode.last_t.get() == t + h => self.switches_of(l, zl[1], e.l_t, e.l_m),
                                 _ => switches(t + h, &z),
                             };
                             if crate::ode::crosses(&g0, &g1) {

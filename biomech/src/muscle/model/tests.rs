@@ -448,11 +448,12 @@ fn ros3_integrates_the_stiff_massless_model_at_radau5s_accuracy() {
     let err = |f: &[f64]| f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     let (e_auto, e_radau) = (err(&f_auto), err(&f_radau));
     eprintln!("integrator error at a = a_min: automatic (Ros3) {e_auto:e} N, Radau5 {e_radau:e} N");
-    // (here 2.0e-6 N against Radau5's 6.8e-6 N)
+    // (here 1.5e-6 N against Radau5's 6.8e-6 N; 2.0e-6 N before the steps stopped at the curves' kinks)
     assert!(e_auto < 1e-5 * auto.params().f0 && e_auto <= e_radau, "integrator error {e_auto} N (Radau5: {e_radau} N)");
-    // and at high activation the automatic choice stays on Dopri5's single step
+    // and at high activation the automatic choice stays on Dopri5's single step (7 right-hand sides with the probe's),
+    // but for the steps done again at the tendon's kinks (`integrate_across_kinks`: 7.1 a step on average)
     let (n_one, stiff_one, _) = benchmark_cost(&auto, 1.0);
-    assert!(stiff_one == 0.0 && n_one <= 7.0, "{n_one} right-hand sides, {stiff_one} stiff");
+    assert!(stiff_one == 0.0 && n_one <= 7.2, "{n_one} right-hand sides, {stiff_one} stiff");
     eprintln!("a = a_min: automatic {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); a = 1: {n_one:.2}");
 }
 
@@ -528,7 +529,7 @@ fn the_massless_jacobian_matches_finite_differences() {
 /// 2.1e-8 N at 1e-5 / 1e-6 / 1e-7. (Without the hint, whole-interval first trials, 7.7e-7 N remain at rtol 1e-7 from
 /// one step at t = 0.161 s where no curve has a kink: not understood.)
 #[test]
-fn rosenbrock_steps_stop_at_the_passive_curves_kink() {
+fn steps_stop_at_the_curves_kinks() {
     let a = muscle(Contraction::Massless).params().a_min;
     let tight =
         Muscle::new(MuscleParams { rtol: 1e-11, atol: 1e-13, method: Some(OdeMethod::Dop853), ..params(Contraction::Massless) }).unwrap();
@@ -543,6 +544,14 @@ fn rosenbrock_steps_stop_at_the_passive_curves_kink() {
         assert!(err < bound * f0 && err < last, "rtol {rtol}: {err:e} N");
         last = err;
     }
+    // Dopri5's estimate sees a kink, but not enough: at a = 1 (Dopri5 throughout) one step at t = 0.84 s, where the
+    // tendon passes the end of its toe, left 5.2e-8 N at every rtol from 1e-4 to 1e-9; stopped there, 3.0e-9 N at 1e-9.
+    let (_, _, f_ref) = benchmark_cost(&tight, 1.0);
+    let m = Muscle::new(MuscleParams { rtol: 1e-9, ..params(Contraction::Massless) }).unwrap();
+    let (f, _, _) = hinted_run(&m, 1.0, None);
+    let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    eprintln!("automatic (Dopri5) at rtol 1e-9, a = 1: integrator error {err:e} N");
+    assert!(err < 1e-8 * f0, "{err:e} N");
 }
 
 /// The Millard benchmark at 1 ms with the stiff steps' hint carried over (`Muscle::advance` with `h_stiff`): F_t at the
