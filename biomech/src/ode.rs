@@ -17,6 +17,8 @@ use differential_equations::ode::{OrdinaryNumericalMethod, ODE};
 use differential_equations::status::Status;
 use serde::{Deserialize, Serialize};
 
+pub mod rosw;
+
 /// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum OdeMethod {
