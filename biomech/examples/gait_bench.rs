@@ -82,7 +82,6 @@ fn main() {
                 solver = match v.as_str() {
                     "dopri5" => MonolithicSolver::Dopri5,
                     "rkc" => MonolithicSolver::Rkc,
-                    "rosw" => MonolithicSolver::Rosw,
                     o => die(&format!("unknown solver {o}")),
                 }
             }
@@ -415,8 +414,7 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
     }
     // RKC: the integrator's counts over one more (untimed) run
     let mut counted = String::new();
-    if m.solver != MonolithicSolver::Dopri5 {
-        biomech::gait::model::ROSW_COST.with(|c| c.set((0, 0)));
+    if m.solver == MonolithicSolver::Rkc {
         let (mut y, mut mem, mut st, mut n) = (y0, StepMemory::default(), OdeStats::default(), 0usize);
         for w in rows.windows(2) {
             let ((t, u, du), t_next) = (w[0], w[1].0);
@@ -425,11 +423,9 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
                 (st.accepted + s.accepted, st.rejected + s.rejected, st.f_evals + s.f_evals, st.jacobians + s.jacobians);
             n += 1;
         }
-        let (w_skel, w_musc) = biomech::gait::model::ROSW_COST.with(|c| c.get());
         counted = format!(
-            ", \"w_skeleton_accels\": {w_skel}, \"w_muscle_sets\": {w_musc}, \"solver\": \"{}\", \"f_evals\": {}, \"accepted\": {}, \"rejected\": {}, \"rho_estimates\": {}, \"rhs_per_step\": {:.3}, \
+            ", \"solver\": \"rkc\", \"f_evals\": {}, \"accepted\": {}, \"rejected\": {}, \"rho_estimates\": {}, \"rhs_per_step\": {:.3}, \
              \"rho_end\": {:.6e}",
-            format!("{:?}", m.solver).to_lowercase(),
             st.f_evals,
             st.accepted,
             st.rejected,

@@ -17,8 +17,6 @@ use differential_equations::ode::{OrdinaryNumericalMethod, ODE};
 use differential_equations::status::Status;
 use serde::{Deserialize, Serialize};
 
-pub mod rosw;
-
 /// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum OdeMethod {

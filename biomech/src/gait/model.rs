@@ -23,7 +23,6 @@ use crate::muscle::{
 };
 #[cfg(test)]
 use crate::ode::integrate;
-use crate::ode::rosw::{integrate_rosw, RoswMemory, WTableau};
 use crate::ode::{integrate_hinted, integrate_rkc_from, Fallible, OdeMethod, OdeOptions, OdeStats, RkcMemory};
 use crate::stress::TibiaFrame;
 use crate::v3::{add, cross, norm, scale, sub};
@@ -179,12 +178,7 @@ pub enum MonolithicSolver {
     #[default]
     Dopri5,
     Rkc,
-    /// The W-method ROS34PW2 with the structured W of [`rosw::GaitW`] (prototype).
-    Rosw,
 }
-
-mod rosw;
-pub use rosw::GaitW;
 
 /// How [`GaitModel::monolithic_rhs_validity`] treats invalid muscle states and inputs: as an error (accepted
 /// states), not at all (the total right-hand side of trial stages), or recorded beside the total one.
@@ -195,24 +189,12 @@ enum Validity {
     Record,
 }
 
-thread_local! {
-    /// The W-method's W evaluations on this thread (skeleton accelerations, all-muscle evaluations): prototype counts.
-    pub static ROSW_COST: std::cell::Cell<(usize, usize)> = const { std::cell::Cell::new((0, 0)) };
-}
-
 /// What a monolithic step carries to the next besides the state: the integrator's step-size hint (Dopri5) or
 /// its memory (RKC: the hint in it, the spectral-radius bound). Part of the simulation's state.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StepMemory {
     pub h_hint: f64,
     pub rkc: RkcMemory,
-    #[serde(default)]
-    pub rosw: RoswMemory<GaitW>,
-    #[serde(default)]
-    pub rosw_dense: RoswMemory<rosw::DenseW>,
-    /// The W-method's f at the last call's end state (y_end, f_end), as `RkcMemory`'s.
-    #[serde(default)]
-    pub rosw_end: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 /// The chapter's gait musculotendon (section 2, massless, natural cubic splines through the SIMM
@@ -542,9 +524,6 @@ impl GaitModel {
         if self.solver == MonolithicSolver::Dopri5 {
             return self.advance_monolithic_interpolated(y, t, h, excitation, de, &mut mem.h_hint).map(|_| OdeStats::default());
         }
-        if self.solver == MonolithicSolver::Rosw {
-            return self.advance_rosw(y, t, h, excitation, de, mem);
-        }
         let (e0, de0, t0) = (*excitation, *de, t);
         let t_end = t + h;
         let near_end = 4.0 * f64::EPSILON * t_end.abs().max(1.0);
@@ -596,85 +575,6 @@ impl GaitModel {
         }
         *y = z;
         mem.rkc = rkc;
-        Ok(stats)
-    }
-
-    /// The W-method branch of [`GaitModel::advance_monolithic_with`] (prototype). `OdeStats::jacobians` counts
-    /// the W built; `f_evals` counts right-hand sides, the end check's included; W's own evaluations are
-    /// returned in `mem`-independent form through [`ROSW_COST`].
-    fn advance_rosw(
-        &self,
-        y: &mut [f64; NXM],
-        t: f64,
-        h: f64,
-        excitation: &[f64; N_MUSCLES],
-        de: &[f64; N_MUSCLES],
-        mem: &mut StepMemory,
-    ) -> Result<OdeStats, ModelError> {
-        let (e0, de0, t0) = (*excitation, *de, t);
-        let ode = Fallible::new(|t: f64, y: &[f64; NXM]| self.monolithic_rhs(y, &interpolated_excitations(&e0, &de0, t - t0), false));
-        let massless = self.actuators.iter().all(|m| m.params().contraction == Contraction::Massless);
-        let f0 = mem.rosw_end.as_ref().filter(|(ye, fe)| massless && ye.len() == NXM && fe.len() == NXM && ye.iter().zip(y.iter()).all(|(a, b)| a.to_bits() == b.to_bits())).map(|(_, fe)| {
-            let mut f: [f64; NXM] = std::array::from_fn(|i| fe[i]);
-            let e = interpolated_excitations(&e0, &de0, 0.0);
-            for k in 0..N_MUSCLES {
-                let p = self.actuators[k].params();
-                f[NX + k] = activation_rate(e[k].clamp(0.0, 1.0), y[NX + k].clamp(0.0, 1.0), p.tau_act, p.beta);
-            }
-            f
-        });
-        let velocity_only = std::env::var_os("ROSW_VELOCITY_ONLY").is_some();
-        let w_steps: u32 = std::env::var("ROSW_W_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(10);
-        let make_w = |tt: f64, yy: &[f64; NXM], ff: &[f64; NXM]| {
-            let w = self.gait_w(yy, &interpolated_excitations(&e0, &de0, tt - t0), ff, velocity_only);
-            ROSW_COST.with(|c| {
-                let mut v = c.get();
-                v.0 += w.cost.0;
-                v.1 += w.cost.1;
-                c.set(v);
-            });
-            Some(w)
-        };
-        let mut z = *y;
-        if std::env::var_os("ROSW_FULL_J").is_some() {
-            let mut dm = mem.rosw_dense.clone();
-            let make_d = |tt: f64, yy: &[f64; NXM], ff: &[f64; NXM]| {
-                let e = interpolated_excitations(&e0, &de0, tt - t0);
-                ROSW_COST.with(|c| c.set((c.get().0, c.get().1 + 36)));
-                Some(rosw::DenseW::from_rhs(|yp| self.monolithic_rhs(yp, &e, false).unwrap_or([f64::NAN; NXM]), yy, ff))
-            };
-            let r = integrate_rosw(&WTableau::ros34pw2(), &ode, make_d, t, t + h, &mut z, f0, &self.ode, w_steps, &mut dm);
-            let mut stats = match r {
-                Ok(st) => st,
-                Err(why) => return Err(ode.into_error().unwrap_or(ModelError::Integration(why))),
-            };
-            drop(ode);
-            for k in 0..N_MUSCLES {
-                z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
-            }
-            let f_end = self.monolithic_derivatives(&z, &interpolated_excitations(excitation, de, h))?;
-            stats.f_evals += 1;
-            *y = z;
-            mem.rosw_dense = dm;
-            mem.rosw_end = Some((z.to_vec(), f_end.to_vec()));
-            return Ok(stats);
-        }
-        let mut rm = mem.rosw.clone();
-        let tab = if std::env::var_os("ROSW_ROS2").is_some() { WTableau::ros2() } else { WTableau::ros34pw2() };
-        let r = integrate_rosw(&tab, &ode, make_w, t, t + h, &mut z, f0, &self.ode, w_steps, &mut rm);
-        let mut stats = match r {
-            Ok(st) => st,
-            Err(why) => return Err(ode.into_error().unwrap_or(ModelError::Integration(why))),
-        };
-        drop(ode);
-        for k in 0..N_MUSCLES {
-            z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
-        }
-        let f_end = self.monolithic_derivatives(&z, &interpolated_excitations(excitation, de, h))?;
-        stats.f_evals += 1;
-        *y = z;
-        mem.rosw = rm;
-        mem.rosw_end = Some((z.to_vec(), f_end.to_vec()));
         Ok(stats)
     }
 
