@@ -35,7 +35,7 @@
 //!                    largest |Im|
 //! ```
 //!
-//! `controls_sim` also gives each run's CPU time (`cpu_s`, `median_cpu_s`; Linux). Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
+//! `controls_sim` also gives each run's CPU time (`cpu_s`, `median_cpu_s`: the thread's, clock_gettime; Unix). Prints one JSON line per case (`"case"`: `skeleton_rhs`, `monolithic_rhs`, `skeleton_sim`,
 //! `monolithic_sim`) with every repeat's wall time, the median, and for simulations the
 //! simulated time reached and the wall time per simulated second. All start from the 14 % state
 //! (`initial_state_14pct`); the monolithic model starts with every musculotendon in equilibrium
@@ -450,13 +450,26 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
     );
 }
 
-/// CPU time of this thread [s] (Linux: /proc/thread-self/schedstat, ns on the CPU), NaN elsewhere: on
-/// cores shared with other jobs the wall time includes the time spent waiting for one.
+/// CPU time of this thread [s] (clock_gettime(CLOCK_THREAD_CPUTIME_ID); NaN where that fails or off Unix): on
+/// cores shared with other jobs the wall time includes the time spent waiting for one. Not
+/// /proc/thread-self/schedstat, which this used before: it is brought up to date only at the scheduler's ticks
+/// and context switches (4 ms at HZ = 250), so a run of 5-30 ms read without a switch came out short by up to a
+/// tick (a 9.3 ms busy loop: 3.2-7.9 ms against 5.2-9.4 ms from this clock, measured here).
+#[cfg(unix)]
 fn thread_cpu_s() -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next().and_then(|x| x.parse::<f64>().ok()))
-        .map_or(f64::NAN, |ns| ns * 1e-9)
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime only writes the timespec it is given, which lives on this stack frame.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc == 0 {
+        ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+    } else {
+        f64::NAN
+    }
+}
+
+#[cfg(not(unix))]
+fn thread_cpu_s() -> f64 {
+    f64::NAN
 }
 
 fn median(v: &[f64]) -> f64 {
