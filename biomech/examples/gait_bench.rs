@@ -453,8 +453,8 @@ fn controls_sim(m: &GaitModel, x0: &[f64; NX], path: &str, repeats: usize, dump:
 /// CPU time of this thread [s] (clock_gettime(CLOCK_THREAD_CPUTIME_ID); NaN where that fails or off Unix): on
 /// cores shared with other jobs the wall time includes the time spent waiting for one. Not
 /// /proc/thread-self/schedstat, which this used before: it is brought up to date only at the scheduler's ticks
-/// and context switches (4 ms at HZ = 250), so a run of 5-30 ms read without a switch came out short by up to a
-/// tick (a 9.3 ms busy loop: 3.2-7.9 ms against 5.2-9.4 ms from this clock, measured here).
+/// and context switches (4 ms at HZ = 250), so each reading of a 5-30 ms run could be stale by up to a tick and
+/// the run's time off by as much either way (a 9.3 ms busy loop: 3.2-7.9 ms against 5.2-9.4 ms from this clock).
 #[cfg(unix)]
 fn thread_cpu_s() -> f64 {
     let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
