@@ -137,6 +137,13 @@ impl<R: TryRhs<N>, const N: usize> Fallible<R, N> {
     pub fn into_error(self) -> Option<R::Error> {
         self.error.into_inner()
     }
+    /// What an integration `r` over this right-hand side came to. A failed evaluation (a trial state outside the
+    /// domain: a heel too deep, say) made its trial step rejected and retried shorter, so only if the integration
+    /// itself failed is that evaluation's error the reason; without one, the integrator's (`from_ode`). No accepted
+    /// step has a failed stage: the caller checks the end state.
+    pub fn outcome<T>(self, r: Result<T, OdeError>, from_ode: impl FnOnce(OdeError) -> R::Error) -> Result<T, R::Error> {
+        r.map_err(|why| self.into_error().unwrap_or_else(|| from_ode(why)))
+    }
 }
 
 impl<R: TryRhs<N>, const N: usize> ODE<f64, [f64; N]> for Fallible<R, N> {

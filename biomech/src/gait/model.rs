@@ -381,18 +381,20 @@ impl GaitModel {
         let mut y = *x;
         let mut hint = *h_hint;
         let r = integrate_hinted(&ode, t, t + h, &mut y, &self.ode, &mut hint);
-        // A stage that failed (a trial state with a heel too deep, say) gave NaN derivatives,
-        // so its step was rejected and retried shorter: only if the integration itself failed
-        // is that error the reason. (No accepted step has a failed stage; the end point is
-        // checked below.)
-        if let Err(why) = r {
-            return Err(ode.into_error().unwrap_or(ModelError::Integration(why)));
-        }
+        ode.outcome(r, ModelError::Integration)?;
         // The accepted end state must itself be valid (heel depth, finite).
         self.skeleton.accelerations(&y, &[0.0; NQ])?;
         *x = y;
         *h_hint = hint;
         Ok(())
+    }
+
+    /// An accepted monolithic state's tendon forces at >= 0: a slack tendon's F_t is held at 0 by its projected rate,
+    /// which an integrator's step can overshoot by a little (both monolithic integrators' steps end with this).
+    fn clamp_tendon_forces(z: &mut [f64; NXM]) {
+        for f in &mut z[NX + N_MUSCLES..] {
+            *f = f.max(0.0);
+        }
     }
 
     fn muscle_state(y: &[f64; NXM], k: usize, l_mt: f64) -> MuscleState {
@@ -493,16 +495,8 @@ impl GaitModel {
         let mut z = *y;
         let mut hint = *h_hint;
         let r = integrate_hinted(&ode, t, t + h, &mut z, &self.ode, &mut hint);
-        // A stage that failed (a trial state with a heel too deep, say) gave NaN derivatives,
-        // so its step was rejected and retried shorter: only if the integration itself failed
-        // is that error the reason. (No accepted step has a failed stage; the end point is
-        // checked below.)
-        if let Err(why) = r {
-            return Err(ode.into_error().unwrap_or(ModelError::Integration(why)));
-        }
-        for k in 0..N_MUSCLES {
-            z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
-        }
+        ode.outcome(r, ModelError::Integration)?;
+        Self::clamp_tendon_forces(&mut z);
         self.monolithic_derivatives(&z, &interpolated_excitations(excitation, de, h))?;
         *y = z;
         *h_hint = hint;
@@ -555,15 +549,8 @@ impl GaitModel {
         let mut z = *y;
         let mut rkc = mem.rkc.clone();
         let r = integrate_rkc_from(&ode, t, t + h, &mut z, f0, &self.ode, &mut rkc);
-        // as advance_monolithic_interpolated: a failed stage is a rejected step, only a failed integration an error
-        let stats = match r {
-            Ok(st) => st,
-            Err(why) => return Err(ode.into_error().unwrap_or(ModelError::Integration(why))),
-        };
-        drop(ode);
-        for k in 0..N_MUSCLES {
-            z[NX + N_MUSCLES + k] = z[NX + N_MUSCLES + k].max(0.0);
-        }
+        let stats = ode.outcome(r, ModelError::Integration)?;
+        Self::clamp_tendon_forces(&mut z);
         // The end state is checked as advance_monolithic_interpolated checks it, unless the recorded evaluation
         // was at this state bit for bit (no tendon force clamped) and valid, and the end excitations are in
         // [0, 1] (the muscles' only check on u; the recorded one may have used them rounded differently): then
