@@ -527,7 +527,8 @@ fn the_massless_jacobian_matches_finite_differences() {
 /// (2.05e-6 N from rtol 1e-5 to 1e-9, all of it from those two steps). Stopped at the kink, the integrator error against
 /// Dop853 at rtol 1e-11 (same communication steps, the hint carried as the FMU does) follows rtol: 2.5e-7 / 1.9e-7 /
 /// 2.1e-8 N at 1e-5 / 1e-6 / 1e-7. (Without the hint, whole-interval first trials, 7.7e-7 N remain at rtol 1e-7 from
-/// one step at t = 0.161 s where no curve has a kink: not understood.)
+/// one step at t = 0.160 s whose whole-interval trial was accepted in one step where its neighbours take 11-13: an
+/// error estimate small by chance.)
 #[test]
 fn steps_stop_at_the_curves_kinks() {
     let a = muscle(Contraction::Massless).params().a_min;
