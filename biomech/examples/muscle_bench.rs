@@ -5,7 +5,7 @@
 //! cargo run --release -p biomech --example muscle_bench -- [options]
 //!   --step H          communication step [s] (default 0.001)
 //!   --contraction C   massless | with_mass | both (default both)
-//!   --method M        auto | radau5 | dopri5 | dop853 (default auto)
+//!   --method M        auto | radau5 | ros3 | rodas3 | dopri5 | dop853 (default auto)
 //!   --activations L   comma-separated activations (default 0,0.5,1)
 //!   --repeats N       timed runs per case, median reported (default 5)
 //!   --rtol R          integrator relative tolerance (default: the model's default)
@@ -14,8 +14,8 @@
 //!   --accuracy        also report max |F_t error| against a reference at a tenth of the step: rtol 1e-10 with
 //!                     the same derivatives; with --derivatives 2 Dop853 at rtol 1e-11 (the path then exact to
 //!                     ~1e-10 N per step, and no Radau5, whose error floor with a time-varying path is ~1e-7 N)
-//!   --no-hint         the stiff steps try their whole interval first (no step-size hint carried over, as before
-//!                     `Muscle::advance` had `h_stiff`)
+//!   --no-hint         the stiff steps try their whole interval first (`Muscle::advance` with `h_stiff = None`: no
+//!                     step-size hint carried over); ignored with --derivatives 1 or 2, which always carry it
 //! ```
 //!
 //! For instruction counts, run one repeat under callgrind and collect only `simulate`:

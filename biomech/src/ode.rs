@@ -407,19 +407,23 @@ fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<usize>
     first.map(|(k, _)| k)
 }
 
-/// Integrates from `t0` to `t1` with [`integrate_with_jacobian`] (any method; the Rosenbrock ones use `jac`), stopping
-/// at the kinks of a piecewise-smooth right-hand side (where a switching function of `switches` changes sign) and
-/// going on from each, up to `max_kinks` of them. Why: the Rosenbrock methods' error estimate takes the Jacobian at the
-/// step's start, which is wrong past a kink for the method and its embedded one alike, so a step across a kink is
-/// accepted with an error that does not follow the tolerance (the chapter's muscle at a = a_min: 2.0e-6 N on the
-/// Millard benchmark at every rtol from 1e-5 to 1e-9, from the two steps where the passive force sets in). An explicit
-/// method's estimate sees a kink and shrinks its steps there, but at tight tolerances its error still stops short
-/// (Dopri5 on the same muscle: 3.2e-7 N at rtol 1e-9; 1.1e-8 N stopped at the kink). A kink found between the ends
-/// of an integration is located by [`crate::roots::illinois`] on its switching function, each residual an
-/// integration from the last kink (or `t0`), to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across
-/// it still left 4e-7 on the closed-form test at rtol 1e-9); the integration then ends 1e-8 of the interval past it,
-/// on the far side, and goes on from there. Returns the statistics of all the work
-/// (the residuals' integrations too). On success `y` is the state at `t1`; on error `y` is unchanged.
+/// An integration from `(t0, y)` to `t1` with [`integrate_with_jacobian`] (any method; the Rosenbrock ones use `jac`)
+/// already made, ending in `y1` with the switching functions `g0` at its start and `g1` at its end, done again from
+/// `y` stopping at the kinks of a piecewise-smooth right-hand side (where a switching function of `switches` changes
+/// sign) and going on from each, up to `max_kinks` of them; with no crossing, `y1` itself. Why: the Rosenbrock
+/// methods' error estimate takes the Jacobian at the step's start, which is wrong past a kink for the method and its
+/// embedded one alike, so a step across a kink is accepted with an error that does not follow the tolerance (the
+/// chapter's muscle at a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-9, from the two
+/// steps where the passive force sets in). An explicit method's estimate sees a kink and shrinks its steps there, but
+/// at tight tolerances its error still stops short (Dopri5 on the same muscle: 3.2e-7 N at rtol 1e-9; 1.1e-8 N
+/// stopped at the kink). The crossing of the switching function that changes sign first by linear interpolation
+/// between a segment's ends is located by [`crate::roots::illinois`], each residual an integration from the
+/// segment's start, to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across it still left 4e-7 on the
+/// closed-form test at rtol 1e-9); the segment then ends 1e-8 of the interval past it, on the far side, and the
+/// next one goes on from there. If the root finder does not converge (a switching function that is noise near
+/// zero), the segment's plain end stands. Not seen: a second switching function crossing before the located one
+/// within the same segment. Returns the statistics of all the work (the residuals' integrations too; on an error
+/// the work done is not counted). On success `y` is the state at `t1`; on error `y` is unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; N]>>(
     ode: &F,
@@ -427,19 +431,18 @@ pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; 
     t0: f64,
     t1: f64,
     y: &mut [f64; N],
+    (y1, g0, g1): ([f64; N], [f64; K], [f64; K]),
     opts: &OdeOptions,
     switches: &SwitchFn<'_, N, K>,
     max_kinks: usize,
 ) -> Result<OdeStats, OdeError> {
-    let t_tol = 1e-8 * (t1 - t0);
+    // (above ~4.5e7 steps from t = 0 a 1e-8 fraction of the step would be below the spacing of t)
+    let t_tol = (1e-8 * (t1 - t0)).max(4.0 * f64::EPSILON * t1.abs());
     let mut total = OdeStats::default();
-    let (mut a, mut ya) = (t0, *y);
-    let mut ga = switches(a, &ya);
+    let (mut a, mut ya, mut ga) = (t0, *y, g0);
+    let (mut yb, mut gb) = (y1, g1);
     let mut kinks = 0;
     loop {
-        let mut yb = ya;
-        total = total + integrate_with_jacobian(ode, jac, a, t1, &mut yb, opts)?;
-        let gb = switches(t1, &yb);
         let Some(k) = first_crossing(&ga, &gb).filter(|_| kinks < max_kinks) else {
             *y = yb;
             return Ok(total);
@@ -450,7 +453,11 @@ pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; 
             total = total + integrate_with_jacobian(ode, jac, a, tm, &mut ym, opts)?;
             Ok(switches(tm, &ym)[k])
         };
-        let (root, _) = crate::roots::illinois(residual, a, t1, ga[k], gb[k], |lo, hi| (hi - lo).abs() <= t_tol, 30)?;
+        let (root, converged) = crate::roots::illinois(residual, a, t1, ga[k], gb[k], |lo, hi| (hi - lo).abs() <= t_tol, 30)?;
+        if !converged {
+            *y = yb;
+            return Ok(total);
+        }
         let t_past = (root + t_tol).min(t1);
         total = total + integrate_with_jacobian(ode, jac, a, t_past, &mut ya, opts)?;
         if t_past >= t1 {
@@ -459,6 +466,9 @@ pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; 
         }
         a = t_past;
         ga = switches(a, &ya);
+        yb = ya;
+        total = total + integrate_with_jacobian(ode, jac, a, t1, &mut yb, opts)?;
+        gb = switches(t1, &yb);
     }
 }
 
@@ -1384,7 +1394,8 @@ mod tests {
                 let opts = OdeOptions { method, rtol, atol: rtol, ..Default::default() };
                 let (mut plain, mut stopped) = ([t0], [t0]);
                 integrate_with_jacobian(&ode, &jac, t0, t1, &mut plain, &opts).unwrap();
-                let st = integrate_across_kinks(&ode, &jac, t0, t1, &mut stopped, &opts, &switches, 4).unwrap();
+                let first = (plain, switches(t0, &stopped), switches(t1, &plain));
+                let st = integrate_across_kinks(&ode, &jac, t0, t1, &mut stopped, first, &opts, &switches, 4).unwrap();
                 let (e_plain, e_stop) = ((plain[0] - exact).abs(), (stopped[0] - exact).abs());
                 eprintln!("{method:?} rtol {rtol:e}: across the kink {e_plain:e}, stopped at it {e_stop:e} ({st:?})");
                 assert!(e_stop < 20.0 * rtol * exact && e_stop < last, "{method:?} rtol {rtol}: {e_stop:e}");
@@ -1393,11 +1404,12 @@ mod tests {
                 last = e_stop;
             }
         }
-        // nothing crossed: the plain integration
+        // no switching function changes sign (y stays below 1): the integration given, as it is
         let opts = OdeOptions { method: OdeMethod::Ros3, rtol: 1e-7, atol: 1e-7, ..Default::default() };
         let (mut plain, mut stopped) = ([0.0], [0.0]);
         integrate_with_jacobian(&ode, &jac, 0.0, 0.9, &mut plain, &opts).unwrap();
-        integrate_across_kinks(&ode, &jac, 0.0, 0.9, &mut stopped, &opts, &switches, 4).unwrap();
+        let first = (plain, switches(0.0, &stopped), switches(0.9, &plain));
+        integrate_across_kinks(&ode, &jac, 0.0, 0.9, &mut stopped, first, &opts, &switches, 4).unwrap();
         assert_eq!(plain[0].to_bits(), stopped[0].to_bits());
     }
 

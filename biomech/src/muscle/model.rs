@@ -231,21 +231,26 @@ impl Muscle {
     }
 
     /// The massless right-hand side's switching functions at the state (a, F~_t) on path length `l_mt`
-    /// ([`crate::ode::SwitchFn`]): it is smooth wherever none changes sign. The tendon's kinks (slack at F~_t = 0,
-    /// where its rate is projected and its stiffness jumps; the end of the toe at F~_c), the passive fibre curve's (its
-    /// slope jumps at slack, x_s; its curvature at x_c) and the fibre held at its shortest (projection x_min). Not
-    /// a_eff = max(a, a_min): a held at a_min sits on that kink. Without the force-velocity inverse, so cheaper than
-    /// a right-hand side.
-    fn massless_switches(&self, l_mt: f64, ft: f64) -> [f64; 5] {
+    /// ([`crate::ode::SwitchFn`]), all dimensionless: the right-hand side is smooth wherever none changes sign. The
+    /// end of the tendon's toe (F~_c: its curvature jumps), the passive fibre curve's slack and toe end (x_s: its slope
+    /// jumps; x_c), the fibre's shortest projection (x_min, over l0) and the activation floor a_eff = max(a, a_min)
+    /// (crossed when u drops: a held at a_min is no crossing, `SWITCH_NOISE`). Left out on purpose: the slack tendon
+    /// (F~_t = 0, where the rate is projected and the force clamped, so that the function is the integrator's
+    /// overshoot, noise around 0: locating it cost 14x the right-hand sides on a path that slackens the tendon, for
+    /// the same error), the clamps f_l >= fl_min and cos(alpha) >= cos_alpha_min (not reached by the benchmarks) and
+    /// the curvature jump at v_m = 0 of the Hill force-velocity option (the default SIMM spline is C²). Without the
+    /// force-velocity inverse, so cheaper than a right-hand side.
+    fn massless_switches(&self, l_mt: f64, a: f64, ft: f64) -> [f64; 5] {
         let l_t = self.params.l_ts * (1.0 + self.tendon.length(ft.max(0.0)));
         let (l_m, _, _) = self.fibre_from_projection(l_mt - l_t);
-        self.switches_of(l_mt, ft, l_t, l_m)
+        self.switches_of(l_mt, a, ft, l_t, l_m)
     }
 
     /// [`Self::massless_switches`] from the tendon and fibre lengths (those of an evaluation made at that state).
-    fn switches_of(&self, l_mt: f64, ft: f64, l_t: f64, l_m: f64) -> [f64; 5] {
-        let ln = l_m / self.params.l0;
-        [ft, ft - self.tendon.f_c, ln - self.passive.x_s, ln - self.passive.x_c, l_mt - l_t - self.x_min]
+    fn switches_of(&self, l_mt: f64, a: f64, ft: f64, l_t: f64, l_m: f64) -> [f64; 5] {
+        let p = &self.params;
+        let ln = l_m / p.l0;
+        [ft - self.tendon.f_c, ln - self.passive.x_s, ln - self.passive.x_c, (l_mt - l_t - self.x_min) / p.l0, a - p.a_min]
     }
 
     #[inline]

@@ -16,13 +16,13 @@ impl Muscle {
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
     ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3 at every
-    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7, `OdeMethod::stiff_for`), its steps
-    ///   stopped at the curves' kinks (`crate::ode::integrate_across_kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t ([`Muscle::massless_jacobian`]),
-    ///   no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
+    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7), both with their steps stopped at the
+    ///   curves' kinks (`crate::ode::integrate_across_kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t
+    ///   ([`Muscle::massless_jacobian`]), no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
     ///   right-hand sides and 2.7 Jacobians per step against Radau5's 14.4 right-hand sides with its
     ///   finite-difference Jacobians, which were more than half of Ros3's evaluations before, when it took as
     ///   much wall time as Radau5 or 3-10 % more; now 13.9 M against 26.3 M instructions per simulated second,
-    ///   2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N). At 1e-8 the two take the same
+    ///   2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N; 1.5e-6 N since the kink stops). At 1e-8 the two take the same
     ///   time (3.3 / 3.2 ms), at 1e-7 Ros3 still less (3.0 / 3.4 ms). a = a_min still costs ~1.4x the
     ///   high activations (10.3 M, 1.75 ms on Dopri5): Ros3 takes ~4.5 trial steps per 1 ms (the
     ///   tolerance on the small F_t there is ~40x tighter in newtons than at a = 1, and the first trial,
@@ -49,7 +49,8 @@ impl Muscle {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
                     // Ros3 at every rtol, not `OdeMethod::stiff_for`'s Radau5 below 1e-7: with its steps stopped at the
-                    // curves' kinks its error follows rtol (a = a_min, Millard benchmark, 1 ms: 2.0e-8 N at rtol 1e-8),
+                    // curves' kinks its error follows rtol down to the atol floor (a = a_min, Millard benchmark, 1 ms,
+                    // hint carried: 2.1e-8 / 2.0e-8 / 2.0e-8 N at rtol 1e-7 / 1e-8 / 1e-9, atol 1e-8 F0 on F~_t ~ 3e-3),
                     // where the crate's Radau5 stopped at 6.8e-6 N at rtol 1e-8 and 1e-9.
                     (OdeMethod::Ros3, Some(e))
                 }
@@ -142,24 +143,30 @@ impl Muscle {
                         // (`integrate_across_kinks`; at a = a_min the passive force setting in, on the Millard benchmark:
                         // Ros3 2.0e-6 N of error at every rtol from 1e-5 to 1e-9, Dopri5 3.2e-7 N at rtol 1e-9, all of
                         // it from the two steps that cross l~_m = x_s): again, stopping at the kink. If that fails,
-                        // the first result stands. (Not for a forced Dop853 or Radau5, the references.)
-                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Rodas3 | OdeMethod::Dopri5) {
-                            let switches = |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[1]);
-                            // at the ends from the evaluations made there (the start's always, the end's mostly)
+                        // the first result stands (and its work goes uncounted). Not for a forced Dop853 or Radau5 (the
+                        // references) nor Rodas3, whose own estimate sees a kink (stopping made it slightly worse on
+                        // the closed-form test).
+                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Dopri5) {
+                            let switches =
+                                |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[0], yy[1]);
+                            // at the start from the evaluation made there; at the end from Dopri5's last stage (at the end
+                            // state, summed in another order: equal to rounding, which moves a switching function by far
+                            // less than `crosses` counts; Ros3 evaluates nowhere at its end)
                             let g0 = match &ode.start {
-                                Some((_, e)) => self.switches_of(start.l_mt, y0[1], e.l_t, e.l_m),
+                                Some((_, e)) => self.switches_of(start.l_mt, y0[0], y0[1], e.l_t, e.l_m),
                                 None => switches(t, &y0),
                             };
-                            // (Dopri5's last stage is at the end state but summed in another order: equal to rounding,
-                            // which moves a switching function by far less than `crosses` counts.)
                             let near = |a: &[f64; 2]| a.iter().zip(&z).all(|(p, q)| (p - q).abs() <= 1e-13 * q.abs().max(1e-3));
                             let g1 = match ode.last.get() {
-                                Some((l, zl, e)) if near(&zl) && ode.last_t.get() == t + h => self.switches_of(l, zl[1], e.l_t, e.l_m),
+                                Some((l, zl, e)) if near(&zl) && ode.last_t.get() == t + h => {
+                                    self.switches_of(l, zl[0], zl[1], e.l_t, e.l_m)
+                                }
                                 _ => switches(t + h, &z),
                             };
                             if crate::ode::crosses(&g0, &g1) {
                                 let mut z2 = y0;
-                                if let Ok(more) = integrate_across_kinks(&ode, &jac, t, t + h, &mut z2, &opts, &switches, 4) {
+                                let first = (z, g0, g1);
+                                if let Ok(more) = integrate_across_kinks(&ode, &jac, t, t + h, &mut z2, first, &opts, &switches, 4) {
                                     z = z2;
                                     st = st + more;
                                 }

@@ -555,6 +555,45 @@ fn steps_stop_at_the_curves_kinks() {
     assert!(err < 1e-8 * f0, "{err:e} N");
 }
 
+/// A path that slackens the tendon (u = 0.5, 1 cm at 5 Hz below the benchmark's mean length, 1 ms steps, 0.4 s): the
+/// slack tendon's F~_t = 0 is not a switching function (the rate is projected there and the force clamped, so its
+/// value is the integrator's overshoot, noise around 0). As one it was located on every slack step, mostly without
+/// converging: 14x the right-hand sides (102,214 against 7,188 without the kink stops, review of issue 11) for the same
+/// error. Counted, not timed: right-hand sides per communication step, and the error against Dop853 at rtol 1e-11.
+#[test]
+fn a_slack_tendon_is_no_kink_to_locate() {
+    let run = |m: &Muscle| {
+        let p = m.params();
+        let l_mean = p.l0 * p.alpha0.cos() + p.l_ts;
+        let path = |t: f64| {
+            let w = 2.0 * std::f64::consts::PI * 5.0;
+            (l_mean - 0.01 * (w * t).sin(), -0.01 * w * (w * t).cos())
+        };
+        let (l, v) = path(0.0);
+        let mut s = m.equilibrium(0.5, &MuscleInputs { u: 0.5, l_mt: l, v_mt: v }).unwrap();
+        let (mut hint, mut rhs, mut slack, mut f) = (0.0, 0, 0, Vec::new());
+        for k in 0..400 {
+            let t = k as f64 * 1e-3;
+            let (l, v) = path(t);
+            let (_, st) =
+                m.advance(&mut s, Some(&mut hint), t, 1e-3, &StepInputs::held(MuscleInputs { u: 0.5, l_mt: l, v_mt: v })).unwrap();
+            rhs += st.f_evals;
+            slack += (s.f_t == 0.0) as usize;
+            f.push(s.f_t);
+        }
+        (rhs as f64 / 400.0, slack, f)
+    };
+    let (per_step, slack, f) = run(&muscle(Contraction::Massless));
+    let tight =
+        Muscle::new(MuscleParams { rtol: 1e-11, atol: 1e-13, method: Some(OdeMethod::Dop853), ..params(Contraction::Massless) }).unwrap();
+    let (_, _, f_ref) = run(&tight);
+    let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    eprintln!("slack path: {slack} slack steps, {per_step:.1} right-hand sides per step, integrator error {err:e} N");
+    assert!(slack >= 10, "the path must slacken the tendon: {slack} steps");
+    assert!(per_step < 30.0, "{per_step} right-hand sides per step");
+    assert!(err < 1e-5 * muscle(Contraction::Massless).params().f0, "{err:e} N");
+}
+
 /// The Millard benchmark at 1 ms with the stiff steps' hint carried over (`Muscle::advance` with `h_stiff`): F_t at the
 /// communication points, integrator steps (accepted + rejected) per communication step, and the hint after each.
 fn hinted_run(m: &Muscle, a: f64, from: Option<(usize, MuscleState, f64)>) -> (Vec<f64>, f64, Vec<(MuscleState, f64)>) {
