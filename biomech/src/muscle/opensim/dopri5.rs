@@ -7,7 +7,8 @@
 //! Nørsett & Wanner, Solving ODEs I (2nd ed.), table 5.2 and section II.4 (FSAL; the error in the
 //! scaled RMS norm with sc = atol + rtol max(|y|, |y_new|); h_new = h min(10, max(0.2, 0.9 err^(-1/5))),
 //! no growth right after a rejection). Here, not in `crate::ode`, so that module's functions stay as
-//! they are; the chapter's muscle keeps the crate's.
+//! they are; the chapter's muscle keeps the crate's. Beyond the crate's: a step across a kink of the
+//! right-hand side is cut at it ([`Kinks`]).
 
 use differential_equations::ode::ODE;
 
@@ -46,12 +47,32 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+/// How many kink functions a right-hand side reports ([`Kinks`]).
+pub(crate) const KINKS: usize = 3;
+
+/// A right-hand side whose slope jumps where one of a few functions of the point changes sign (a kink of the model's
+/// curves). Why: a step across a kink loses the method's order, and its embedded error estimate, of the same low
+/// order there, lets it pass; on Thelen2003's isometric point (dv/dF halves) a 10 ms communication step at rtol 1e-8
+/// left 1.5-2e-6 F0 there, 100x the tolerance. A step whose ends lie on different sides is cut at the crossing
+/// (located on the step's cubic Hermite interpolant by the Illinois method), so that every step is smooth.
+pub(crate) trait Kinks<const N: usize>: ODE<f64, [f64; N]> {
+    /// The kink functions at the point of the last `diff` call; `None`: no kinks (the plain Dormand-Prince step).
+    fn kinks(&self) -> Option<[f64; KINKS]>;
+}
+
+/// A crossing located in the first 1e-4 of a step is left inside it, so that a step started just short of a kink does
+/// not cut again to nothing (a kink a fraction d into a step costs ~b1 d h² times the slope's jump: the first stage
+/// alone lies before it).
+const MIN_CUT: f64 = 1e-4;
+/// The crossing located to this fraction of the step.
+const CUT_TOL: f64 = 1e-4;
+
 /// Integrates `ode` from `t0` to `t1 > t0` with `f0` = f(t0, y) given (FSAL from the caller's own
 /// evaluation), first trial step the whole interval, at most `max_steps` trial steps. On success `y` is the
 /// state at `t1`; on error `y` is unchanged. A trial with a non-finite stage is rejected and retried at a
 /// quarter of the step.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn integrate<const N: usize, F: ODE<f64, [f64; N]>>(
+pub(crate) fn integrate<const N: usize, F: Kinks<N>>(
     ode: &F,
     t0: f64,
     t1: f64,
@@ -77,7 +98,7 @@ const STRETCH: f64 = 1.0 / 0.9;
 /// communication steps at rtol 1e-9: 1.2-1.9 rejections a step, one right-hand side in six wasted). On error
 /// `h_hint` is left unchanged.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn integrate_hinted<const N: usize, F: ODE<f64, [f64; N]>>(
+pub(crate) fn integrate_hinted<const N: usize, F: Kinks<N>>(
     ode: &F,
     t0: f64,
     t1: f64,
@@ -92,7 +113,7 @@ pub(crate) fn integrate_hinted<const N: usize, F: ODE<f64, [f64; N]>>(
 }
 
 #[allow(clippy::too_many_arguments)]
-fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
+fn integrate_with<const N: usize, F: Kinks<N>>(
     ode: &F,
     t0: f64,
     t1: f64,
@@ -134,8 +155,17 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
     let mut h_free = h;
     let mut rejected_last = false;
     let tiny = 10.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(1.0);
+    // the kink functions at the step's start (a memo of the caller's evaluation, if it keeps one)
+    let mut g_a = ode.kinks().and_then(|_| {
+        ode.diff(t0, y, &mut [0.0; N]);
+        ode.kinks()
+    });
+    // Some(step after it): the trial is a step cut to end at a kink
+    let mut cut: Option<f64> = None;
     for _ in 0..max_steps {
-        if t + stretch * h >= t1 {
+        if cut.is_some() {
+            // (ends before t1: the step it was cut from did not pass t1)
+        } else if t + stretch * h >= t1 {
             h_free = h_free.min(h);
             h = t1 - t;
         } else {
@@ -159,13 +189,28 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
         if !(err.is_finite() && y_new.iter().chain(&k7).all(|x| x.is_finite())) {
             stats.rejected += 1;
             rejected_last = true;
+            cut = None;
             h *= 0.25;
         } else if err <= 1.0 {
+            let grow = if rejected_last { 1.0 } else { 10.0 };
+            let proposal = |h: f64| h * (0.9 * err.powf(-0.2)).clamp(0.2, grow);
+            let g_b = g_a.and_then(|_| ode.kinks());
+            let crossed = matches!((&g_a, &g_b), (Some(ga), Some(gb)) if sides(ga) != sides(gb));
+            if let (true, Some(ga), Some(gb), None) = (crossed, g_a, g_b, cut) {
+                let (th, evals) = locate(ode, t, h, &yv, &k1, &y_new, &k7, &ga, &gb);
+                stats.f_evals += evals;
+                if th > MIN_CUT {
+                    // again from t to the crossing; then on with the step the crossing one would have proposed
+                    stats.rejected += 1;
+                    cut = Some(proposal(h));
+                    h *= th;
+                    continue;
+                }
+            }
             stats.accepted += 1;
             let last = t + h >= t1;
             (t, yv, k1) = (if last { t1 } else { t + h }, y_new, k7);
-            let grow = if rejected_last { 1.0 } else { 10.0 };
-            let proposal = |h: f64| h * (0.9 * err.powf(-0.2)).clamp(0.2, grow);
+            g_a = g_b;
             if last {
                 *y = yv;
                 // (without a hint, stretch = 1, no proposal: bit for bit and instruction for instruction as before)
@@ -174,11 +219,12 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
                 }
                 return Ok(stats);
             }
-            h = proposal(h);
+            h = cut.take().unwrap_or_else(|| proposal(h));
             rejected_last = false;
         } else {
             stats.rejected += 1;
             rejected_last = true;
+            cut = None;
             h *= (0.9 * err.powf(-0.2)).max(0.2);
         }
         if !(h.is_finite() && h > tiny) {
@@ -186,6 +232,81 @@ fn integrate_with<const N: usize, F: ODE<f64, [f64; N]>>(
         }
     }
     Err(OdeError::StepLimit { max_steps, t0, t1, t })
+}
+
+/// [`first_crossing`] on the step from (t, y, f) to (t + h, y_new, f_new), the state between on the cubic through
+/// its ends (out of the main loop: a step that crosses a kink is rare).
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn locate<const N: usize, F: Kinks<N>>(
+    ode: &F,
+    t: f64,
+    h: f64,
+    y: &[f64; N],
+    f: &[f64; N],
+    y_new: &[f64; N],
+    f_new: &[f64; N],
+    ga: &[f64; KINKS],
+    gb: &[f64; KINKS],
+) -> (f64, usize) {
+    let hermite = |th: f64| {
+        let (h00, h10) = ((1.0 + 2.0 * th) * (1.0 - th) * (1.0 - th), th * (1.0 - th) * (1.0 - th));
+        let (h01, h11) = (th * th * (3.0 - 2.0 * th), th * th * (th - 1.0));
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = h00 * y[i] + h10 * h * f[i] + h01 * y_new[i] + h11 * h * f_new[i];
+        }
+        out
+    };
+    first_crossing(ga, gb, |th, j| {
+        ode.diff(t + th * h, &hermite(th), &mut [0.0; N]);
+        ode.kinks().map_or(f64::NAN, |g| g[j])
+    })
+    .unwrap_or((1.0, 0))
+}
+
+/// Which kink functions are positive, as bits.
+#[inline]
+fn sides(g: &[f64; KINKS]) -> u32 {
+    g.iter().enumerate().fold(0, |m, (j, &x)| m | (u32::from(x > 0.0) << j))
+}
+
+/// Where on a step (a fraction in (0, 1]) the first kink function to change sign between its ends (`ga`, `gb`) crosses
+/// zero, by the Illinois method on `g(fraction, which)`, to [`CUT_TOL`] (the end on the far side: a cut there has
+/// crossed); `None` if none changes sign. Also the evaluations spent.
+fn first_crossing(ga: &[f64; KINKS], gb: &[f64; KINKS], mut g: impl FnMut(f64, usize) -> f64) -> Option<(f64, usize)> {
+    let side = |x: f64| x > 0.0;
+    // the one whose straight-line crossing comes first
+    let (j, _) = (0..KINKS)
+        .filter(|&j| ga[j].is_finite() && gb[j].is_finite() && side(ga[j]) != side(gb[j]))
+        .map(|j| (j, ga[j] / (ga[j] - gb[j])))
+        .min_by(|x, y| x.1.total_cmp(&y.1))?;
+    let (mut lo, mut hi, mut g_lo, mut g_hi) = (0.0, 1.0, ga[j], gb[j]);
+    let (mut evals, mut last) = (0, 0);
+    while hi - lo > CUT_TOL && evals < 12 {
+        // the secant, kept off the bracket's ends
+        let th = ((lo * g_hi - hi * g_lo) / (g_hi - g_lo)).clamp(lo + 0.1 * CUT_TOL, hi - 0.1 * CUT_TOL);
+        let v = g(th, j);
+        evals += 1;
+        if !v.is_finite() {
+            break;
+        }
+        if side(v) == side(g_lo) {
+            (lo, g_lo) = (th, v);
+            if last == -1 {
+                g_hi *= 0.5;
+            }
+            last = -1;
+        } else {
+            (hi, g_hi) = (th, v);
+            if last == 1 {
+                g_lo *= 0.5;
+            }
+            last = 1;
+        }
+    }
+    Some((hi, evals))
 }
 
 #[cfg(test)]
@@ -198,6 +319,12 @@ mod tests {
     impl ODE<f64, [f64; 1]> for Forced {
         fn diff(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
             dy[0] = self.0 * y[0] + t.cos();
+        }
+    }
+
+    impl Kinks<1> for Forced {
+        fn kinks(&self) -> Option<[f64; KINKS]> {
+            None
         }
     }
 
@@ -266,6 +393,69 @@ mod tests {
             integrate_hinted(&ode, t0, t1, &mut y, f0, rtol, rtol, 100_000, &mut hint).unwrap();
         }
         assert_eq!(run(true, y[0], hint, n / 2).0, y_hint);
+    }
+
+    /// y' = 1 - k(y) y with k = k_neg below y = 0 and k_pos above, y(0) = -1: y = (1 - (1 + k_neg) e^{-k_neg t})/k_neg
+    /// up to t* = ln(1 + k_neg)/k_neg, then (1 - e^{-k_pos (t - t*)})/k_pos; the right-hand side's slope in y jumps
+    /// from -k_neg to -k_pos at y = 0 (its kink function y). `cut`: whether the kink is reported.
+    struct Kinked {
+        k_neg: f64,
+        k_pos: f64,
+        cut: bool,
+        last: std::cell::Cell<f64>,
+    }
+
+    impl ODE<f64, [f64; 1]> for Kinked {
+        fn diff(&self, _t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
+            dy[0] = 1.0 - if y[0] > 0.0 { self.k_pos } else { self.k_neg } * y[0];
+            self.last.set(y[0]);
+        }
+    }
+
+    impl Kinks<1> for Kinked {
+        fn kinks(&self) -> Option<[f64; KINKS]> {
+            self.cut.then(|| [self.last.get(), 1.0, 1.0])
+        }
+    }
+
+    #[test]
+    fn a_step_across_a_kink_is_cut_there() {
+        for &(k_neg, k_pos) in &[(2.0, 4.0), (4.0, 2.0), (1.0, 20.0)] {
+            let t_star = (1.0f64 + k_neg).ln() / k_neg;
+            let exact = |t: f64| {
+                if t <= t_star {
+                    (1.0 - (1.0 + k_neg) * (-k_neg * t).exp()) / k_neg
+                } else {
+                    (1.0 - (-k_pos * (t - t_star)).exp()) / k_pos
+                }
+            };
+            for &rtol in &[1e-6, 1e-8] {
+                let run = |cut: bool| {
+                    let ode = Kinked { k_neg, k_pos, cut, last: std::cell::Cell::new(0.0) };
+                    let (mut y, mut hint, mut err, mut evals) = ([-1.0], 0.0, 0.0f64, 0);
+                    for i in 0..10 {
+                        let (t0, t1) = (0.2 * i as f64, 0.2 * (i + 1) as f64);
+                        let mut f0 = [0.0];
+                        ode.diff(t0, &y, &mut f0);
+                        evals += integrate_hinted(&ode, t0, t1, &mut y, f0, rtol, rtol, 10_000, &mut hint).unwrap().f_evals;
+                        err = err.max((y[0] - exact(t1)).abs());
+                    }
+                    (err, evals)
+                };
+                let ((e_cut, n_cut), (e_plain, n_plain)) = (run(true), run(false));
+                eprintln!(
+                    "k {k_neg}/{k_pos} rtol {rtol:e}: cut at the kink {e_cut:e} ({n_cut} evaluations), not cut {e_plain:e} ({n_plain})"
+                );
+                // cut: within the tolerance (here 0.2-0.9 rtol); not cut, with the slope doubling as Thelen's f_v
+                // inverse's halves: 19-70x that (the step across the kink accepted on an estimate of the same low order)
+                assert!(e_cut < 2.0 * rtol, "k {k_neg}/{k_pos}, rtol {rtol}: {e_cut}");
+                if k_pos == 2.0 * k_neg {
+                    assert!(e_plain > 10.0 * e_cut, "k {k_neg}/{k_pos}, rtol {rtol}: {e_plain} against {e_cut}");
+                }
+                // the cut's price: a few evaluations to locate the crossing and the step taken again
+                assert!(n_cut < n_plain + 25, "{n_cut} against {n_plain}");
+            }
+        }
     }
 
     #[test]

@@ -23,6 +23,8 @@ pub mod millard;
 mod pennation;
 pub mod thelen;
 
+use std::cell::Cell;
+
 use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +37,8 @@ pub use self::thelen::{Thelen2003Constants, Thelen2003Curves};
 use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState};
 use crate::ode::{integrate, integrate_hinted, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeMethod, OdeOptions};
 
+/// The smallest rtol at which Thelen2003's stiff steps run Ros3 (below: Dormand-Prince, see `choose_method`).
+const THELEN_ROS3_DOWN_TO: f64 = 1e-6;
 /// Tolerance on excitation outside [0, 1] treated as rounding (as the chapter's model).
 const U_TOL: f64 = 1e-9;
 /// Tolerance on an activation state outside [0, 1] treated as rounding.
@@ -318,7 +322,7 @@ impl OpenSimMuscle {
 
     /// The state equations at excitation `u`, path (l_mt, v_mt), activation state `a` and
     /// fibre-length state `ln` = l_m/l0. Total: finite for every finite argument.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, u: f64, l_mt: f64, _v_mt: f64, a: f64, ln: f64) -> Eval {
         let p = &self.params;
         let l_state = ln * p.l0;
@@ -795,7 +799,22 @@ impl OpenSimMuscle {
         let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
         // As the chapter's model: one retry with Radau5 at 100x tighter tolerances.
         let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
-        let ode = Rhs { m: self, inputs: start, rates: *rates, second: *second, t0: t, start: (y0, [e0.da, e0.dl]) };
+        let thelen = match &self.curves {
+            Curves::Thelen(c) => Some(c),
+            _ => None,
+        };
+        let start_last = [e0.eps, e0.l_m, e0.afl, e0.f_act];
+        let ode = Rhs {
+            m: self,
+            inputs: start,
+            rates: *rates,
+            second: *second,
+            t0: t,
+            start: (y0, [e0.da, e0.dl]),
+            thelen,
+            last: Cell::new(start_last),
+            start_last,
+        };
         let mut y = y0;
         // the hint is updated only when the first attempt succeeds (the retry's Radau5 steps say nothing of these)
         let mut h_try = hint.as_deref().copied().unwrap_or(0.0);
@@ -895,14 +914,21 @@ impl OpenSimMuscle {
         Ok(())
     }
 
-    /// Dormand-Prince 5(4) when the step is well inside its stability interval, the Rosenbrock
-    /// method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states cheaper than Radau5 there, see
+    /// Thelen2003 below rtol 1e-6: Dormand-Prince 5(4) on every step. Otherwise Dormand-Prince when the step is well
+    /// inside its stability interval, the Rosenbrock method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states cheaper than Radau5 there, see
     /// `OdeMethod::stiff_for`), Dormand-Prince again below: the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
     /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
     /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
     fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
         let d = 1e-6;
         let e0 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
+        // Thelen2003 below rtol 1e-6: Dormand-Prince whatever the stiffness (so no probe). Its steps cut at the curves'
+        // kinks (`dopri5::Kinks`), its error follows rtol; Ros3's third order needs more right-hand sides there, and
+        // where the fibre is stiff (a near 0) Dormand-Prince's stability-bound steps cost less than Ros3's (Millard 2013
+        // benchmark, 10 ms steps, a = 0, rtol 1e-7: 1.74 M instructions per simulated second against 3.86 M).
+        if matches!(self.curves, Curves::Thelen(_)) && self.params.rtol < THELEN_ROS3_DOWN_TO {
+            return (OdeMethod::Dopri5, e0);
+        }
         // The activation's rate constant alone decides a step longer than 1/max_rate (7.7 ms for Thelen2003's
         // defaults): no probe of the fibre's then (`f64::max` drops a NaN, so the choice is the one the probe made).
         let lam = if self.act.max_rate() * h > 1.0 {
@@ -969,6 +995,20 @@ struct Rhs<'a> {
     /// (y0, f(t0, y0)), already evaluated by `choose_method` (a pure function: the memo returns what
     /// evaluating again would).
     start: ([f64; 2], [f64; 2]),
+    /// Thelen2003's curves, for the explicit steps' cuts at their kinks ([`dopri5::Kinks`]); `None` for the other sets.
+    thelen: Option<&'a Thelen2003Curves>,
+    /// (strain, fibre length [m], a f_l, active fibre force) at the point evaluated last (Thelen2003 only).
+    last: Cell<[f64; 4]>,
+    /// The same at y0.
+    start_last: [f64; 4],
+}
+
+impl dopri5::Kinks<2> for Rhs<'_> {
+    #[inline]
+    fn kinks(&self) -> Option<[f64; dopri5::KINKS]> {
+        let [eps, l_m, afl, f] = self.last.get();
+        self.thelen.map(|t| t.kinks(eps, l_m / self.m.params.l0, afl, f))
+    }
 }
 
 impl ODE<f64, [f64; 2]> for Rhs<'_> {
@@ -976,12 +1016,18 @@ impl ODE<f64, [f64; 2]> for Rhs<'_> {
     fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
         if t == self.t0 && *y == self.start.0 {
             *dy = self.start.1;
+            if self.thelen.is_some() {
+                self.last.set(self.start_last);
+            }
             return;
         }
         let i = self.second.at(&self.inputs, &self.rates, t - self.t0);
         let e = self.m.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
         dy[0] = e.da;
         dy[1] = e.dl;
+        if self.thelen.is_some() {
+            self.last.set([e.eps, e.l_m, e.afl, e.f_act]);
+        }
     }
 }
 

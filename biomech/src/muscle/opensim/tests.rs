@@ -114,8 +114,9 @@ fn millard_run(m: &OpenSimMuscle, a: f64, h: f64) -> (Vec<f64>, usize) {
     (f, ros3)
 }
 
-/// Issue 11: the stiff steps (most of them at a = 0 and 5 ms) run Ros3 down to rtol 1e-7, and its error against a tight
-/// reference over the same steps (rtol 1e-9, so Radau5) falls with rtol and stays within 30 rtol (in N).
+/// Issue 11: the stiff steps (most of them at a = 0 and 5 ms) run Ros3 down to rtol 1e-6 (Dormand-Prince below, with its
+/// steps cut at the kinks), and the error against a tight reference over the same steps (rtol 1e-9, Dormand-Prince)
+/// falls with rtol and stays within 30 rtol (in N).
 #[test]
 fn the_stiff_steps_run_ros3_within_their_tolerance() {
     let with_rtol =
@@ -128,7 +129,11 @@ fn the_stiff_steps_run_ros3_within_their_tolerance() {
         let (f, ros3) = millard_run(&with_rtol(rtol), 0.0, h);
         let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         eprintln!("rtol {rtol:e}: {ros3} of {} steps on Ros3, max |F_t error| {err:e} N", f.len());
-        assert!(2 * ros3 > f.len(), "rtol {rtol}: only {ros3} of {} steps on Ros3", f.len());
+        if rtol >= super::THELEN_ROS3_DOWN_TO {
+            assert!(2 * ros3 > f.len(), "rtol {rtol}: only {ros3} of {} steps on Ros3", f.len());
+        } else {
+            assert_eq!(ros3, 0, "rtol {rtol}");
+        }
         assert!(err < 30.0 * rtol && err < last, "rtol {rtol}: error {err} N");
         last = err;
     }
@@ -267,7 +272,8 @@ fn the_hinted_steps_keep_the_tolerance_and_repeat() {
 
 /// Issue 11: Ros3's error estimate does not see a kink of the curves inside a step (here the tendon going slack at
 /// a = 0, t = 0.55 s, on 10 ms steps: before the halving 5.9-6.1e-5 N at rtol 1e-6 and 1e-7 alike); the steps whose
-/// ends lie on different pieces are taken again in halves, and the error follows rtol.
+/// ends lie on different pieces are taken again in halves, and the error follows rtol. Below rtol 1e-6 the same
+/// steps run Dormand-Prince, cut at the kinks: the error follows rtol too.
 #[test]
 fn ros3_steps_across_a_kink_keep_the_tolerance() {
     let with_rtol =
@@ -292,12 +298,14 @@ fn ros3_steps_across_a_kink_keep_the_tolerance() {
         (f, ros3, pieces)
     };
     let (f_ref, _, _) = run(&with_rtol(1e-12));
-    for rtol in [1e-6, 1e-7] {
+    for rtol in [1e-5, 1e-6, 1e-7] {
         let (f, ros3, pieces) = run(&with_rtol(rtol));
         let err = f.iter().zip(&f_ref).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         eprintln!("rtol {rtol:e}: {ros3} of 100 steps on Ros3, tendon pieces {pieces:?}, max |F_t error| {err:e} N");
-        // every step on Ros3 (max_rate h > 1), and the tendon both slack (0) and in its toe (1) over the run
-        assert!(ros3 == 100 && pieces.contains(&0) && pieces.contains(&1), "{ros3} {pieces:?}");
+        // every step on Ros3 (max_rate h > 1) down to rtol 1e-6, none below, and the tendon both slack (0) and in its
+        // toe (1) over the run
+        let all_ros3 = rtol >= super::THELEN_ROS3_DOWN_TO;
+        assert!(ros3 == if all_ros3 { 100 } else { 0 } && pieces.contains(&0) && pieces.contains(&1), "{ros3} {pieces:?}");
         assert!(err < 20.0 * rtol, "rtol {rtol}: {err} N");
     }
 }

@@ -187,6 +187,15 @@ impl Thelen2003Curves {
         tendon | passive | velocity
     }
 
+    /// Functions of (strain `eps`, normalised fibre length `l`, a f_l `afl`, active fibre force `f`) that change sign where
+    /// a curve's slope jumps: the tendon going slack (eps = 0), the passive force setting in (l = 1) and the isometric
+    /// point of the velocity (f = a f_l: dv/dF halves there, 1/(5 a f_l) to 1/(10 a f_l) with OpenSim's Af and Flen).
+    /// The other joints between pieces (toe to linear, F = 0, the linear extension) are C1 by construction.
+    #[inline]
+    pub(crate) fn kinks(&self, eps: f64, l: f64, afl: f64, f: f64) -> [f64; 3] {
+        [eps, l - 1.0, f - afl]
+    }
+
     /// The force-velocity multiplier f_v at normalised velocity `v`: the exact inverse of
     /// [`Self::velocity`] (OpenSim's `calcfvInv` finds it by Newton's method to 1e-8), and, as
     /// there, at least 0.
