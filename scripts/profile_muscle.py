@@ -12,7 +12,7 @@ Output: out/profile_muscle.txt (per setting: instructions per step, the top func
 how often the right-hand side `OpenSimMuscle::eval` is called from where), printed too.
 
 Usage:
-    .venv/bin/python scripts/profile_muscle.py [--settings 0.005:1e-5,0.01:1e-9,0.005:1e-9,0.001:1e-6] [--activation 0.5]
+    .venv/bin/python scripts/profile_muscle.py [--settings 0.01:1e-4,0.02:1e-7,0.01:1e-7,0.01:1e-8] [--activation 0.5]
         [--derivatives 2] [--top 25]
 """
 from __future__ import annotations
@@ -68,8 +68,8 @@ def profile(exe: Path, unzipdir: str, step: float, rtol: float, a: float, top: i
 
 def main(argv=None) -> int:
     ap = Parser(prog=PROG, description=__doc__.split("\n")[0])
-    ap.add_argument("--settings", default="0.005:1e-5,0.01:1e-9,0.005:1e-9,0.001:1e-6", help="step:rtol,... (default: "
-                    "wp_muscle's lower envelope near 1e-5 and 1e-6 F0 with the path's jerk given, and 1 ms)")
+    ap.add_argument("--settings", default="0.01:1e-4,0.02:1e-7,0.01:1e-7,0.01:1e-8", help="step:rtol,... (default: "
+                    "wp_muscle's lower envelope near 1e-4, 1e-5, 1e-6 and 5e-7 F0 with the path's jerk given)")
     ap.add_argument("--derivatives", type=int, choices=(1, 2), default=2, help="highest path derivative given (default 2)")
     ap.add_argument("--activation", type=float, default=0.5)
     ap.add_argument("--top", type=int, default=25)
