@@ -843,17 +843,20 @@ impl OpenSimMuscle {
                 } else {
                     integrate_with_jacobian(&ode, &jac, t, t + h, &mut y, &opts).map(|_| ())
                 };
-                // A step whose ends lie on different pieces of the curves crossed a kink, which Ros3's error estimate
-                // does not see: again in halves, down to an eighth of the step around the kink.
+                // A step whose ends lie on different sides of a kink crossed it, which Ros3's error estimate does not
+                // see: again in halves, down to an eighth of the step around the kink. (Not at the curves' C1 joints,
+                // toe to linear, F = 0, the linear extension: halving there cost 5 % of the instructions at the 1e-4 F0
+                // front, 10 ms steps; without it 9 of 120 benchmark settings' errors moved, the most 7.7e-4 -> 1.4e-3
+                // F0 at 20 ms, rtol 1e-3, a = 0, none on the front.)
                 if r.is_ok() {
-                    let piece_at = |tt: f64, yy: &[f64; 2]| {
+                    let sides_at = |tt: f64, yy: &[f64; 2]| {
                         let i = second.at(&start, rates, tt - t);
-                        self.piece(&self.eval(i.u, i.l_mt, i.v_mt, yy[0], yy[1]))
+                        self.kink_sides(&self.eval(i.u, i.l_mt, i.v_mt, yy[0], yy[1]))
                     };
-                    if piece_at(t + h, &y) != self.piece(&e0) {
+                    if sides_at(t + h, &y) != self.kink_sides(&e0) {
                         let halves = |y: &mut [f64; 2]| {
                             *y = y0;
-                            self.ros3_halves(&ode, &jac, t, t + h, y, self.piece(&e0), 3, &opts, &piece_at)
+                            self.ros3_halves(&ode, &jac, t, t + h, y, self.kink_sides(&e0), 3, &opts, &sides_at)
                         };
                         let mut y2 = y0;
                         if halves(&mut y2).is_ok() {
@@ -879,8 +882,19 @@ impl OpenSimMuscle {
         Ok(self.outputs_of(s.a, &e))
     }
 
+    /// On which side of each kink of the curves an evaluation is, as bits (Thelen2003: the signs of
+    /// [`Thelen2003Curves::kinks`], and the fibre held at its shortest); 0 for the other sets. Where it differs between a
+    /// Ros3 step's ends, the step crossed a kink.
+    fn kink_sides(&self, e: &Eval) -> u8 {
+        let Curves::Thelen(t) = &self.curves else { return 0 };
+        let held = if e.l_m <= self.pen.l_min && e.v_m == 0.0 { 128 } else { 0 };
+        let g = t.kinks(e.eps, e.l_m / self.params.l0, e.afl, e.f_act);
+        g.iter().enumerate().fold(held, |m, (j, &x)| m | (u8::from(x > 0.0) << j))
+    }
+
     /// Which smooth piece of the curves an evaluation is on (Thelen2003: [`Thelen2003Curves::piece`], and the fibre held
-    /// at its shortest); 0 for the other sets. Where it differs between a Ros3 step's ends, the step crossed a kink.
+    /// at its shortest); 0 for the other sets.
+    #[cfg(test)]
     fn piece(&self, e: &Eval) -> u8 {
         let Curves::Thelen(t) = &self.curves else { return 0 };
         let held = if e.l_m <= self.pen.l_min && e.v_m == 0.0 { 128 } else { 0 };
@@ -888,7 +902,7 @@ impl OpenSimMuscle {
     }
 
     /// Ros3 from `ta` to `tb` in two halves, each again in halves (`depth` times) while its ends lie on different
-    /// pieces of the curves (`piece_at`; `piece_a` at `ta`).
+    /// sides of a kink (`piece_at`: [`Self::kink_sides`]; `piece_a` at `ta`).
     #[allow(clippy::too_many_arguments)]
     fn ros3_halves(
         &self,

@@ -164,7 +164,7 @@ impl Thelen2003Curves {
     /// Which smooth piece of the curves (strain `eps`, normalised fibre length `l`, a f_l `afl`, active fibre force
     /// `f`) are on, as bits: tendon 0 slack, 1 toe, 2 linear; passive force on (4); the velocity 0 below F = 0,
     /// 8 concentric, 16 eccentric, 24 beyond the linear extension's start. The curves' slopes jump between pieces.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn piece(&self, eps: f64, l: f64, afl: f64, f: f64) -> u8 {
         let tendon = if eps > self.e_toe {
             2
