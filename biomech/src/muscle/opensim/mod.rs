@@ -393,9 +393,9 @@ impl OpenSimMuscle {
 
     /// Thelen2003's state Jacobian J[r][c] = ∂f_r/∂y_c of (da/dt, d(l_m/l0)/dt) in (a, l_m/l0) and ∂f/∂t, at
     /// inputs `i` changing at du/dt = `du` and dl_mt/dt = i.v_mt: the chain rule through the curves' closed-form
-    /// slopes (tendon, active and passive force-length, the pennation's d cos/dl_m, Thelen's dv/dF); the
-    /// force-velocity inverse's slopes in a and f_l and the activation rate's by central differences of those
-    /// two cheap functions alone (no curve evaluated again). Where the fibre is held at its shortest the
+    /// slopes (tendon, active and passive force-length, the pennation's d cos/dl_m, Thelen's dv/dF, the activation
+    /// rate's); the velocity's slopes in a and f_l in closed form too (`Thelen2003Curves::velocity_slopes`), by central
+    /// differences of that cheap function alone in its linear extensions (no curve evaluated again). Where the fibre is held at its shortest the
     /// velocity row is 0, as the right-hand side. `None` for the other sets.
     fn thelen_jacobian(&self, i: &MuscleInputs, du: f64, a: f64, ln: f64) -> Option<([[f64; 2]; 2], [f64; 2])> {
         let Curves::Thelen(t) = &self.curves else { return None };
@@ -423,17 +423,19 @@ impl OpenSimMuscle {
             let d = 1e-6 * x.abs().max(1e-3);
             (g(x + d) - g(x - d)) / (2.0 * d)
         };
-        let dv_dfal = central(&|x| t.velocity(a_c, x, f).0, fal);
         let in_range = a > act.a_min && a < 1.0;
-        let dv_da = if in_range { central(&|x| t.velocity(x, fal, f).0, a_c) } else { 0.0 };
+        let (dv_dfal, dv_da) = match t.velocity_slopes(a_c, fal, f) {
+            Some((d_fal, d_a)) => (d_fal, if in_range { d_a } else { 0.0 }),
+            // beyond the linear extension's start (or below F = 0): central differences
+            None => (central(&|x| t.velocity(a_c, x, f).0, fal), if in_range { central(&|x| t.velocity(x, fal, f).0, a_c) } else { 0.0 }),
+        };
         let (dl_dln, dl_da, dl_dt) = if l_state <= self.pen.l_min && vn <= 0.0 {
             (0.0, 0.0, 0.0)
         } else {
             let dlm_dln = if clamped { 0.0 } else { p.l0 };
             (p.vmax * (dv_df * df_dl + dv_dfal * dfal / p.l0) * dlm_dln, p.vmax * dv_da, p.vmax * dv_df * df_dt)
         };
-        let da_da = central(&|x| act.rate(i.u, x), a);
-        let da_du = central(&|x| act.rate(x, a), i.u);
+        let (da_du, da_da) = act.rate_slopes(i.u, a);
         Some(([[da_da, 0.0], [dl_da, dl_dln]], [da_du * du, dl_dt]))
     }
 

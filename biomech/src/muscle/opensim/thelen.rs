@@ -187,6 +187,24 @@ impl Thelen2003Curves {
         tendon | passive | velocity
     }
 
+    /// (∂v/∂f_l, ∂v/∂a) of [`Self::velocity`] at fixed F in closed form between F = 0 and the linear extension's start
+    /// (the side of the isometric point `velocity` takes); `None` beyond, where the extension's start and slope move
+    /// with a f_l.
+    #[inline]
+    pub fn velocity_slopes(&self, a: f64, fal: f64, f: f64) -> Option<(f64, f64)> {
+        let afl = a * fal;
+        let c = 0.25 + 0.75 * a;
+        let flen = self.c.flen;
+        if !(f > 0.0 && f < self.c.fv_linear_extrap_threshold * flen * afl) {
+            return None;
+        }
+        // v = c (F - a f_l)/b: b = a f_l + F/Af concentric, k (a f_l Flen - F) eccentric
+        let (b, _) = self.b(afl, f);
+        let db_dafl = if f <= afl { 1.0 } else { (2.0 + 2.0 / self.c.af) / (flen - 1.0) * flen };
+        let dv_dafl = c * (-b - (f - afl) * db_dafl) / (b * b);
+        Some((a * dv_dafl, 0.75 * (f - afl) / b + fal * dv_dafl))
+    }
+
     /// Functions of (strain `eps`, normalised fibre length `l`, a f_l `afl`, active fibre force `f`) that change sign where
     /// a curve's slope jumps: the tendon going slack (eps = 0), the passive force setting in (l = 1) and the isometric
     /// point of the velocity (f = a f_l: dv/dF halves there, 1/(5 a f_l) to 1/(10 a f_l) with OpenSim's Af and Flen).
