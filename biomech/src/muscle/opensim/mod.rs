@@ -23,6 +23,8 @@ pub mod millard;
 mod pennation;
 pub mod thelen;
 
+use std::cell::Cell;
+
 use differential_equations::ode::ODE;
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +37,8 @@ pub use self::thelen::{Thelen2003Constants, Thelen2003Curves};
 use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState};
 use crate::ode::{integrate, integrate_hinted, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeMethod, OdeOptions};
 
+/// The smallest rtol at which Thelen2003's stiff steps run Ros3 (below: Dormand-Prince, see `choose_method`).
+const THELEN_ROS3_DOWN_TO: f64 = 1e-6;
 /// Tolerance on excitation outside [0, 1] treated as rounding (as the chapter's model).
 const U_TOL: f64 = 1e-9;
 /// Tolerance on an activation state outside [0, 1] treated as rounding.
@@ -318,7 +322,7 @@ impl OpenSimMuscle {
 
     /// The state equations at excitation `u`, path (l_mt, v_mt), activation state `a` and
     /// fibre-length state `ln` = l_m/l0. Total: finite for every finite argument.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, u: f64, l_mt: f64, _v_mt: f64, a: f64, ln: f64) -> Eval {
         let p = &self.params;
         let l_state = ln * p.l0;
@@ -389,9 +393,9 @@ impl OpenSimMuscle {
 
     /// Thelen2003's state Jacobian J[r][c] = ∂f_r/∂y_c of (da/dt, d(l_m/l0)/dt) in (a, l_m/l0) and ∂f/∂t, at
     /// inputs `i` changing at du/dt = `du` and dl_mt/dt = i.v_mt: the chain rule through the curves' closed-form
-    /// slopes (tendon, active and passive force-length, the pennation's d cos/dl_m, Thelen's dv/dF); the
-    /// force-velocity inverse's slopes in a and f_l and the activation rate's by central differences of those
-    /// two cheap functions alone (no curve evaluated again). Where the fibre is held at its shortest the
+    /// slopes (tendon, active and passive force-length, the pennation's d cos/dl_m, Thelen's dv/dF, the activation
+    /// rate's); the velocity's slopes in a and f_l in closed form too (`Thelen2003Curves::velocity_slopes`), by central
+    /// differences of that cheap function alone in its linear extensions (no curve evaluated again). Where the fibre is held at its shortest the
     /// velocity row is 0, as the right-hand side. `None` for the other sets.
     fn thelen_jacobian(&self, i: &MuscleInputs, du: f64, a: f64, ln: f64) -> Option<([[f64; 2]; 2], [f64; 2])> {
         let Curves::Thelen(t) = &self.curves else { return None };
@@ -419,17 +423,19 @@ impl OpenSimMuscle {
             let d = 1e-6 * x.abs().max(1e-3);
             (g(x + d) - g(x - d)) / (2.0 * d)
         };
-        let dv_dfal = central(&|x| t.velocity(a_c, x, f).0, fal);
         let in_range = a > act.a_min && a < 1.0;
-        let dv_da = if in_range { central(&|x| t.velocity(x, fal, f).0, a_c) } else { 0.0 };
+        let (dv_dfal, dv_da) = match t.velocity_slopes(a_c, fal, f) {
+            Some((d_fal, d_a)) => (d_fal, if in_range { d_a } else { 0.0 }),
+            // beyond the linear extension's start (or below F = 0): central differences
+            None => (central(&|x| t.velocity(a_c, x, f).0, fal), if in_range { central(&|x| t.velocity(x, fal, f).0, a_c) } else { 0.0 }),
+        };
         let (dl_dln, dl_da, dl_dt) = if l_state <= self.pen.l_min && vn <= 0.0 {
             (0.0, 0.0, 0.0)
         } else {
             let dlm_dln = if clamped { 0.0 } else { p.l0 };
             (p.vmax * (dv_df * df_dl + dv_dfal * dfal / p.l0) * dlm_dln, p.vmax * dv_da, p.vmax * dv_df * df_dt)
         };
-        let da_da = central(&|x| act.rate(i.u, x), a);
-        let da_du = central(&|x| act.rate(x, a), i.u);
+        let (da_du, da_da) = act.rate_slopes(i.u, a);
         Some(([[da_da, 0.0], [dl_da, dl_dln]], [da_du * du, dl_dt]))
     }
 
@@ -795,7 +801,22 @@ impl OpenSimMuscle {
         let opts = OdeOptions { method, rtol: p.rtol, atol: p.atol, max_steps: p.max_steps };
         // As the chapter's model: one retry with Radau5 at 100x tighter tolerances.
         let retry = OdeOptions { method: OdeMethod::Radau5, rtol: opts.rtol * 1e-2, atol: opts.atol * 1e-2, ..opts };
-        let ode = Rhs { m: self, inputs: start, rates: *rates, second: *second, t0: t, start: (y0, [e0.da, e0.dl]) };
+        let thelen = match &self.curves {
+            Curves::Thelen(c) => Some(c),
+            _ => None,
+        };
+        let start_last = [e0.eps, e0.l_m, e0.afl, e0.f_act];
+        let ode = Rhs {
+            m: self,
+            inputs: start,
+            rates: *rates,
+            second: *second,
+            t0: t,
+            start: (y0, [e0.da, e0.dl]),
+            thelen,
+            last: Cell::new(start_last),
+            start_last,
+        };
         let mut y = y0;
         // the hint is updated only when the first attempt succeeds (the retry's Radau5 steps say nothing of these)
         let mut h_try = hint.as_deref().copied().unwrap_or(0.0);
@@ -824,17 +845,20 @@ impl OpenSimMuscle {
                 } else {
                     integrate_with_jacobian(&ode, &jac, t, t + h, &mut y, &opts).map(|_| ())
                 };
-                // A step whose ends lie on different pieces of the curves crossed a kink, which Ros3's error estimate
-                // does not see: again in halves, down to an eighth of the step around the kink.
+                // A step whose ends lie on different sides of a kink crossed it, which Ros3's error estimate does not
+                // see: again in halves, down to an eighth of the step around the kink. (Not at the curves' C1 joints,
+                // toe to linear, F = 0, the linear extension: halving there cost 5 % of the instructions at the 1e-4 F0
+                // front, 10 ms steps; without it 9 of 120 benchmark settings' errors moved, the most 7.7e-4 -> 1.4e-3
+                // F0 at 20 ms, rtol 1e-3, a = 0, none on the front.)
                 if r.is_ok() {
-                    let piece_at = |tt: f64, yy: &[f64; 2]| {
+                    let sides_at = |tt: f64, yy: &[f64; 2]| {
                         let i = second.at(&start, rates, tt - t);
-                        self.piece(&self.eval(i.u, i.l_mt, i.v_mt, yy[0], yy[1]))
+                        self.kink_sides(&self.eval(i.u, i.l_mt, i.v_mt, yy[0], yy[1]))
                     };
-                    if piece_at(t + h, &y) != self.piece(&e0) {
+                    if sides_at(t + h, &y) != self.kink_sides(&e0) {
                         let halves = |y: &mut [f64; 2]| {
                             *y = y0;
-                            self.ros3_halves(&ode, &jac, t, t + h, y, self.piece(&e0), 3, &opts, &piece_at)
+                            self.ros3_halves(&ode, &jac, t, t + h, y, self.kink_sides(&e0), 3, &opts, &sides_at)
                         };
                         let mut y2 = y0;
                         if halves(&mut y2).is_ok() {
@@ -860,8 +884,19 @@ impl OpenSimMuscle {
         Ok(self.outputs_of(s.a, &e))
     }
 
+    /// On which side of each kink of the curves an evaluation is, as bits (Thelen2003: the signs of
+    /// [`Thelen2003Curves::kinks`], and the fibre held at its shortest); 0 for the other sets. Where it differs between a
+    /// Ros3 step's ends, the step crossed a kink.
+    fn kink_sides(&self, e: &Eval) -> u8 {
+        let Curves::Thelen(t) = &self.curves else { return 0 };
+        let held = if e.l_m <= self.pen.l_min && e.v_m == 0.0 { 128 } else { 0 };
+        let g = t.kinks(e.eps, e.l_m / self.params.l0, e.afl, e.f_act);
+        g.iter().enumerate().fold(held, |m, (j, &x)| m | (u8::from(x > 0.0) << j))
+    }
+
     /// Which smooth piece of the curves an evaluation is on (Thelen2003: [`Thelen2003Curves::piece`], and the fibre held
-    /// at its shortest); 0 for the other sets. Where it differs between a Ros3 step's ends, the step crossed a kink.
+    /// at its shortest); 0 for the other sets.
+    #[cfg(test)]
     fn piece(&self, e: &Eval) -> u8 {
         let Curves::Thelen(t) = &self.curves else { return 0 };
         let held = if e.l_m <= self.pen.l_min && e.v_m == 0.0 { 128 } else { 0 };
@@ -869,7 +904,7 @@ impl OpenSimMuscle {
     }
 
     /// Ros3 from `ta` to `tb` in two halves, each again in halves (`depth` times) while its ends lie on different
-    /// pieces of the curves (`piece_at`; `piece_a` at `ta`).
+    /// sides of a kink (`piece_at`: [`Self::kink_sides`]; `piece_a` at `ta`).
     #[allow(clippy::too_many_arguments)]
     fn ros3_halves(
         &self,
@@ -895,14 +930,21 @@ impl OpenSimMuscle {
         Ok(())
     }
 
-    /// Dormand-Prince 5(4) when the step is well inside its stability interval, the Rosenbrock
-    /// method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states cheaper than Radau5 there, see
+    /// Thelen2003 below rtol 1e-6: Dormand-Prince 5(4) on every step. Otherwise Dormand-Prince when the step is well
+    /// inside its stability interval, the Rosenbrock method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states cheaper than Radau5 there, see
     /// `OdeMethod::stiff_for`), Dormand-Prince again below: the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
     /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
     /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
     fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
         let d = 1e-6;
         let e0 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
+        // Thelen2003 below rtol 1e-6: Dormand-Prince whatever the stiffness (so no probe). Its steps cut at the curves'
+        // kinks (`dopri5::Kinks`), its error follows rtol; Ros3's third order needs more right-hand sides there, and
+        // where the fibre is stiff (a near 0) Dormand-Prince's stability-bound steps cost less than Ros3's (Millard 2013
+        // benchmark, 10 ms steps, a = 0, rtol 1e-7: 1.74 M instructions per simulated second against 3.86 M).
+        if matches!(self.curves, Curves::Thelen(_)) && self.params.rtol < THELEN_ROS3_DOWN_TO {
+            return (OdeMethod::Dopri5, e0);
+        }
         // The activation's rate constant alone decides a step longer than 1/max_rate (7.7 ms for Thelen2003's
         // defaults): no probe of the fibre's then (`f64::max` drops a NaN, so the choice is the one the probe made).
         let lam = if self.act.max_rate() * h > 1.0 {
@@ -969,6 +1011,20 @@ struct Rhs<'a> {
     /// (y0, f(t0, y0)), already evaluated by `choose_method` (a pure function: the memo returns what
     /// evaluating again would).
     start: ([f64; 2], [f64; 2]),
+    /// Thelen2003's curves, for the explicit steps' cuts at their kinks ([`dopri5::Kinks`]); `None` for the other sets.
+    thelen: Option<&'a Thelen2003Curves>,
+    /// (strain, fibre length [m], a f_l, active fibre force) at the point evaluated last (Thelen2003 only).
+    last: Cell<[f64; 4]>,
+    /// The same at y0.
+    start_last: [f64; 4],
+}
+
+impl dopri5::Kinks<2> for Rhs<'_> {
+    #[inline]
+    fn kinks(&self) -> Option<[f64; dopri5::KINKS]> {
+        let [eps, l_m, afl, f] = self.last.get();
+        self.thelen.map(|t| t.kinks(eps, l_m / self.m.params.l0, afl, f))
+    }
 }
 
 impl ODE<f64, [f64; 2]> for Rhs<'_> {
@@ -976,12 +1032,18 @@ impl ODE<f64, [f64; 2]> for Rhs<'_> {
     fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
         if t == self.t0 && *y == self.start.0 {
             *dy = self.start.1;
+            if self.thelen.is_some() {
+                self.last.set(self.start_last);
+            }
             return;
         }
         let i = self.second.at(&self.inputs, &self.rates, t - self.t0);
         let e = self.m.eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);
         dy[0] = e.da;
         dy[1] = e.dl;
+        if self.thelen.is_some() {
+            self.last.set([e.eps, e.l_m, e.afl, e.f_act]);
+        }
     }
 }
 
