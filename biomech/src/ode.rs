@@ -41,24 +41,6 @@ pub enum OdeMethod {
 // length, and its BDF reports "step size too small" on the first steps of the with-mass
 // model. Radau5 (a port of Hairer's code) handles both models.
 
-impl OdeMethod {
-    /// The cheaper stiff method for a small system at relative tolerance `rtol`: Ros3 down to 1e-7,
-    /// Radau5 below. Ros3 (order 3) needs no Newton iteration and no heap matrices, so per step it
-    /// costs a fraction of the crate's Radau5, but its steps shrink as rtol^(1/3) against Radau5's
-    /// (order 5) rtol^(1/5). Measured by callgrind on the Millard benchmark at a = a_min (issue 11):
-    /// chapter model, 1 ms steps, Ros3/Radau5 instructions 0.69 at rtol 1e-6, 0.89 at 1e-7, 1.0 at
-    /// 1e-8; the Thelen2003 set at 5 ms steps 0.58, 0.96, 1.52. The chapter model (1 ms, a = a_min) with
-    /// its analytic Jacobian ([`integrate_with_jacobian`]), Ros3 / Radau5 wall time: 0.75 at 1e-6, 0.90 at 1e-7,
-    /// 1.03 at 1e-8.
-    pub fn stiff_for(rtol: f64) -> Self {
-        if rtol >= 1e-7 {
-            OdeMethod::Ros3
-        } else {
-            OdeMethod::Radau5
-        }
-    }
-}
-
 /// Options of one integration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct OdeOptions {

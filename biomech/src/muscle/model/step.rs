@@ -48,7 +48,7 @@ impl Muscle {
                 if lam_f.is_finite() && lam_f.max(lam_a) * h <= 1.0 {
                     (OdeMethod::Dopri5, Some(e))
                 } else {
-                    // Ros3 at every rtol, not `OdeMethod::stiff_for`'s Radau5 below 1e-7: with its steps stopped at the
+                    // Ros3 at every rtol, not Radau5 below 1e-7 as before: with its steps stopped at the
                     // curves' kinks its error follows rtol down to the atol floor (a = a_min, Millard benchmark, 1 ms,
                     // hint carried: 2.1e-8 / 2.0e-8 / 2.0e-8 N at rtol 1e-7 / 1e-8 / 1e-9, atol 1e-8 F0 on F~_t ~ 3e-3),
                     // where the crate's Radau5 stopped at 6.8e-6 N at rtol 1e-8 and 1e-9.

@@ -429,7 +429,7 @@ fn benchmark_cost(m: &Muscle, a: f64) -> (f64, f64, Vec<f64>) {
 }
 
 /// Issue 11: at zero activation (a = a_min) the massless model is stiff, and its stiff steps run Ros3 with the
-/// analytic Jacobian (`Muscle::choose_method`, `OdeMethod::stiff_for` at the default rtol 1e-6). Its error must be no
+/// analytic Jacobian (`Muscle::choose_method`). Its error must be no
 /// larger than Radau5's (which those steps ran before), below the benchmark's coupling error (~1e-5 F0), at no more
 /// than 9 right-hand sides per 1 ms step (measured 8.0, against Radau5's 14.4 with its Jacobians).
 #[test]

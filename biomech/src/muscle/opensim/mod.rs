@@ -39,6 +39,14 @@ use crate::ode::{integrate, integrate_hinted, integrate_hinted_with_jacobian, in
 
 /// The smallest rtol at which Thelen2003's stiff steps run Ros3 (below: Dormand-Prince, see `choose_method`).
 const THELEN_ROS3_DOWN_TO: f64 = 1e-6;
+/// The smallest rtol at which the other sets' stiff steps run Ros3 (below: Dormand-Prince). Ros3 (order 3) needs no
+/// Newton iteration and no heap matrices, so per step it costs a fraction of the crate's Radau5, but its steps shrink
+/// as rtol^(1/3) against an order-5 method's rtol^(1/5): callgrind on the Millard benchmark at a = a_min (issue 11),
+/// Thelen2003 at 5 ms steps, Ros3 / Radau5 instructions 0.58 at rtol 1e-6, 0.96 at 1e-7, 1.52 at 1e-8. Below, not the
+/// crate's Radau5 but Dormand-Prince: Radau5 left an error floor of ~3.4e-6 F0 that rtol did not move (5 ms steps,
+/// a = 0.5, cubic path; Dopri5 2.4e-8 at rtol 1e-11), and Dormand-Prince's steps there, set by accuracy, are inside
+/// its stability interval.
+const ROS3_DOWN_TO: f64 = 1e-7;
 /// Tolerance on excitation outside [0, 1] treated as rounding (as the chapter's model).
 const U_TOL: f64 = 1e-9;
 /// Tolerance on an activation state outside [0, 1] treated as rounding.
@@ -931,8 +939,8 @@ impl OpenSimMuscle {
     }
 
     /// Thelen2003 below rtol 1e-6: Dormand-Prince 5(4) on every step. Otherwise Dormand-Prince when the step is well
-    /// inside its stability interval, the Rosenbrock method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states cheaper than Radau5 there, see
-    /// `OdeMethod::stiff_for`), Dormand-Prince again below: the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
+    /// inside its stability interval, the Rosenbrock method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states
+    /// cheaper than Radau5 there, see `ROS3_DOWN_TO`), Dormand-Prince again below: the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
     /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
     /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
     fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
@@ -953,17 +961,10 @@ impl OpenSimMuscle {
             let e1 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1] + d);
             ((e1.dl - e0.dl) / d).abs().max(self.act.max_rate())
         };
-        if lam.is_finite() && lam * h <= 1.0 {
+        if (lam.is_finite() && lam * h <= 1.0) || self.params.rtol < ROS3_DOWN_TO {
             (OdeMethod::Dopri5, e0)
         } else {
-            // Below Ros3's range (rtol < 1e-7) Dormand-Prince, not Radau5: there its steps, set by accuracy, are
-            // inside its stability interval, and the crate's Radau5 left an error floor of ~3.4e-6 F0 that rtol
-            // did not move (5 ms steps, a = 0.5, cubic path; Dopri5 2.4e-8 at rtol 1e-11).
-            let m = match OdeMethod::stiff_for(self.params.rtol) {
-                OdeMethod::Radau5 => OdeMethod::Dopri5,
-                m => m,
-            };
-            (m, e0)
+            (OdeMethod::Ros3, e0)
         }
     }
 }
