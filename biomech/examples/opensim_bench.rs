@@ -8,8 +8,8 @@
 //!     [--step H] [--rtol R] [--atol A] [--activations 0,0.5,1] [--repeats N] [--values-only | --jerk] [--hint] [--error]
 //! ```
 //!
-//! `--jerk`: the path's jerk too (`advance_cubic`, a cubic path over each step). `--hint`: the step-size hint
-//! carried from one communication step to the next (`advance_cubic_hinted`). `--error`: also the max |F_t error| over the communication points (and where it is) against a reference of
+//! `--jerk`: the path's jerk too (`OpenSimMuscle::advance` with second rates, a cubic path over each step). `--hint`: the step-size hint
+//! carried from one communication step to the next (`advance`'s `h_hint`). `--error`: also the max |F_t error| over the communication points (and where it is) against a reference of
 //! the same model at rtol = atol = 1e-12 and 0.05 ms steps (the integrator's error and the path extrapolation's
 //! together: wp_muscle's split).
 //!
@@ -19,7 +19,7 @@
 use std::time::Instant;
 
 use biomech::muscle::opensim::{CurveSet, OpenSimMuscle, OpenSimParams, SecondRates};
-use biomech::muscle::{InputRates, MuscleInputs};
+use biomech::muscle::{InputRates, MuscleInputs, StepInputs};
 
 /// Millard 2013 path ([`biomech::muscle::millard2013::path`]), its speed and acceleration.
 fn path(m: &OpenSimMuscle, t: f64) -> (f64, f64, f64) {
@@ -42,11 +42,7 @@ fn simulate(m: &OpenSimMuscle, a: f64, h: f64, accel: bool, jerk: bool, hinted: 
         // the sinusoid's jerk: -(2 pi)^2 v_mt
         let second = SecondRates { d2u: 0.0, j_mt: if jerk { -(2.0 * std::f64::consts::PI).powi(2) * v } else { 0.0 } };
         let i = MuscleInputs { u: a, l_mt: l, v_mt: v };
-        if hinted {
-            m.advance_cubic_hinted(&mut s, &mut h_hint, t, h, &i, &rates, &second).expect("advance");
-        } else {
-            m.advance_cubic(&mut s, t, h, &i, &rates, &second).expect("advance");
-        }
+        m.advance(&mut s, hinted.then_some(&mut h_hint), t, h, &StepInputs { start: i, rates, second }).expect("advance");
         let (l1, v1, _) = path(m, t + h);
         f.push(m.outputs(&s, &MuscleInputs { u: a, l_mt: l1, v_mt: v1 }).expect("outputs").f_t);
     }

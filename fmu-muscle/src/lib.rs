@@ -580,24 +580,21 @@ impl Physics {
     /// OpenSim sets from the evaluation that completes their state (one fewer), the chapter's model after it.
     /// `second`: the inputs' second derivatives (both kinds of muscle step over the cubic path). `h_hint` is the
     /// integrator's step-size hint carried across steps (kept in the FMU's state).
-    #[allow(clippy::too_many_arguments)]
     fn advance_with_outputs(
         &self,
         s: &mut MuscleState,
         h_hint: &mut f64,
         t: f64,
         h: f64,
-        i: &MuscleInputs,
-        r: &InputRates,
-        second: &SecondRates,
+        step: &StepInputs,
         at_end: &MuscleInputs,
     ) -> Result<MuscleOutputs, MuscleError> {
         match self {
             Physics::Chapter(m) => {
-                m.advance(s, Some(h_hint), t, h, &StepInputs { start: *i, rates: *r, second: *second })?;
+                m.advance(s, Some(h_hint), t, h, step)?;
                 m.outputs(s, at_end)
             }
-            Physics::OpenSim(m) => m.advance_cubic_hinted(s, h_hint, t, h, i, r, second),
+            Physics::OpenSim(m) => m.advance(s, Some(h_hint), t, h, step),
         }
     }
 
@@ -629,7 +626,7 @@ pub struct MuscleFmu {
     muscle: Option<Physics>,
     state: Option<MuscleState>,
     /// The integrator's step-size hint carried across communication steps [s]: the chapter muscle's for its stiff
-    /// steps (`Muscle::advance`'s `h_stiff`), the OpenSim sets' for every step (`OpenSimMuscle::advance_cubic_hinted`).
+    /// steps (`Muscle::advance`'s `h_stiff`), the OpenSim sets' for every step (`OpenSimMuscle::advance`'s `h_hint`).
     /// State of the simulation, so that a restored FMU state or a reset repeats a run bit for bit.
     h_hint: f64,
     /// The inputs at the current time and their rates as the last step ended with them (the path
@@ -862,7 +859,8 @@ impl Model for MuscleFmu {
         // Outputs at t + h, with the inputs as the step extrapolated them; the master's next l_mt
         // replaces them (update_outputs).
         let at_end = second.at(&inputs, &rates, h);
-        let out = checked(&m.advance_with_outputs(&mut s1, &mut h_hint, t, h, &inputs, &rates, &second, &at_end).map_err(failure)?)?;
+        let step = StepInputs { start: inputs, rates, second };
+        let out = checked(&m.advance_with_outputs(&mut s1, &mut h_hint, t, h, &step, &at_end).map_err(failure)?)?;
         *s = s1;
         self.h_hint = h_hint;
         write(v, &out);

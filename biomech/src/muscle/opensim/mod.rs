@@ -34,7 +34,7 @@ use self::degroote::{DeGrooteActivation, MAX_NORM_TENDON_FORCE};
 pub use self::millard::{Millard2012Constants, Millard2012Curves};
 use self::pennation::FixedWidthPennation;
 pub use self::thelen::{Thelen2003Constants, Thelen2003Curves};
-use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState};
+use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState, StepInputs};
 use crate::ode::{integrate, integrate_hinted, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeMethod, OdeOptions};
 
 /// The smallest rtol at which Thelen2003's stiff steps run Ros3 (below: Dormand-Prince, see `choose_method`).
@@ -716,81 +716,30 @@ impl OpenSimMuscle {
     // Time stepping
     // ----------------------------------------------------------------------------------------
 
-    /// Integrates one communication step from `t` to `t + h` with the inputs changing at `rates`
-    /// (zero: the excitation held, the path extrapolated with v_mt). On error the state is left
-    /// unchanged.
-    pub fn advance_interpolated(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-    ) -> Result<(), MuscleError> {
-        self.advance_with_outputs(state, t, h, inputs, rates).map(|_| ())
-    }
-
-    /// [`Self::advance_interpolated`], returning the outputs at the step's end with the inputs as the step
-    /// extrapolated them (`inputs.at(rates, h)`) from the evaluation that completes the state (one
-    /// evaluation fewer than [`Self::outputs`] after the step; the same values but for the fibre
-    /// length's last bit: here the state l_m/l0 itself, there l_m/l0 recomputed from l_m).
-    pub fn advance_with_outputs(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-    ) -> Result<MuscleOutputs, MuscleError> {
-        self.advance_cubic(state, t, h, inputs, rates, &SecondRates::default())
-    }
-
-    /// [`Self::advance_with_outputs`] with the inputs' second derivatives over the step as well ([`SecondRates`]:
-    /// u quadratic, the path cubic). With both zero, bit for bit [`Self::advance_with_outputs`].
-    pub fn advance_cubic(
-        &self,
-        state: &mut MuscleState,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
-    ) -> Result<MuscleOutputs, MuscleError> {
-        self.advance_cubic_with(state, None, t, h, inputs, rates, second)
-    }
-
-    /// [`Self::advance_cubic`] with a step-size hint carried from one communication step to the next
-    /// (`crate::ode::integrate_hinted`'s rule, for the explicit and the Ros3 steps alike): on entry the first
-    /// trial step (0: the whole interval), on success the step the controller proposes next. Why: with the
-    /// whole interval as first trial, a communication step longer than the tolerance allows starts with a
-    /// rejected trial (10 ms at rtol 1e-9: 1.2-1.9 rejections per step, a = 1..0). State of the simulation: keep
-    /// it with the muscle's state (an FMU's serialized state), so that a restored state repeats a run bit for bit.
-    /// On error `h_hint` is left unchanged.
-    #[allow(clippy::too_many_arguments)]
-    pub fn advance_cubic_hinted(
-        &self,
-        state: &mut MuscleState,
-        h_hint: &mut f64,
-        t: f64,
-        h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
-    ) -> Result<MuscleOutputs, MuscleError> {
-        self.advance_cubic_with(state, Some(h_hint), t, h, inputs, rates, second)
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn advance_cubic_with(
+    /// Integrates one communication step from `t` to `t + h` under `step`'s inputs ([`StepInputs`]: held, the
+    /// excitation constant and the path extrapolated with v_mt; with rates and second rates u linear or quadratic,
+    /// the path quadratic or cubic; zero rates are the held step exactly), and returns the outputs at the step's end
+    /// with the inputs as the step extrapolated them (`step.second.at(&step.start, &step.rates, h)`), from the
+    /// evaluation that completes the state (one evaluation fewer than [`Self::outputs`] after the step; the same
+    /// values but for the fibre length's last bit: here the state l_m/l0 itself, there l_m/l0 recomputed from l_m).
+    ///
+    /// `h_hint`: a step-size hint carried from one communication step to the next (`crate::ode::integrate_hinted`'s
+    /// rule, for the explicit and the Ros3 steps alike): on entry the first trial step (0: the whole interval), on
+    /// success the step the controller proposes next; `None`: every step tries its whole interval first. Why: with
+    /// the whole interval as first trial, a communication step longer than the tolerance allows starts with a
+    /// rejected trial (10 ms at rtol 1e-9: 1.2-1.9 rejections per step, a = 1..0). State of the simulation: keep it
+    /// with the muscle's state (an FMU's serialized state), so that a restored state repeats a run bit for bit.
+    ///
+    /// On error the state and the hint are left unchanged.
+    pub fn advance(
         &self,
         state: &mut MuscleState,
         hint: Option<&mut f64>,
         t: f64,
         h: f64,
-        inputs: &MuscleInputs,
-        rates: &InputRates,
-        second: &SecondRates,
+        step: &StepInputs,
     ) -> Result<MuscleOutputs, MuscleError> {
+        let (inputs, rates, second) = (&step.start, &step.rates, &step.second);
         rates.check_step(t, h)?;
         second.check()?;
         let u = self.check_inputs(inputs)?;

@@ -26,7 +26,7 @@ fn the_isometric_equilibrium_balances_and_holds() {
         assert!(balance.abs() < 1e-12, "a {a} dl {dl}: {balance}");
         assert!(o.v_m.abs() < 1e-10, "{}", o.v_m);
         let mut s1 = s;
-        m.advance_interpolated(&mut s1, 0.0, 0.01, &i, &InputRates::default()).unwrap();
+        m.advance(&mut s1, None, 0.0, 0.01, &StepInputs::held(i)).unwrap();
         let o1 = m.outputs(&s1, &i).unwrap();
         assert!((o1.f_t - o.f_t).abs() < 1e-9, "a {a}: {} vs {}", o1.f_t, o.f_t);
     }
@@ -89,7 +89,7 @@ fn a_short_path_leaves_the_tendon_slack() {
     assert_eq!(o.f_t, 0.0);
     assert!((o.l_m - m.min_fibre_length()).abs() < 1e-15);
     let mut s1 = s;
-    m.advance_interpolated(&mut s1, 0.0, 0.01, &i, &InputRates::default()).unwrap();
+    m.advance(&mut s1, None, 0.0, 0.01, &StepInputs::held(i)).unwrap();
     assert_eq!(m.outputs(&s1, &i).unwrap().f_t, 0.0);
 }
 
@@ -108,7 +108,7 @@ fn millard_run(m: &OpenSimMuscle, a: f64, h: f64) -> (Vec<f64>, usize) {
         let i = MuscleInputs { u: a, l_mt: l, v_mt: v };
         let y = m.check_state(&s).unwrap();
         ros3 += (m.choose_method(&i, y, h).0 == OdeMethod::Ros3) as usize;
-        m.advance_interpolated(&mut s, t, h, &i, &InputRates { du: 0.0, a_mt: acc }).unwrap();
+        m.advance(&mut s, None, t, h, &StepInputs::with_rates(i, InputRates { du: 0.0, a_mt: acc })).unwrap();
         f.push(s.f_t);
     }
     (f, ros3)
@@ -161,15 +161,17 @@ fn second_rates_extrapolate_a_cubic_path_exactly() {
     let m = thelen();
     let i = MuscleInputs { u: 0.5, v_mt: 0.02, ..at_rest(&m, 0.001) };
     let s = m.equilibrium(0.5, &i).unwrap();
-    // (advance_with_outputs is advance_cubic with zero second rates: the inputs' equality above is what makes that
-    // the first-order step)
+    // (zero second rates are the first-order step: the inputs' equality above is what makes that so)
     let (mut s1, mut s2) = (s, s);
-    let o1 = m.advance_with_outputs(&mut s1, 0.0, 5e-3, &i, &rates).unwrap();
+    let o1 = m.advance(&mut s1, None, 0.0, 5e-3, &StepInputs::with_rates(i, rates)).unwrap();
     // the outputs of the step are those of the state at the step's end inputs (up to the last bit of l_m/l0)
     let o = m.outputs(&s1, &i.at(&rates, 5e-3)).unwrap();
     assert!((o.f_t - o1.f_t).abs() < 1e-14 && (o.alpha - o1.alpha).abs() < 1e-14, "{o:?} {o1:?}");
     let bad = SecondRates { d2u: 0.0, j_mt: f64::NAN };
-    assert!(matches!(m.advance_cubic(&mut s2, 0.0, 5e-3, &i, &rates, &bad), Err(MuscleError::InvalidInput { name: "j_mt", .. })));
+    assert!(matches!(
+        m.advance(&mut s2, None, 0.0, 5e-3, &StepInputs { start: i, rates, second: bad }),
+        Err(MuscleError::InvalidInput { name: "j_mt", .. })
+    ));
     assert_eq!(s2, s);
 }
 
@@ -242,11 +244,7 @@ fn the_hinted_steps_keep_the_tolerance_and_repeat() {
             let (l, v, acc) = path(t);
             let (i, r) = (MuscleInputs { u: a, l_mt: l, v_mt: v }, InputRates { du: 0.0, a_mt: acc });
             let second = SecondRates { d2u: 0.0, j_mt: -(2.0 * std::f64::consts::PI).powi(2) * v };
-            let o = if hinted {
-                m.advance_cubic_hinted(&mut s, &mut hint, t, h, &i, &r, &second)
-            } else {
-                m.advance_cubic(&mut s, t, h, &i, &r, &second)
-            };
+            let o = m.advance(&mut s, hinted.then_some(&mut hint), t, h, &StepInputs { start: i, rates: r, second });
             f.push(o.unwrap().f_t);
             if k == 49 {
                 saved = Some((50, s, hint));
@@ -293,7 +291,7 @@ fn ros3_steps_across_a_kink_keep_the_tolerance() {
             ros3 += (method == OdeMethod::Ros3) as usize;
             pieces.insert(m.piece(&e0) & 3);
             let second = SecondRates { d2u: 0.0, j_mt: -(2.0 * std::f64::consts::PI).powi(2) * v };
-            f.push(m.advance_cubic(&mut s, t, h, &i, &InputRates { du: 0.0, a_mt: acc }, &second).unwrap().f_t);
+            f.push(m.advance(&mut s, None, t, h, &StepInputs { start: i, rates: InputRates { du: 0.0, a_mt: acc }, second }).unwrap().f_t);
         }
         (f, ros3, pieces)
     };
