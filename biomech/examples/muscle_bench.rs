@@ -26,8 +26,7 @@
 
 use std::time::Instant;
 
-use biomech::muscle::opensim::SecondRates;
-use biomech::muscle::{excitation_for_activation, Contraction, InputRates, Muscle, MuscleInputs, MuscleParams, StepInputs};
+use biomech::muscle::{excitation_for_activation, Contraction, InputRates, Muscle, MuscleInputs, MuscleParams, SecondRates, StepInputs};
 use biomech::ode::OdeMethod;
 
 struct Args {

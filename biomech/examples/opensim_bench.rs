@@ -18,8 +18,8 @@
 
 use std::time::Instant;
 
-use biomech::muscle::opensim::{CurveSet, OpenSimMuscle, OpenSimParams, SecondRates};
-use biomech::muscle::{InputRates, MuscleInputs, StepInputs};
+use biomech::muscle::opensim::{CurveSet, OpenSimMuscle, OpenSimParams};
+use biomech::muscle::{InputRates, MuscleInputs, SecondRates, StepInputs};
 
 /// Millard 2013 path ([`biomech::muscle::millard2013::path`]), its speed and acceleration.
 fn path(m: &OpenSimMuscle, t: f64) -> (f64, f64, f64) {

@@ -2,12 +2,10 @@
 //! FMU: the variable table and the glue from FMI variables to [`biomech::muscle`].
 //! No physics here.
 
-use biomech::muscle::opensim::{
-    CurveSet, DeGroote2016Constants, Millard2012Constants, OpenSimMuscle, OpenSimParams, SecondRates, Thelen2003Constants,
-};
+use biomech::muscle::opensim::{CurveSet, DeGroote2016Constants, Millard2012Constants, OpenSimMuscle, OpenSimParams, Thelen2003Constants};
 use biomech::muscle::{
     ActiveForceLength, Contraction, ForceVelocity, InputRates, Muscle, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs,
-    MuscleParams, MuscleState, StepInputs,
+    MuscleParams, MuscleState, SecondRates, StepInputs,
 };
 use fmi2_export::statics::UnloadCell;
 use fmi2_export::{

@@ -29,5 +29,5 @@ pub use curves::{
 pub use error::MuscleError;
 pub use model::{
     activation_rate, excitation_for_activation, excitation_for_activation_rate, steady_activation, Contraction, InputRates, InverseSample,
-    Muscle, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleParams, MuscleState, StepInputs,
+    Muscle, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleParams, MuscleState, SecondRates, StepInputs,
 };

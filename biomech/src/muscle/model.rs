@@ -13,7 +13,6 @@ use super::curves::{
     ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
 // One type for the inputs' second derivatives over a step, the OpenSim sets' and this model's alike.
-use super::opensim::SecondRates;
 use super::MuscleError;
 use crate::ode::{
     integrate, integrate_across_kinks, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions, OdeStats,
@@ -625,7 +624,7 @@ mod step;
 pub use activation::{activation_rate, excitation_for_activation, excitation_for_activation_rate, steady_activation};
 pub use inverse::InverseSample;
 pub use params::{Contraction, MuscleParams};
-pub use signals::{InputRates, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleState, StepInputs};
+pub use signals::{InputRates, MuscleDerivatives, MuscleInputs, MuscleOutputs, MuscleState, SecondRates, StepInputs};
 use step::LastEval;
 
 #[cfg(test)]

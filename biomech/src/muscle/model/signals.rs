@@ -57,6 +57,39 @@ impl MuscleInputs {
     }
 }
 
+/// The inputs' second derivatives over a step, beyond [`InputRates`]' first: d²u/dt² [1/s²] and the path's
+/// jerk d²v_mt/dt² [m/s³] (a master's second input derivatives, FMI 2.0 section 4.2.1).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SecondRates {
+    pub d2u: f64,
+    pub j_mt: f64,
+}
+
+impl SecondRates {
+    /// The check every muscle's step makes of these rates (the chapter's muscle and the OpenSim sets alike), after
+    /// [`InputRates`]' own.
+    pub(crate) fn check(&self) -> Result<(), MuscleError> {
+        if !(self.d2u.is_finite() && self.j_mt.is_finite()) {
+            let (name, value) = if self.d2u.is_finite() { ("j_mt", self.j_mt) } else { ("d2u", self.d2u) };
+            return Err(MuscleError::InvalidInput { name, value, why: "input rates must be finite".into() });
+        }
+        Ok(())
+    }
+
+    /// The inputs at `tau` into a step from `start`: u + du tau + d2u tau²/2 (clamped to [0, 1]), the path
+    /// l_mt + v tau + a tau²/2 + j tau³/6 with speed v + a tau + j tau²/2. With both second rates zero exactly
+    /// [`MuscleInputs::at`] (its expressions, so nothing changes in the last bit).
+    #[inline]
+    pub fn at(&self, start: &MuscleInputs, rates: &InputRates, tau: f64) -> MuscleInputs {
+        if self.d2u == 0.0 && self.j_mt == 0.0 {
+            return start.at(rates, tau);
+        }
+        let u = (start.u + (rates.du + 0.5 * self.d2u * tau) * tau).clamp(0.0, 1.0);
+        let l_mt = start.l_mt + (start.v_mt + (0.5 * rates.a_mt + self.j_mt * tau / 6.0) * tau) * tau;
+        MuscleInputs { u, l_mt, v_mt: start.v_mt + (rates.a_mt + 0.5 * self.j_mt * tau) * tau }
+    }
+}
+
 /// The inputs over one communication step: their values at its start and how they change over it (first and
 /// second rates: a master's input derivatives). [`StepInputs::held`] is the step without input derivatives: u
 /// held, the path extrapolated linearly with v_mt.
