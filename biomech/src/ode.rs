@@ -41,6 +41,8 @@ pub enum OdeMethod {
 // length, and its BDF reports "step size too small" on the first steps of the with-mass
 // model. Radau5 (a port of Hairer's code) handles both models.
 
+pub(crate) mod dopri5;
+
 /// Options of one integration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct OdeOptions {

@@ -15,7 +15,8 @@ use super::curves::{
 // One type for the inputs' second derivatives over a step, the OpenSim sets' and this model's alike.
 use super::MuscleError;
 use crate::ode::{
-    integrate, integrate_across_kinks, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions, OdeStats,
+    dopri5, integrate, integrate_across_kinks, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions,
+    OdeStats,
 };
 
 /// Tolerance on excitation outside [0, 1] that is treated as rounding and clamped.

@@ -134,19 +134,33 @@ impl Muscle {
                 // The hint's new value, committed only when the whole step succeeds.
                 let mut hint = h_stiff.as_deref().copied().filter(|_| stiff).unwrap_or(0.0);
                 let first = match (&h_stiff, stiff) {
+                    // the explicit steps on the Dormand-Prince written out for small states (`ode::dopri5`: no solver
+                    // built per communication step; its steps cut at the curves' kinks, `MasslessOde::kinks`), FSAL
+                    // from the evaluation at the start that chose the method
+                    (_, false) => {
+                        let f0 = match &ode.start {
+                            Some((_, e)) => [e.da, e.dft],
+                            None => {
+                                let mut d = [0.0; 2];
+                                ode.diff(t, &y0, &mut d);
+                                d
+                            }
+                        };
+                        dopri5::integrate(&ode, t, t + h, &mut z, f0, opts.rtol, opts.atol, opts.max_steps)
+                    }
                     (Some(_), true) => integrate_hinted_with_jacobian(&ode, &jac, t, t + h, &mut z, &opts, &mut hint),
                     _ => integrate_with_jacobian(&ode, &jac, t, t + h, &mut z, &opts),
                 };
                 let (used, stats) = match first {
                     Ok(mut st) => {
-                        // A step whose ends lie on different sides of a kink of the curves crossed it unseen or nearly
+                        // A Ros3 step whose ends lie on different sides of a kink of the curves crossed it unseen
                         // (`integrate_across_kinks`; at a = a_min the passive force setting in, on the Millard benchmark:
-                        // Ros3 2.0e-6 N of error at every rtol from 1e-5 to 1e-9, Dopri5 3.2e-7 N at rtol 1e-9, all of
-                        // it from the two steps that cross l~_m = x_s): again, stopping at the kink. If that fails,
-                        // the first result stands (and its work goes uncounted). Not for a forced Dop853 or Radau5 (the
-                        // references) nor Rodas3, whose own estimate sees a kink (stopping made it slightly worse on
-                        // the closed-form test).
-                        if matches!(method, OdeMethod::Ros3 | OdeMethod::Dopri5) {
+                        // 2.0e-6 N of error at every rtol from 1e-5 to 1e-9, all of it from the two steps that cross
+                        // l~_m = x_s): again, stopping at the kink. If that fails, the first result stands (and its work
+                        // goes uncounted). Dopri5's steps are cut at kinks inside `dopri5::integrate`; not for a forced
+                        // Dop853 or Radau5 (the references) nor Rodas3, whose own estimate sees a kink (stopping made
+                        // it slightly worse on the closed-form test).
+                        if method == OdeMethod::Ros3 {
                             let switches =
                                 |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[0], yy[1]);
                             // at the start from the evaluation made there; at the end from Dopri5's last stage (at the end
@@ -259,11 +273,25 @@ impl MasslessOde<'_> {
     }
 }
 
+impl dopri5::Kinks<2> for MasslessOde<'_> {
+    /// The switching functions at the point evaluated last ([`Muscle::massless_switches`]); before any evaluation a
+    /// placeholder (`Some`: this right-hand side has kinks; the integrator evaluates the start before it reads them).
+    #[inline]
+    fn kinks(&self) -> Option<[f64; dopri5::KINKS]> {
+        Some(self.last.get().map_or([1.0; dopri5::KINKS], |(l, z, e)| self.m.switches_of(l, z[0], z[1], e.l_t, e.l_m)))
+    }
+}
+
 impl ODE<f64, [f64; 2]> for MasslessOde<'_> {
     #[inline]
     fn diff(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
         let e = match self.start {
-            Some((y0, e)) if t == self.t0 && *y == y0 => e,
+            Some((y0, e)) if t == self.t0 && *y == y0 => {
+                // (the last evaluation too, for `kinks`)
+                self.last.set(Some((self.inputs.l_mt, y0, e)));
+                self.last_t.set(t);
+                e
+            }
             _ => {
                 let i = self.second.at(&self.inputs, &self.rates, t - self.t0);
                 let e = self.m.massless_eval(i.u, i.l_mt, i.v_mt, y[0], y[1]);

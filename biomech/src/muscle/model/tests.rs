@@ -450,10 +450,10 @@ fn ros3_integrates_the_stiff_massless_model_at_radau5s_accuracy() {
     eprintln!("integrator error at a = a_min: automatic (Ros3) {e_auto:e} N, Radau5 {e_radau:e} N");
     // (here 1.5e-6 N against Radau5's 6.8e-6 N; 2.0e-6 N before the steps stopped at the curves' kinks)
     assert!(e_auto < 1e-5 * auto.params().f0 && e_auto <= e_radau, "integrator error {e_auto} N (Radau5: {e_radau} N)");
-    // and at high activation the automatic choice stays on Dopri5's single step (7 right-hand sides with the probe's),
-    // but for the steps done again at the tendon's kinks (`integrate_across_kinks`: 7.1 a step on average)
+    // and at high activation the automatic choice stays on Dopri5's single step (6 right-hand sides: the first stage
+    // is the probe's evaluation), but for the steps cut at the tendon's kinks (`ode::dopri5`: 6.03 a step on average)
     let (n_one, stiff_one, _) = benchmark_cost(&auto, 1.0);
-    assert!(stiff_one == 0.0 && n_one <= 7.2, "{n_one} right-hand sides, {stiff_one} stiff");
+    assert!(stiff_one == 0.0 && n_one <= 6.2, "{n_one} right-hand sides, {stiff_one} stiff");
     eprintln!("a = a_min: automatic {n_auto:.2} right-hand sides per step (Radau5: {n_radau:.2}); a = 1: {n_one:.2}");
 }
 
@@ -546,7 +546,8 @@ fn steps_stop_at_the_curves_kinks() {
         last = err;
     }
     // Dopri5's estimate sees a kink, but not enough: at a = 1 (Dopri5 throughout) one step at t = 0.84 s, where the
-    // tendon passes the end of its toe, left 5.2e-8 N at every rtol from 1e-4 to 1e-9; stopped there, 3.0e-9 N at 1e-9.
+    // tendon passes the end of its toe, left 5.2e-8 N at every rtol from 1e-4 to 1e-9; cut there (`ode::dopri5`),
+    // 3.0e-9 N at 1e-9.
     let (_, _, f_ref) = benchmark_cost(&tight, 1.0);
     let m = Muscle::new(MuscleParams { rtol: 1e-9, ..params(Contraction::Massless) }).unwrap();
     let (f, _, _) = hinted_run(&m, 1.0, None);

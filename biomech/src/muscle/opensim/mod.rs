@@ -18,7 +18,6 @@
 mod activation;
 pub mod bezier;
 pub mod degroote;
-mod dopri5;
 pub mod millard;
 mod pennation;
 pub mod thelen;
@@ -36,7 +35,7 @@ use self::pennation::FixedWidthPennation;
 pub use self::thelen::{Thelen2003Constants, Thelen2003Curves};
 use super::SecondRates;
 use super::{InputRates, MuscleDerivatives, MuscleError, MuscleInputs, MuscleOutputs, MuscleState, StepInputs};
-use crate::ode::{integrate, integrate_hinted, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeMethod, OdeOptions};
+use crate::ode::{dopri5, integrate, integrate_hinted, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeMethod, OdeOptions};
 
 /// The smallest rtol at which Thelen2003's stiff steps run Ros3 (below: Dormand-Prince, see `choose_method`).
 const THELEN_ROS3_DOWN_TO: f64 = 1e-6;
@@ -941,7 +940,11 @@ impl dopri5::Kinks<2> for Rhs<'_> {
     #[inline]
     fn kinks(&self) -> Option<[f64; dopri5::KINKS]> {
         let [eps, l_m, afl, f] = self.last.get();
-        self.thelen.map(|t| t.kinks(eps, l_m / self.m.params.l0, afl, f))
+        // (Thelen2003's three; the rest never change sign)
+        self.thelen.map(|t| {
+            let [g0, g1, g2] = t.kinks(eps, l_m / self.m.params.l0, afl, f);
+            [g0, g1, g2, 1.0, 1.0]
+        })
     }
 }
 

@@ -1,18 +1,17 @@
-//! Dormand & Prince's 5(4) pair for the OpenSim sets' communication steps, written out for a fixed
-//! small state: the same method as `OdeMethod::Dopri5` (the `differential_equations` crate through
+//! Dormand & Prince's 5(4) pair for the muscles' communication steps (the OpenSim sets' and the chapter's
+//! explicit steps), written out for a fixed small state: the same method as `OdeMethod::Dopri5` (the `differential_equations` crate through
 //! `crate::ode::integrate`), without the crate's per-call solver construction (its tableau and
 //! buffers, built anew for every communication step) and per-step bookkeeping, which profiled at ~1.9 k
 //! of the FMU's ~8.9 k instructions per 1 ms step against ~1.8 k for the six right-hand sides themselves
 //! (callgrind, thelen2003, a = 0.5, rtol 1e-6). Coefficients and the step-size controller: Hairer,
 //! Nørsett & Wanner, Solving ODEs I (2nd ed.), table 5.2 and section II.4 (FSAL; the error in the
 //! scaled RMS norm with sc = atol + rtol max(|y|, |y_new|); h_new = h min(10, max(0.2, 0.9 err^(-1/5))),
-//! no growth right after a rejection). Here, not in `crate::ode`, so that module's functions stay as
-//! they are; the chapter's muscle keeps the crate's. Beyond the crate's: a step across a kink of the
-//! right-hand side is cut at it ([`Kinks`]).
+//! no growth right after a rejection). Beside `crate::ode`'s functions, which stay as they are (the gait's
+//! Dopri5 is the crate's). Beyond the crate's: a step across a kink of the right-hand side is cut at it ([`Kinks`]).
 
 use differential_equations::ode::ODE;
 
-use crate::ode::{OdeError, OdeStats};
+use super::{OdeError, OdeStats};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -48,7 +47,7 @@ const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
 /// How many kink functions a right-hand side reports ([`Kinks`]).
-pub(crate) const KINKS: usize = 3;
+pub(crate) const KINKS: usize = 5;
 
 /// A right-hand side whose slope jumps where one of a few functions of the point changes sign (a kink of the model's
 /// curves). Why: a step across a kink loses the method's order, and its embedded error estimate, of the same low
@@ -414,7 +413,7 @@ mod tests {
 
     impl Kinks<1> for Kinked {
         fn kinks(&self) -> Option<[f64; KINKS]> {
-            self.cut.then(|| [self.last.get(), 1.0, 1.0])
+            self.cut.then(|| [self.last.get(), 1.0, 1.0, 1.0, 1.0])
         }
     }
 
