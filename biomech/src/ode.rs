@@ -1,4 +1,5 @@
-//! A thin wrapper over the `differential-equations` crate: integrate a small fixed-size ODE
+//! A thin wrapper over the `differential-equations` crate, and beside it the integrators written here (Rosenbrock,
+//! RKC, the muscles' Dormand-Prince in [`dopri5`]): integrate a small fixed-size ODE
 //! `y' = f(t, y)`, `y: [f64; N]`, from `t0` to `t1` in place, with a chosen method and
 //! tolerances, returning only the final state and a few statistics.
 //!
@@ -398,9 +399,10 @@ fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<usize>
 /// methods' error estimate takes the Jacobian at the step's start, which is wrong past a kink for the method and its
 /// embedded one alike, so a step across a kink is accepted with an error that does not follow the tolerance (the
 /// chapter's muscle at a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-9, from the two
-/// steps where the passive force sets in). An explicit method's estimate sees a kink and shrinks its steps there, but
-/// at tight tolerances its error still stops short (Dopri5 on the same muscle: 3.2e-7 N at rtol 1e-9; 1.1e-8 N
-/// stopped at the kink). The crossing of the switching function that changes sign first by linear interpolation
+/// steps where the passive force sets in); used for the chapter muscle's Ros3 steps. An explicit method's estimate
+/// sees a kink and shrinks its steps there, but at tight tolerances its error still stops short (Dopri5 on the same
+/// muscle: 3.2e-7 N at rtol 1e-9, 1.1e-8 N stopped at the kink); the muscles' explicit steps are cut at kinks inside
+/// [`dopri5`], from the step's own Hermite interpolant, which needs no integrations again. The crossing of the switching function that changes sign first by linear interpolation
 /// between a segment's ends is located by [`crate::roots::illinois`], each residual an integration from the
 /// segment's start, to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across it still left 4e-7 on the
 /// closed-form test at rtol 1e-9); the segment then ends 1e-8 of the interval past it, on the far side, and the

@@ -12,7 +12,6 @@ use super::curves::{
     generic_passive_force_length, generic_tendon, ActiveForceLength, ActiveForceLengthCurve, ExpLinearSpring, ForceVelocity,
     ForceVelocityCurve, TENDON_RUPTURE_STRAIN,
 };
-// One type for the inputs' second derivatives over a step, the OpenSim sets' and this model's alike.
 use super::MuscleError;
 use crate::ode::{
     dopri5, integrate, integrate_across_kinks, integrate_hinted_with_jacobian, integrate_with_jacobian, OdeError, OdeMethod, OdeOptions,

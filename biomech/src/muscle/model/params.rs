@@ -70,7 +70,9 @@ pub struct MuscleParams {
     /// Contraction model.
     pub contraction: Contraction,
     /// Integration method; `None` chooses per step (Radau5 for the with-mass model, Dopri5
-    /// or Radau5 by a stiffness estimate for the massless one; see `Muscle::choose_method`).
+    /// or Ros3 by a stiffness estimate for the massless one; see `Muscle::choose_method`). A forced
+    /// Dopri5 on the massless model is `ode::dopri5` (cut at the curves' kinks), on the with-mass
+    /// model the crate's.
     pub method: Option<OdeMethod>,
     /// Relative tolerance of the integrator. Default 1e-6.
     pub rtol: f64,

@@ -16,15 +16,16 @@ impl Muscle {
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
     ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3 at every
-    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7), both with their steps stopped at the
-    ///   curves' kinks (`crate::ode::integrate_across_kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t
+    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7); Ros3's steps stopped at the curves'
+    ///   kinks by `crate::ode::integrate_across_kinks`, Dopri5's cut at them inside `crate::ode::dopri5`
+    ///   ([`MasslessOde`]'s `Kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t
     ///   ([`Muscle::massless_jacobian`]), no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
     ///   right-hand sides and 2.7 Jacobians per step against Radau5's 14.4 right-hand sides with its
     ///   finite-difference Jacobians, which were more than half of Ros3's evaluations before, when it took as
     ///   much wall time as Radau5 or 3-10 % more; now 13.9 M against 26.3 M instructions per simulated second,
     ///   2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N; 1.5e-6 N since the kink stops). At 1e-8 the two take the same
     ///   time (3.3 / 3.2 ms), at 1e-7 Ros3 still less (3.0 / 3.4 ms). a = a_min still costs ~1.4x the
-    ///   high activations (10.3 M, 1.75 ms on Dopri5): Ros3 takes ~4.5 trial steps per 1 ms (the
+    ///   high activations (10.3 M, 1.75 ms on the crate's Dopri5 then; 8.2 M on `ode::dopri5` since, so 1.6x): Ros3 takes ~4.5 trial steps per 1 ms (the
     ///   tolerance on the small F_t there is ~40x tighter in newtons than at a = 1, and the first trial,
     ///   the whole interval, is rejected), and neither the 4th-order ROS4 (same trial count, 3.3 ms) nor
     ///   splitting the rest of the interval evenly after a rejection (more accepted steps, 2.7 ms) helped.
@@ -163,9 +164,8 @@ impl Muscle {
                         if method == OdeMethod::Ros3 {
                             let switches =
                                 |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[0], yy[1]);
-                            // at the start from the evaluation made there; at the end from Dopri5's last stage (at the end
-                            // state, summed in another order: equal to rounding, which moves a switching function by far
-                            // less than `crosses` counts; Ros3 evaluates nowhere at its end)
+                            // at the start from the evaluation made there; at the end computed (Ros3 evaluates nowhere at
+                            // its end; the memo test below finds nothing then, and costs two comparisons)
                             let g0 = match &ode.start {
                                 Some((_, e)) => self.switches_of(start.l_mt, y0[0], y0[1], e.l_t, e.l_m),
                                 None => switches(t, &y0),
@@ -207,7 +207,7 @@ impl Muscle {
                     Err(_) => (OdeMethod::Radau5, integrate(&ode, t, t + h, &mut z, &retry).map_err(fail)?),
                 };
                 let last = ode.last.get().map(|(l, z, e)| LastEval::Mass(l, z, e));
-                // (Always Radau5 with mass: no hint.)
+                // (Radau5 with mass unless a method is forced, the crate's then: no hint, no kink cuts.)
                 (z, used, stats, last, None)
             }
         };
@@ -228,11 +228,11 @@ pub(super) enum LastEval {
 
 /// The massless model's right-hand side over one communication step.
 ///
-/// Both memos exist because each communication step is a fresh integration (the crate's
-/// `init` evaluates at the start, and both methods evaluate at the accepted end point): the
-/// evaluation at the start was already made by `choose_method`, and the one at the end is
-/// what `complete_state` needs. The right-hand side is a pure function, so a memo hit
-/// returns exactly what evaluating again would.
+/// Both memos exist because each communication step is a fresh integration: the evaluation at the
+/// start was already made by `choose_method` (it gives Dopri5's FSAL f0 and its first `kinks`, and
+/// Ros3's first stage), and the last one made is kept for `kinks` and for `complete_state`, which
+/// uses it only if it is at the end state (Dopri5's last stage mostly is). The right-hand side is a
+/// pure function, so a memo hit returns exactly what evaluating again would.
 pub(super) struct MasslessOde<'a> {
     pub(super) m: &'a Muscle,
     /// The inputs at t0 (excitation clamped) and how they change from there.

@@ -42,7 +42,8 @@ const THELEN_ROS3_DOWN_TO: f64 = 1e-6;
 /// The smallest rtol at which the other sets' stiff steps run Ros3 (below: Dormand-Prince). Ros3 (order 3) needs no
 /// Newton iteration and no heap matrices, so per step it costs a fraction of the crate's Radau5, but its steps shrink
 /// as rtol^(1/3) against an order-5 method's rtol^(1/5): callgrind on the Millard benchmark at a = a_min (issue 11),
-/// Thelen2003 at 5 ms steps, Ros3 / Radau5 instructions 0.58 at rtol 1e-6, 0.96 at 1e-7, 1.52 at 1e-8. Below, not the
+/// Thelen2003 at 5 ms steps (measured on Thelen's set before it got its own `THELEN_ROS3_DOWN_TO`, carried over to
+/// Millard2012 and DeGroote2016 unmeasured), Ros3 / Radau5 instructions 0.58 at rtol 1e-6, 0.96 at 1e-7, 1.52 at 1e-8. Below, not the
 /// crate's Radau5 but Dormand-Prince: Radau5 left an error floor of ~3.4e-6 F0 that rtol did not move (5 ms steps,
 /// a = 0.5, cubic path; Dopri5 2.4e-8 at rtol 1e-11), and Dormand-Prince's steps there, set by accuracy, are inside
 /// its stability interval.
@@ -902,6 +903,10 @@ impl OpenSimMuscle {
         if matches!(self.curves, Curves::Thelen(_)) && self.params.rtol < THELEN_ROS3_DOWN_TO {
             return (OdeMethod::Dopri5, e0);
         }
+        // Below Ros3's range every step is Dormand-Prince: no probe.
+        if self.params.rtol < ROS3_DOWN_TO {
+            return (OdeMethod::Dopri5, e0);
+        }
         // The activation's rate constant alone decides a step longer than 1/max_rate (7.7 ms for Thelen2003's
         // defaults): no probe of the fibre's then (`f64::max` drops a NaN, so the choice is the one the probe made).
         let lam = if self.act.max_rate() * h > 1.0 {
@@ -910,7 +915,7 @@ impl OpenSimMuscle {
             let e1 = self.eval(i.u, i.l_mt, i.v_mt, y[0], y[1] + d);
             ((e1.dl - e0.dl) / d).abs().max(self.act.max_rate())
         };
-        if (lam.is_finite() && lam * h <= 1.0) || self.params.rtol < ROS3_DOWN_TO {
+        if lam.is_finite() && lam * h <= 1.0 {
             (OdeMethod::Dopri5, e0)
         } else {
             (OdeMethod::Ros3, e0)
