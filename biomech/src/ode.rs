@@ -371,7 +371,7 @@ pub type SwitchFn<'a, const N: usize, const K: usize> = dyn Fn(f64, &[f64; N]) -
 
 /// A switching function that moves by less than this between two points does not count as crossed: a state that
 /// sits on a kink (rounding noise around it) is not a crossing at every step.
-const SWITCH_NOISE: f64 = 1e-12;
+pub(crate) const SWITCH_NOISE: f64 = 1e-12;
 
 /// Whether a switching function changes sign from `ga` to `gb` (by more than rounding noise).
 pub fn crosses<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> bool {

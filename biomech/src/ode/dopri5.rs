@@ -194,7 +194,7 @@ fn integrate_with<const N: usize, F: Kinks<N>>(
             let grow = if rejected_last { 1.0 } else { 10.0 };
             let proposal = |h: f64| h * (0.9 * err.powf(-0.2)).clamp(0.2, grow);
             let g_b = g_a.and_then(|_| ode.kinks());
-            let crossed = matches!((&g_a, &g_b), (Some(ga), Some(gb)) if sides(ga) != sides(gb));
+            let crossed = matches!((&g_a, &g_b), (Some(ga), Some(gb)) if sides(ga) != sides(gb) && moved(ga, gb));
             if let (true, Some(ga), Some(gb), None) = (crossed, g_a, g_b, cut) {
                 let (th, evals) = locate(ode, t, h, &yv, &k1, &y_new, &k7, &ga, &gb);
                 stats.f_evals += evals;
@@ -263,6 +263,14 @@ fn locate<const N: usize, F: Kinks<N>>(
         ode.kinks().map_or(f64::NAN, |g| g[j])
     })
     .unwrap_or((1.0, 0))
+}
+
+/// Whether a kink function whose side differs between `ga` and `gb` moved by more than rounding noise: a state that
+/// sits on a kink (an activation held at its floor, a = a_min exactly up to the last bits) is no crossing at every
+/// step (`ode::crosses` counts the same way).
+#[inline]
+fn moved(ga: &[f64; KINKS], gb: &[f64; KINKS]) -> bool {
+    ga.iter().zip(gb).any(|(a, b)| (*a > 0.0) != (*b > 0.0) && (a - b).abs() > super::SWITCH_NOISE)
 }
 
 /// Which kink functions are positive, as bits.
