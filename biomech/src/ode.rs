@@ -393,22 +393,22 @@ fn first_crossing<const K: usize>(ga: &[f64; K], gb: &[f64; K]) -> Option<usize>
 }
 
 /// An integration from `(t0, y)` to `t1` with [`integrate_with_jacobian`] (any method; the Rosenbrock ones use `jac`)
-/// already made, ending in `y1` with the switching functions `g0` at its start and `g1` at its end, done again from
-/// `y` stopping at the kinks of a piecewise-smooth right-hand side (where a switching function of `switches` changes
-/// sign) and going on from each, up to `max_kinks` of them; with no crossing, `y1` itself. Why: the Rosenbrock
-/// methods' error estimate takes the Jacobian at the step's start, which is wrong past a kink for the method and its
-/// embedded one alike, so a step across a kink is accepted with an error that does not follow the tolerance (the
-/// chapter's muscle at a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-9, from the two
-/// steps where the passive force sets in); used for the chapter muscle's Ros3 steps. An explicit method's estimate
-/// sees a kink and shrinks its steps there, but at tight tolerances its error still stops short (Dopri5 on the same
-/// muscle: 3.2e-7 N at rtol 1e-9, 1.1e-8 N stopped at the kink); the muscles' explicit steps are cut at kinks inside
-/// [`dopri5`], from the step's own Hermite interpolant, which needs no integrations again. The crossing of the switching function that changes sign first by linear interpolation
-/// between a segment's ends is located by [`crate::roots::illinois`], each residual an integration from the
-/// segment's start, to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across it still left 4e-7 on the
-/// closed-form test at rtol 1e-9); the segment then ends 1e-8 of the interval past it, on the far side, and the
-/// next one goes on from there. If the root finder does not converge (a switching function that is noise near
-/// zero), the segment's plain end stands. Not seen: a second switching function crossing before the located one
-/// within the same segment. Returns the statistics of all the work (the residuals' integrations too; on an error
+/// already made, ending in `y1` with the switching functions `g0` at its start and `g1` at its end, done again from `y`
+/// stopping at the kinks of a piecewise-smooth right-hand side (where a switching function of `switches` changes sign)
+/// and going on from each, up to `max_kinks` of them; with no crossing, `y1` itself. Why: the Rosenbrock methods' error
+/// estimate takes the Jacobian at the step's start, which is wrong past a kink for the method and its embedded one
+/// alike, so a step across a kink is accepted with an error that does not follow the tolerance (the chapter's muscle at
+/// a = a_min: 2.0e-6 N on the Millard benchmark at every rtol from 1e-5 to 1e-9, from the two steps where the passive
+/// force sets in); used for the chapter muscle's Ros3 steps. An explicit method's estimate sees a kink and shrinks its
+/// steps there, but at tight tolerances its error still stops short (Dopri5 on the same muscle: 3.2e-7 N at rtol 1e-9,
+/// 1.1e-8 N stopped at the kink); the muscles' explicit steps are cut at kinks inside [`dopri5`], from the step's own
+/// Hermite interpolant, which needs no integrations again. The crossing of the switching function that changes sign
+/// first by linear interpolation between a segment's ends is located by [`crate::roots::illinois`], each residual an
+/// integration from the segment's start, to 1e-8 of the interval (at most 30 residuals; at 1e-4 the step across it
+/// still left 4e-7 on the closed-form test at rtol 1e-9); the segment then ends 1e-8 of the interval past it, on the
+/// far side, and the next one goes on from there. If the root finder does not converge (a switching function that is
+/// noise near zero), the segment's plain end stands. Not seen: a second switching function crossing before the located
+/// one within the same segment. Returns the statistics of all the work (the residuals' integrations too; on an error
 /// the work done is not counted). On success `y` is the state at `t1`; on error `y` is unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_across_kinks<const N: usize, const K: usize, F: ODE<f64, [f64; N]>>(

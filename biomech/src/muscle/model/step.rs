@@ -15,17 +15,17 @@ impl Muscle {
     ///   the SIMM curve. It is estimated from that formula at the step's start, together
     ///   with the activation rate; if |lambda| h <= 1 (well inside the stability interval
     ///   of Dormand-Prince 5(4), about [-3.3, 0], so one or two steps suffice) the explicit
-    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3 at every
-    ///   rtol (until issue 11's kink stops, Radau5 below rtol 1e-7); Ros3's steps stopped at the curves'
-    ///   kinks by `crate::ode::integrate_across_kinks`, Dopri5's cut at them inside `crate::ode::dopri5`
-    ///   ([`MasslessOde`]'s `Kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t
-    ///   ([`Muscle::massless_jacobian`]), no finite differences (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0
-    ///   right-hand sides and 2.7 Jacobians per step against Radau5's 14.4 right-hand sides with its
-    ///   finite-difference Jacobians, which were more than half of Ros3's evaluations before, when it took as
-    ///   much wall time as Radau5 or 3-10 % more; now 13.9 M against 26.3 M instructions per simulated second,
-    ///   2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N; 1.5e-6 N since the kink stops). At 1e-8 the two take the same
-    ///   time (3.3 / 3.2 ms), at 1e-7 Ros3 still less (3.0 / 3.4 ms). a = a_min still costs ~1.4x the
-    ///   high activations (10.3 M, 1.75 ms on the crate's Dopri5 then; 8.2 M on `ode::dopri5` since, so 1.6x): Ros3 takes ~4.5 trial steps per 1 ms (the
+    ///   Dopri5 is used (cheapest: no Jacobian, no LU), otherwise the Rosenbrock method Ros3 at every rtol (until issue
+    ///   11's kink stops, Radau5 below rtol 1e-7); Ros3's steps stopped at the curves' kinks by
+    ///   `crate::ode::integrate_across_kinks`, Dopri5's cut at them inside `crate::ode::dopri5` ([`MasslessOde`]'s
+    ///   `Kinks`). Ros3 gets the analytic Jacobian and ∂f/∂t ([`Muscle::massless_jacobian`]), no finite differences
+    ///   (issue 11, Millard benchmark at a = a_min, 1 ms steps, rtol 1e-6: 8.0 right-hand sides and 2.7 Jacobians per
+    ///   step against Radau5's 14.4 right-hand sides with its finite-difference Jacobians, which were more than half of
+    ///   Ros3's evaluations before, when it took as much wall time as Radau5 or 3-10 % more; now 13.9 M against 26.3 M
+    ///   instructions per simulated second, 2.55 against 3.4 ms, integrator error 2.0e-6 against 6.8e-6 N; 1.5e-6 N since
+    ///   the kink stops). At 1e-8 the two take the same time (3.3 / 3.2 ms), at 1e-7 Ros3 still less (3.0 / 3.4 ms). a =
+    ///   a_min still costs ~1.4x the high activations (10.3 M, 1.75 ms on the crate's Dopri5 then; 8.2 M on `ode::dopri5`
+    ///   since, so 1.6x): Ros3 takes ~4.5 trial steps per 1 ms (the
     ///   tolerance on the small F_t there is ~40x tighter in newtons than at a = 1, and the first trial,
     ///   the whole interval, is rejected), and neither the 4th-order ROS4 (same trial count, 3.3 ms) nor
     ///   splitting the rest of the interval evenly after a rejection (more accepted steps, 2.7 ms) helped.

@@ -890,7 +890,8 @@ impl OpenSimMuscle {
 
     /// Thelen2003 below rtol 1e-6: Dormand-Prince 5(4) on every step. Otherwise Dormand-Prince when the step is well
     /// inside its stability interval, the Rosenbrock method ROS3 otherwise down to rtol 1e-7 (L-stable; for two states
-    /// cheaper than Radau5 there, see `ROS3_DOWN_TO`), Dormand-Prince again below: the fibre's rate constant |d(dl/dt)/dl| (a finite difference at the step's start)
+    /// cheaper than Radau5 there, see `ROS3_DOWN_TO`), Dormand-Prince again below: the fibre's rate constant
+    /// |d(dl/dt)/dl| (a finite difference at the step's start)
     /// grows as 1/(a f_l) for these force-velocity inverses (~1e3 1/s at minimum activation).
     /// Also returns the evaluation at the step's start, which the integrator's first call reuses.
     fn choose_method(&self, i: &MuscleInputs, y: [f64; 2], h: f64) -> (OdeMethod, Eval) {
