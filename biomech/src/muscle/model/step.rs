@@ -164,19 +164,13 @@ impl Muscle {
                         if method == OdeMethod::Ros3 {
                             let switches =
                                 |tt: f64, yy: &[f64; 2]| self.massless_switches(second.at(&start, rates, tt - t).l_mt, yy[0], yy[1]);
-                            // at the start from the evaluation made there; at the end computed (Ros3 evaluates nowhere at
-                            // its end; the memo test below finds nothing then, and costs two comparisons)
+                            // at the start from the evaluation made there; at the end computed (Ros3 evaluates nowhere
+                            // at its end)
                             let g0 = match &ode.start {
                                 Some((_, e)) => self.switches_of(start.l_mt, y0[0], y0[1], e.l_t, e.l_m),
                                 None => switches(t, &y0),
                             };
-                            let near = |a: &[f64; 2]| a.iter().zip(&z).all(|(p, q)| (p - q).abs() <= 1e-13 * q.abs().max(1e-3));
-                            let g1 = match ode.last.get() {
-                                Some((l, zl, e)) if near(&zl) && ode.last_t.get() == t + h => {
-                                    self.switches_of(l, zl[0], zl[1], e.l_t, e.l_m)
-                                }
-                                _ => switches(t + h, &z),
-                            };
+                            let g1 = switches(t + h, &z);
                             if crate::ode::crosses(&g0, &g1) {
                                 let mut z2 = y0;
                                 let first = (z, g0, g1);
